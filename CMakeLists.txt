@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(demvp VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)  # Debian's libsystemc 2.3.4 is built as C++17
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(DEMVP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+add_compile_options(-Wall -Wextra)
+if(DEMVP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# SystemC and TLM-2.0 through pkg-config: Debian ships no CMake config for them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET GLOBAL systemc>=2.3)
+pkg_check_modules(TLM REQUIRED IMPORTED_TARGET GLOBAL tlm)
+add_library(SystemC::systemc ALIAS PkgConfig::SYSTEMC)
+add_library(SystemC::tlm ALIAS PkgConfig::TLM)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(software)
+add_subdirectory(sc_models)
+add_subdirectory(platform)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,17 @@
+# Hardware models. datapath and engine are pure C++ (no SystemC in the hot path); the SystemC
+# modules, one per hardware block, build on them.
+add_library(demvp_datapath
+  datapath/formats.cpp
+)
+target_include_directories(demvp_datapath PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demvp_datapath PUBLIC demvp_software)
+
+add_library(demvp_engine
+  engine/column_engine.cpp
+)
+target_include_directories(demvp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demvp_engine PUBLIC demvp_datapath demvp_software)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/CMakeLists.txt)
+  add_subdirectory(modules)
+endif()

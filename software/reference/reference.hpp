@@ -1,0 +1,54 @@
+// The 32-bit float software reference (paper section 5: "an optimised software simulator"):
+// Cundall-Strack discs (brief section 4), Eigen vector arithmetic, cell-list domain
+// decomposition with reboxing. The oracle for bulk behaviour of the hardware datapath.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "common/physics.hpp"
+#include "scenario/scenario.hpp"
+
+namespace demvp {
+
+// Work done, for the host CPU's cost model (software/host) and the reports.
+struct ReferenceCounts {
+  uint64_t steps = 0;
+  uint64_t pair_checks = 0;       // candidate pairs examined with Eq. 1
+  uint64_t contacts = 0;          // pairs with overlap > 0 (force evaluations)
+  uint64_t wall_contacts = 0;
+  uint64_t position_updates = 0;  // particle updates (Table 3)
+  uint64_t reboxes = 0;           // particles that changed cell
+};
+
+struct Energy {
+  double kinetic = 0, rotational = 0, normal_spring = 0, shear_spring = 0, wall_spring = 0;
+  double potential_gravity = 0;
+  double total() const {
+    return kinetic + rotational + normal_spring + shear_spring + wall_spring + potential_gravity;
+  }
+};
+
+class ReferenceSim {
+ public:
+  ReferenceSim(const Config& cfg, const Assembly& assembly);
+  ~ReferenceSim();
+  ReferenceSim(const ReferenceSim&) = delete;
+  ReferenceSim& operator=(const ReferenceSim&) = delete;
+
+  void step();
+  void run(int64_t steps);
+
+  int64_t steps_done() const;
+  const Physics& physics() const;
+  Snapshot snapshot() const;           // ordered by id, SI, velocities at the latest half step
+  const ReferenceCounts& counts() const;
+  Energy energy() const;
+  double cell_size() const;            // the decomposition's cell edge, m
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace demvp

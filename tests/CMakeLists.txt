@@ -1,0 +1,38 @@
+include(GoogleTest)
+
+# Pure code (parsers, datapath, physics, engines): one GoogleTest binary, no SystemC elaboration.
+file(GLOB DEMVP_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+add_executable(demvp_unit_tests ${DEMVP_UNIT_TESTS})
+target_link_libraries(demvp_unit_tests PRIVATE demvp_software demvp_engine demvp_datapath
+                      GTest::gtest_main)
+target_compile_definitions(demvp_unit_tests PRIVATE
+  DEMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DEMVP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(demvp_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Bit-exactness of the datapath's fixed-point type against SystemC's sc_fixed (data types only).
+file(GLOB DEMVP_FIXED_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixed/test_*.cpp)
+if(DEMVP_FIXED_TESTS)
+  add_executable(demvp_fixed_tests ${DEMVP_FIXED_TESTS})
+  target_link_libraries(demvp_fixed_tests PRIVATE demvp_datapath SystemC::systemc GTest::gtest_main)
+  target_compile_definitions(demvp_fixed_tests PRIVATE SC_INCLUDE_FX)
+  gtest_discover_tests(demvp_fixed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+# SystemC tests: one executable (one elaboration) each, tests/sc/*.cpp.
+file(GLOB DEMVP_SC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sc/test_*.cpp)
+foreach(src ${DEMVP_SC_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(sc_${name} ${src})
+  target_link_libraries(sc_${name} PRIVATE demvp_platform_lib)
+  target_compile_definitions(sc_${name} PRIVATE DEMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME sc.${name} COMMAND sc_${name})
+  set_tests_properties(sc.${name} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Command-line and whole-platform tests: scripts driving the executables (tests/cli/*.sh).
+file(GLOB DEMVP_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
+foreach(script ${DEMVP_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 900)
+endforeach()
