@@ -1,6 +1,7 @@
 # Hardware models. datapath and engine are pure C++ (no SystemC in the hot path); the SystemC
 # modules, one per hardware block, build on them.
 add_library(demvp_datapath
+  datapath/fixed.cpp
   datapath/formats.cpp
 )
 target_include_directories(demvp_datapath PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

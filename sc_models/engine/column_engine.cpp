@@ -1,1 +1,392 @@
-// engine
+#include "engine/column_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "datapath/units.hpp"
+
+namespace demvp::hw {
+
+std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const Assembly& a) {
+  const double d = k.diameter_m;
+  std::vector<int64_t> xs;
+  xs.reserve(a.particles.size());
+  for (const ParticleInit& p : a.particles)
+    xs.push_back(static_cast<int64_t>(std::llround(std::ldexp(p.x / d, k.fmt.pos.f))));
+  std::sort(xs.begin(), xs.end());
+  const int64_t min_width =
+      static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, k.fmt.pos.f)));
+  std::vector<int64_t> b{0};
+  size_t in_col = 0;
+  for (size_t i = 0; i + 1 < xs.size(); ++i) {
+    ++in_col;
+    if (in_col < static_cast<size_t>(cfg.fpga.col_target)) continue;
+    const int64_t cut = (xs[i] + xs[i + 1]) / 2 + 1;  // between two particles, in LSB
+    if (cut - b.back() < min_width || k.width - cut < min_width) continue;
+    b.push_back(cut);
+    in_col = 0;
+  }
+  b.push_back(k.width);
+  return b;
+}
+
+ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
+    : m_cfg(cfg),
+      m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
+      m_k(make_constants(cfg, m_phys)),
+      m_slots(std::min(cfg.fpga.slots, kMaxSlots)) {
+  m_bound = layout_columns(cfg, m_k, a);
+  m_cols.resize(m_bound.size() - 1);
+  m_min_width = static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, m_k.fmt.pos.f)));
+  uint32_t max_id = 0;
+  for (const ParticleInit& p : a.particles) max_id = std::max(max_id, p.id);
+  m_where.assign(a.particles.empty() ? 0 : size_t{max_id} + 1, Where{});
+  const double d = m_k.diameter_m, dt = m_k.dt;
+  uint64_t& sat = m_stats.saturations[Sat::host_load];
+  for (const ParticleInit& p : a.particles) {
+    Record r;
+    r.id = p.id;
+    r.type = p.fixed ? 1 : 0;
+    const int64_t xg = fx::from_double(p.x / d, {62, m_k.fmt.pos.f}, sat);
+    const int k = static_cast<int>(std::upper_bound(m_bound.begin() + 1, m_bound.end() - 1, xg) -
+                                   (m_bound.begin() + 1));
+    r.x = static_cast<int32_t>(fx::saturate(xg - m_bound[static_cast<size_t>(k)], m_k.fmt.pos, sat));
+    r.y = static_cast<int32_t>(fx::from_double((p.y - m_phys.height / 2) / d, m_k.fmt.pos, sat));
+    r.vx = static_cast<int32_t>(fx::from_double(p.vx * dt / d, m_k.fmt.vel, sat));
+    r.vy = static_cast<int32_t>(fx::from_double(p.vy * dt / d, m_k.fmt.vel, sat));
+    r.w = static_cast<int32_t>(fx::from_double(p.omega * dt, m_k.fmt.vel, sat));
+    append(k, r, "column overflow at load");
+  }
+  const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
+                                static_cast<double>(m_k.diameter)) + 4;
+  m_bin_head.assign(static_cast<size_t>(bins), 0);
+}
+
+int64_t ColumnEngine::particles() const {
+  int64_t n = 0;
+  for (const Column& c : m_cols) n += static_cast<int64_t>(c.p.size());
+  return n;
+}
+
+bool ColumnEngine::append(int k, const Record& r, const char* why) {
+  Column& c = m_cols[static_cast<size_t>(k)];
+  if (static_cast<int>(c.p.size()) >= m_cfg.fpga.bram_capacity) {
+    if (m_cfg.fpga.overflow == OverflowPolicy::abort)
+      throw std::runtime_error("column " + std::to_string(k) + " overflow: particle " +
+                               std::to_string(r.id) + " at step " + std::to_string(m_step) +
+                               " would exceed fpga.bram_capacity = " +
+                               std::to_string(m_cfg.fpga.bram_capacity) +
+                               " (fpga.overflow = abort)");
+    m_stats.lost.push_back({r.id, m_step, k, why});
+    m_where[r.id] = Where{};
+    return false;
+  }
+  c.p.push_back(r);
+  m_where[r.id] = Where{k, static_cast<int32_t>(c.p.size() - 1)};
+  m_stats.max_column_population =
+      std::max<uint64_t>(m_stats.max_column_population, c.p.size());
+  return true;
+}
+
+void ColumnEngine::reindex(int k) {
+  const std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  for (size_t i = 0; i < p.size(); ++i) m_where[p[i].id] = Where{k, static_cast<int32_t>(i)};
+}
+
+const Record& ColumnEngine::find(uint32_t id) const {
+  const Where w = m_where[id];
+  return m_cols[static_cast<size_t>(w.col)].p[static_cast<size_t>(w.idx)];
+}
+
+// The contact check unit writes neighbour b into a's slots (section 4.3.2: "the addresses of the
+// two particles are added to each others' adjacency list"). A slot whose 16-bit reference
+// matches is confirmed (keeping its shear history); otherwise the first empty slot is taken;
+// with none free the candidate is refused and counted (the paper is silent: docs/hardware-rules.md).
+void ColumnEngine::insert_contact(Record& a, uint32_t b_id, bool touching) {
+  const uint16_t tag = static_cast<uint16_t>(b_id & 0xffffu);
+  int empty = -1;
+  for (int s = 0; s < m_slots; ++s) {
+    Slot& sl = a.slots[static_cast<size_t>(s)];
+    if (sl.state == SlotState::empty) {
+      if (empty < 0) empty = s;
+      continue;
+    }
+    if (sl.tag() != tag) continue;
+    if (sl.id != b_id) {
+      ++m_stats.ref_aliases;
+      if (sl.state == SlotState::current) return;  // the hardware sees a duplicate
+      sl.id = b_id;                                 // and inherits the other's history
+    }
+    sl.state = SlotState::current;
+    return;
+  }
+  if (empty >= 0) {
+    a.slots[static_cast<size_t>(empty)] = Slot{b_id, SlotState::current, 0, 0};
+    return;
+  }
+  ++m_stats.slot_overflows;
+  if (touching) ++m_stats.slot_overflow_touching;
+}
+
+void ColumnEngine::check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWork& w) {
+  ++w.candidates;
+  const bool touching = dx * dx + dy * dy < m_k.d2_contact;
+  insert_contact(a, b.id, touching);
+  insert_contact(b, a.id, touching);
+}
+
+CcWork ColumnEngine::contact_check(int k) {
+  CcWork w;
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  const int64_t D = m_k.diameter;
+  const size_t M = p.size();
+  w.particles = M;
+  w.pairs_within = M * (M - (M > 0 ? 1 : 0)) / 2;
+  const size_t nb = m_bin_head.size();
+  auto bin_of = [&](int64_t y) {
+    const int64_t b = (y + m_k.half_height) / D + 2;
+    return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(nb) - 2));
+  };
+  constexpr uint32_t kNil = 0xffffffffu;
+  // Bins of height 2R by y: a functional shortcut that finds exactly the pairs the hardware's
+  // all-pairs scan finds, visited in the hardware's order (i ascending, then j ascending).
+  auto build_bins = [&](const std::vector<Record>& q, const std::vector<uint32_t>& members) {
+    std::fill(m_bin_head.begin(), m_bin_head.end(), kNil);
+    m_bin_next.resize(q.size());
+    for (size_t n = members.size(); n-- > 0;) {
+      const uint32_t j = members[n];
+      const size_t b = bin_of(q[j].y);
+      m_bin_next[j] = m_bin_head[b];
+      m_bin_head[b] = j;
+    }
+  };
+  std::vector<uint32_t> all(M);
+  for (size_t i = 0; i < M; ++i) all[i] = static_cast<uint32_t>(i);
+  build_bins(p, all);
+  for (size_t i = 0; i < M; ++i) {
+    m_found.clear();
+    const size_t b = bin_of(p[i].y);
+    for (size_t bb = b - 1; bb <= b + 1; ++bb)
+      for (uint32_t j = m_bin_head[bb]; j != kNil; j = m_bin_next[j])
+        if (j > i && bbox_candidate(p[j].x - p[i].x, p[j].y - p[i].y, D)) m_found.push_back(j);
+    std::sort(m_found.begin(), m_found.end());
+    for (uint32_t j : m_found) check_pair(p[i], p[j], p[j].x - p[i].x, p[j].y - p[i].y, w);
+  }
+  // Boundary strips with the next column: particles within 2R of the shared boundary.
+  if (k + 1 < columns()) {
+    std::vector<Record>& q = m_cols[static_cast<size_t>(k + 1)].p;
+    const int64_t edge = m_bound[static_cast<size_t>(k + 1)];
+    const int64_t base_k = m_bound[static_cast<size_t>(k)];
+    std::vector<uint32_t> left, right;
+    for (size_t i = 0; i < M; ++i)
+      if (base_k + p[i].x >= edge - D) left.push_back(static_cast<uint32_t>(i));
+    for (size_t j = 0; j < q.size(); ++j)
+      if (edge + q[j].x < edge + D) right.push_back(static_cast<uint32_t>(j));
+    w.pairs_cross = left.size() * right.size();
+    build_bins(q, right);
+    for (uint32_t i : left) {
+      m_found.clear();
+      const size_t b = bin_of(p[i].y);
+      const int64_t xi = base_k + p[i].x;
+      for (size_t bb = b - 1; bb <= b + 1; ++bb)
+        for (uint32_t j = m_bin_head[bb]; j != kNil; j = m_bin_next[j])
+          if (bbox_candidate(edge + q[j].x - xi, q[j].y - p[i].y, D)) m_found.push_back(j);
+      std::sort(m_found.begin(), m_found.end());
+      for (uint32_t j : m_found) check_pair(p[i], q[j], edge + q[j].x - xi, q[j].y - p[i].y, w);
+    }
+  }
+  m_stats.pair_checks += w.pairs();
+  m_stats.candidates += w.candidates;
+  rebox(k, w);
+  adapt_boundary(k, w);
+  return w;
+}
+
+// Reboxing (section 4.3.8): particles that left column k move to k-1 or k+1.
+void ColumnEngine::rebox(int k, CcWork& w) {
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  const int64_t lo = m_bound[static_cast<size_t>(k)], hi = m_bound[static_cast<size_t>(k + 1)];
+  size_t keep = 0;
+  bool moved_any = false;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const int64_t xg = lo + p[i].x;
+    int dest = k;
+    if (xg < lo && k > 0) dest = k - 1;
+    if (xg >= hi && k + 1 < columns()) dest = k + 1;
+    if (dest == k) {
+      if (keep != i) p[keep] = p[i];
+      ++keep;
+      continue;
+    }
+    Record r = p[i];
+    r.x = static_cast<int32_t>(xg - m_bound[static_cast<size_t>(dest)]);
+    ++w.moved;
+    ++m_stats.reboxed;
+    moved_any = true;
+    append(dest, r, "column overflow");
+  }
+  p.resize(keep);
+  if (moved_any) reindex(k);
+}
+
+// Adaptive cell boundaries (section 4.3.9): a column above fpga.col_high contracts by R, one
+// below fpga.col_low expands by R, by moving its right boundary (the last column: its left
+// one). Only the column whose left boundary moved is re-based; particles now on the wrong side
+// are reboxed by the next contact check of their column.
+void ColumnEngine::adapt_boundary(int k, CcWork& w) {
+  const int C = columns();
+  if (C < 2) return;
+  const int M = population(k);
+  const int64_t R = m_k.radius;
+  auto width = [&](int c) { return m_bound[static_cast<size_t>(c + 1)] - m_bound[static_cast<size_t>(c)]; };
+  auto rebase = [&](int c, int64_t shift) {
+    for (Record& r : m_cols[static_cast<size_t>(c)].p) r.x = static_cast<int32_t>(r.x + shift);
+    w.rebased += m_cols[static_cast<size_t>(c)].p.size();
+  };
+  int sign = 0;  // +1 contract k, -1 expand k
+  if (M > m_cfg.fpga.col_high) sign = +1;
+  else if (M < m_cfg.fpga.col_low) sign = -1;
+  if (sign == 0) return;
+  const bool last = k + 1 == C;
+  const int shrinking = sign > 0 ? k : (last ? k - 1 : k + 1);
+  if (width(shrinking) - R < m_min_width) {
+    ++m_stats.boundary_clamps;
+    return;
+  }
+  const size_t b = static_cast<size_t>(last ? k : k + 1);
+  const int64_t shift = last ? sign * R : -sign * R;  // movement of boundary b
+  m_bound[b] += shift;
+  rebase(static_cast<int>(b), -shift);
+  ++m_stats.boundary_moves;
+}
+
+FuWork ColumnEngine::force_update(int k) {
+  FuWork w;
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  w.particles = p.size();
+  const int64_t base = m_bound[static_cast<size_t>(k)];
+  const bool spring_walls = m_k.walls == WallKind::spring;
+  const fx::Format& V = m_k.fmt.vel;
+  for (Record& r : p) {
+    int64_t sx = 0, sy = 0, sm = 0;
+    const int64_t xi = base + r.x;
+    for (int s = 0; s < m_slots; ++s) {
+      Slot& sl = r.slots[static_cast<size_t>(s)];
+      if (sl.state == SlotState::old) sl = Slot{};
+      if (sl.state != SlotState::current) continue;
+      const Where wj = m_where[sl.id];
+      if (wj.col < 0) {  // the neighbour was dropped by an overflow
+        sl = Slot{};
+        continue;
+      }
+      const Record& j = m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
+      ContactIn in;
+      in.dx = m_bound[static_cast<size_t>(wj.col)] + j.x - xi;
+      in.dy = j.y - r.y;
+      in.dvx = j.vx - r.vx;
+      in.dvy = j.vy - r.vy;
+      in.wi = r.w;
+      in.wj = j.w;
+      in.fs_old = sl.fs;
+      ++w.contacts;
+      const ContactOut out = force_contact(m_k, in, m_stats.saturations);
+      if (!out.touching) {
+        sl = Slot{};
+        continue;
+      }
+      ++w.touching;
+      sl.fn = static_cast<int32_t>(out.fn);
+      sl.fs = static_cast<int32_t>(out.fs);
+      sl.state = SlotState::old;
+      sx += out.fx;
+      sy += out.fy;
+      sm += out.m;
+    }
+    if (spring_walls) {
+      SatCounts& sat = m_stats.saturations;
+      auto wall = [&](int64_t h, int64_t v_in) {
+        const int64_t f = wall_force(m_k, h, v_in, sat);
+        if (f != 0) ++w.wall_contacts;
+        return f;
+      };
+      if (k == 0) sx += wall(xi, -r.vx);
+      if (k + 1 == columns()) sx -= wall(m_k.width - xi, r.vx);
+      sy += wall(r.y + m_k.half_height, -r.vy);
+      sy -= wall(m_k.half_height - r.y, r.vy);
+    }
+    r.fx = static_cast<int32_t>(fx::saturate(sx, V, m_stats.saturations[Sat::fu_fsum]));
+    r.fy = static_cast<int32_t>(fx::saturate(sy, V, m_stats.saturations[Sat::fu_fsum]));
+    r.m = static_cast<int32_t>(fx::saturate(sm, V, m_stats.saturations[Sat::fu_msum]));
+  }
+  m_stats.contacts_evaluated += w.contacts;
+  m_stats.touching += w.touching;
+  m_stats.wall_contacts += w.wall_contacts;
+  return w;
+}
+
+MuWork ColumnEngine::movement_update(int k) {
+  MuWork w;
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  w.particles = p.size();
+  const int64_t base = m_bound[static_cast<size_t>(k)];
+  for (Record& r : p) {
+    if (r.fixed()) {
+      r.vx = r.vy = r.w = 0;
+      continue;
+    }
+    MoveState s{r.x, r.y, r.theta, r.vx, r.vy, r.w};
+    move_particle(m_k, s, r.fx, r.fy, r.m, base, m_stats.saturations);
+    r.x = static_cast<int32_t>(s.x);
+    r.y = static_cast<int32_t>(s.y);
+    r.theta = static_cast<int32_t>(s.theta);
+    r.vx = static_cast<int32_t>(s.vx);
+    r.vy = static_cast<int32_t>(s.vy);
+    r.w = static_cast<int32_t>(s.w);
+  }
+  return w;
+}
+
+void ColumnEngine::end_step() { ++m_step; }
+
+void ColumnEngine::run_step() {
+  const int C = columns();
+  for (int k = 0; k < C; ++k) {
+    contact_check(k);
+    if (k >= 1) force_update(k - 1);
+    if (k >= 2) movement_update(k - 2);
+  }
+  force_update(C - 1);
+  if (C >= 2) movement_update(C - 2);
+  movement_update(C - 1);
+  end_step();
+}
+
+void ColumnEngine::run(int64_t steps) {
+  for (int64_t s = 0; s < steps; ++s) run_step();
+}
+
+Snapshot ColumnEngine::snapshot() const {
+  struct Row { uint32_t id; double x, y, vx, vy, w; };
+  std::vector<Row> rows;
+  const double d = m_k.diameter_m, dt = m_k.dt;
+  const double lp = m_k.fmt.pos.lsb(), lv = m_k.fmt.vel.lsb();
+  for (size_t k = 0; k < m_cols.size(); ++k)
+    for (const Record& r : m_cols[k].p)
+      rows.push_back({r.id, static_cast<double>(m_bound[k] + r.x) * lp * d,
+                      static_cast<double>(r.y) * lp * d + m_phys.height / 2,
+                      r.vx * lv * d / dt, r.vy * lv * d / dt, r.w * lv / dt});
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
+  Snapshot s;
+  for (const Row& r : rows) {
+    s.id.push_back(r.id);
+    s.x.push_back(r.x);
+    s.y.push_back(r.y);
+    s.vx.push_back(r.vx);
+    s.vy.push_back(r.vy);
+    s.omega.push_back(r.w);
+  }
+  return s;
+}
+
+}  // namespace demvp::hw

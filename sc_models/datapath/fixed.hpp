@@ -1,0 +1,115 @@
+// Fixed-point arithmetic of the hardware datapath (brief section 2: "all hardware data are 16-bit
+// fixed point"), over plain integers so that no SystemC type sits in the hot path. Formats are
+// run-time values (word length and fraction bits are configuration parameters). Every operation
+// rounds explicitly and saturates symmetrically; each saturation increments a caller's counter.
+// The semantics are those of SystemC's sc_fixed<W, W-F, Q, SC_SAT_SYM> with Q one of the
+// quantisation modes below; tests/fixed/ checks that bit for bit.
+#pragma once
+
+#include <cstdint>
+
+namespace demvp::fx {
+
+// Quantisation modes, named after SystemC's sc_q_mode.
+enum class Round : uint8_t {
+  trn,       // SC_TRN: towards minus infinity (drop bits)
+  trn_zero,  // SC_TRN_ZERO: towards zero
+  rnd,       // SC_RND: to nearest, ties towards plus infinity
+  rnd_inf,   // SC_RND_INF: to nearest, ties away from zero (symmetric)
+  rnd_conv,  // SC_RND_CONV: to nearest, ties to even
+};
+
+// A signed two's-complement format: w bits in all, f of them after the binary point (f may
+// exceed w or be negative). Symmetric saturation: raw values lie in [-(2^(w-1)-1), 2^(w-1)-1].
+struct Format {
+  int w = 16;
+  int f = 0;
+  constexpr int64_t max_raw() const { return (int64_t{1} << (w - 1)) - 1; }
+  constexpr int64_t min_raw() const { return -max_raw(); }
+  double lsb() const;
+  double max_value() const;
+};
+
+// Floor division by 2^s for s >= 0, well defined for negative values.
+constexpr int64_t floor_shift(int64_t v, int s) { return v >= 0 ? (v >> s) : ~((~v) >> s); }
+
+// Re-quantises a raw value that carries `from_f` fraction bits to `from_f - shift` fraction bits
+// (shift > 0 drops bits, shift <= 0 appends zeros), without saturation.
+constexpr int64_t requantise(int64_t v, int shift, Round mode) {
+  if (shift <= 0) return v * (int64_t{1} << -shift);
+  const int64_t q = floor_shift(v, shift);
+  const int64_t rem = v - q * (int64_t{1} << shift);  // 0 <= rem < 2^shift
+  const int64_t half = int64_t{1} << (shift - 1);
+  switch (mode) {
+    case Round::trn: return q;
+    case Round::trn_zero: return (v < 0 && rem != 0) ? q + 1 : q;
+    case Round::rnd: return rem >= half ? q + 1 : q;
+    case Round::rnd_inf: return (rem > half || (rem == half && v >= 0)) ? q + 1 : q;
+    case Round::rnd_conv: return (rem > half || (rem == half && (q & 1))) ? q + 1 : q;
+  }
+  return q;
+}
+
+// Symmetric saturation into fmt; counts a saturation in `sat`.
+inline int64_t saturate(int64_t v, const Format& fmt, uint64_t& sat) {
+  const int64_t hi = fmt.max_raw();
+  if (v > hi) { ++sat; return hi; }
+  if (v < -hi) { ++sat; return -hi; }
+  return v;
+}
+
+// Quantises raw value v (with from_f fraction bits) into fmt: round, then saturate.
+inline int64_t quantise(int64_t v, int from_f, const Format& fmt, Round mode, uint64_t& sat) {
+  return saturate(requantise(v, from_f - fmt.f, mode), fmt, sat);
+}
+
+inline int64_t add(int64_t a, int fa, int64_t b, int fb, const Format& to, Round mode,
+                   uint64_t& sat) {
+  const int f = fa > fb ? fa : fb;
+  const int64_t s = a * (int64_t{1} << (f - fa)) + b * (int64_t{1} << (f - fb));
+  return quantise(s, f, to, mode, sat);
+}
+
+inline int64_t sub(int64_t a, int fa, int64_t b, int fb, const Format& to, Round mode,
+                   uint64_t& sat) {
+  return add(a, fa, -b, fb, to, mode, sat);
+}
+
+inline int64_t mul(int64_t a, int fa, int64_t b, int fb, const Format& to, Round mode,
+                   uint64_t& sat) {
+  return quantise(a * b, fa + fb, to, mode, sat);
+}
+
+// a / b rounded to `to`; b == 0 saturates towards the sign of a (and counts).
+int64_t div(int64_t a, int fa, int64_t b, int fb, const Format& to, Round mode, uint64_t& sat);
+
+// Wrap-around (modular) reduction into w bits, for binary angles: SC_WRAP.
+constexpr int64_t wrap(int64_t v, int w) {
+  const uint64_t m = (uint64_t{1} << w) - 1;
+  uint64_t u = static_cast<uint64_t>(v) & m;
+  if (u >> (w - 1)) u |= ~m;
+  return static_cast<int64_t>(u);
+}
+
+// The raw value of x (a real number) in fmt, rounded to nearest, saturated.
+int64_t from_double(double x, const Format& fmt, uint64_t& sat);
+inline double to_double(int64_t raw, const Format& fmt);
+
+// A constant-coefficient multiplier (KCM): the constant quantised once, with as many fraction
+// bits as a w-bit word allows for its magnitude.
+struct Kcm {
+  int64_t raw = 0;
+  int f = 0;
+  double value() const;
+  static Kcm make(double c, int w);
+  int64_t apply(int64_t v, int fv, const Format& to, Round mode, uint64_t& sat) const {
+    return mul(v, fv, raw, f, to, mode, sat);
+  }
+};
+
+}  // namespace demvp::fx
+
+#include <cmath>
+inline double demvp::fx::to_double(int64_t raw, const Format& fmt) {
+  return std::ldexp(static_cast<double>(raw), -fmt.f);
+}

@@ -1,0 +1,161 @@
+// What each arithmetic unit of the FPGA computes, as pure functions over the datapath formats
+// (paper sections 4.3.2-4.3.4, Figs. 4-6, Tables 1-4). The functional engine and, through it,
+// the SystemC units call exactly these; the float reference implements the same law in float
+// (docs/physics.md). Every rounding is explicit and symmetric, so that a contact evaluated from
+// either side gives exactly opposite forces.
+#pragma once
+
+#include <cstdint>
+#include <cstdlib>
+
+#include "datapath/formats.hpp"
+
+namespace demvp::hw {
+
+// Operation counts per evaluation, for the resource model and the docs (compare Table 4).
+struct OpCounts {
+  int adders, subtractors, multipliers, kcms, dividers, luts, comparators;
+};
+
+// Contact check unit (section 4.3.2, Fig. 4): the bounding-box filter |dx| < 2R and |dy| < 2R.
+// dx is formed from column-relative x and the two columns' boundary registers (two adders),
+// dy from y (a subtractor; the second subtractor forms the column offset).
+constexpr OpCounts kContactCheckOps{2, 2, 0, 0, 0, 0, 4};
+inline bool bbox_candidate(int64_t dx, int64_t dy, int64_t diameter) {
+  return dx < diameter && dx > -diameter && dy < diameter && dy > -diameter;
+}
+
+// Force update unit (section 4.3.3, Fig. 5), one contact from particle i's side.
+struct ContactIn {
+  int64_t dx, dy;    // xj - xi, yj - yi, pos raw
+  int64_t dvx, dvy;  // vj - vi, vel raw (already formed; the unit's subtractors)
+  int64_t wi, wj;    // angular velocities, vel raw (rad/step)
+  int64_t fs_old;    // stored shear spring force, vel raw
+};
+struct ContactOut {
+  bool touching = false;  // true overlap (the bounding box admits pairs that do not touch)
+  int64_t fn = 0;         // normal force magnitude
+  int64_t fs = 0;         // shear spring force to store
+  int64_t fx = 0, fy = 0; // force on i
+  int64_t m = 0;          // moment on i divided by R (= tangential force)
+};
+constexpr OpCounts kForceUpdateOps{8, 6, 12, 6, 1, 1, 6};
+
+inline ContactOut force_contact(const Constants& k, const ContactIn& in, SatCounts& sat) {
+  ContactOut out;
+  const fx::Format& P = k.fmt.pos;
+  const fx::Format& V = k.fmt.vel;
+  const fx::Format& N = k.fmt.nrm;
+  const fx::Round r = k.fmt.prod;
+  const int64_t d2 = in.dx * in.dx + in.dy * in.dy;  // two multipliers, one adder
+  if (d2 >= k.d2_contact) return out;                 // not touching: history is dropped
+  out.touching = true;
+  const int64_t dist = k.lut[static_cast<size_t>(d2 >> k.lut_shift)];  // LUT instead of sqrt
+  const int64_t delta = k.diameter - dist;                              // overlap, pos raw
+  const int64_t nx = fx::div(in.dx, P.f, dist, P.f, N, r, sat[Sat::fu_normal]);
+  const int64_t ny = fx::div(in.dy, P.f, dist, P.f, N, r, sat[Sat::fu_normal]);
+  // Relative velocity in the contact frame.
+  const int64_t dvx = fx::saturate(in.dvx, V, sat[Sat::fu_dv]);
+  const int64_t dvy = fx::saturate(in.dvy, V, sat[Sat::fu_dv]);
+  uint64_t& sdv = sat[Sat::fu_dv];
+  const int64_t vn = fx::add(fx::mul(dvx, V.f, nx, N.f, V, r, sdv), V.f,
+                             fx::mul(dvy, V.f, ny, N.f, V, r, sdv), V.f, V, r, sdv);
+  const int64_t spin = fx::quantise(in.wi + in.wj, V.f + 1, V, r, sdv);  // R (wi + wj), R = d/2
+  const int64_t vt =
+      fx::sub(fx::sub(fx::mul(dvy, V.f, nx, N.f, V, r, sdv), V.f,
+                      fx::mul(dvx, V.f, ny, N.f, V, r, sdv), V.f, V, r, sdv),
+              V.f, spin, V.f, V, r, sdv);
+  // Normal force: spring minus dashpot, never attractive.
+  int64_t fn = fx::sub(k.kn.apply(delta, P.f, V, r, sat[Sat::fu_fn]), V.f,
+                       k.cn.apply(vn, V.f, V, r, sat[Sat::fu_fn]), V.f, V, r, sat[Sat::fu_fn]);
+  if (fn < 0) fn = 0;
+  // Shear spring with Coulomb limit, then the dashpot, limited again.
+  const int64_t limit = k.mu.apply(fn, V.f, V, r, sat[Sat::fu_fs]);
+  int64_t fs = fx::add(in.fs_old, V.f, k.kt.apply(vt, V.f, V, r, sat[Sat::fu_fs]), V.f, V, r,
+                       sat[Sat::fu_fs]);
+  if (fs > limit) fs = limit;
+  if (fs < -limit) fs = -limit;
+  int64_t ft = fx::add(fs, V.f, k.ct.apply(vt, V.f, V, r, sat[Sat::fu_ft]), V.f, V, r,
+                       sat[Sat::fu_ft]);
+  if (ft > limit) ft = limit;
+  if (ft < -limit) ft = -limit;
+  // Force on i: -Fn n + Ft t with t = (-ny, nx).
+  uint64_t& sf = sat[Sat::fu_fsum];
+  out.fx = fx::sub(-fx::mul(fn, V.f, nx, N.f, V, r, sf), V.f, fx::mul(ft, V.f, ny, N.f, V, r, sf),
+                   V.f, V, r, sf);
+  out.fy = fx::add(-fx::mul(fn, V.f, ny, N.f, V, r, sf), V.f, fx::mul(ft, V.f, nx, N.f, V, r, sf),
+                   V.f, V, r, sf);
+  out.fn = fn;
+  out.fs = fs;
+  out.m = ft;
+  return out;
+}
+
+// A frictionless spring wall (docs/physics.md): h is the distance from the centre to the wall
+// (pos raw), v_in the velocity component towards the wall (vel raw). Returns the force
+// magnitude pushing away from the wall (0 when not touching).
+constexpr OpCounts kWallOps{0, 2, 0, 2, 0, 0, 1};
+inline int64_t wall_force(const Constants& k, int64_t h, int64_t v_in, SatCounts& sat) {
+  if (h >= k.radius) return 0;
+  const fx::Format& V = k.fmt.vel;
+  const fx::Round r = k.fmt.prod;
+  uint64_t& s = sat[Sat::fu_wall];
+  int64_t f = fx::add(k.kn.apply(k.radius - h, k.fmt.pos.f, V, r, s), V.f,
+                      k.cn.apply(v_in, V.f, V, r, s), V.f, V, r, s);
+  return f < 0 ? 0 : f;
+}
+
+// Movement update unit (section 4.3.4, Fig. 6): three pipelines, (x, vx), (y, vy), (theta, w).
+struct MoveState {
+  int64_t x, y, theta, vx, vy, w;  // x relative to the column's left boundary
+};
+constexpr OpCounts kMovementOps{8, 0, 0, 15, 0, 0, 4};
+
+namespace detail {
+// Cundall local damping: f - alpha |f| sign(v).
+inline int64_t damp(const Constants& k, int64_t f, int64_t v, uint64_t& s) {
+  if (v == 0 || k.alpha.raw == 0) return f;
+  const fx::Format& V = k.fmt.vel;
+  const int64_t a = k.alpha.apply(f < 0 ? -f : f, V.f, V, k.fmt.prod, s);
+  return fx::saturate(v > 0 ? f - a : f + a, V, s);
+}
+// Reflecting wall at `lo` (centre may not go below lo): mirror position, velocity inwards.
+inline void reflect_low(int64_t& pos, int64_t& v, int64_t lo) {
+  if (pos < lo) { pos = 2 * lo - pos; v = v < 0 ? -v : v; }
+}
+inline void reflect_high(int64_t& pos, int64_t& v, int64_t hi) {
+  if (pos > hi) { pos = 2 * hi - pos; v = v > 0 ? -v : v; }
+}
+}  // namespace detail
+
+// x_base: the column's left boundary (pos raw, control-unit register). fx, fy, m: the sums the
+// force update unit wrote back (vel raw).
+inline void move_particle(const Constants& k, MoveState& s, int64_t fx_, int64_t fy_, int64_t m,
+                          int64_t x_base, SatCounts& sat) {
+  const fx::Format& P = k.fmt.pos;
+  const fx::Format& V = k.fmt.vel;
+  uint64_t& sv = sat[Sat::mu_v];
+  const int64_t fxd = detail::damp(k, fx_, s.vx, sv);
+  const int64_t fyd = detail::damp(k, fx::saturate(fy_ - k.gravity, V, sv), s.vy, sv);
+  s.vx = fx::saturate(s.vx + fxd, V, sv);
+  s.vy = fx::saturate(s.vy + fyd, V, sv);
+  uint64_t& sp = sat[Sat::mu_pos];
+  s.x = fx::saturate(s.x + fx::requantise(s.vx, V.f - P.f, k.fmt.move), P, sp);
+  s.y = fx::saturate(s.y + fx::requantise(s.vy, V.f - P.f, k.fmt.move), P, sp);
+  uint64_t& sw = sat[Sat::mu_omega];
+  const int64_t md = detail::damp(k, m, s.w, sw);
+  s.w = fx::saturate(s.w + 4 * md, V, sw);  // dw = M dt^2 / I = 4 Ft for R = d/2, I = m R^2/2
+  s.theta = fx::wrap(s.theta + fx::requantise(s.w * k.omega_to_angle.raw, k.omega_to_angle.f,
+                                               k.fmt.prod),
+                     k.fmt.w);
+  if (k.walls == WallKind::reflect) {
+    int64_t xg = x_base + s.x;
+    detail::reflect_low(xg, s.vx, k.radius);
+    detail::reflect_high(xg, s.vx, k.width - k.radius);
+    s.x = xg - x_base;
+    detail::reflect_low(s.y, s.vy, -k.half_height + k.radius);
+    detail::reflect_high(s.y, s.vy, k.half_height - k.radius);
+  }
+}
+
+}  // namespace demvp::hw

@@ -1,0 +1,128 @@
+// The untimed functional engine: the 16-bit datapath run over the whole assembly with the
+// hardware's structure (paper sections 4.3.8-4.3.9): columnar sub-domains holding at most
+// fpga.bram_capacity particles, adaptive boundaries moved by R, `fpga.slots` neighbour slots,
+// reboxing by the contact check unit, and the overflow rule. No SystemC time.
+//
+// Each unit's work on one column is a method here. The SystemC units call the same methods; the
+// functional result does not depend on how they interleave as long as these orders hold within
+// a step (the control unit's schedule, docs/architecture.md):
+//   contact_check(k)    after contact_check(k-1)
+//   force_update(k)     after contact_check(k+1)
+//   movement_update(k)  after force_update(k+1) and force_update(k)
+// and a step's contact checks start after the previous step's movement updates have finished.
+// run_step() is the sequential order: for k: contact_check(k), force_update(k-1),
+// movement_update(k-2).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/physics.hpp"
+#include "datapath/formats.hpp"
+#include "engine/record.hpp"
+#include "scenario/scenario.hpp"
+
+namespace demvp::hw {
+
+// Work of one unit on one column: what its cycle model charges time for.
+struct CcWork {
+  uint64_t particles = 0;       // in the column when the check starts
+  uint64_t pairs_within = 0;    // M (M - 1) / 2: the hardware checks every pair of the column
+  uint64_t pairs_cross = 0;     // boundary-strip pairs with the next column
+  uint64_t candidates = 0;      // pairs that passed the bounding-box filter
+  uint64_t moved = 0;           // reboxed into a neighbour column
+  uint64_t rebased = 0;         // particles whose x was re-based after a boundary move
+  uint64_t pairs() const { return pairs_within + pairs_cross; }
+};
+struct FuWork {
+  uint64_t particles = 0;
+  uint64_t contacts = 0;        // current slots evaluated (each contact from both sides)
+  uint64_t touching = 0;        // of those, true overlaps
+  uint64_t wall_contacts = 0;
+};
+struct MuWork {
+  uint64_t particles = 0;       // records passed through (fixed particles included)
+};
+
+struct LostParticle {
+  uint32_t id;
+  int64_t step;
+  int column;
+  std::string reason;  // "column overflow", "left the domain"
+};
+
+struct EngineStats {
+  uint64_t pair_checks = 0, candidates = 0, contacts_evaluated = 0, touching = 0;
+  uint64_t wall_contacts = 0, reboxed = 0, boundary_moves = 0, boundary_clamps = 0;
+  uint64_t slot_overflows = 0;        // candidates refused because all slots were in use
+  uint64_t slot_overflow_touching = 0;  // of those, true contacts (force lost)
+  uint64_t ref_aliases = 0;           // a slot's 16-bit reference matched another particle
+  uint64_t max_column_population = 0;
+  SatCounts saturations;
+  std::vector<LostParticle> lost;
+};
+
+class ColumnEngine {
+ public:
+  ColumnEngine(const Config& cfg, const Assembly& assembly);
+
+  int columns() const { return static_cast<int>(m_cols.size()); }
+  int64_t step() const { return m_step; }
+  int64_t particles() const;  // still in the system
+
+  // Unit operations on column k (see the ordering above). Each returns the work done.
+  CcWork contact_check(int k);
+  FuWork force_update(int k);
+  MuWork movement_update(int k);
+  void end_step();  // after the last movement update of a step
+
+  void run_step();  // the sequential schedule
+  void run(int64_t steps);
+
+  int population(int k) const { return static_cast<int>(m_cols[static_cast<size_t>(k)].p.size()); }
+  int64_t boundary(int k) const { return m_bound[static_cast<size_t>(k)]; }  // k = 0..columns()
+  const std::vector<Record>& column(int k) const { return m_cols[static_cast<size_t>(k)].p; }
+  const EngineStats& stats() const { return m_stats; }
+  const Constants& constants() const { return m_k; }
+  const Physics& physics() const { return m_phys; }
+  Snapshot snapshot() const;  // SI, ordered by id, lost particles omitted
+
+ private:
+  struct Column {
+    std::vector<Record> p;
+  };
+  struct Where {
+    int32_t col = -1, idx = -1;
+  };
+
+  void insert_contact(Record& a, uint32_t b_id, bool touching);
+  void check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWork& w);
+  void rebox(int k, CcWork& w);
+  void adapt_boundary(int k, CcWork& w);
+  void reindex(int k);
+  bool append(int k, const Record& r, const char* why);
+  const Record& find(uint32_t id) const;
+  int64_t global_x(int k, const Record& r) const { return m_bound[static_cast<size_t>(k)] + r.x; }
+
+  Config m_cfg;
+  Physics m_phys;
+  Constants m_k;
+  std::vector<Column> m_cols;
+  std::vector<int64_t> m_bound;  // column k spans [m_bound[k], m_bound[k+1]), pos raw
+  std::vector<Where> m_where;    // by id
+  int64_t m_step = 0;
+  int64_t m_min_width = 0;       // pos raw
+  int m_slots = 6;
+  EngineStats m_stats;
+  // scratch for the contact check
+  std::vector<uint32_t> m_bin_head, m_bin_next;
+  std::vector<uint32_t> m_found;
+};
+
+// The host's initial column layout (section 4.3.8, Fig. 7): particles sorted by x, a boundary
+// every fpga.col_target particles, no column narrower than fpga.col_min_width. Boundaries in
+// pos raw, first 0 and last the domain width.
+std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const Assembly& a);
+
+}  // namespace demvp::hw

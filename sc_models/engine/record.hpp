@@ -1,0 +1,46 @@
+// The particle record: what one block-RAM entry pair holds (paper section 4.3.8: "two 256 bit
+// entries for each particle") and what an SRAM record carries. The only place the layout is
+// written down; docs/record-layout.md explains it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace demvp::hw {
+
+constexpr int kMaxSlots = 8;  // fpga.slots <= kMaxSlots (the paper's design has 6)
+
+enum class SlotState : uint8_t {
+  empty,    // free
+  old,      // a contact of the previous step, not yet confirmed by this step's contact check
+  current,  // found by this step's contact check; the force update evaluates it
+};
+
+// One neighbour slot. In the hardware a slot holds a 16-bit neighbour reference (the low 16
+// bits of the neighbour's id, `tag`) and the stored normal and shear force of that contact.
+// `id` is the simulator's full id of the neighbour, kept to find its record and to count
+// reference aliases (two neighbours with the same tag), which the hardware could not detect.
+struct Slot {
+  uint32_t id = 0;
+  SlotState state = SlotState::empty;
+  int32_t fn = 0, fs = 0;
+  uint16_t tag() const { return static_cast<uint16_t>(id & 0xffffu); }
+};
+
+// The block-RAM record of one particle: 16-bit x, y, theta, vx, vy, omega, Fx, Fy, M, a type
+// flag, the particle's 32-bit id, and `slots` neighbour references with their normal and shear
+// forces: 9 + 1 + 2 + 6 + 12 = 30 16-bit words = 480 of the 512 bits of two 256-bit entries.
+// Held here in int32 for speed; every value stays within the datapath's word length.
+struct Record {
+  uint32_t id = 0;
+  uint16_t type = 0;  // bit 0: fixed (never moves)
+  int32_t x = 0, y = 0, theta = 0, vx = 0, vy = 0, w = 0;  // x relative to the column
+  int32_t fx = 0, fy = 0, m = 0;                           // sums written by the force unit
+  std::array<Slot, kMaxSlots> slots{};
+  bool fixed() const { return type & 1u; }
+};
+
+constexpr int kBramWordsPerParticle = 30;   // 16-bit words used of the 32 in two entries
+constexpr int kBramEntriesPerParticle = 2;  // 256-bit entries
+
+}  // namespace demvp::hw
