@@ -59,8 +59,8 @@ struct FpgaConfig {
   int slots = 6;                     // neighbour slots per particle (section 4.3.2)
   OverflowPolicy overflow = OverflowPolicy::drop;
   int word_bits = 16;                // datapath word length
-  int pos_frac_bits = 9;             // fraction bits of positions, in diameters
-  int vel_frac_bits = 15;            // fraction bits of velocities/forces, in diameters per step
+  int pos_frac_bits = 10;            // fraction bits of positions, in diameters (y: +-32 d)
+  int vel_frac_bits = 16;            // fraction bits of velocities/forces, in diameters per step
   int lut_bits = 10;                 // address bits of the distance look-up table
   Rounding movement_rounding = Rounding::zero;
   int ccu_pipeline_depth = 3;        // fast-clock cycles
@@ -126,5 +126,8 @@ void validate(const Config& cfg);
 std::string print_config(const Config& cfg);
 // Markdown table of every key: default, unit, allowed range, description.
 std::string config_reference_markdown();
+// The whole of docs/configuration.md: an introduction followed by config_reference_markdown().
+// tools/gen_config_doc prints it; a unit test checks the committed file still equals it.
+std::string configuration_doc();
 
 }  // namespace demvp

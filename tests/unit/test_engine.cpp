@@ -1,0 +1,180 @@
+// The untimed functional engine: hardware structure rules and the orderings the platform's
+// control unit relies on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/column_engine.hpp"
+
+using namespace demvp;
+using namespace demvp::hw;
+
+namespace {
+
+Config base_config() {
+  Config c;
+  c.physics.kn_is_max = false;
+  c.physics.kn = 100;  // below the 16-bit limit for speed 1 (docs/fixed-point.md)
+  c.physics.local_damping = 0;
+  c.physics.gamma_n = 0;
+  c.physics.dt_fraction = 0.05;
+  c.physics.gravity_is_auto = false;
+  c.physics.gravity = 0;
+  c.scenario.speed = 1.0;
+  return c;
+}
+
+// A jittered lattice cluster in the middle of a box, random velocities.
+Assembly cluster(int nx, int ny, double width, double height, uint64_t seed, double speed) {
+  Assembly a;
+  a.domain = {width, height};
+  std::mt19937_64 rng(seed);
+  auto u = [&] { return (rng() >> 11) * 0x1.0p-53; };
+  uint32_t id = 0;
+  const double x0 = width / 2 - nx * 0.55, y0 = height / 2 - ny * 0.55;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      ParticleInit p{};
+      p.id = id++;
+      p.x = x0 + i * 1.1 + 0.05 * u();
+      p.y = y0 + j * 1.1 + 0.05 * u();
+      const double ang = 2 * M_PI * u();
+      p.vx = speed * std::cos(ang);
+      p.vy = speed * std::sin(ang);
+      a.particles.push_back(p);
+    }
+  return a;
+}
+
+bool same(const Snapshot& a, const Snapshot& b) {
+  return a.id == b.id && a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy &&
+         a.omega == b.omega;
+}
+
+}  // namespace
+
+TEST(Engine, TwoDiscsHeadOnBounce) {
+  Config c = base_config();
+  Assembly a;
+  a.domain = {40, 10};
+  a.particles.push_back({0, 19.0, 5.0, 1.0, 0, 0, false});
+  a.particles.push_back({1, 21.0, 5.0, -1.0, 0, 0, false});
+  ColumnEngine e(c, a);
+  const double t_contact = M_PI / std::sqrt(2 * c.physics.kn / c.physics.mass);
+  e.run(static_cast<int64_t>((1.0 + 2 * t_contact) / e.physics().dt) + 50);
+  const Snapshot s = e.snapshot();
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_LT(s.vx[0], -0.9);  // bounced back, nearly elastic
+  EXPECT_GT(s.vx[1], 0.9);
+  EXPECT_DOUBLE_EQ(s.vx[0], -s.vx[1]);  // symmetric arithmetic: exactly opposite
+  EXPECT_GT(e.stats().touching, 0u);
+}
+
+TEST(Engine, MomentumExactWithoutWallsAndDamping) {
+  Config c = base_config();
+  c.fpga.col_target = 20;
+  Assembly a = cluster(12, 12, 60, 40, 7, 1.0);
+  ColumnEngine e(c, a);
+  auto momentum = [&] {
+    int64_t px = 0, py = 0;
+    for (int k = 0; k < e.columns(); ++k)
+      for (const Record& r : e.column(k)) { px += r.vx; py += r.vy; }
+    return std::pair<int64_t, int64_t>{px, py};
+  };
+  const auto p0 = momentum();
+  e.run(400);
+  EXPECT_GT(e.stats().touching, 100u);
+  EXPECT_GT(e.stats().reboxed, 0u);
+  EXPECT_EQ(e.stats().wall_contacts, 0u);
+  EXPECT_EQ(momentum(), p0);
+}
+
+TEST(Engine, DeterministicBitIdentical) {
+  Config c = base_config();
+  c.physics.local_damping = 0.1;
+  c.fpga.col_target = 20;
+  Assembly a = cluster(10, 10, 30, 30, 3, 2.0);
+  ColumnEngine e1(c, a), e2(c, a);
+  e1.run(300);
+  e2.run(300);
+  EXPECT_TRUE(same(e1.snapshot(), e2.snapshot()));
+}
+
+// The platform's control unit may interleave units in any order that keeps the documented
+// dependencies; the physics must not change. "All contact checks, then all force updates, then
+// all movement updates" is such an order and differs maximally from run_step's.
+TEST(Engine, ScheduleIndependent) {
+  Config c = base_config();
+  c.fpga.col_target = 15;
+  c.physics.local_damping = 0.05;
+  Assembly a = cluster(14, 10, 40, 30, 11, 2.0);
+  ColumnEngine e1(c, a), e2(c, a);
+  for (int s = 0; s < 200; ++s) {
+    e1.run_step();
+    const int C = e2.columns();
+    for (int k = 0; k < C; ++k) e2.contact_check(k);
+    for (int k = 0; k < C; ++k) e2.force_update(k);
+    for (int k = 0; k < C; ++k) e2.movement_update(k);
+    e2.end_step();
+  }
+  EXPECT_GT(e1.stats().reboxed, 0u);
+  EXPECT_TRUE(same(e1.snapshot(), e2.snapshot()));
+  EXPECT_EQ(e1.stats().boundary_moves, e2.stats().boundary_moves);
+}
+
+TEST(Engine, OverflowDropsAndNamesParticles) {
+  Config c = base_config();
+  c.fpga.bram_capacity = 16;
+  c.fpga.col_high = 15;
+  c.fpga.col_low = 2;
+  c.fpga.col_target = 10;
+  c.fpga.col_min_width = 2.0;
+  // 60 particles in a 2.2-diameter wide strip: a single column of capacity 16.
+  Assembly a;
+  a.domain = {2.2, 40};
+  for (uint32_t i = 0; i < 60; ++i)
+    a.particles.push_back({i, 0.6 + 1.0 * (i % 2), 0.6 + 0.65 * (i / 2), 0, 0, 0, false});
+  ColumnEngine e(c, a);
+  ASSERT_EQ(e.columns(), 1);
+  EXPECT_EQ(e.particles(), 16);
+  ASSERT_EQ(e.stats().lost.size(), 44u);
+  EXPECT_EQ(e.stats().lost.front().id, 16u);
+  EXPECT_EQ(e.stats().lost.front().reason, "column overflow at load");
+  c.fpga.overflow = OverflowPolicy::abort;
+  EXPECT_THROW(ColumnEngine(c, a), std::runtime_error);
+}
+
+TEST(Engine, SlotOverflowCounted) {
+  Config c = base_config();
+  c.fpga.slots = 6;
+  // A disc with 8 neighbours inside its bounding box (square arrangement, overlapping).
+  Assembly a;
+  a.domain = {20, 20};
+  uint32_t id = 0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) a.particles.push_back({id++, 10 + 0.9 * i, 10 + 0.9 * j, 0, 0, 0, false});
+  ColumnEngine e(c, a);
+  e.run_step();
+  EXPECT_GT(e.stats().slot_overflows, 0u);
+  EXPECT_GT(e.stats().slot_overflow_touching, 0u);
+}
+
+TEST(Engine, AdaptiveBoundariesMoveByRadius) {
+  Config c = base_config();
+  c.fpga.col_target = 40;  // every column starts above col_high: boundaries must move
+  c.fpga.col_high = 38;
+  c.fpga.col_low = 10;
+  c.fpga.bram_capacity = 128;
+  Assembly a = cluster(20, 10, 30, 20, 5, 0.5);
+  ColumnEngine e(c, a);
+  std::vector<int64_t> b0;
+  for (int k = 0; k <= e.columns(); ++k) b0.push_back(e.boundary(k));
+  e.run(50);
+  EXPECT_GT(e.stats().boundary_moves, 0u);
+  const int64_t R = e.constants().radius;
+  for (int k = 0; k <= e.columns(); ++k) EXPECT_EQ((e.boundary(k) - b0[static_cast<size_t>(k)]) % R, 0);
+  for (int k = 0; k < e.columns(); ++k)
+    EXPECT_GE(e.boundary(k + 1) - e.boundary(k), static_cast<int64_t>(2 * e.constants().diameter));
+  EXPECT_EQ(e.particles(), 200);
+}
