@@ -1,10 +1,783 @@
-// Placeholder until the key table lands.
+// The initialisation file: one key table drives the parser, the range checks, print_config and
+// docs/configuration.md (tools/gen_config_doc.cpp), so they cannot drift apart.
 #include "config/config.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string_view>
+
 namespace demvp {
-Config load_config_file(const std::string& path) { Config c; c.source = path; return c; }
-Config parse_config_text(const std::string&, const std::string& name) { Config c; c.source = name; return c; }
-void apply_override(Config&, const std::string&) {}
-void validate(const Config&) {}
-std::string print_config(const Config&) { return ""; }
-std::string config_reference_markdown() { return ""; }
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The key table
+// ---------------------------------------------------------------------------------------------
+
+enum class Kind {
+  i32,      // int field, plain integer
+  i64,      // int64_t field, plain integer
+  u64,      // uint64_t field, plain integer (no range: any 64-bit unsigned value)
+  f64,      // double field, finite number
+  word,     // enum field, one of `words`
+  kn,       // physics.kn: positive number or "max" (kn_is_max)
+  gravity,  // physics.gravity: number or "auto" (gravity_is_auto)
+  scale,    // host.software_scale: positive number or "fit" (stored as 0)
+};
+
+struct Key {
+  const char* section;
+  const char* name;
+  Kind kind;
+  const char* unit;
+  // Range: integers use ilo..ihi (inclusive); numbers use lo..hi, open at an end when *_open.
+  int64_t ilo, ihi;
+  double lo, hi;
+  bool lo_open, hi_open;
+  const char* words;  // word: space-separated words in enum order; kn/gravity/scale: the word
+  const char* description;
+  // Access. Numeric kinds (and the number of kn/gravity/scale) go through `addr`; the type of the
+  // pointee follows `kind`. Words go through get_word/set_word (no aliasing an enum as int).
+  void* (*addr)(Config&);
+  bool* (*flag)(Config&);                 // kn_is_max / gravity_is_auto, else null
+  int (*get_word)(const Config&);
+  void (*set_word)(Config&, int);
+
+  std::string full() const { return std::string(section) + "." + name; }
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+#define DEMVP_ADDR(path) [](Config& c) -> void* { return &c.path; }
+#define KEY_INT(sec, key, kind, unit, lo, hi, desc) \
+  Key{#sec, #key, Kind::kind, unit, lo, hi, 0, 0, false, false, nullptr, desc, \
+      DEMVP_ADDR(sec.key), nullptr, nullptr, nullptr}
+#define KEY_NUM(sec, key, unit, lo_open, lo, hi, hi_open, desc) \
+  Key{#sec, #key, Kind::f64, unit, 0, 0, lo, hi, lo_open, hi_open, nullptr, desc, \
+      DEMVP_ADDR(sec.key), nullptr, nullptr, nullptr}
+#define KEY_WORD(sec, key, type, words, desc) \
+  Key{#sec, #key, Kind::word, "", 0, 0, 0, 0, false, false, words, desc, nullptr, nullptr, \
+      [](const Config& c) { return static_cast<int>(c.sec.key); }, \
+      [](Config& c, int v) { c.sec.key = static_cast<type>(v); }}
+#define KEY_SPECIAL(sec, key, kind, word, flagmember, unit, lo_open, lo, hi, hi_open, desc) \
+  Key{#sec, #key, Kind::kind, unit, 0, 0, lo, hi, lo_open, hi_open, word, desc, \
+      DEMVP_ADDR(sec.key), flagmember, nullptr, nullptr}
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table = {
+      // [scenario]
+      KEY_WORD(scenario, kind, ScenarioKind, "implosion random deposit",
+               "Initial assembly: implosion = the paper's section-5 benchmark (square lattice, "
+               "velocities towards the domain centre); random = non-overlapping random packing, "
+               "random directions; deposit = random packing at rest, falling under gravity."),
+      KEY_INT(scenario, particles, i64, "", 2, 20000000,
+              "Number of discs generated."),
+      Key{"scenario", "seed", Kind::u64, "", 0, 0, 0, 0, false, false, nullptr,
+          "Seed of the generator (std::mt19937_64); the assembly is a pure function of the "
+          "configuration and this seed.",
+          DEMVP_ADDR(scenario.seed), nullptr, nullptr, nullptr},
+      KEY_NUM(scenario, height, "diameters", false, 1, 1e6, false,
+              "Domain height Y/d. Also bounded by the signed position word (see validate: "
+              "height/2 < 2^(fpga.word_bits-1-fpga.pos_frac_bits))."),
+      KEY_NUM(scenario, spacing, "diameters", false, 1, 100, false,
+              "implosion: lattice spacing; rows = floor(height/spacing), filled column by "
+              "column; domain width = columns * spacing."),
+      KEY_NUM(scenario, speed, "m/s", false, 0, 1e4, false,
+              "Initial speed: implosion towards the domain centre, random in random directions, "
+              "unused by deposit (at rest)."),
+      KEY_NUM(scenario, packing, "fraction", true, 0, 1, true,
+              "random / deposit: area fraction of the discs in the box; the box width follows "
+              "from particles, height and packing. Must be < 0.8 (validate)."),
+      // [physics]
+      KEY_NUM(physics, radius, "m", true, 0, 1e6, false, "Disc radius R (all discs equal)."),
+      KEY_NUM(physics, mass, "kg", true, 0, 1e12, false, "Disc mass m (inertia m R^2 / 2)."),
+      KEY_SPECIAL(physics, kn, kn, "max", [](Config& c) { return &c.physics.kn_is_max; },
+                  "N/m", true, 0, 1e15, false,
+                  "Normal contact stiffness; max = the largest stiffness the fixed-point "
+                  "datapath allows (physics.hpp max_stiffness)."),
+      KEY_NUM(physics, kt_ratio, "ratio", false, 0, 10, false,
+              "Shear stiffness kt / normal stiffness kn."),
+      KEY_NUM(physics, friction, "ratio", false, 0, 10, false, "Coulomb friction coefficient mu."),
+      KEY_NUM(physics, local_damping, "fraction", false, 0, 1, true,
+              "Cundall local damping alpha (as in PFC); 0 for energy-conservation runs."),
+      KEY_NUM(physics, gamma_n, "N s/m", false, 0, 1e15, false,
+              "Viscous normal contact damping."),
+      KEY_NUM(physics, gamma_t_ratio, "ratio", false, 0, 10, false,
+              "Viscous tangential damping / gamma_n."),
+      KEY_NUM(physics, dt_fraction, "fraction", true, 0, 0.5, false,
+              "Time step dt = dt_fraction * sqrt(m / kn); at most 0.5 for stability of the "
+              "central-difference scheme."),
+      KEY_SPECIAL(physics, gravity, gravity, "auto",
+                  [](Config& c) { return &c.physics.gravity_is_auto; }, "m/s^2", false, 0, 1000,
+                  false, "Gravity, acting in -y; auto = 9.81 for deposit, 0 otherwise."),
+      KEY_WORD(physics, walls, WallKind, "spring reflect",
+               "Domain walls: spring = linear spring contact with the wall, reflect = "
+               "velocity reversal."),
+      // [fpga]
+      KEY_INT(fpga, ccus, i32, "units", 1, 64,
+              "Contact check units working in parallel (section 4.3.9)."),
+      KEY_NUM(fpga, fast_clock_hz, "Hz", false, 1e3, 1e10, false,
+              "Clock of control, contact check, write back and interface units (30 MHz)."),
+      KEY_NUM(fpga, slow_clock_hz, "Hz", false, 1e3, 1e10, false,
+              "Clock of force update and movement update units (7.5 MHz)."),
+      KEY_INT(fpga, bram_capacity, i32, "particles", 1, 4096,
+              "Particles a block-RAM column slot holds (128 on the XCV2000E); excess is lost."),
+      KEY_INT(fpga, col_high, i32, "particles", 1, 4096,
+              "Adaptive boundary: contract a column above this count (<= bram_capacity)."),
+      KEY_INT(fpga, col_low, i32, "particles", 0, 4096,
+              "Adaptive boundary: expand a column below this count (< col_high)."),
+      KEY_INT(fpga, col_target, i32, "particles", 1, 4096,
+              "Particles per column when the host lays out the columns (col_low..col_high)."),
+      KEY_NUM(fpga, col_min_width, "diameters", false, 1, 1e6, false,
+              "Narrowest column; narrower columns would miss contacts."),
+      KEY_INT(fpga, slots, i32, "contacts", 1, 32, "Neighbour slots per particle (six)."),
+      KEY_WORD(fpga, overflow, OverflowPolicy, "drop abort",
+               "Column overflow: drop = lose the excess particles like the hardware (each "
+               "counted and reported), abort = stop the run."),
+      KEY_INT(fpga, word_bits, i32, "bits", 8, 24, "Datapath word length (16)."),
+      KEY_INT(fpga, pos_frac_bits, i32, "bits", 0, 23,
+              "Fraction bits of positions, in diameters (< word_bits; y is stored relative to "
+              "mid-height, so the domain height is < 2^(word_bits-pos_frac_bits) diameters)."),
+      KEY_INT(fpga, vel_frac_bits, i32, "bits", 0, 32,
+              "Fraction bits of velocities and forces, in diameters per step (may exceed "
+              "word_bits, at most word_bits + 8)."),
+      KEY_INT(fpga, lut_bits, i32, "bits", 1, 20,
+              "Address bits of the distance look-up table."),
+      KEY_WORD(fpga, movement_rounding, Rounding, "zero nearest floor",
+               "Rounding of the movement update's position increment."),
+      KEY_INT(fpga, ccu_pipeline_depth, i32, "fast cycles", 1, 1024,
+              "Contact check pipeline depth."),
+      KEY_INT(fpga, fu_pipeline_depth, i32, "slow cycles", 1, 1024,
+              "Force update pipeline depth (Fig. 5 stages)."),
+      KEY_INT(fpga, mu_pipeline_depth, i32, "slow cycles", 1, 1024,
+              "Movement update pipeline depth (Fig. 6 stages)."),
+      KEY_NUM(fpga, mu_cycles_per_particle, "slow cycles", true, 0, 1e4, false,
+              "Movement update cycles per particle (Eq. 8's 6M term)."),
+      KEY_INT(fpga, record_bytes, i32, "bytes", 1, 4096,
+              "SRAM record per particle (34, section 6.1)."),
+      KEY_INT(fpga, wb_cycles_per_particle, i32, "fast cycles", 1, 1024,
+              "Write-back cycles per particle (two 256-bit block-RAM entries)."),
+      // [sram]
+      KEY_INT(sram, banks, i32, "banks", 1, 16, "SRAM banks per board (4)."),
+      KEY_INT(sram, bank_bytes, i64, "bytes", 1024, int64_t{1} << 34,
+              "Bytes per SRAM bank (2 MiB)."),
+      KEY_INT(sram, word_bits, i32, "bits", 8, 64,
+              "Width of one SRAM bank (32); a multiple of 8."),
+      KEY_NUM(sram, access_ns, "ns", true, 0, 1e6, false,
+              "Access time of one SRAM word, from either side."),
+      // [pci]
+      KEY_NUM(pci, bus_bandwidth, "B/s", false, 1e3, 1e12, false,
+              "Sustained payload throughput of the shared PCI bus (12 MB/s)."),
+      KEY_NUM(pci, dma_bandwidth, "B/s", false, 1e3, 1e12, false,
+              "Throughput cap of one board's DMA engine."),
+      KEY_NUM(pci, transaction_overhead, "s", false, 0, 1, false,
+              "Per-transaction cost (arbitration, set-up)."),
+      KEY_INT(pci, burst_bytes, i32, "bytes", 4, 1 << 24,
+              "Largest transaction; longer transfers are split."),
+      // [platform]
+      KEY_INT(platform, boards, i32, "boards", 1, 1024,
+              "RC1000-PP boards on the PCI bus (section 6)."),
+      // [host]
+      KEY_NUM(host, cpu_hz, "Hz", false, 1e3, 1e10, false, "Host CPU clock (Pentium III, 1 GHz)."),
+      KEY_NUM(host, cycles_add, "cycles", false, 0, 1e6, false,
+              "Software cost model: cycles per addition (Tables 1-3)."),
+      KEY_NUM(host, cycles_mul, "cycles", false, 0, 1e6, false,
+              "Software cost model: cycles per multiplication."),
+      KEY_NUM(host, cycles_div, "cycles", false, 0, 1e6, false,
+              "Software cost model: cycles per division."),
+      KEY_NUM(host, cycles_sqrt, "cycles", false, 0, 1e6, false,
+              "Software cost model: cycles per square root."),
+      KEY_SPECIAL(host, software_scale, scale, "fit", nullptr, "ratio", true, 0, 1e6, false,
+                  "Scale of the software cost model; fit = fitted at start-up to the paper's "
+                  "single software figure (3120 s, 100,000 particles, 1000 steps)."),
+      KEY_NUM(host, interrupt_latency, "s", false, 0, 1, false,
+              "Driver wake-up after the board's done interrupt."),
+      // [run]
+      KEY_INT(run, steps, i64, "steps", 0, 100000000, "Time steps simulated."),
+  };
+  return table;
+}
+
+#undef DEMVP_ADDR
+#undef KEY_INT
+#undef KEY_NUM
+#undef KEY_WORD
+#undef KEY_SPECIAL
+
+const char* const kSections[] = {"scenario", "physics", "fpga", "sram",
+                                 "pci",      "platform", "host", "run"};
+
+std::vector<std::string> split_words(const char* words) {
+  std::vector<std::string> out;
+  std::istringstream in(words ? words : "");
+  std::string w;
+  while (in >> w) out.push_back(w);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Formatting
+// ---------------------------------------------------------------------------------------------
+
+// Shortest text that reads back to exactly the same double. Fixed notation unless it is more
+// than three characters longer than the scientific one (30000000, 0.000002, but 1e+12).
+std::string format_double(double v) {
+  char g[64], f[400];
+  auto rg = std::to_chars(g, g + sizeof g, v);
+  auto rf = std::to_chars(f, f + sizeof f, v, std::chars_format::fixed);
+  if (rf.ec == std::errc() && rf.ptr - f <= (rg.ptr - g) + 3) return std::string(f, rf.ptr);
+  return std::string(g, rg.ptr);
+}
+
+std::string number_range(const Key& k) {
+  std::string s = "number in ";
+  s += k.lo_open ? "(" : "[";
+  s += k.lo == -kInf ? "-inf" : format_double(k.lo);
+  s += ", ";
+  s += k.hi == kInf ? "inf" : format_double(k.hi);
+  s += k.hi_open ? ")" : "]";
+  return s;
+}
+
+std::string allowed(const Key& k) {
+  switch (k.kind) {
+    case Kind::i32:
+    case Kind::i64:
+      return "integer " + std::to_string(k.ilo) + ".." + std::to_string(k.ihi);
+    case Kind::u64:
+      return "integer 0.." + std::to_string(std::numeric_limits<uint64_t>::max());
+    case Kind::f64:
+      return number_range(k);
+    case Kind::word: {
+      std::string s = "one of ";
+      auto w = split_words(k.words);
+      for (size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + w[i];
+      return s;
+    }
+    case Kind::kn:
+    case Kind::gravity:
+    case Kind::scale:
+      return std::string(k.words) + " or " + number_range(k);
+  }
+  return "";
+}
+
+std::string format_value(const Key& k, const Config& cfg) {
+  Config& c = const_cast<Config&>(cfg);  // accessors are shared with the setters; read only here
+  switch (k.kind) {
+    case Kind::i32: return std::to_string(*static_cast<int*>(k.addr(c)));
+    case Kind::i64: return std::to_string(*static_cast<int64_t*>(k.addr(c)));
+    case Kind::u64: return std::to_string(*static_cast<uint64_t*>(k.addr(c)));
+    case Kind::f64: return format_double(*static_cast<double*>(k.addr(c)));
+    case Kind::word: {
+      auto w = split_words(k.words);
+      int v = k.get_word(cfg);
+      return v >= 0 && v < static_cast<int>(w.size()) ? w[v] : std::to_string(v);
+    }
+    case Kind::kn:
+    case Kind::gravity:
+      if (*k.flag(c)) return k.words;
+      return format_double(*static_cast<double*>(k.addr(c)));
+    case Kind::scale: {
+      double v = *static_cast<double*>(k.addr(c));
+      return v == 0 ? std::string(k.words) : format_double(v);
+    }
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parsing of one value
+// ---------------------------------------------------------------------------------------------
+
+std::string_view trim(std::string_view s) {
+  const char* ws = " \t\r\n\f\v";
+  size_t b = s.find_first_not_of(ws);
+  if (b == std::string_view::npos) return {};
+  size_t e = s.find_last_not_of(ws);
+  return s.substr(b, e - b + 1);
+}
+
+bool parse_integer_text(std::string_view v, bool allow_negative, int64_t* i, uint64_t* u,
+                        bool* too_big) {
+  *too_big = false;
+  if (v.empty()) return false;
+  std::string_view digits = v;
+  bool neg = false;
+  if (digits[0] == '+' || digits[0] == '-') {
+    neg = digits[0] == '-';
+    digits.remove_prefix(1);
+  }
+  if (digits.empty() || !std::all_of(digits.begin(), digits.end(),
+                                     [](char ch) { return ch >= '0' && ch <= '9'; }))
+    return false;
+  if (neg && !allow_negative) {
+    // still an integer, but negative: report as out of range rather than "not an integer"
+    *too_big = true;
+    return true;
+  }
+  std::string_view text = neg ? v : digits;
+  if (u) {
+    auto r = std::from_chars(text.data(), text.data() + text.size(), *u);
+    if (r.ec == std::errc::result_out_of_range) *too_big = true;
+    return true;
+  }
+  auto r = std::from_chars(text.data(), text.data() + text.size(), *i);
+  if (r.ec == std::errc::result_out_of_range) *too_big = true;
+  return true;
+}
+
+// Returns false when the text is not a finite number; *out_of_double when it overflows double.
+bool parse_number_text(std::string_view v, double* out, bool* out_of_double) {
+  *out_of_double = false;
+  if (v.empty()) return false;
+  std::string_view t = v;
+  if (t[0] == '+') t.remove_prefix(1);
+  if (t.empty()) return false;
+  // from_chars accepts "inf", "nan" and friends: a number must start with a digit, '.', or '-'.
+  char c0 = t[0] == '-' && t.size() > 1 ? t[1] : t[0];
+  if (!((c0 >= '0' && c0 <= '9') || c0 == '.')) return false;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), *out, std::chars_format::general);
+  if (r.ptr != t.data() + t.size()) return false;
+  if (r.ec == std::errc::result_out_of_range) {
+    // from_chars also reports underflow as out of range: treat tiny values as their rounding.
+    *out_of_double = true;
+    return true;
+  }
+  if (r.ec != std::errc()) return false;
+  return std::isfinite(*out);
+}
+
+bool in_range(const Key& k, double v) {
+  if (k.lo_open ? !(v > k.lo) : !(v >= k.lo)) return false;
+  if (k.hi_open ? !(v < k.hi) : !(v <= k.hi)) return false;
+  return true;
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw ConfigError(where + ": " + what);
+}
+
+void set_value(const Key& k, Config& cfg, std::string_view raw, const std::string& where) {
+  const std::string v(trim(raw));
+  const std::string head = "key '" + k.full() + "' = " + v;
+  const std::string tail = "; allowed: " + allowed(k);
+  if (v.empty()) fail(where, "key '" + k.full() + "' has no value" + tail);
+  switch (k.kind) {
+    case Kind::i32:
+    case Kind::i64: {
+      int64_t x = 0;
+      bool too_big = false;
+      if (!parse_integer_text(v, true, &x, nullptr, &too_big))
+        fail(where, head + " is not an integer (plain digits only, no fraction or exponent)" +
+                        tail);
+      if (too_big || x < k.ilo || x > k.ihi) fail(where, head + " is out of range" + tail);
+      if (k.kind == Kind::i32)
+        *static_cast<int*>(k.addr(cfg)) = static_cast<int>(x);
+      else
+        *static_cast<int64_t*>(k.addr(cfg)) = x;
+      return;
+    }
+    case Kind::u64: {
+      uint64_t x = 0;
+      bool too_big = false;
+      if (!parse_integer_text(v, false, nullptr, &x, &too_big))
+        fail(where, head + " is not an integer (plain digits only, no fraction or exponent)" +
+                        tail);
+      if (too_big) fail(where, head + " is out of range" + tail);
+      *static_cast<uint64_t*>(k.addr(cfg)) = x;
+      return;
+    }
+    case Kind::word: {
+      auto w = split_words(k.words);
+      for (size_t i = 0; i < w.size(); ++i)
+        if (w[i] == v) {
+          k.set_word(cfg, static_cast<int>(i));
+          return;
+        }
+      fail(where, head + " is not a known word" + tail);
+    }
+    case Kind::f64:
+    case Kind::kn:
+    case Kind::gravity:
+    case Kind::scale: {
+      if (k.kind != Kind::f64 && v == k.words) {
+        *static_cast<double*>(k.addr(cfg)) = 0;
+        if (k.flag) *k.flag(cfg) = true;
+        return;
+      }
+      double x = 0;
+      bool out_of_double = false;
+      if (!parse_number_text(v, &x, &out_of_double))
+        fail(where, head + " is not a finite number" + tail);
+      if (out_of_double || !in_range(k, x)) fail(where, head + " is out of range" + tail);
+      *static_cast<double*>(k.addr(cfg)) = x;
+      if (k.flag) *k.flag(cfg) = false;
+      return;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Key lookup with suggestions
+// ---------------------------------------------------------------------------------------------
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+const Key* find_key(const std::string& section, const std::string& name) {
+  for (const Key& k : keys())
+    if (section == k.section && name == k.name) return &k;
+  return nullptr;
+}
+
+bool is_section(const std::string& s) {
+  for (const char* sec : kSections)
+    if (s == sec) return true;
+  return false;
+}
+
+// " (did you mean 'fpga.ccus'?)" when a key is near: the same short name in another section, or a
+// full name within a small edit distance.
+std::string suggest_key(const std::string& section, const std::string& name) {
+  const std::string full = section + "." + name;
+  for (const Key& k : keys())
+    if (name == k.name) return " (did you mean '" + k.full() + "'?)";
+  const Key* best = nullptr;
+  size_t best_d = std::numeric_limits<size_t>::max();
+  for (const Key& k : keys()) {
+    size_t d = std::min(edit_distance(full, k.full()), edit_distance(name, k.name));
+    if (d < best_d) best_d = d, best = &k;
+  }
+  const size_t limit = std::max<size_t>(2, name.size() / 3);
+  if (best && best_d <= limit) return " (did you mean '" + best->full() + "'?)";
+  return "";
+}
+
+std::string suggest_section(const std::string& section) {
+  const char* best = nullptr;
+  size_t best_d = std::numeric_limits<size_t>::max();
+  for (const char* s : kSections) {
+    size_t d = edit_distance(section, s);
+    if (d < best_d) best_d = d, best = s;
+  }
+  if (best && best_d <= std::max<size_t>(2, section.size() / 3))
+    return " (did you mean '[" + std::string(best) + "]'?)";
+  return "";
+}
+
+std::string section_list() {
+  std::string s;
+  for (const char* sec : kSections) s += (s.empty() ? "" : ", ") + std::string(sec);
+  return s;
+}
+
+const Key& lookup(const std::string& section, const std::string& name, const std::string& where) {
+  if (!is_section(section))
+    fail(where, "unknown section '" + section + "' in key '" + section + "." + name + "'" +
+                    suggest_key(section, name) + "; sections: " + section_list());
+  const Key* k = find_key(section, name);
+  if (!k) fail(where, "unknown key '" + section + "." + name + "'" + suggest_key(section, name));
+  return *k;
+}
+
+std::string strip_comment(std::string_view line) {
+  size_t p = line.find_first_of("#;");
+  if (p != std::string_view::npos) line = line.substr(0, p);
+  return std::string(trim(line));
+}
+
+Config parse_into(const std::string& text, const std::string& name) {
+  Config cfg;
+  cfg.source = name;
+  std::string section;
+  std::map<std::string, size_t> seen;  // full key -> line it was set on
+  size_t line_no = 0;
+  size_t pos = 0;
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // UTF-8 byte order mark
+  while (pos <= text.size()) {
+    size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) eol = text.size();
+    std::string_view raw(text.data() + pos, eol - pos);
+    pos = eol + 1;
+    ++line_no;
+    const std::string where = name + ":" + std::to_string(line_no);
+    const std::string line = strip_comment(raw);
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']')
+        fail(where, "section header '" + line + "' is missing its closing ']'");
+      std::string sec(trim(std::string_view(line).substr(1, line.size() - 2)));
+      if (!is_section(sec))
+        fail(where, "unknown section '[" + sec + "]'" + suggest_section(sec) +
+                        "; sections: " + section_list());
+      section = sec;
+      continue;
+    }
+    size_t eq = line.find('=');
+    if (eq == std::string::npos)
+      fail(where, "line '" + line + "' is not 'key = value' or '[section]'");
+    std::string key(trim(std::string_view(line).substr(0, eq)));
+    std::string value(trim(std::string_view(line).substr(eq + 1)));
+    if (key.empty()) fail(where, "line '" + line + "' has no key before '='");
+    if (key.find_first_of(" \t") != std::string::npos)
+      fail(where, "line '" + line + "' is not 'key = value' (key contains a space)");
+    if (section.empty())
+      fail(where, "key '" + key + "' appears before any [section]" + suggest_key("", key));
+    const Key& k = lookup(section, key, where);
+    auto [it, fresh] = seen.emplace(k.full(), line_no);
+    if (!fresh)
+      fail(where, "duplicate key '" + k.full() + "' (already set on line " +
+                      std::to_string(it->second) + ")");
+    set_value(k, cfg, value, where);
+  }
+  return cfg;
+}
+
+std::string fmt(double v) { return format_double(v); }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Public interface
+// ---------------------------------------------------------------------------------------------
+
+Config load_config_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
+  std::string text;
+  constexpr size_t kMaxBytes = 16u << 20;  // an initialisation file, not a data set
+  char buf[65536];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    text.append(buf, n);
+    if (text.size() > kMaxBytes) {
+      std::fclose(f);
+      throw ConfigError("cannot read '" + path + "': larger than 16 MiB");
+    }
+  }
+  if (std::ferror(f)) {
+    int e = errno;
+    std::fclose(f);
+    throw ConfigError("cannot read '" + path + "': " + std::strerror(e));
+  }
+  std::fclose(f);
+  return parse_into(text, path);
+}
+
+Config parse_config_text(const std::string& text, const std::string& name) {
+  return parse_into(text, name);
+}
+
+void apply_override(Config& cfg, const std::string& assignment) {
+  const std::string where = "--set '" + assignment + "'";
+  size_t eq = assignment.find('=');
+  if (eq == std::string::npos) fail(where, "expected 'section.key=value'");
+  std::string lhs(trim(std::string_view(assignment).substr(0, eq)));
+  size_t dot = lhs.find('.');
+  if (dot == std::string::npos)
+    fail(where, "key '" + lhs + "' has no section; expected 'section.key=value'" +
+                    suggest_key("", lhs));
+  const Key& k = lookup(lhs.substr(0, dot), lhs.substr(dot + 1), where);
+  Config tmp = cfg;  // strong guarantee: cfg unchanged on error
+  set_value(k, tmp, std::string_view(assignment).substr(eq + 1), where);
+  cfg = tmp;
+}
+
+void validate(const Config& c) {
+  const std::string where = c.source;
+  auto bad = [&](const std::string& what) { fail(where, what); };
+  const FpgaConfig& f = c.fpga;
+  // Column thresholds.
+  if (!(f.col_low < f.col_high))
+    bad("fpga.col_low = " + std::to_string(f.col_low) + " must be < fpga.col_high = " +
+        std::to_string(f.col_high));
+  if (!(f.col_high <= f.bram_capacity))
+    bad("fpga.col_high = " + std::to_string(f.col_high) + " must be <= fpga.bram_capacity = " +
+        std::to_string(f.bram_capacity) + " (a column slot holds at most that many particles)");
+  if (f.col_target < f.col_low || f.col_target > f.col_high)
+    bad("fpga.col_target = " + std::to_string(f.col_target) + " must lie in fpga.col_low.." +
+        "fpga.col_high = " + std::to_string(f.col_low) + ".." + std::to_string(f.col_high));
+  // Fixed-point formats.
+  if (!(f.pos_frac_bits < f.word_bits))
+    bad("fpga.pos_frac_bits = " + std::to_string(f.pos_frac_bits) +
+        " must be < fpga.word_bits = " + std::to_string(f.word_bits));
+  // Velocities may carry more fraction bits than the word has (Q-1.16 is the default: |v| < 1/2
+  // diameter per step), but not so many that the largest velocity is below 2^-9 d per step.
+  if (!(f.vel_frac_bits <= f.word_bits + 8))
+    bad("fpga.vel_frac_bits = " + std::to_string(f.vel_frac_bits) +
+        " must be <= fpga.word_bits + 8 = " + std::to_string(f.word_bits + 8) +
+        " (the largest velocity, 2^(fpga.word_bits-1-fpga.vel_frac_bits) diameters per step, "
+        "would be below 2^-9)");
+  if (c.sram.word_bits % 8 != 0)
+    bad("sram.word_bits = " + std::to_string(c.sram.word_bits) + " must be a multiple of 8");
+  // y is stored relative to the domain's mid-height in a signed word of word_bits bits with
+  // pos_frac_bits fraction bits (in diameters): |y| < 2^(word_bits-1-pos_frac_bits).
+  const double y_limit = std::ldexp(1.0, f.word_bits - 1 - f.pos_frac_bits);
+  if (!(c.scenario.height / 2 < y_limit))
+    bad("scenario.height = " + fmt(c.scenario.height) +
+        " diameters does not fit the signed position word: y is stored relative to the "
+        "domain's mid-height, so scenario.height/2 must be < 2^(fpga.word_bits-1-"
+        "fpga.pos_frac_bits) = 2^(" + std::to_string(f.word_bits) + "-1-" +
+        std::to_string(f.pos_frac_bits) + ") = " + fmt(y_limit) +
+        " diameters; allowed: scenario.height < " + fmt(2 * y_limit));
+  // SRAM capacity of all boards.
+  {
+    const long double bytes = static_cast<long double>(c.platform.boards) * c.sram.banks *
+                              static_cast<long double>(c.sram.bank_bytes);
+    const long double cap = std::floor(bytes / f.record_bytes);
+    if (static_cast<long double>(c.scenario.particles) > cap)
+      bad("scenario.particles = " + std::to_string(c.scenario.particles) +
+          " do not fit the SRAM: platform.boards * sram.banks * sram.bank_bytes = " +
+          std::to_string(c.platform.boards) + " * " + std::to_string(c.sram.banks) + " * " +
+          std::to_string(c.sram.bank_bytes) + " bytes hold at most " +
+          std::to_string(static_cast<long long>(cap)) + " particles of fpga.record_bytes = " +
+          std::to_string(f.record_bytes));
+  }
+  // The particles must fit the domain.
+  switch (c.scenario.kind) {
+    case ScenarioKind::implosion:
+      if (std::floor(c.scenario.height / c.scenario.spacing) < 1)
+        bad("scenario.height = " + fmt(c.scenario.height) +
+            " diameters is less than one lattice row of scenario.spacing = " +
+            fmt(c.scenario.spacing) + " diameters");
+      break;
+    case ScenarioKind::random:
+    case ScenarioKind::deposit:
+      if (!(c.scenario.packing < 0.8))
+        bad("scenario.packing = " + fmt(c.scenario.packing) + " is too dense for a random " +
+            (c.scenario.kind == ScenarioKind::random ? "" : "deposit ") +
+            "packing; allowed: scenario.packing < 0.8");
+      if (c.scenario.height < 1)
+        bad("scenario.height = " + fmt(c.scenario.height) + " is less than one diameter");
+      break;
+  }
+  if (!(c.physics.dt_fraction <= 0.5))
+    bad("physics.dt_fraction = " + fmt(c.physics.dt_fraction) +
+        " is unstable; allowed: physics.dt_fraction <= 0.5");
+}
+
+std::string print_config(const Config& cfg) {
+  std::string out = "# demvp configuration, fully resolved (from " + cfg.source + ")\n";
+  const char* section = nullptr;
+  for (const Key& k : keys()) {
+    if (!section || std::strcmp(section, k.section) != 0) {
+      out += std::string(section ? "\n" : "") + "[" + k.section + "]\n";
+      section = k.section;
+    }
+    out += std::string(k.name) + " = " + format_value(k, cfg) + "\n";
+  }
+  return out;
+}
+
+std::string config_reference_markdown() {
+  const Config defaults;
+  std::string out;
+  const char* section = nullptr;
+  auto cell = [](std::string s) {
+    std::string r;
+    for (char ch : s) r += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return r;
+  };
+  for (const Key& k : keys()) {
+    if (!section || std::strcmp(section, k.section) != 0) {
+      section = k.section;
+      out += std::string(out.empty() ? "" : "\n") + "## [" + section + "]\n\n";
+      out += "| key | default | unit | allowed | description |\n";
+      out += "| --- | --- | --- | --- | --- |\n";
+    }
+    out += "| `" + k.full() + "` | `" + format_value(k, defaults) + "` | " + cell(k.unit) +
+           " | " + cell(allowed(k)) + " | " + cell(k.description) + " |\n";
+  }
+  return out;
+}
+
+}  // namespace demvp
+
+namespace demvp {
+
+std::string configuration_doc() {
+  const Config d;
+  const double y = std::ldexp(1.0, d.fpga.word_bits - 1 - d.fpga.pos_frac_bits);
+  const std::string half_height = format_double(y), max_height = format_double(2 * y);
+  const std::string per_board = std::to_string(
+      static_cast<int64_t>(d.sram.banks) * d.sram.bank_bytes / d.fpga.record_bytes);
+  return R"(# Configuration reference
+
+<!-- Generated by software/tools/gen_config_doc.cpp from the key table in
+     software/config/config.cpp. Do not edit: run
+     `build/<dir>/software/gen_config_doc > docs/configuration.md` instead. -->
+
+A run is described by an initialisation file (paper section 4.2) in an INI-like format:
+`[section]` lines, `key = value` lines, comments starting with `#` or `;` (a whole line or the
+rest of a line), and blank lines. Every key is optional; a key left out keeps the default below.
+A key may be set only once per file. The command line's repeatable `--set section.key=value`
+uses the same table and wins over the file. `--print-config` prints every key, resolved, in
+this same format; reading that text back gives the identical configuration (doubles are printed
+with the shortest text that round-trips exactly).
+
+Value types:
+
+- *integer*: plain decimal digits with an optional sign; `12.5`, `1e3` and `0x10` are rejected.
+- *number*: a finite decimal number, exponent allowed (`30e6`, `2.5e-6`); `nan` and `inf` are
+  rejected.
+- *words*: enumerations are written as words, exactly as listed (lower case).
+- `physics.kn = max`, `physics.gravity = auto` and `host.software_scale = fit` select the
+  derived value instead of a number.
+
+Every error names the file and line (or the `--set` argument), the key, and what is allowed,
+e.g. `configs/x.ini:12: key 'fpga.ccus' = 0 is out of range; allowed: integer 1..64`.
+An unknown key is answered with the closest key name when one is near.
+
+After parsing, cross-key checks (validate) reject, before anything is allocated:
+
+- `fpga.col_low < fpga.col_high <= fpga.bram_capacity`, and
+  `fpga.col_low <= fpga.col_target <= fpga.col_high`;
+- `fpga.pos_frac_bits < fpga.word_bits`, `fpga.vel_frac_bits <= fpga.word_bits + 8`,
+  `sram.word_bits` a multiple of 8;
+- a domain too tall for the signed position word: y is stored relative to the domain's
+  mid-height, so `scenario.height / 2 < 2^(fpga.word_bits - 1 - fpga.pos_frac_bits)` diameters
+  ()" + half_height + R"( with the defaults, so `scenario.height < )" + max_height + R"(`);
+- more particles than the boards' SRAM holds:
+  `scenario.particles * fpga.record_bytes <= platform.boards * sram.banks * sram.bank_bytes`
+  ()" + per_board + R"( particles per board with the defaults);
+- particles that cannot fit the domain: `scenario.packing < 0.8` for random and deposit, at
+  least one lattice row (`scenario.height >= scenario.spacing`) for implosion;
+- `physics.dt_fraction <= 0.5` (stability of the central-difference integration).
+
+The scenarios (software/scenario/scenario.cpp), with d = 2 `physics.radius` and domain height
+H = `scenario.height` d:
+
+- *implosion*: square lattice of spacing s = `scenario.spacing` d, rows = floor(H / s) with the
+  first row at y = s/2, filled column by column (ids in that order), columns = ceil(N / rows),
+  width = columns s; every disc moves at `scenario.speed` towards the domain centre.
+- *random*: non-overlapping discs at area fraction `scenario.packing` in a W x H box,
+  W = N pi R^2 / (packing H). Up to a packing of 0.45 by random sequential addition on a cell
+  grid; denser (or if addition stalls) from a triangular lattice at the target density
+  randomised by hard-disc Monte Carlo moves. Velocities in random directions of magnitude
+  `scenario.speed`.
+- *deposit*: placed like random, at rest; gravity from `physics.gravity` (auto = 9.81).
+
+Before a run the host warns when a column of `fpga.col_min_width` diameters is expected to hold
+more than `fpga.bram_capacity` particles (overflow likely: the domain is too tall), and when it
+would hold more than `fpga.col_high`.
+
+)" + config_reference_markdown();
+}
+
 }  // namespace demvp
