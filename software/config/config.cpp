@@ -492,7 +492,15 @@ const Key& lookup(const std::string& section, const std::string& name, const std
     fail(where, "unknown section '" + section + "' in key '" + section + "." + name + "'" +
                     suggest_key(section, name) + "; sections: " + section_list());
   const Key* k = find_key(section, name);
-  if (!k) fail(where, "unknown key '" + section + "." + name + "'" + suggest_key(section, name));
+  if (!k) {
+    std::string hint = suggest_key(section, name);
+    if (hint.empty()) {
+      hint = "; keys of [" + section + "]:";
+      for (const Key& other : keys())
+        if (section == other.section) hint += std::string(" ") + other.name;
+    }
+    fail(where, "unknown key '" + section + "." + name + "'" + hint);
+  }
   return *k;
 }
 

@@ -269,6 +269,7 @@ TEST(ConfigErrors, UnknownKeySuggestsClosest) {
   m = error_of("[run]\nzzzzzzzzzzzzzzzz = 1\n");
   EXPECT_HAS(m, "unknown key 'run.zzzzzzzzzzzzzzzz'");
   EXPECT_EQ(m.find("did you mean"), std::string::npos) << m;
+  EXPECT_HAS(m, "; keys of [run]: steps");
 }
 
 TEST(ConfigErrors, DuplicateKey) {
