@@ -37,6 +37,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
       m_k(make_constants(cfg, m_phys)),
       m_slots(std::min(cfg.fpga.slots, kMaxSlots)) {
   m_bound = layout_columns(cfg, m_k, a);
+  m_bound_next = m_bound;
   m_cols.resize(m_bound.size() - 1);
   m_min_width = static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, m_k.fmt.pos.f)));
   uint32_t max_id = 0;
@@ -65,7 +66,8 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
 
 int64_t ColumnEngine::particles() const {
   int64_t n = 0;
-  for (const Column& c : m_cols) n += static_cast<int64_t>(c.p.size());
+  for (const Column& c : m_cols)
+    n += static_cast<int64_t>(c.p.size() + c.from_left.size() + c.from_right.size());
   return n;
 }
 
@@ -198,67 +200,82 @@ CcWork ColumnEngine::contact_check(int k) {
   }
   m_stats.pair_checks += w.pairs();
   m_stats.candidates += w.candidates;
-  rebox(k, w);
   adapt_boundary(k, w);
   return w;
 }
 
-// Reboxing (section 4.3.8): particles that left column k move to k-1 or k+1.
-void ColumnEngine::rebox(int k, CcWork& w) {
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  const int64_t lo = m_bound[static_cast<size_t>(k)], hi = m_bound[static_cast<size_t>(k + 1)];
-  size_t keep = 0;
-  bool moved_any = false;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const int64_t xg = lo + p[i].x;
-    int dest = k;
-    if (xg < lo && k > 0) dest = k - 1;
-    if (xg >= hi && k + 1 < columns()) dest = k + 1;
-    if (dest == k) {
-      if (keep != i) p[keep] = p[i];
-      ++keep;
-      continue;
-    }
-    Record r = p[i];
-    r.x = static_cast<int32_t>(xg - m_bound[static_cast<size_t>(dest)]);
-    ++w.moved;
-    ++m_stats.reboxed;
-    moved_any = true;
-    append(dest, r, "column overflow");
-  }
-  p.resize(keep);
-  if (moved_any) reindex(k);
-}
-
-// Adaptive cell boundaries (section 4.3.9): a column above fpga.col_high contracts by R, one
-// below fpga.col_low expands by R, by moving its right boundary (the last column: its left
-// one). Only the column whose left boundary moved is re-based; particles now on the wrong side
-// are reboxed by the next contact check of their column.
+// Adaptive cell boundaries (section 4.3.9): the boundary between columns k and k+1 moves by R
+// away from a column above fpga.col_high, or towards one below fpga.col_low, never making a
+// column narrower than fpga.col_min_width. Decided here, effective at the step boundary.
 void ColumnEngine::adapt_boundary(int k, CcWork& w) {
-  const int C = columns();
-  if (C < 2) return;
-  const int M = population(k);
-  const int64_t R = m_k.radius;
-  auto width = [&](int c) { return m_bound[static_cast<size_t>(c + 1)] - m_bound[static_cast<size_t>(c)]; };
-  auto rebase = [&](int c, int64_t shift) {
-    for (Record& r : m_cols[static_cast<size_t>(c)].p) r.x = static_cast<int32_t>(r.x + shift);
-    w.rebased += m_cols[static_cast<size_t>(c)].p.size();
-  };
-  int sign = 0;  // +1 contract k, -1 expand k
-  if (M > m_cfg.fpga.col_high) sign = +1;
-  else if (M < m_cfg.fpga.col_low) sign = -1;
-  if (sign == 0) return;
-  const bool last = k + 1 == C;
-  const int shrinking = sign > 0 ? k : (last ? k - 1 : k + 1);
-  if (width(shrinking) - R < m_min_width) {
+  if (k + 1 >= columns()) return;
+  const int mk = population(k), mn = population(k + 1);
+  const int hi = m_cfg.fpga.col_high, lo = m_cfg.fpga.col_low;
+  int dir = 0;  // -1: boundary moves left (k shrinks), +1: right (k+1 shrinks)
+  if (mk > hi && mn <= hi) dir = -1;
+  else if (mn > hi && mk <= hi) dir = +1;
+  else if (mk < lo && mn >= lo) dir = +1;
+  else if (mn < lo && mk >= lo) dir = -1;
+  if (dir == 0) return;
+  const size_t b = static_cast<size_t>(k + 1);
+  const int64_t shrinking = dir < 0 ? m_bound_next[b] - m_bound_next[b - 1]
+                                    : m_bound_next[b + 1] - m_bound_next[b];
+  if (shrinking - m_k.radius < m_min_width) {
     ++m_stats.boundary_clamps;
     return;
   }
-  const size_t b = static_cast<size_t>(last ? k : k + 1);
-  const int64_t shift = last ? sign * R : -sign * R;  // movement of boundary b
-  m_bound[b] += shift;
-  rebase(static_cast<int>(b), -shift);
+  m_bound_next[b] += dir * m_k.radius;
+  w.boundary_shift = dir;
   ++m_stats.boundary_moves;
+}
+
+// Interface unit, reading column k into block RAM: records that crossed into k at the last step
+// boundary join it (from the left neighbour first). A column already at fpga.bram_capacity
+// loses the excess, as the hardware would (section 4.3.9); each loss is recorded by id.
+IfWork ColumnEngine::load(int k) {
+  IfWork w;
+  Column& c = m_cols[static_cast<size_t>(k)];
+  for (std::vector<Record>* in : {&c.from_left, &c.from_right}) {
+    for (const Record& r : *in) {
+      ++w.arrived;
+      append(k, r, "column overflow");
+    }
+    in->clear();
+  }
+  w.records = c.p.size();
+  return w;
+}
+
+// Interface unit, writing column k back: each record is re-based to the next step's boundaries;
+// one that now lies in a neighbour column is handed to it (reboxing, section 4.3.8).
+IfWork ColumnEngine::store(int k) {
+  IfWork w;
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  w.records = p.size();
+  const int64_t base = m_bound[static_cast<size_t>(k)];
+  const int64_t lo = m_bound_next[static_cast<size_t>(k)];
+  const int64_t hi = m_bound_next[static_cast<size_t>(k + 1)];
+  size_t keep = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    Record r = p[i];
+    const int64_t xg = base + r.x;
+    int dest = k;
+    if (xg < lo && k > 0) dest = k - 1;
+    if (xg >= hi && k + 1 < columns()) dest = k + 1;
+    r.x = static_cast<int32_t>(xg - m_bound_next[static_cast<size_t>(dest)]);
+    if (dest == k) {
+      p[keep++] = r;
+      continue;
+    }
+    ++w.moved;
+    ++m_stats.reboxed;
+    m_where[r.id] = Where{};
+    Column& d = m_cols[static_cast<size_t>(dest)];
+    (dest < k ? d.from_right : d.from_left).push_back(r);
+  }
+  p.resize(keep);
+  if (w.moved) reindex(k);
+  return w;
 }
 
 FuWork ColumnEngine::force_update(int k) {
@@ -271,6 +288,7 @@ FuWork ColumnEngine::force_update(int k) {
   for (Record& r : p) {
     int64_t sx = 0, sy = 0, sm = 0;
     const int64_t xi = base + r.x;
+    const uint64_t before = w.contacts + w.wall_contacts;
     for (int s = 0; s < m_slots; ++s) {
       Slot& sl = r.slots[static_cast<size_t>(s)];
       if (sl.state == SlotState::old) sl = Slot{};
@@ -315,6 +333,7 @@ FuWork ColumnEngine::force_update(int k) {
       sy += wall(r.y + m_k.half_height, -r.vy);
       sy -= wall(m_k.half_height - r.y, r.vy);
     }
+    w.cycles += std::max<uint64_t>(1, w.contacts + w.wall_contacts - before);
     r.fx = static_cast<int32_t>(fx::saturate(sx, V, m_stats.saturations[Sat::fu_fsum]));
     r.fy = static_cast<int32_t>(fx::saturate(sy, V, m_stats.saturations[Sat::fu_fsum]));
     r.m = static_cast<int32_t>(fx::saturate(sm, V, m_stats.saturations[Sat::fu_msum]));
@@ -347,23 +366,40 @@ MuWork ColumnEngine::movement_update(int k) {
   return w;
 }
 
-void ColumnEngine::end_step() { ++m_step; }
+void ColumnEngine::end_step() {
+  m_bound = m_bound_next;
+  ++m_step;
+}
 
 void ColumnEngine::run_step() {
   const int C = columns();
+  load(0);
+  if (C > 1) load(1);
   for (int k = 0; k < C; ++k) {
     contact_check(k);
-    if (k >= 1) force_update(k - 1);
-    if (k >= 2) movement_update(k - 2);
+    force_update(k);
+    if (k >= 1) {
+      movement_update(k - 1);
+      store(k - 1);
+    }
+    if (k + 2 < C) load(k + 2);
   }
-  force_update(C - 1);
-  if (C >= 2) movement_update(C - 2);
   movement_update(C - 1);
+  store(C - 1);
   end_step();
 }
 
 void ColumnEngine::run(int64_t steps) {
   for (int64_t s = 0; s < steps; ++s) run_step();
+}
+
+std::vector<Record> ColumnEngine::records() const {
+  std::vector<Record> all;
+  for (const Column& c : m_cols)
+    for (const std::vector<Record>* v : {&c.p, &c.from_left, &c.from_right})
+      all.insert(all.end(), v->begin(), v->end());
+  std::sort(all.begin(), all.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
+  return all;
 }
 
 Snapshot ColumnEngine::snapshot() const {
@@ -372,7 +408,8 @@ Snapshot ColumnEngine::snapshot() const {
   const double d = m_k.diameter_m, dt = m_k.dt;
   const double lp = m_k.fmt.pos.lsb(), lv = m_k.fmt.vel.lsb();
   for (size_t k = 0; k < m_cols.size(); ++k)
-    for (const Record& r : m_cols[k].p)
+    for (const std::vector<Record>* v : {&m_cols[k].p, &m_cols[k].from_left, &m_cols[k].from_right})
+      for (const Record& r : *v)
       rows.push_back({r.id, static_cast<double>(m_bound[k] + r.x) * lp * d,
                       static_cast<double>(r.y) * lp * d + m_phys.height / 2,
                       r.vx * lv * d / dt, r.vy * lv * d / dt, r.w * lv / dt});

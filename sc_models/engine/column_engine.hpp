@@ -1,17 +1,21 @@
 // The untimed functional engine: the 16-bit datapath run over the whole assembly with the
 // hardware's structure (paper sections 4.3.8-4.3.9): columnar sub-domains holding at most
 // fpga.bram_capacity particles, adaptive boundaries moved by R, `fpga.slots` neighbour slots,
-// reboxing by the contact check unit, and the overflow rule. No SystemC time.
+// reboxing at the step boundary, and the overflow rule. No SystemC time.
 //
 // Each unit's work on one column is a method here. The SystemC units call the same methods; the
 // functional result does not depend on how they interleave as long as these orders hold within
 // a step (the control unit's schedule, docs/architecture.md):
-//   contact_check(k)    after contact_check(k-1)
-//   force_update(k)     after contact_check(k+1)
-//   movement_update(k)  after force_update(k+1) and force_update(k)
-// and a step's contact checks start after the previous step's movement updates have finished.
-// run_step() is the sequential order: for k: contact_check(k), force_update(k-1),
-// movement_update(k-2).
+//   load(k)             before contact_check(k-1)
+//   contact_check(k)    after contact_check(k-1) and load(k), load(k+1)
+//   force_update(k)     after contact_check(k)
+//   movement_update(k)  after force_update(k) and force_update(k+1)
+//   store(k)            after movement_update(k) and load(k+1)
+// and a step's loads start after the previous step's stores. Particles that crossed a column
+// boundary, and boundary moves decided by the adaptive logic, take effect at the step boundary:
+// store(k) hands movers to the neighbour column, whose next load(k) takes them in. That keeps
+// the physics independent of how columns are split between boards (docs/hardware-rules.md).
+// run_step() is one sequential order that satisfies all of this.
 #pragma once
 
 #include <cstdint>
@@ -31,8 +35,7 @@ struct CcWork {
   uint64_t pairs_within = 0;    // M (M - 1) / 2: the hardware checks every pair of the column
   uint64_t pairs_cross = 0;     // boundary-strip pairs with the next column
   uint64_t candidates = 0;      // pairs that passed the bounding-box filter
-  uint64_t moved = 0;           // reboxed into a neighbour column
-  uint64_t rebased = 0;         // particles whose x was re-based after a boundary move
+  int boundary_shift = 0;       // -1, 0, +1: this step's move of the column's right boundary
   uint64_t pairs() const { return pairs_within + pairs_cross; }
 };
 struct FuWork {
@@ -40,9 +43,15 @@ struct FuWork {
   uint64_t contacts = 0;        // current slots evaluated (each contact from both sides)
   uint64_t touching = 0;        // of those, true overlaps
   uint64_t wall_contacts = 0;
+  uint64_t cycles = 0;          // one per contact, at least one per particle (pipelined)
 };
 struct MuWork {
   uint64_t particles = 0;       // records passed through (fixed particles included)
+};
+struct IfWork {
+  uint64_t records = 0;         // particle records moved between SRAM and block RAM
+  uint64_t moved = 0;           // store: records handed to a neighbour column (rebox)
+  uint64_t arrived = 0;         // load: records taken in from neighbour columns
 };
 
 struct LostParticle {
@@ -72,16 +81,19 @@ class ColumnEngine {
   int64_t particles() const;  // still in the system
 
   // Unit operations on column k (see the ordering above). Each returns the work done.
+  IfWork load(int k);
   CcWork contact_check(int k);
   FuWork force_update(int k);
   MuWork movement_update(int k);
-  void end_step();  // after the last movement update of a step
+  IfWork store(int k);
+  void end_step();  // after the last store of a step: boundaries take their new values
 
   void run_step();  // the sequential schedule
   void run(int64_t steps);
 
   int population(int k) const { return static_cast<int>(m_cols[static_cast<size_t>(k)].p.size()); }
   int64_t boundary(int k) const { return m_bound[static_cast<size_t>(k)]; }  // k = 0..columns()
+  std::vector<Record> records() const;  // every record, waiting movers included, by id
   const std::vector<Record>& column(int k) const { return m_cols[static_cast<size_t>(k)].p; }
   const EngineStats& stats() const { return m_stats; }
   const Constants& constants() const { return m_k; }
@@ -91,6 +103,7 @@ class ColumnEngine {
  private:
   struct Column {
     std::vector<Record> p;
+    std::vector<Record> from_left, from_right;  // movers waiting for the next load
   };
   struct Where {
     int32_t col = -1, idx = -1;
@@ -98,7 +111,6 @@ class ColumnEngine {
 
   void insert_contact(Record& a, uint32_t b_id, bool touching);
   void check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWork& w);
-  void rebox(int k, CcWork& w);
   void adapt_boundary(int k, CcWork& w);
   void reindex(int k);
   bool append(int k, const Record& r, const char* why);
@@ -110,6 +122,7 @@ class ColumnEngine {
   Constants m_k;
   std::vector<Column> m_cols;
   std::vector<int64_t> m_bound;  // column k spans [m_bound[k], m_bound[k+1]), pos raw
+  std::vector<int64_t> m_bound_next;  // the boundaries of the next step
   std::vector<Where> m_where;    // by id
   int64_t m_step = 0;
   int64_t m_min_width = 0;       // pos raw

@@ -78,8 +78,7 @@ TEST(Engine, MomentumExactWithoutWallsAndDamping) {
   ColumnEngine e(c, a);
   auto momentum = [&] {
     int64_t px = 0, py = 0;
-    for (int k = 0; k < e.columns(); ++k)
-      for (const Record& r : e.column(k)) { px += r.vx; py += r.vy; }
+    for (const Record& r : e.records()) { px += r.vx; py += r.vy; }
     return std::pair<int64_t, int64_t>{px, py};
   };
   const auto p0 = momentum();
@@ -102,8 +101,9 @@ TEST(Engine, DeterministicBitIdentical) {
 }
 
 // The platform's control unit may interleave units in any order that keeps the documented
-// dependencies; the physics must not change. "All contact checks, then all force updates, then
-// all movement updates" is such an order and differs maximally from run_step's.
+// dependencies; the physics must not change. "All loads, all contact checks, all force updates
+// (backwards), all movement updates, all stores (backwards)" is such an order and differs
+// maximally from run_step's.
 TEST(Engine, ScheduleIndependent) {
   Config c = base_config();
   c.fpga.col_target = 15;
@@ -113,9 +113,11 @@ TEST(Engine, ScheduleIndependent) {
   for (int s = 0; s < 200; ++s) {
     e1.run_step();
     const int C = e2.columns();
+    for (int k = 0; k < C; ++k) e2.load(k);
     for (int k = 0; k < C; ++k) e2.contact_check(k);
-    for (int k = 0; k < C; ++k) e2.force_update(k);
+    for (int k = C; k-- > 0;) e2.force_update(k);
     for (int k = 0; k < C; ++k) e2.movement_update(k);
+    for (int k = C; k-- > 0;) e2.store(k);
     e2.end_step();
   }
   EXPECT_GT(e1.stats().reboxed, 0u);
@@ -162,9 +164,9 @@ TEST(Engine, SlotOverflowCounted) {
 
 TEST(Engine, AdaptiveBoundariesMoveByRadius) {
   Config c = base_config();
-  c.fpga.col_target = 40;  // every column starts above col_high: boundaries must move
-  c.fpga.col_high = 38;
-  c.fpga.col_low = 10;
+  c.fpga.col_target = 30;  // 200 particles: six columns of 30 and a last one of 20 < col_low
+  c.fpga.col_high = 35;
+  c.fpga.col_low = 25;
   c.fpga.bram_capacity = 128;
   Assembly a = cluster(20, 10, 30, 20, 5, 0.5);
   ColumnEngine e(c, a);
