@@ -32,6 +32,9 @@ struct Energy {
 class ReferenceSim {
  public:
   ReferenceSim(const Config& cfg, const Assembly& assembly);
+  // As above with an explicit cell edge in m (raised to at least 2R); <= 0 = the measured
+  // default (docs/reference.md). For tests and the cell-size benchmark.
+  ReferenceSim(const Config& cfg, const Assembly& assembly, double cell_size);
   ~ReferenceSim();
   ReferenceSim(const ReferenceSim&) = delete;
   ReferenceSim& operator=(const ReferenceSim&) = delete;
@@ -45,6 +48,8 @@ class ReferenceSim {
   const ReferenceCounts& counts() const;
   Energy energy() const;
   double cell_size() const;            // the decomposition's cell edge, m
+  int cells_x() const;                 // grid columns (x) and rows (y)
+  int cells_y() const;
 
  private:
   struct Impl;

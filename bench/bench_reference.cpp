@@ -1,0 +1,102 @@
+// Float reference benchmark (docs/reference.md, "Performance"): the implosion workload that can be
+// held against established DEM codes. d = 1, m = 1, square lattice of spacing 1.01 d, 50 rows and
+// N/50 columns, initial speed 5 towards the box centre, kn = 1e5, kt = 2/7 kn, gamma_n = 50
+// (gamma_t = 25), friction 0.5, no local damping, dt = 0.05 sqrt(m/kn), reflecting walls.
+//
+//   bench_reference [N ...] [--steps S] [--cell C]
+// N defaults to 50000 and 200000, S to 1000; C is the cell edge in diameters (default: the
+// reference's own choice). One core, no threads.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "config/config.hpp"
+#include "reference/reference.hpp"
+#include "scenario/scenario.hpp"
+
+namespace {
+
+demvp::Config bench_config() {
+  demvp::Config cfg;
+  cfg.physics.radius = 0.5;
+  cfg.physics.mass = 1.0;
+  cfg.physics.kn = 1e5;
+  cfg.physics.kn_is_max = false;
+  cfg.physics.kt_ratio = 2.0 / 7.0;
+  cfg.physics.friction = 0.5;
+  cfg.physics.local_damping = 0.0;
+  cfg.physics.gamma_n = 50.0;
+  cfg.physics.gamma_t_ratio = 0.5;
+  cfg.physics.dt_fraction = 0.05;
+  cfg.physics.gravity = 0.0;
+  cfg.physics.gravity_is_auto = false;
+  cfg.physics.walls = demvp::WallKind::reflect;
+  return cfg;
+}
+
+demvp::Assembly bench_assembly(long n) {
+  const int rows = 50;
+  const long cols = n / rows;
+  const double a = 1.01;  // lattice spacing, m (d = 1)
+  demvp::Assembly as;
+  as.domain.width = cols * a;
+  as.domain.height = rows * a;
+  const double cxm = 0.5 * as.domain.width, cym = 0.5 * as.domain.height;
+  uint32_t id = 0;
+  for (long c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r) {
+      demvp::ParticleInit p{};
+      p.id = id++;
+      p.x = (c + 0.5) * a;
+      p.y = (r + 0.5) * a;
+      const double ex = cxm - p.x, ey = cym - p.y, e = std::hypot(ex, ey);
+      p.vx = e > 0 ? 5.0 * ex / e : 0.0;
+      p.vy = e > 0 ? 5.0 * ey / e : 0.0;
+      p.omega = 0;
+      p.fixed = false;
+      as.particles.push_back(p);
+    }
+  return as;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<long> sizes;
+  long steps = 1000;
+  double cell = 0;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--steps") && k + 1 < argc) {
+      steps = std::atol(argv[++k]);
+    } else if (!std::strcmp(argv[k], "--cell") && k + 1 < argc) {
+      cell = std::atof(argv[++k]);
+    } else if (argv[k][0] >= '0' && argv[k][0] <= '9') {
+      sizes.push_back(std::atol(argv[k]));
+    } else {
+      std::fprintf(stderr, "usage: %s [N ...] [--steps S] [--cell C]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (sizes.empty()) sizes = {50000, 200000};
+  std::printf("%9s %6s %6s %10s %12s %12s %12s %10s %8s\n", "N", "steps", "cell_d", "seconds",
+              "ns/part-step", "checks/part", "contacts/p", "reboxes/p", "walls/p");
+  for (long n : sizes) {
+    const demvp::Config cfg = bench_config();
+    const demvp::Assembly as = bench_assembly(n);
+    demvp::ReferenceSim sim(cfg, as, cell);
+    const long np = static_cast<long>(as.particles.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.run(steps);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double sec = std::chrono::duration<double>(t1 - t0).count();
+    const auto& c = sim.counts();
+    const double ps = static_cast<double>(np) * static_cast<double>(steps);
+    std::printf("%9ld %6ld %6.3f %10.3f %12.2f %12.3f %12.4f %10.5f %8.5f\n", np, steps,
+                sim.cell_size() / 1.0, sec, 1e9 * sec / ps, c.pair_checks / ps, c.contacts / ps,
+                c.reboxes / ps, c.wall_contacts / ps);
+  }
+  return 0;
+}
