@@ -1,0 +1,152 @@
+// Benchmark (not a test): ns per particle-step of the untimed 16-bit functional engine on the
+// paper's section-5 implosion, one core.
+//
+// Usage: bench_engine [particles] [steps] [config.ini] [--set section.key=value]... [--hash]
+//                     [--repeat N]
+//   config.ini  an INI file (software/config); "-" or absent: the defaults. The scenario kind is
+//               the config's (default implosion); scenario.particles is always `particles`.
+//   --set       an override applied after the file (as the main program's --set).
+//   --hash      also print a 64-bit FNV-1a hash of the final state: every field of every record
+//               (records(), by id), each column's population and id order, the boundaries, the
+//               step and every statistics counter, saturations and lost particles included. Two
+//               builds with the same hash computed the same thing, bit for bit.
+//   --repeat N  run the whole case N times (fresh engine each time) and report best and median.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "engine/column_engine.hpp"
+
+namespace {
+
+struct Fnv1a {
+  uint64_t h = 0xcbf29ce484222325ull;
+  void byte(uint8_t b) {
+    h ^= b;
+    h *= 0x100000001b3ull;
+  }
+  // Every value as a little-endian int64, so that the hash does not depend on field widths.
+  void put(int64_t v) {
+    const uint64_t u = static_cast<uint64_t>(v);
+    for (int i = 0; i < 8; ++i) byte(static_cast<uint8_t>(u >> (8 * i)));
+  }
+  void put_str(const std::string& s) {
+    put(static_cast<int64_t>(s.size()));
+    for (char c : s) byte(static_cast<uint8_t>(c));
+  }
+};
+
+uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
+  using namespace demvp::hw;
+  Fnv1a f;
+  const std::vector<Record> rs = e.records();
+  f.put(static_cast<int64_t>(rs.size()));
+  for (const Record& r : rs) {
+    f.put(r.id);
+    f.put(r.type);
+    f.put(r.x);
+    f.put(r.y);
+    f.put(r.theta);
+    f.put(r.vx);
+    f.put(r.vy);
+    f.put(r.w);
+    f.put(r.fx);
+    f.put(r.fy);
+    f.put(r.m);
+    for (const Slot& s : r.slots) {
+      f.put(s.id);
+      f.put(static_cast<int64_t>(s.state));
+      f.put(s.fn);
+      f.put(s.fs);
+    }
+  }
+  f.put(e.step());
+  f.put(e.columns());
+  for (int k = 0; k <= e.columns(); ++k) f.put(e.boundary(k));
+  for (int k = 0; k < e.columns(); ++k) {
+    f.put(e.population(k));
+    for (const Record& r : e.column(k)) f.put(r.id);
+  }
+  const EngineStats& s = e.stats();
+  for (uint64_t v : {s.pair_checks, s.candidates, s.contacts_evaluated, s.touching,
+                     s.wall_contacts, s.reboxed, s.boundary_moves, s.boundary_clamps,
+                     s.slot_overflows, s.slot_overflow_touching, s.ref_aliases,
+                     s.max_column_population})
+    f.put(static_cast<int64_t>(v));
+  for (uint64_t v : s.saturations.n) f.put(static_cast<int64_t>(v));
+  f.put(static_cast<int64_t>(s.lost.size()));
+  for (const LostParticle& l : s.lost) {
+    f.put(l.id);
+    f.put(l.step);
+    f.put(l.column);
+    f.put_str(l.reason);
+  }
+  return f.h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace demvp;
+  std::vector<std::string> pos, sets;
+  bool want_hash = false;
+  int repeat = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--hash")) {
+      want_hash = true;
+    } else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) {
+      sets.emplace_back(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else {
+      pos.emplace_back(argv[i]);
+    }
+  }
+  const int64_t n = pos.size() > 0 ? std::atoll(pos[0].c_str()) : 200000;
+  const int64_t steps = pos.size() > 1 ? std::atoll(pos[1].c_str()) : 1000;
+  try {
+    Config cfg = pos.size() > 2 && pos[2] != "-" ? load_config_file(pos[2]) : Config{};
+    for (const std::string& s : sets) apply_override(cfg, s);
+    cfg.scenario.particles = n;
+    validate(cfg);
+    const Assembly a = generate(cfg);
+    std::vector<double> times;
+    for (int rep = 0; rep < repeat; ++rep) {
+      hw::ColumnEngine e(cfg, a);
+      const auto t0 = std::chrono::steady_clock::now();
+      e.run(steps);
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      times.push_back(s);
+      const double ps = static_cast<double>(n) * static_cast<double>(steps);
+      std::printf("engine: %lld particles, %lld steps, %d columns: %.1f ns/particle-step, "
+                  "%.2f contacts/particle (evaluations per particle-step), %.3f s\n",
+                  static_cast<long long>(n), static_cast<long long>(steps), e.columns(),
+                  s * 1e9 / ps, static_cast<double>(e.stats().contacts_evaluated) / ps, s);
+      if (want_hash && rep == 0)
+        std::printf("state hash: %016llx (step %lld, %lld particles, %llu reboxed, %llu slot "
+                    "overflows, %zu lost)\n",
+                    static_cast<unsigned long long>(state_hash(e)),
+                    static_cast<long long>(e.step()), static_cast<long long>(e.particles()),
+                    static_cast<unsigned long long>(e.stats().reboxed),
+                    static_cast<unsigned long long>(e.stats().slot_overflows),
+                    e.stats().lost.size());
+    }
+    if (repeat > 1) {
+      std::sort(times.begin(), times.end());
+      const double ps = static_cast<double>(n) * static_cast<double>(steps);
+      const double med = times.size() % 2 ? times[times.size() / 2]
+                                          : (times[times.size() / 2 - 1] + times[times.size() / 2]) / 2;
+      std::printf("best %.1f ns/particle-step, median %.1f over %d runs\n",
+                  times.front() * 1e9 / ps, med * 1e9 / ps, repeat);
+    }
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "bench_engine: %s\n", ex.what());
+    return 1;
+  }
+  return 0;
+}
