@@ -1,0 +1,42 @@
+// The host PC's RAM as a PCI target (platform.md section 1: Pentium III with 1.3 GB). DMA
+// engines read particles from it and write results back. Sparse storage; the PCI bus dominates
+// the timing, so the access delay defaults to zero and is only annotated (nothing shared here).
+#pragma once
+
+#include <cstdint>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "modules/sparse_memory.hpp"
+
+namespace demvp::sc {
+
+class HostMemory : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<HostMemory> t_pci;  // bound to a PciBus::i_targets port
+
+  HostMemory(sc_core::sc_module_name name,
+             uint64_t size_bytes = 1'300'000'000,                         // the paper's 1.3 GB
+             sc_core::sc_time access_delay = sc_core::SC_ZERO_TIME);      // per transaction
+
+  // Debug access (host software model, tests): no time. False if out of range.
+  bool dbg_read(uint64_t offset, void* dst, uint64_t bytes) const;
+  bool dbg_write(uint64_t offset, const void* src, uint64_t bytes);
+
+  uint64_t size_bytes() const { return m_mem.size(); }
+  uint64_t bytes_read() const { return m_bytes_read; }
+  uint64_t bytes_written() const { return m_bytes_written; }
+
+ private:
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
+
+  const sc_core::sc_time m_access_delay;
+  SparseMemory m_mem;
+  uint64_t m_bytes_read = 0;
+  uint64_t m_bytes_written = 0;
+};
+
+}  // namespace demvp::sc

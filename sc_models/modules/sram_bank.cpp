@@ -1,0 +1,219 @@
+#include "modules/sram_bank.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace demvp::sc {
+
+using sc_core::sc_time;
+
+const char* to_string(Owner who) {
+  switch (who) {
+    case Owner::none: return "none";
+    case Owner::host: return "host";
+    case Owner::fpga: return "fpga";
+  }
+  return "?";
+}
+
+namespace {
+constexpr unsigned side_index(Owner who) { return who == Owner::fpga ? 1u : 0u; }
+}  // namespace
+
+SramBank::SramBank(sc_core::sc_module_name name, uint64_t size_bytes, unsigned word_bytes,
+                   sc_time access_time)
+    : sc_module(name),
+      t_host("t_host"),
+      s_owner("s_owner", static_cast<int>(Owner::host)),
+      m_word_bytes(word_bytes == 0 ? 4u : word_bytes),
+      m_access_time(access_time),
+      m_mem(size_bytes) {
+  if (word_bytes == 0) {
+    SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": word_bytes = 0, using 4").c_str());
+  }
+  t_host.register_b_transport(this, &SramBank::b_transport);
+  t_host.register_transport_dbg(this, &SramBank::transport_dbg);
+  SC_METHOD(trace_owner);
+  sensitive << m_owner_changed;
+}
+
+bool SramBank::valid_side(Owner who, const char* what) const {
+  if (who == Owner::host || who == Owner::fpga) return true;
+  SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + what + " by Owner::none").c_str());
+  return false;
+}
+
+void SramBank::grant(Owner who) {
+  m_owner = who;
+  ++m_stats[side_index(who)].grants;
+  m_granted.notify();
+  m_owner_changed.notify();
+}
+
+void SramBank::request(Owner who) {
+  if (!valid_side(who, "request")) return;
+  SideStats& st = m_stats[side_index(who)];
+  ++st.requests;
+  if (m_owner == who) return;
+  if (m_owner == Owner::none && m_waiting.empty()) {
+    grant(who);
+    return;
+  }
+  const auto kind = sc_core::sc_get_current_process_handle().proc_kind();
+  if (kind != sc_core::SC_THREAD_PROC_ && kind != sc_core::SC_CTHREAD_PROC_) {
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": request(" + to_string(who) +
+                               ") would block outside an SC_THREAD; use try_request()").c_str());
+    return;
+  }
+  if (std::find(m_waiting.begin(), m_waiting.end(), who) == m_waiting.end()) {
+    m_waiting.push_back(who);
+  }
+  const sc_time t0 = sc_core::sc_time_stamp();
+  while (m_owner != who) sc_core::wait(m_granted);
+  st.wait_time += sc_core::sc_time_stamp() - t0;
+}
+
+bool SramBank::try_request(Owner who) {
+  if (!valid_side(who, "try_request")) return false;
+  ++m_stats[side_index(who)].requests;
+  if (m_owner == who) return true;
+  if (m_owner == Owner::none && m_waiting.empty()) {
+    grant(who);
+    return true;
+  }
+  return false;
+}
+
+void SramBank::release(Owner who) {
+  if (m_owner != who) {
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": release(" + to_string(who) +
+                               ") but the owner is " + to_string(m_owner)).c_str());
+    return;
+  }
+  if (m_waiting.empty()) {
+    m_owner = Owner::none;
+    m_owner_changed.notify();
+    return;
+  }
+  const Owner next = m_waiting.front();
+  m_waiting.pop_front();
+  grant(next);
+}
+
+void SramBank::trace_owner() { s_owner.write(static_cast<int>(m_owner)); }
+
+uint64_t SramBank::words_spanned(uint64_t offset, uint64_t bytes) const {
+  if (bytes == 0) return 0;
+  return (offset + bytes - 1) / m_word_bytes - offset / m_word_bytes + 1;
+}
+
+sc_time SramBank::word_time(uint64_t bytes) const {
+  const uint64_t words = (bytes + m_word_bytes - 1) / m_word_bytes;
+  return m_access_time * static_cast<double>(words);
+}
+
+sc_time SramBank::side_access(Owner side, uint64_t bytes, bool write) {
+  if (!valid_side(side, "access")) return sc_core::SC_ZERO_TIME;
+  if (m_owner != side) {
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + to_string(side) + " access of " +
+                               std::to_string(bytes) + " bytes while the owner is " +
+                               to_string(m_owner)).c_str());
+  }
+  SideStats& st = m_stats[side_index(side)];
+  (write ? st.bytes_written : st.bytes_read) += bytes;
+  return word_time(bytes);
+}
+
+bool SramBank::read(Owner side, uint64_t offset, void* dst, uint64_t bytes) const {
+  if (!valid_side(side, "read")) return false;
+  if (m_owner != side || !m_mem.contains(offset, bytes)) {
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + to_string(side) + " read of " +
+                               std::to_string(bytes) + " bytes at " + std::to_string(offset) +
+                               (m_owner != side ? " without owning the bank" : " out of range")).c_str());
+    return false;
+  }
+  m_mem.read(offset, static_cast<uint8_t*>(dst), bytes);
+  return true;
+}
+
+bool SramBank::write(Owner side, uint64_t offset, const void* src, uint64_t bytes) {
+  if (!valid_side(side, "write")) return false;
+  if (m_owner != side || !m_mem.contains(offset, bytes)) {
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + to_string(side) + " write of " +
+                               std::to_string(bytes) + " bytes at " + std::to_string(offset) +
+                               (m_owner != side ? " without owning the bank" : " out of range")).c_str());
+    return false;
+  }
+  m_mem.write(offset, static_cast<const uint8_t*>(src), bytes);
+  return true;
+}
+
+bool SramBank::dbg_read(uint64_t offset, void* dst, uint64_t bytes) const {
+  if (!m_mem.contains(offset, bytes)) return false;
+  m_mem.read(offset, static_cast<uint8_t*>(dst), bytes);
+  return true;
+}
+
+bool SramBank::dbg_write(uint64_t offset, const void* src, uint64_t bytes) {
+  if (!m_mem.contains(offset, bytes)) return false;
+  m_mem.write(offset, static_cast<const uint8_t*>(src), bytes);
+  return true;
+}
+
+const SramBank::SideStats& SramBank::stats(Owner side) const { return m_stats[side_index(side)]; }
+
+void SramBank::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
+  const uint64_t addr = gp.get_address();
+  const uint64_t len = gp.get_data_length();
+  if (gp.get_byte_enable_ptr() != nullptr) {
+    gp.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+    return;
+  }
+  if (gp.get_streaming_width() < len) {
+    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+    return;
+  }
+  if (!m_mem.contains(addr, len)) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return;
+  }
+  if (m_owner != Owner::host) {
+    // The board refuses host cycles to a bank the FPGA holds; the driver sees a failed access.
+    gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+    return;
+  }
+  SideStats& st = m_stats[side_index(Owner::host)];
+  switch (gp.get_command()) {
+    case tlm::TLM_READ_COMMAND:
+      m_mem.read(addr, gp.get_data_ptr(), len);
+      st.bytes_read += len;
+      break;
+    case tlm::TLM_WRITE_COMMAND:
+      m_mem.write(addr, gp.get_data_ptr(), len);
+      st.bytes_written += len;
+      break;
+    case tlm::TLM_IGNORE_COMMAND:
+      break;
+  }
+  delay += m_access_time * static_cast<double>(words_spanned(addr, len));
+  gp.set_dmi_allowed(false);
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+unsigned int SramBank::transport_dbg(tlm::tlm_generic_payload& gp) {
+  const uint64_t addr = gp.get_address();
+  const uint64_t len = gp.get_data_length();
+  if (!m_mem.contains(addr, len)) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return 0;
+  }
+  if (gp.get_command() == tlm::TLM_READ_COMMAND) {
+    m_mem.read(addr, gp.get_data_ptr(), len);
+  } else if (gp.get_command() == tlm::TLM_WRITE_COMMAND) {
+    m_mem.write(addr, gp.get_data_ptr(), len);
+  }
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  return static_cast<unsigned int>(len);
+}
+
+}  // namespace demvp::sc

@@ -1,0 +1,109 @@
+// One RC1000-PP SRAM bank (platform.md section 1; paper section 3): 2 MB of 32-bit words, owned
+// either by the host side (PCI: memory-mapped access through the board's bridge, or the board's
+// DMA engine acting for the host) or by the FPGA, one owner at a time.
+//
+// Ownership is the shared resource and is waited for for real: request() blocks the calling
+// SC_THREAD until the other side has released, and waiting requests are granted in request order
+// (FIFO) so that neither side starves. Inside the bank nothing else is shared, so accesses only
+// add words x access_time to the annotated delay (style.md habit 4).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <deque>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "config/config.hpp"
+#include "modules/sparse_memory.hpp"
+
+namespace demvp::sc {
+
+// Who holds a bank. The values are those traced on SramBank::s_owner.
+enum class Owner : int { none = 0, host = 1, fpga = 2 };
+const char* to_string(Owner who);
+
+class SramBank : public sc_core::sc_module {
+ public:
+  // Per-side counters (index with SramBank::stats(Owner::host / Owner::fpga)).
+  struct SideStats {
+    uint64_t bytes_read = 0;
+    uint64_t bytes_written = 0;
+    uint64_t requests = 0;            // request() calls, including ones for a bank already held
+    uint64_t grants = 0;              // times ownership passed to this side (start-up not counted)
+    sc_core::sc_time wait_time;       // total time this side's requests waited for a grant
+  };
+
+  tlm_utils::simple_target_socket<SramBank> t_host;  // host-side accesses, via the board's bridge
+  sc_core::sc_signal<int> s_owner;                    // 0 free, 1 host, 2 fpga (for VCD tracing)
+
+  SramBank(sc_core::sc_module_name name,
+           uint64_t size_bytes = SramConfig{}.bank_bytes,          // bank capacity
+           unsigned word_bytes = SramConfig{}.word_bits / 8,       // width of one SRAM word
+           sc_core::sc_time access_time =                          // one word, either side
+               sc_core::sc_time(SramConfig{}.access_ns, sc_core::SC_NS));
+
+  // --- ownership protocol ---------------------------------------------------------------------
+  // Blocks the calling SC_THREAD until `who` owns the bank; returns at once if it already does.
+  void request(Owner who);
+  // Non-blocking variant for SC_METHODs: true if `who` owns the bank on return. Never jumps the
+  // queue: a free bank with a waiting requester is not granted to `who`.
+  bool try_request(Owner who);
+  // Hands the bank to the longest-waiting requester (or leaves it free). Error if `who` is not
+  // the owner.
+  void release(Owner who);
+  Owner owner() const { return m_owner; }
+
+  // --- timing ----------------------------------------------------------------------------------
+  // Time of moving `bytes` (rounded up to whole words) through the bank's port.
+  sc_core::sc_time word_time(uint64_t bytes) const;
+  // FPGA side: time of `bytes`, counted in the FPGA statistics. SC_ERROR if the FPGA is not the
+  // owner (the time is returned regardless so the caller's schedule stays defined).
+  sc_core::sc_time fpga_access(uint64_t bytes, bool write) { return side_access(Owner::fpga, bytes, write); }
+  // Host side on the board's local bus (the DMA engine): as fpga_access, for the host side.
+  sc_core::sc_time local_bus_access(uint64_t bytes, bool write) { return side_access(Owner::host, bytes, write); }
+  sc_core::sc_time side_access(Owner side, uint64_t bytes, bool write);
+
+  // --- data movement by the side that owns the bank (no time, no counting: the caller charges
+  // time with fpga_access / local_bus_access). False and SC_ERROR if `side` is not the owner or
+  // the range is outside the bank.
+  bool read(Owner side, uint64_t offset, void* dst, uint64_t bytes) const;
+  bool write(Owner side, uint64_t offset, const void* src, uint64_t bytes);
+  bool fpga_read(uint64_t offset, void* dst, uint64_t bytes) const { return read(Owner::fpga, offset, dst, bytes); }
+  bool fpga_write(uint64_t offset, const void* src, uint64_t bytes) { return write(Owner::fpga, offset, src, bytes); }
+
+  // Debug access (tests, loaders, the validation debugger): no time, no ownership check.
+  // False if the range is outside the bank.
+  bool dbg_read(uint64_t offset, void* dst, uint64_t bytes) const;
+  bool dbg_write(uint64_t offset, const void* src, uint64_t bytes);
+
+  // --- parameters and statistics -----------------------------------------------------------------
+  uint64_t size_bytes() const { return m_mem.size(); }
+  unsigned word_bytes() const { return m_word_bytes; }
+  sc_core::sc_time access_time() const { return m_access_time; }
+  const SideStats& stats(Owner side) const;
+
+  static constexpr const char* msg_type = "demvp/sram_bank";
+
+ private:
+  SC_HAS_PROCESS(SramBank);
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
+  void trace_owner();  // SC_METHOD: the only writer of s_owner
+  void grant(Owner who);
+  bool valid_side(Owner who, const char* what) const;
+  uint64_t words_spanned(uint64_t offset, uint64_t bytes) const;
+
+  const unsigned m_word_bytes;
+  const sc_core::sc_time m_access_time;
+  SparseMemory m_mem;
+  Owner m_owner = Owner::host;        // start-up owner: the host loads the particles
+  std::deque<Owner> m_waiting;        // sides waiting for a grant, in request order
+  sc_core::sc_event m_granted;        // ownership changed hands
+  sc_core::sc_event m_owner_changed;  // wakes trace_owner()
+  std::array<SideStats, 2> m_stats;   // [0] host, [1] fpga
+};
+
+}  // namespace demvp::sc
