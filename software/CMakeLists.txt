@@ -4,6 +4,7 @@ add_library(demvp_software
   common/physics.cpp
   scenario/scenario.cpp
   reference/reference.cpp
+  host/cost_model.cpp
 )
 target_include_directories(demvp_software PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demvp_software PUBLIC Eigen3::Eigen)

@@ -136,7 +136,7 @@ const std::vector<Key>& keys() {
               "Particles per column when the host lays out the columns (col_low..col_high)."),
       KEY_NUM(fpga, col_min_width, "diameters", false, 1, 1e6, false,
               "Narrowest column; narrower columns would miss contacts."),
-      KEY_INT(fpga, slots, i32, "contacts", 1, 32, "Neighbour slots per particle (six)."),
+      KEY_INT(fpga, slots, i32, "contacts", 1, 8, "Neighbour slots per particle (the paper: six; the record holds at most eight)."),
       KEY_WORD(fpga, overflow, OverflowPolicy, "drop abort",
                "Column overflow: drop = lose the excess particles like the hardware (each "
                "counted and reported), abort = stop the run."),

@@ -1,0 +1,70 @@
+// One of the FPGA's six dual-port block RAMs (section 4.3.8, Fig. 3): holds one column of at
+// most `capacity` particles; two ports, a third user waits for a port to come free.
+#pragma once
+
+#include <systemc>
+
+#include "modules/fpga_unit.hpp"
+
+namespace demvp::sc {
+
+class BlockRam : public sc_core::sc_module {
+ public:
+  sc_core::sc_signal<int> s_column{"s_column", -1};  // column held, -1 free (VCD)
+  sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> s_ports{"s_ports", 0};  // ports in use (VCD)
+
+  BlockRam(sc_core::sc_module_name name, int capacity_particles, int ports = 2)
+      : sc_core::sc_module(name), p_capacity(capacity_particles), p_ports(ports) {}
+
+  int capacity() const { return p_capacity; }
+  int column() const { return m_column; }
+  bool free() const { return m_column < 0; }
+
+  // The control unit assigns and frees the slot.
+  void assign(int column) {
+    m_column = column;
+    m_since = sc_core::sc_time_stamp();
+    s_column.write(column);
+  }
+  void clear() {
+    m_occupied += sc_core::sc_time_stamp() - m_since;
+    m_column = -1;
+    s_column.write(-1);
+  }
+
+  // A unit takes one port for the duration of its work; waits if both are taken. Returns the
+  // time it waited (a stall of cause "bram_port" for the caller).
+  sc_core::sc_time acquire() {
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    while (m_in_use >= p_ports) sc_core::wait(m_port_freed);
+    ++m_in_use;
+    s_ports.write(m_in_use);
+    const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
+    m_port_wait += waited;
+    if (waited > sc_core::SC_ZERO_TIME) ++m_conflicts;
+    return waited;
+  }
+  void release() {
+    --m_in_use;
+    s_ports.write(m_in_use);
+    m_port_freed.notify(sc_core::SC_ZERO_TIME);
+  }
+  int ports_in_use() const { return m_in_use; }
+
+  sc_core::sc_time occupied_time() const {
+    return m_occupied + (m_column >= 0 ? sc_core::sc_time_stamp() - m_since : sc_core::SC_ZERO_TIME);
+  }
+  const sc_core::sc_time& port_wait() const { return m_port_wait; }
+  uint64_t conflicts() const { return m_conflicts; }
+
+ private:
+  const int p_capacity;  // particles (fpga.bram_capacity)
+  const int p_ports;     // dual port
+  int m_column = -1;
+  int m_in_use = 0;
+  sc_core::sc_event m_port_freed;
+  sc_core::sc_time m_since, m_occupied, m_port_wait;
+  uint64_t m_conflicts = 0;
+};
+
+}  // namespace demvp::sc

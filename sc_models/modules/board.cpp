@@ -1,0 +1,60 @@
+#include "modules/board.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace demvp::sc {
+
+Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine)
+    : sc_core::sc_module(name), irq_o("irq_o"), m_engine(engine) {
+  const FpgaConfig& f = cfg.fpga;
+  m_column_bytes = static_cast<uint64_t>(f.bram_capacity) * static_cast<uint64_t>(f.record_bytes);
+  m_cols_per_bank = static_cast<int>(static_cast<uint64_t>(cfg.sram.bank_bytes) / m_column_bytes);
+  if (m_cols_per_bank < 1 || engine.columns() > m_cols_per_bank * cfg.sram.banks)
+    throw std::runtime_error(
+        "the assembly needs " + std::to_string(engine.columns()) + " columns but one board's SRAM holds " +
+        std::to_string(std::max(0, m_cols_per_bank) * cfg.sram.banks) +
+        " (sram.banks x sram.bank_bytes / (fpga.bram_capacity x fpga.record_bytes), Eq. 9)");
+  const sc_core::sc_time access(cfg.sram.access_ns, sc_core::SC_NS);
+  std::vector<SramBank*> banks;
+  for (int i = 0; i < cfg.sram.banks; ++i) {
+    m_banks.push_back(std::make_unique<SramBank>(("bank" + std::to_string(i)).c_str(),
+                                                 static_cast<uint64_t>(cfg.sram.bank_bytes),
+                                                 static_cast<unsigned>(cfg.sram.word_bits / 8), access));
+    banks.push_back(m_banks.back().get());
+  }
+  m_bridge = std::make_unique<PciBridge>("bridge", static_cast<unsigned>(cfg.sram.banks),
+                                         static_cast<uint64_t>(cfg.sram.bank_bytes));
+  for (int i = 0; i < cfg.sram.banks; ++i) m_bridge->i_bank[static_cast<size_t>(i)].bind(m_banks[static_cast<size_t>(i)]->t_host);
+  m_dma = std::make_unique<DmaEngine>("dma", cfg.pci.dma_bandwidth, static_cast<unsigned>(cfg.pci.burst_bytes));
+  m_dma->bind_banks(banks);
+
+  for (int i = 0; i < kBramSlots; ++i)
+    m_brams.push_back(std::make_unique<BlockRam>(("bram" + std::to_string(i)).c_str(), f.bram_capacity));
+  for (int i = 0; i < f.ccus; ++i)
+    m_ccus.push_back(std::make_unique<ContactCheckUnit>(("ccu" + std::to_string(i)).c_str(),
+                                                        f.fast_clock_hz, f.ccu_pipeline_depth));
+  m_wb = std::make_unique<WriteBackUnit>("write_back_unit", f.fast_clock_hz);
+  m_fu = std::make_unique<ForceUpdateUnit>("force_update_unit", f.slow_clock_hz, f.fu_pipeline_depth,
+                                           f.wb_cycles_per_particle, engine, *m_wb);
+  m_mu = std::make_unique<MovementUpdateUnit>("movement_update_unit", f.slow_clock_hz,
+                                              f.mu_cycles_per_particle, f.mu_pipeline_depth, engine, *m_wb);
+  m_ifu = std::make_unique<InterfaceUnit>("interface_unit", f.fast_clock_hz, f.record_bytes, engine, banks,
+                                          [this](int k) { return column_location(k); });
+  ControlUnit::Units u;
+  for (auto& b : m_brams) u.slots.push_back(b.get());
+  for (auto& c : m_ccus) u.ccus.push_back(c.get());
+  u.fu = m_fu.get();
+  u.mu = m_mu.get();
+  u.ifu = m_ifu.get();
+  u.wb = m_wb.get();
+  m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u);
+  m_bridge->i_regs.bind(m_control->t_regs);
+  m_control->irq_o(irq_o);
+}
+
+std::pair<int, uint64_t> Board::column_location(int k) const {
+  return {k / m_cols_per_bank, static_cast<uint64_t>(k % m_cols_per_bank) * m_column_bytes};
+}
+
+}  // namespace demvp::sc

@@ -1,0 +1,64 @@
+// One Celoxica RC1000-PP board (section 4.1, Fig. 1): PCI-PCI bridge, DMA controller, four SRAM
+// banks, and the Virtex FPGA with the DEM design of Fig. 3 (control unit, contact check units,
+// force update, movement update, write back and interface units, six dual-port block RAMs).
+// This module only instantiates and binds.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "config/config.hpp"
+#include "engine/column_engine.hpp"
+#include "modules/block_ram.hpp"
+#include "modules/compute_units.hpp"
+#include "modules/control_unit.hpp"
+#include "modules/dma_engine.hpp"
+#include "modules/pci_bridge.hpp"
+#include "modules/sram_bank.hpp"
+#include "modules/write_back_unit.hpp"
+
+namespace demvp::sc {
+
+class Board : public sc_core::sc_module {
+ public:
+  static constexpr int kBramSlots = 6;  // section 4.3.8: six dual-port RAMs
+
+  sc_core::sc_out<bool> irq_o;
+
+  Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine);
+
+  // Where column k lives in SRAM (Eq. 9: columns per bank = bank bytes / (capacity x record)).
+  std::pair<int, uint64_t> column_location(int k) const;
+  int columns_per_bank() const { return m_cols_per_bank; }
+
+  PciBridge& bridge() { return *m_bridge; }
+  DmaEngine& dma() { return *m_dma; }
+  SramBank& bank(int i) { return *m_banks[static_cast<size_t>(i)]; }
+  int banks() const { return static_cast<int>(m_banks.size()); }
+  ControlUnit& control() { return *m_control; }
+  ForceUpdateUnit& force_update() { return *m_fu; }
+  MovementUpdateUnit& movement_update() { return *m_mu; }
+  InterfaceUnit& interface_unit() { return *m_ifu; }
+  WriteBackUnit& write_back() { return *m_wb; }
+  ContactCheckUnit& ccu(int i) { return *m_ccus[static_cast<size_t>(i)]; }
+  int ccus() const { return static_cast<int>(m_ccus.size()); }
+  BlockRam& bram(int i) { return *m_brams[static_cast<size_t>(i)]; }
+  hw::ColumnEngine& engine() { return m_engine; }
+
+ private:
+  hw::ColumnEngine& m_engine;
+  int m_cols_per_bank = 1;
+  uint64_t m_column_bytes = 0;
+  std::vector<std::unique_ptr<SramBank>> m_banks;
+  std::unique_ptr<PciBridge> m_bridge;
+  std::unique_ptr<DmaEngine> m_dma;
+  std::vector<std::unique_ptr<BlockRam>> m_brams;
+  std::vector<std::unique_ptr<ContactCheckUnit>> m_ccus;
+  std::unique_ptr<WriteBackUnit> m_wb;
+  std::unique_ptr<ForceUpdateUnit> m_fu;
+  std::unique_ptr<MovementUpdateUnit> m_mu;
+  std::unique_ptr<InterfaceUnit> m_ifu;
+  std::unique_ptr<ControlUnit> m_control;
+};
+
+}  // namespace demvp::sc

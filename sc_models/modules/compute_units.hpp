@@ -1,0 +1,195 @@
+// The FPGA's column-processing units (section 4.3, Fig. 3). Each is started on one column by
+// the control unit, takes block-RAM ports on the columns it touches, has the functional engine
+// compute its result (the datapath of sc_models/datapath), charges its own service time from
+// that column's work and its cycle model, and streams its results through the write back unit.
+// Stalls (ports, write back, SRAM bank) are booked by cause; waiting for work is booked by the
+// control unit.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "engine/column_engine.hpp"
+#include "modules/block_ram.hpp"
+#include "modules/sram_bank.hpp"
+#include "modules/write_back_unit.hpp"
+
+namespace demvp::sc {
+
+// Common start/done handshake with the control unit.
+class ColumnUnit : public FpgaUnit {
+ public:
+  void start(int column, std::vector<BlockRam*> rams) {
+    m_job_column = column;
+    m_rams = std::move(rams);
+    m_idle = false;
+    m_start.notify(sc_core::SC_ZERO_TIME);
+  }
+  bool idle() const { return m_idle; }
+  sc_core::sc_event& done_event() { return m_done; }
+
+ protected:
+  ColumnUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {}
+  // Thread body: wait for a job, run it, signal done.
+  void serve_loop(const std::function<void(int)>& job) {
+    for (;;) {
+      while (m_idle) sc_core::wait(m_start);
+      for (BlockRam* r : m_rams) stalls().add("bram_port", r->acquire());
+      job(m_job_column);
+      for (BlockRam* r : m_rams) r->release();
+      m_idle = true;
+      m_done.notify(sc_core::SC_ZERO_TIME);
+    }
+  }
+
+ private:
+  int m_job_column = -1;
+  std::vector<BlockRam*> m_rams;
+  bool m_idle = true;
+  sc_core::sc_event m_start, m_done;
+};
+
+// Contact check unit (section 4.3.2): one bounding-box pair test per fast-clock cycle; n of them
+// share a column's pairs (section 4.3.9). Started by the control unit's contact check
+// controller with its share of the pairs.
+class ContactCheckUnit : public FpgaUnit {
+ public:
+  SC_HAS_PROCESS(ContactCheckUnit);
+  ContactCheckUnit(sc_core::sc_module_name name, double clock_hz, int pipeline_depth)
+      : FpgaUnit(name, clock_hz), p_pipeline_depth(pipeline_depth) {
+    SC_THREAD(serve);
+  }
+  void start(int column, uint64_t pairs) {
+    m_column = column;
+    m_pairs = pairs;
+    m_idle = false;
+    m_start.notify(sc_core::SC_ZERO_TIME);
+  }
+  bool idle() const { return m_idle; }
+  sc_core::sc_event& done_event() { return m_done; }
+  uint64_t pairs_checked() const { return m_total_pairs; }
+
+ private:
+  void serve() {
+    for (;;) {
+      while (m_idle) sc_core::wait(m_start);
+      if (m_pairs > 0) work(m_column, cycles(static_cast<double>(m_pairs + p_pipeline_depth)));
+      m_total_pairs += m_pairs;
+      m_idle = true;
+      m_done.notify(sc_core::SC_ZERO_TIME);
+    }
+  }
+  const int p_pipeline_depth;  // fast-clock cycles of the compare pipeline
+  int m_column = -1;
+  uint64_t m_pairs = 0, m_total_pairs = 0;
+  bool m_idle = true;
+  sc_core::sc_event m_start, m_done;
+};
+
+// Force update unit (section 4.3.3, Fig. 5): pipelined, one contact per slow-clock cycle (at
+// least one cycle per particle), plus the pipeline's fill.
+class ForceUpdateUnit : public ColumnUnit {
+ public:
+  SC_HAS_PROCESS(ForceUpdateUnit);
+  ForceUpdateUnit(sc_core::sc_module_name name, double clock_hz, int pipeline_depth,
+                  int wb_entries_per_particle, hw::ColumnEngine& engine, WriteBackUnit& wb)
+      : ColumnUnit(name, clock_hz),
+        p_pipeline_depth(pipeline_depth),
+        p_wb_entries(wb_entries_per_particle),
+        m_engine(engine),
+        m_wb(wb) {
+    SC_THREAD(serve);
+  }
+  uint64_t contacts() const { return m_contacts; }
+
+ private:
+  void serve() {
+    serve_loop([this](int k) {
+      const hw::FuWork w = m_engine.force_update(k);
+      m_contacts += w.contacts + w.wall_contacts;
+      auto job = m_wb.post(w.particles * static_cast<uint64_t>(p_wb_entries), k);
+      work(k, cycles(static_cast<double>(w.cycles + (w.particles ? p_pipeline_depth : 0))));
+      await(job, "write_back");
+    });
+  }
+  const int p_pipeline_depth;  // slow-clock cycles (Fig. 5 columns)
+  const int p_wb_entries;      // 256-bit entries written back per particle
+  hw::ColumnEngine& m_engine;
+  WriteBackUnit& m_wb;
+  uint64_t m_contacts = 0;
+};
+
+// Movement update unit (section 4.3.4, Fig. 6): three pipelines (x, y, theta);
+// fpga.mu_cycles_per_particle slow-clock cycles per particle (Eq. 8's 6M term) plus the fill.
+class MovementUpdateUnit : public ColumnUnit {
+ public:
+  SC_HAS_PROCESS(MovementUpdateUnit);
+  MovementUpdateUnit(sc_core::sc_module_name name, double clock_hz, double cycles_per_particle,
+                     int pipeline_depth, hw::ColumnEngine& engine, WriteBackUnit& wb)
+      : ColumnUnit(name, clock_hz),
+        p_cycles_per_particle(cycles_per_particle),
+        p_pipeline_depth(pipeline_depth),
+        m_engine(engine),
+        m_wb(wb) {
+    SC_THREAD(serve);
+  }
+  uint64_t particles() const { return m_particles; }
+
+ private:
+  void serve() {
+    serve_loop([this](int k) {
+      const hw::MuWork w = m_engine.movement_update(k);
+      m_particles += w.particles;
+      auto job = m_wb.post(w.particles, k);
+      const double n = static_cast<double>(w.particles);
+      work(k, cycles(n * p_cycles_per_particle + (w.particles ? p_pipeline_depth : 0)));
+      await(job, "write_back");
+    });
+  }
+  const double p_cycles_per_particle;
+  const int p_pipeline_depth;
+  hw::ColumnEngine& m_engine;
+  WriteBackUnit& m_wb;
+  uint64_t m_particles = 0;
+};
+
+// Interface unit (section 4.3.6): moves a column between external SRAM and block RAM, one
+// 32-bit word per fast-clock cycle (or the SRAM's access time if slower). It must own the
+// column's SRAM bank; the FPGA uses one bank at a time, releasing the previous one when it
+// moves on (section 6.1, Fig. 12), so that the host can transfer the released bank.
+class InterfaceUnit : public ColumnUnit {
+ public:
+  SC_HAS_PROCESS(InterfaceUnit);
+  // bank_of(column) gives the bank and byte offset of a column's SRAM area.
+  using BankMap = std::function<std::pair<int, uint64_t>(int column)>;
+  InterfaceUnit(sc_core::sc_module_name name, double clock_hz, int record_bytes,
+                hw::ColumnEngine& engine, std::vector<SramBank*> banks, BankMap bank_of)
+      : ColumnUnit(name, clock_hz),
+        p_record_bytes(record_bytes),
+        m_engine(engine),
+        m_banks(std::move(banks)),
+        m_bank_of(std::move(bank_of)) {
+    SC_THREAD(serve);
+  }
+  // The next job is a store (write-back to SRAM) rather than a load.
+  void set_direction(bool store) { m_store = store; }
+  uint64_t bytes() const { return m_bytes; }
+  int current_bank() const { return m_bank; }
+  // Gives every bank back to the host side (end of run).
+  void release_banks();
+
+ private:
+  void serve() {
+    serve_loop([this](int k) { transfer(k); });
+  }
+  void transfer(int k);
+  const int p_record_bytes;  // SRAM record per particle (fpga.record_bytes)
+  hw::ColumnEngine& m_engine;
+  std::vector<SramBank*> m_banks;
+  BankMap m_bank_of;
+  bool m_store = false;
+  int m_bank = -1;
+  uint64_t m_bytes = 0;
+};
+
+}  // namespace demvp::sc

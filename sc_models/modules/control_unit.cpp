@@ -1,0 +1,283 @@
+#include "modules/control_unit.hpp"
+
+#include <algorithm>
+
+namespace demvp::sc {
+
+const char* ControlUnit::state_name(State s) {
+  switch (s) {
+    case State::idle: return "IDLE";
+    case State::prime: return "PRIME";
+    case State::stream: return "STREAM";
+    case State::drain: return "DRAIN";
+    case State::step_end: return "STEP_END";
+    case State::done: return "DONE";
+  }
+  return "?";
+}
+
+ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
+                         Units units)
+    : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_engine(engine), m_u(std::move(units)) {
+  t_regs.register_b_transport(this, &ControlUnit::b_transport);
+  t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
+  SC_THREAD(fsm);
+  SC_THREAD(cc_controller);
+  SC_METHOD(drive_irq);
+  sensitive << m_irq_change;
+  dont_initialize();
+}
+
+void ControlUnit::drive_irq() { irq_o.write(m_irq_level); }
+
+void ControlUnit::set_irq(bool level) {
+  m_irq_level = level;
+  m_irq_change.notify(sc_core::SC_ZERO_TIME);
+}
+
+void ControlUnit::set_state(State s) {
+  m_state = s;
+  s_state.write(static_cast<int>(s));
+}
+
+BlockRam* ControlUnit::slot_of(int column) const {
+  const int s = m_slot[static_cast<size_t>(column)];
+  return s < 0 ? nullptr : m_u.slots[static_cast<size_t>(s)];
+}
+
+// The block RAMs a unit touches, in slot order (ordered acquisition cannot deadlock).
+std::vector<BlockRam*> ControlUnit::rams(std::initializer_list<int> columns) const {
+  std::vector<std::pair<int, BlockRam*>> v;
+  for (int c : columns)
+    if (c >= 0 && c < m_cols && m_slot[static_cast<size_t>(c)] >= 0)
+      v.emplace_back(m_slot[static_cast<size_t>(c)], slot_of(c));
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<BlockRam*> out;
+  for (auto& p : v) out.push_back(p.second);
+  return out;
+}
+
+void ControlUnit::fsm() {
+  for (;;) {
+    set_state(m_steps_done == 0 && !m_done_flag ? State::idle : State::done);
+    while (!m_start_pending) sc_core::wait(m_start);
+    m_start_pending = false;
+    m_done_flag = false;
+    const uint32_t steps = m_reg_steps;
+    for (uint32_t s = 0; s < steps; ++s) {
+      const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+      run_step();
+      m_step_times.push_back(sc_core::sc_time_stamp() - t0);
+      ++m_steps_done;
+      s_step.write(static_cast<int>(m_steps_done));
+    }
+    m_u.ifu->release_banks();  // the host may take every bank back
+    m_done_flag = true;
+    set_state(State::done);
+    set_irq(true);
+  }
+}
+
+void ControlUnit::run_step() {
+  m_cols = m_engine.columns();
+  const size_t C = static_cast<size_t>(m_cols);
+  for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
+  m_slot.assign(C, -1);
+  m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
+  set_state(State::prime);
+  for (int u = 0; u < kUnits; ++u) m_wait_since[u] = sc_core::sc_time_stamp();
+  sc_core::sc_event_or_list any;
+  any |= m_cc_done;
+  any |= m_u.fu->done_event();
+  any |= m_u.mu->done_event();
+  any |= m_u.ifu->done_event();
+  for (;;) {
+    collect();
+    if (m_next_store >= m_cols && m_run[kIf] < 0) break;
+    dispatch();
+    account_waits();
+    sc_core::wait(any);
+  }
+  account_waits();
+  set_state(State::step_end);
+  m_engine.end_step();
+}
+
+void ControlUnit::collect() {
+  auto finished = [&](Unit u, bool idle) {
+    const int k = m_run[u];
+    if (k < 0 || !idle) return -1;
+    m_run[u] = -1;
+    return k;
+  };
+  int k;
+  if ((k = finished(kCc, m_cc_idle)) >= 0) m_cc[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kFu, m_u.fu->idle())) >= 0) m_fu[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kMu, m_u.mu->idle())) >= 0) m_mu[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kIf, m_u.ifu->idle())) >= 0) {
+    if (m_if_store) {
+      m_stored[static_cast<size_t>(k)] = 1;
+      slot_of(k)->clear();
+      m_slot[static_cast<size_t>(k)] = -1;
+    } else {
+      m_loaded[static_cast<size_t>(k)] = 1;
+    }
+  }
+}
+
+bool ControlUnit::dispatch() {
+  bool started = false;
+  auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
+  // Interface unit: a store that frees a slot first, else the next load into a free slot.
+  if (m_run[kIf] < 0) {
+    const int s = m_next_store;
+    const bool store_ready = s < m_cols && m_mu[static_cast<size_t>(s)] && loaded(s + 1);
+    int free_slot = -1;
+    for (size_t i = 0; i < m_u.slots.size() && free_slot < 0; ++i)
+      if (m_u.slots[i]->free()) free_slot = static_cast<int>(i);
+    if (store_ready) {
+      m_if_store = true;
+      m_u.ifu->set_direction(true);
+      m_u.ifu->start(s, rams({s}));
+      m_run[kIf] = s;
+      ++m_next_store;
+      started = true;
+    } else if (m_next_load < m_cols && free_slot >= 0) {
+      const int l = m_next_load++;
+      m_slot[static_cast<size_t>(l)] = free_slot;
+      m_u.slots[static_cast<size_t>(free_slot)]->assign(l);
+      m_if_store = false;
+      m_u.ifu->set_direction(false);
+      m_u.ifu->start(l, rams({l}));
+      m_run[kIf] = l;
+      started = true;
+    }
+  }
+  // Contact check controller: column c once c and c+1 are resident and c-1 is checked.
+  if (m_run[kCc] < 0 && m_cc_idle) {
+    const int c = m_next_cc;
+    if (c < m_cols && loaded(c) && loaded(c + 1)) {
+      m_cc_column = c;
+      m_cc_idle = false;
+      m_run[kCc] = c;
+      ++m_next_cc;
+      m_cc_start.notify(sc_core::SC_ZERO_TIME);
+      started = true;
+    }
+  }
+  // Force update: column f once its neighbour lists are complete.
+  if (m_run[kFu] < 0) {
+    const int f = m_next_fu;
+    if (f < m_cols && m_cc[static_cast<size_t>(f)]) {
+      m_u.fu->start(f, rams({f - 1, f, f + 1}));
+      m_run[kFu] = f;
+      ++m_next_fu;
+      started = true;
+    }
+  }
+  // Movement update: column m once its forces are summed and column m+1 no longer reads it.
+  if (m_run[kMu] < 0) {
+    const int m = m_next_mu;
+    if (m < m_cols && m_fu[static_cast<size_t>(m)] &&
+        (m + 1 >= m_cols || m_fu[static_cast<size_t>(m + 1)])) {
+      m_u.mu->start(m, rams({m}));
+      m_run[kMu] = m;
+      ++m_next_mu;
+      started = true;
+    }
+  }
+  if (m_next_cc > 0 && m_state == State::prime) set_state(State::stream);
+  if (m_next_cc >= m_cols && m_state == State::stream) set_state(State::drain);
+  return started;
+}
+
+// What each idle unit is waiting for, booked from the moment it started waiting.
+void ControlUnit::account_waits() {
+  static const char* names[kUnits] = {"contact_check", "force_update", "movement_update",
+                                      "interface"};
+  auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
+  std::string cause[kUnits];
+  if (m_run[kCc] < 0)
+    cause[kCc] = m_next_cc < m_cols ? "interface" : "step_end";
+  if (m_run[kFu] < 0)
+    cause[kFu] = m_next_fu < m_cols ? "contact_check" : "step_end";
+  if (m_run[kMu] < 0)
+    cause[kMu] = m_next_mu < m_cols ? "force_update" : "step_end";
+  if (m_run[kIf] < 0) {
+    if (m_next_store >= m_cols) cause[kIf] = "step_end";
+    else if (m_next_load < m_cols) cause[kIf] = "slot";
+    else cause[kIf] = m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
+                          ? "interface" : "movement_update";
+  }
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  for (int u = 0; u < kUnits; ++u) {
+    if (cause[u] == m_wait_cause[u]) continue;
+    if (!m_wait_cause[u].empty()) m_starve[names[u]].add(m_wait_cause[u], now - m_wait_since[u]);
+    if (cause[u] == "slot") ++m_slot_waits;
+    m_wait_cause[u] = cause[u];
+    m_wait_since[u] = now;
+  }
+}
+
+void ControlUnit::cc_controller() {
+  for (;;) {
+    while (m_cc_idle) sc_core::wait(m_cc_start);
+    const int k = m_cc_column;
+    std::vector<BlockRam*> r = rams({k, k + 1});
+    for (BlockRam* b : r) {
+      const sc_core::sc_time w = b->acquire();
+      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
+    }
+    const hw::CcWork w = m_engine.contact_check(k);
+    const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
+    auto job = m_u.wb->post(2 * w.candidates, k);
+    for (uint64_t i = 0; i < n; ++i) m_u.ccus[i]->start(k, pairs / n + (i < pairs % n ? 1 : 0));
+    for (ContactCheckUnit* u : m_u.ccus)
+      while (!u->idle()) sc_core::wait(u->done_event());
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    while (!job->done) sc_core::wait(job->finished);
+    for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", sc_core::sc_time_stamp() - t0);
+    for (BlockRam* b : r) b->release();
+    m_cc_idle = true;
+    m_cc_done.notify(sc_core::SC_ZERO_TIME);
+  }
+}
+
+void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
+  delay += period();  // one register access per fast-clock cycle
+  transport_dbg(gp);
+}
+
+unsigned ControlUnit::transport_dbg(tlm::tlm_generic_payload& gp) {
+  const uint64_t a = gp.get_address();
+  if (gp.get_data_length() != 4 || (a & 3) != 0 || a > kRegBytes - 4) {
+    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    return 0;
+  }
+  uint32_t v = 0;
+  if (gp.is_write()) {
+    std::memcpy(&v, gp.get_data_ptr(), 4);
+    if (a == kRegCtrl) {
+      if (v & 2u) set_irq(false);
+      if ((v & 1u) && (m_state == State::idle || m_state == State::done)) {
+        m_start_pending = true;
+        m_start.notify(sc_core::SC_ZERO_TIME);
+      }
+    } else if (a == kRegSteps) {
+      m_reg_steps = v;
+    } else {
+      gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);  // read-only register
+      return 0;
+    }
+  } else {
+    if (a == kRegCtrl) v = 0;
+    else if (a == kRegSteps) v = m_reg_steps;
+    else if (a == kRegStatus) v = (m_done_flag ? 1u : 0u) | (m_state != State::idle && m_state != State::done ? 2u : 0u);
+    else v = static_cast<uint32_t>(m_steps_done);
+    std::memcpy(gp.get_data_ptr(), &v, 4);
+  }
+  gp.set_response_status(tlm::TLM_OK_RESPONSE);
+  return 4;
+}
+
+}  // namespace demvp::sc

@@ -1,0 +1,105 @@
+// Control unit (section 4.3.1, Fig. 8): an explicit FSM that sequences the columns of a step
+// through the interface, contact check, force update and movement update units, owns the six
+// block-RAM slots, and decides at run time which unit works on which column: every unit starts
+// a column as soon as the data it needs is resident and the units it depends on have finished
+// (docs/architecture.md lists the rules, which are the functional engine's ordering rules).
+// So the interface, contact check, force update and movement update units work on different
+// columns at the same time, as in Fig. 8, and the schedule emerges from their service times.
+// Also holds the contact check controller that splits a column's pairs over the n units.
+#pragma once
+
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "modules/compute_units.hpp"
+
+namespace demvp::sc {
+
+class ControlUnit : public FpgaUnit {
+ public:
+  enum class State : int { idle = 0, prime = 1, stream = 2, drain = 3, step_end = 4, done = 5 };
+  static const char* state_name(State s);
+
+  // Register map seen by the host through the PCI bridge (32-bit registers).
+  static constexpr uint64_t kRegCtrl = 0x0;    // write: bit 0 start, bit 1 acknowledge interrupt
+  static constexpr uint64_t kRegSteps = 0x4;   // steps to run after start
+  static constexpr uint64_t kRegStatus = 0x8;  // read: bit 0 done, bit 1 running
+  static constexpr uint64_t kRegStep = 0xC;    // read: steps completed so far
+  static constexpr uint64_t kRegBytes = 0x10;
+
+  tlm_utils::simple_target_socket<ControlUnit> t_regs;
+  sc_core::sc_out<bool> irq_o;
+  sc_core::sc_signal<int> s_state{"s_state", 0};
+  sc_core::sc_signal<int> s_step{"s_step", 0};
+
+  struct Units {
+    std::vector<BlockRam*> slots;
+    std::vector<ContactCheckUnit*> ccus;
+    ForceUpdateUnit* fu;
+    MovementUpdateUnit* mu;
+    InterfaceUnit* ifu;
+    WriteBackUnit* wb;
+  };
+
+  SC_HAS_PROCESS(ControlUnit);
+  ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
+              Units units);
+
+  State state() const { return m_state; }
+  int64_t steps_done() const { return m_steps_done; }
+  const std::vector<sc_core::sc_time>& step_times() const { return m_step_times; }
+  // Time each unit spent waiting for work, by what it waited for (the FSM's view).
+  const std::map<std::string, StallLedger>& starvation() const { return m_starve; }
+  uint64_t slot_waits() const { return m_slot_waits; }
+
+ private:
+  enum Unit { kCc, kFu, kMu, kIf, kUnits };
+  void fsm();
+  void cc_controller();
+  void run_step();
+  bool dispatch();
+  void collect();
+  void account_waits();
+  void set_state(State s);
+  void drive_irq();  // SC_METHOD: the only writer of irq_o
+  void set_irq(bool level);
+  BlockRam* slot_of(int column) const;
+  std::vector<BlockRam*> rams(std::initializer_list<int> columns) const;
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
+  unsigned transport_dbg(tlm::tlm_generic_payload& gp);
+
+  hw::ColumnEngine& m_engine;
+  Units m_u;
+  State m_state = State::idle;
+  uint32_t m_reg_steps = 1;
+  bool m_done_flag = false;
+  bool m_start_pending = false;
+  bool m_irq_level = false;
+  sc_core::sc_event m_irq_change;
+  int64_t m_steps_done = 0;
+  sc_core::sc_event m_start, m_cc_start, m_cc_done;
+  int m_cc_column = -1;
+  bool m_cc_idle = true;
+
+  // Per-step schedule state.
+  int m_cols = 0;
+  std::vector<char> m_loaded, m_cc, m_fu, m_mu, m_stored;
+  std::vector<int> m_slot;  // slot index of each resident column, -1 if none
+  int m_next_load = 0, m_next_cc = 0, m_next_fu = 0, m_next_mu = 0, m_next_store = 0;
+  int m_run[kUnits] = {-1, -1, -1, -1};
+  bool m_if_store = false;
+  std::string m_wait_cause[kUnits];
+  sc_core::sc_time m_wait_since[kUnits];
+  std::map<std::string, StallLedger> m_starve;
+  std::vector<sc_core::sc_time> m_step_times;
+  uint64_t m_slot_waits = 0;
+};
+
+}  // namespace demvp::sc

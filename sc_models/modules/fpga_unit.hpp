@@ -1,0 +1,74 @@
+// What every FPGA unit shares: its clock, busy/idle and current-column signals for tracing, and
+// a ledger of busy time and stall time by cause (section 4.3; the units of Fig. 3).
+#pragma once
+
+#include <map>
+#include <string>
+
+#include <systemc>
+
+namespace demvp::sc {
+
+struct StallLedger {
+  std::map<std::string, sc_core::sc_time> by_cause;
+  void add(const std::string& cause, const sc_core::sc_time& t) {
+    if (t > sc_core::SC_ZERO_TIME) by_cause[cause] += t;
+  }
+  sc_core::sc_time total() const {
+    sc_core::sc_time s;
+    for (const auto& [cause, t] : by_cause) s += t;
+    return s;
+  }
+};
+
+class FpgaUnit : public sc_core::sc_module {
+ public:
+  sc_core::sc_signal<bool> s_busy{"s_busy", false};
+  sc_core::sc_signal<int> s_column{"s_column", -1};
+
+  double clock_hz() const { return m_clock_hz; }
+  sc_core::sc_time period() const { return m_period; }
+  sc_core::sc_time cycles(double n) const { return m_period * n; }
+  const sc_core::sc_time& busy_time() const { return m_busy; }
+  const StallLedger& stalls() const { return m_stalls; }
+  StallLedger& stalls() { return m_stalls; }
+  uint64_t jobs() const { return m_jobs; }
+
+ protected:
+  FpgaUnit(sc_core::sc_module_name name, double clock_hz)
+      : sc_core::sc_module(name),
+        m_clock_hz(clock_hz),
+        m_period(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {}
+
+  // Busy for `t` on `column`: the unit's own service time.
+  void work(int column, const sc_core::sc_time& t) {
+    s_busy.write(true);
+    s_column.write(column);
+    sc_core::wait(t);
+    m_busy += t;
+    s_busy.write(false);
+    ++m_jobs;
+  }
+  // Waits until `done` and books the time as a stall of `cause`.
+  template <class Job>
+  void await(const Job& job, const char* cause) {
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    while (!job->done) sc_core::wait(job->finished);
+    m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
+  }
+  // Waits on `ev` and books the time as a stall of `cause`.
+  void stall_on(sc_core::sc_event& ev, const char* cause) {
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    sc_core::wait(ev);
+    m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
+  }
+
+ private:
+  double m_clock_hz;
+  sc_core::sc_time m_period;
+  sc_core::sc_time m_busy;
+  StallLedger m_stalls;
+  uint64_t m_jobs = 0;
+};
+
+}  // namespace demvp::sc
