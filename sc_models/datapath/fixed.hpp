@@ -33,13 +33,14 @@ struct Format {
 // Floor division by 2^s for s >= 0, well defined for negative values.
 constexpr int64_t floor_shift(int64_t v, int s) { return v >= 0 ? (v >> s) : ~((~v) >> s); }
 
-// Re-quantises a raw value that carries `from_f` fraction bits to `from_f - shift` fraction bits
-// (shift > 0 drops bits, shift <= 0 appends zeros), without saturation.
-constexpr int64_t requantise(int64_t v, int shift, Round mode) {
-  if (shift <= 0) return v * (int64_t{1} << -shift);
-  const int64_t q = floor_shift(v, shift);
-  const int64_t rem = v - q * (int64_t{1} << shift);  // 0 <= rem < 2^shift
-  const int64_t half = int64_t{1} << (shift - 1);
+namespace detail {
+// floor(v / 2^shift) rounded per mode, for 1 <= shift and 2^shift representable in T.
+template <class T>
+constexpr T requantise_right(T v, int shift, Round mode) {
+  const T one = T{1} << shift;
+  const T q = v >= 0 ? (v >> shift) : ~((~v) >> shift);  // floor, without shifting a negative
+  const T rem = v - q * one;                               // 0 <= rem < 2^shift
+  const T half = one >> 1;
   switch (mode) {
     case Round::trn: return q;
     case Round::trn_zero: return (v < 0 && rem != 0) ? q + 1 : q;
@@ -48,6 +49,19 @@ constexpr int64_t requantise(int64_t v, int shift, Round mode) {
     case Round::rnd_conv: return (rem > half || (rem == half && (q & 1))) ? q + 1 : q;
   }
   return q;
+}
+}  // namespace detail
+
+// Re-quantises a raw value that carries `from_f` fraction bits to `from_f - shift` fraction bits
+// (shift > 0 drops bits, any amount; shift <= 0 appends zeros, without saturation: the caller
+// must know that v * 2^-shift fits an int64, as quantise() checks).
+constexpr int64_t requantise(int64_t v, int shift, Round mode) {
+  if (shift <= 0) return v * (int64_t{1} << -shift);
+  if (shift <= 62) return detail::requantise_right<int64_t>(v, shift, mode);
+  // 2^shift exceeds int64: the quotient is 0 or -1 before rounding. Since |v| <= 2^63, every
+  // shift >= 65 rounds exactly as 65 does (no ties: rem > half for v < 0, rem < half for v >= 0).
+  return static_cast<int64_t>(
+      detail::requantise_right<__int128>(v, shift < 65 ? shift : 65, mode));
 }
 
 // Symmetric saturation into fmt; counts a saturation in `sat`.
@@ -60,7 +74,17 @@ inline int64_t saturate(int64_t v, const Format& fmt, uint64_t& sat) {
 
 // Quantises raw value v (with from_f fraction bits) into fmt: round, then saturate.
 inline int64_t quantise(int64_t v, int from_f, const Format& fmt, Round mode, uint64_t& sat) {
-  return saturate(requantise(v, from_f - fmt.f, mode), fmt, sat);
+  const int shift = from_f - fmt.f;
+  if (shift < 0) {
+    // Appending zeros: saturate on v itself, so that v * 2^-shift cannot overflow an int64.
+    const int64_t lim = -shift < 63 ? (fmt.max_raw() >> -shift) : 0;
+    if (v > lim || v < -lim) {
+      ++sat;
+      return v > 0 ? fmt.max_raw() : fmt.min_raw();
+    }
+    return lim == 0 ? 0 : v * (int64_t{1} << -shift);  // lim == 0: v == 0, and maybe -shift > 63
+  }
+  return saturate(requantise(v, shift, mode), fmt, sat);
 }
 
 inline int64_t add(int64_t a, int fa, int64_t b, int fb, const Format& to, Round mode,
