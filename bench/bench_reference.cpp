@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 #include "config/config.hpp"
@@ -62,6 +63,12 @@ demvp::Assembly bench_assembly(long n) {
   return as;
 }
 
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,22 +88,27 @@ int main(int argc, char** argv) {
     }
   }
   if (sizes.empty()) sizes = {50000, 200000};
-  std::printf("%9s %6s %6s %10s %12s %12s %12s %10s %8s\n", "N", "steps", "cell_d", "seconds",
-              "ns/part-step", "checks/part", "contacts/p", "reboxes/p", "walls/p");
+  // ns/part-step is wall time; cpu_ns the thread's CPU time (the same on an idle machine, and
+  // the better figure when other processes share the cores).
+  std::printf("%9s %6s %6s %9s %12s %8s %11s %11s %10s %8s\n", "N", "steps", "cell_d", "seconds",
+              "ns/part-step", "cpu_ns", "checks/part", "contacts/p", "reboxes/p", "walls/p");
   for (long n : sizes) {
     const demvp::Config cfg = bench_config();
     const demvp::Assembly as = bench_assembly(n);
     demvp::ReferenceSim sim(cfg, as, cell);
     const long np = static_cast<long>(as.particles.size());
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sim.run(steps);
     const auto t1 = std::chrono::steady_clock::now();
+    const double cpu = cpu_seconds() - c0;
     const double sec = std::chrono::duration<double>(t1 - t0).count();
     const auto& c = sim.counts();
     const double ps = static_cast<double>(np) * static_cast<double>(steps);
-    std::printf("%9ld %6ld %6.3f %10.3f %12.2f %12.3f %12.4f %10.5f %8.5f\n", np, steps,
-                sim.cell_size() / 1.0, sec, 1e9 * sec / ps, c.pair_checks / ps, c.contacts / ps,
-                c.reboxes / ps, c.wall_contacts / ps);
+    std::printf("%9ld %6ld %6.3f %9.3f %12.2f %8.2f %11.3f %11.4f %10.5f %8.5f\n", np, steps,
+                sim.cell_size() / 1.0, sec, 1e9 * sec / ps, 1e9 * cpu / ps, c.pair_checks / ps,
+                c.contacts / ps, c.reboxes / ps, c.wall_contacts / ps);
+    std::fflush(stdout);
   }
   return 0;
 }

@@ -82,7 +82,7 @@ struct ReferenceSim::Impl {
   std::vector<uint8_t> fixed;
   std::vector<float> free_f;      // 1 - fixed, as a factor
   uint32_t n_fixed = 0;
-  std::vector<float> row_f;           // the slot's cell row cy, as a float
+  std::vector<int32_t> row_i;         // the cell row cy of the slot's cell
   std::vector<uint32_t> slot_of;  // pid -> slot
   std::vector<uint32_t> ids;      // pid -> original id
 
@@ -176,7 +176,12 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
   start.assign(ncells + 1, 0);
   for (uint32_t q = 0; q < N; ++q) {
     const ParticleInit& pi = a.particles[order[q]];
-    const int cx = cell_coord(static_cast<float>(pi.x / s), ncx);
+    if (!std::isfinite(pi.x) || !std::isfinite(pi.y) || !std::isfinite(pi.vx) ||
+        !std::isfinite(pi.vy) || !std::isfinite(pi.omega))
+      throw std::invalid_argument("ReferenceSim: particle " + std::to_string(pi.id) +
+                                  " has a non-finite position or velocity");
+    const double fx_cell = std::floor(pi.x / s);  // in double, so that 0 <= local x < s
+    const int cx = fx_cell < 0 ? 0 : (fx_cell >= ncx ? ncx - 1 : static_cast<int>(fx_cell));
     const int cy = cell_coord(static_cast<float>(pi.y) * inv_sf, ncy);
     cx_of[q] = cx;
     cell_of[q] = static_cast<uint32_t>(cx) * ncy + cy;
@@ -188,7 +193,7 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
   pid.assign(N, 0);
   fixed.assign(N, 0);
   free_f.assign(N, 1.0f);
-  row_f.assign(N, 0.0f);
+  row_i.assign(N, 0);
   slot_of.assign(N, 0);
   ids.assign(N, 0);
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
@@ -200,7 +205,7 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
     ids[q] = pi.id;
     fixed[sl] = pi.fixed ? 1 : 0;
     free_f[sl] = pi.fixed ? 0.0f : 1.0f;
-    row_f[sl] = static_cast<float>(cell_of[q] % static_cast<uint32_t>(ncy));
+    row_i[sl] = static_cast<int32_t>(cell_of[q] % static_cast<uint32_t>(ncy));
     n_fixed += pi.fixed ? 1 : 0;
     x[sl] = static_cast<float>(pi.x - cx_of[q] * s);
     y[sl] = static_cast<float>(pi.y);
@@ -381,7 +386,7 @@ void ReferenceSim::Impl::force_pass(float* FX, float* FY, float* MZ, EnergyAcc* 
   }
 }
 
-// Exchanges two particle records between slots of the same cell (row_f belongs to the slot).
+// Exchanges two particle records between slots of the same cell (row_i belongs to the slot).
 void ReferenceSim::Impl::swap_slots(uint32_t a, uint32_t b) {
   if (a == b) return;
   std::swap(x[a], x[b]);
@@ -414,7 +419,7 @@ void ReferenceSim::Impl::move_particle(uint32_t from, uint32_t to, uint32_t slot
       swap_slots(slot, last);
       slot = last;
       --start[k + 1];  // slot is now the first of cell k + 1
-      row_f[slot] = static_cast<float>((k + 1) % static_cast<uint32_t>(ncy));
+      row_i[slot] = static_cast<int32_t>((k + 1) % static_cast<uint32_t>(ncy));
     }
   } else {
     for (uint32_t k = from; k > to; --k) {
@@ -422,7 +427,7 @@ void ReferenceSim::Impl::move_particle(uint32_t from, uint32_t to, uint32_t slot
       swap_slots(slot, first);
       slot = first;
       ++start[k];  // slot is now the last of cell k - 1
-      row_f[slot] = static_cast<float>((k - 1) % static_cast<uint32_t>(ncy));
+      row_i[slot] = static_cast<int32_t>((k - 1) % static_cast<uint32_t>(ncy));
     }
   }
 }
@@ -444,7 +449,8 @@ void ReferenceSim::Impl::update_and_rebox() {
   float* __restrict FYp = fy.data();
   float* __restrict MZp = mz.data();
   const float* __restrict FREE = free_f.data();
-  const float* __restrict ROW = row_f.data();
+  const int32_t* __restrict ROW = row_i.data();
+  const float isf = inv_sf;
   const float ymax_row = static_cast<float>(ncy - 1);
   const uint32_t* __restrict ST = start.data();
   const float a = alpha, dtm = dt_m, dti = dt_I, h = dt, g = -mg, s_f = sf, Rf = R, Hmf = Hm;
@@ -475,37 +481,41 @@ void ReferenceSim::Impl::update_and_rebox() {
     Fx.setZero();
     Fy.setConstant(g);
     Mz.setZero();
-    if constexpr (kReflect) {  // a fixed particle is never reflected
-      const auto mv = Fr != 0.0f;
-      const auto bot = (Py < Rf) && mv;
-      n_refl += static_cast<uint32_t>(bot.count());
-      Vy = bot.select(Vy.abs(), Vy);
-      Py = bot.select(twoR - Py, Py);
-      const auto top = (Py > Hmf) && mv;
-      n_refl += static_cast<uint32_t>(top.count());
-      Vy = top.select(-Vy.abs(), Vy);
-      Py = top.select(twoHm - Py, Py);
-      if (left) {
-        const auto lw = (Px < Rf) && mv;
-        n_refl += static_cast<uint32_t>(lw.count());
-        Vx = lw.select(Vx.abs(), Vx);
-        Px = lw.select(twoR - Px, Px);
+    if constexpr (kReflect) {  // specular, about the plane at R; a fixed particle never moves
+      for (uint32_t i = b; i < e; ++i) {
+        const bool mv = FREE[i] != 0.0f;
+        const float py = Y[i], vy = VY[i];
+        const bool bot = mv && py < Rf, top = mv && py > Hmf;
+        n_refl += static_cast<uint32_t>(bot) + static_cast<uint32_t>(top);
+        Y[i] = bot ? twoR - py : (top ? twoHm - py : py);
+        VY[i] = bot ? std::fabs(vy) : (top ? -std::fabs(vy) : vy);
       }
-      if (right) {
-        const auto rw = (Px > xr) && mv;
-        n_refl += static_cast<uint32_t>(rw.count());
-        Vx = rw.select(-Vx.abs(), Vx);
-        Px = rw.select(two_xr - Px, Px);
+      if (left || right) {
+        const float lim_l = left ? Rf : -inf, lim_r = right ? xr : inf;
+        for (uint32_t i = b; i < e; ++i) {
+          const bool mv = FREE[i] != 0.0f;
+          const float px = X[i], vxi = VX[i];
+          const bool lw = mv && px < lim_l, rw = mv && px > lim_r;
+          n_refl += static_cast<uint32_t>(lw) + static_cast<uint32_t>(rw);
+          X[i] = lw ? twoR - px : (rw ? two_xr - px : px);
+          VX[i] = lw ? std::fabs(vxi) : (rw ? -std::fabs(vxi) : vxi);
+        }
       }
     }
     // Rebox test: has a particle left its cell? (The edge cells also hold what lies beyond.)
     const float xlo = cx == 0 ? -inf : 0.0f, xhi = cx == ncx - 1 ? inf : s_f;
-    const Eigen::Map<const Eigen::ArrayXf> Row(ROW + b, n);
-    const auto new_row = (Py * inv_sf).floor().max(0.0f).min(ymax_row);
-    if (((Px < xlo) || (Px >= xhi) || (new_row != Row)).any()) {
+    int bad = 0;
+    for (uint32_t i = b; i < e; ++i) {
+      float t = Y[i] * isf;
+      t = t > 0.0f ? t : 0.0f;  // NaN -> 0, as cell_coord
+      t = t < ymax_row ? t : ymax_row;
+      bad |= static_cast<int>(X[i] < xlo) | static_cast<int>(X[i] >= xhi) |
+             static_cast<int>(static_cast<int>(t) != ROW[i]);
+    }
+    if (bad) {
       for (uint32_t i = b; i < e; ++i) {
-        const int cy = static_cast<int>(ROW[i]);
-        const int ncyi = cell_coord(Y[i] * inv_sf, ncy);
+        const int cy = ROW[i];
+        const int ncyi = cell_coord(Y[i] * isf, ncy);
         if (X[i] < xlo || X[i] >= xhi || ncyi != cy) rebox_candidate(i, cx, cy);
       }
     }

@@ -253,6 +253,32 @@ TEST(ReferenceCells, ContactsMatchBruteForceAfterReboxing) {
   }
 }
 
+// Heavy overlap: twelve discs within 0.6 of each other, so all 66 pairs are contacts and the
+// lowest id owns 11 of them, more than the initial per-particle history capacity (8): the flat
+// history arrays must grow (this runs that path, under the sanitizers too) without losing a
+// contact.
+TEST(ReferenceCells, HistoryGrowsBeyondEightContactsPerParticle) {
+  const Config cfg = make_config(1e4, 0, 0.5, 0, 0.1, WallKind::spring);
+  Assembly a;
+  a.domain.width = 10;
+  a.domain.height = 10;
+  for (uint32_t k = 0; k < 12; ++k) {
+    const double phi = 2 * 3.14159265358979 * k / 12;
+    a.particles.push_back({k, 5 + 0.3 * std::cos(phi), 5 + 0.3 * std::sin(phi),
+                           -2.0 * std::sin(phi), 2.0 * std::cos(phi), 0, false});
+  }
+  ReferenceSim sim(cfg, a);
+  ReferenceSim twin(cfg, a);
+  for (int k = 0; k < 3; ++k) {
+    sim.step();
+    EXPECT_EQ(sim.counts().contacts, 66u * (k + 1));
+  }
+  // The spinning ring loads the shear springs.
+  EXPECT_GT(sim.energy().shear_spring, 0.0);
+  twin.run(3);
+  expect_same(sim.snapshot(), twin.snapshot());
+}
+
 // Energy bookkeeping of a single compressed pair at rest: the normal spring term is kn delta^2/2.
 TEST(ReferenceEnergyTerms, StaticPairAndShearSpring) {
   const Config cfg = make_config(1e4, 0, 0.5, 0, 0.1, WallKind::spring, 2.0);
