@@ -49,7 +49,7 @@ int64_t div(int64_t a, int fa, int64_t b, int fb, const Format& to, Round mode, 
   if (s < 0 && s >= -60 && ub < (static_cast<uint64_t>(kLim) >> -s) && ua < static_cast<uint64_t>(kLim))
     return div_exact<int64_t>(a, b * (int64_t{1} << -s), to, mode, sat);
   __int128 n = a, den = b;
-  if (s >= 0) n <<= s; else den <<= -s;
+  if (s >= 0) n *= __int128{1} << s; else den *= __int128{1} << -s;  // not <<: n, den may be < 0
   return div_exact<__int128>(n, den, to, mode, sat);
 }
 
