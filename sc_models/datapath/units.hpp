@@ -114,7 +114,8 @@ constexpr OpCounts kMovementOps{8, 0, 0, 15, 0, 0, 4};
 namespace detail {
 // Cundall local damping: f - alpha |f| sign(v).
 inline int64_t damp(const Constants& k, int64_t f, int64_t v, uint64_t& s) {
-  if (v == 0 || k.alpha.raw == 0) return f;
+  // f == 0 short cut (speed only): alpha |0| quantises to 0 without saturating, so f stays 0.
+  if (v == 0 || f == 0 || k.alpha.raw == 0) return f;
   const fx::Format& V = k.fmt.vel;
   const int64_t a = k.alpha.apply(f < 0 ? -f : f, V.f, V, k.fmt.prod, s);
   return fx::saturate(v > 0 ? f - a : f + a, V, s);

@@ -36,6 +36,10 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
       m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
       m_k(make_constants(cfg, m_phys)),
       m_slots(std::min(cfg.fpga.slots, kMaxSlots)) {
+  if (m_k.fmt.w > kSlotForceBits)  // config validation allows at most 24
+    throw std::invalid_argument("fpga.word_bits = " + std::to_string(m_k.fmt.w) +
+                                " exceeds the record's " + std::to_string(kSlotForceBits) +
+                                "-bit slot force field");
   m_bound = layout_columns(cfg, m_k, a);
   m_bound_next = m_bound;
   m_cols.resize(m_bound.size() - 1);
@@ -61,7 +65,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   }
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
-  m_bin_head.assign(static_cast<size_t>(bins), 0);
+  m_bin_count.assign(static_cast<size_t>(bins) + 1, 0);
 }
 
 int64_t ColumnEngine::particles() const {
@@ -138,6 +142,44 @@ void ColumnEngine::check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWo
   insert_contact(b, a.id, touching);
 }
 
+size_t ColumnEngine::bin_of(int64_t y) const {
+  const int64_t b = (y + m_k.half_height) / m_k.diameter + 2;
+  return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(m_bin_count.size()) - 3));
+}
+
+// Counting sort of the members (ascending record indices) into y-bins, stable, so that each
+// bin lists its members in ascending index order. Bins 0 and nb-1 stay empty.
+void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
+                               Binned& out) {
+  const size_t nb = m_bin_count.size() - 1;
+  std::fill(m_bin_count.begin(), m_bin_count.end(), 0u);
+  m_bin_id.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const size_t b = bin_of(q[members[t]].y);
+    m_bin_id[t] = static_cast<uint32_t>(b);
+    ++m_bin_count[b + 1];
+  }
+  out.start.resize(nb + 1);
+  uint32_t acc = 0;
+  for (size_t b = 0; b <= nb; ++b) {
+    acc += m_bin_count[b];
+    out.start[b] = acc;  // start of bin b (count[b] holds bin b-1's count)
+  }
+  out.idx.resize(n);
+  out.x.resize(n);
+  out.y.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const uint32_t slot = out.start[m_bin_id[t]]++;
+    const Record& r = q[members[t]];
+    out.idx[slot] = members[t];
+    out.x[slot] = r.x;
+    out.y[slot] = r.y;
+  }
+  // start[b] now holds the end of bin b: shift back by one bin.
+  for (size_t b = nb; b > 0; --b) out.start[b] = out.start[b - 1];
+  out.start[0] = 0;
+}
+
 CcWork ColumnEngine::contact_check(int k) {
   CcWork w;
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
@@ -145,57 +187,62 @@ CcWork ColumnEngine::contact_check(int k) {
   const size_t M = p.size();
   w.particles = M;
   w.pairs_within = M * (M - (M > 0 ? 1 : 0)) / 2;
-  const size_t nb = m_bin_head.size();
-  auto bin_of = [&](int64_t y) {
-    const int64_t b = (y + m_k.half_height) / D + 2;
-    return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(nb) - 2));
-  };
-  constexpr uint32_t kNil = 0xffffffffu;
+  const size_t nb = m_bin_count.size() - 1;
   // Bins of height 2R by y: a functional shortcut that finds exactly the pairs the hardware's
-  // all-pairs scan finds, visited in the hardware's order (i ascending, then j ascending).
-  auto build_bins = [&](const std::vector<Record>& q, const std::vector<uint32_t>& members) {
-    std::fill(m_bin_head.begin(), m_bin_head.end(), kNil);
-    m_bin_next.resize(q.size());
-    for (size_t n = members.size(); n-- > 0;) {
-      const uint32_t j = members[n];
-      const size_t b = bin_of(q[j].y);
-      m_bin_next[j] = m_bin_head[b];
-      m_bin_head[b] = j;
+  // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
+  // hardware's order (i ascending, then j ascending) by sorting the candidate pairs.
+  m_left.resize(M);
+  for (size_t i = 0; i < M; ++i) m_left[i] = static_cast<uint32_t>(i);
+  Binned& B = m_within;
+  bin_members(p, m_left.data(), M, B);
+  m_cand.clear();
+  for (size_t b = 1; b + 1 < nb; ++b) {
+    const uint32_t s0 = B.start[b], s1 = B.start[b + 1], s2 = B.start[b + 2];
+    for (uint32_t u = s0; u < s1; ++u) {
+      const int64_t xu = B.x[u], yu = B.y[u];
+      const uint64_t iu = B.idx[u];
+      for (uint32_t v = u + 1; v < s2; ++v)  // the rest of bin b, then bin b+1
+        if (bbox_candidate(B.x[v] - xu, B.y[v] - yu, D)) {
+          const uint64_t iv = B.idx[v];
+          m_cand.push_back(iu < iv ? (iu << 32) | iv : (iv << 32) | iu);
+        }
     }
-  };
-  std::vector<uint32_t> all(M);
-  for (size_t i = 0; i < M; ++i) all[i] = static_cast<uint32_t>(i);
-  build_bins(p, all);
-  for (size_t i = 0; i < M; ++i) {
-    m_found.clear();
-    const size_t b = bin_of(p[i].y);
-    for (size_t bb = b - 1; bb <= b + 1; ++bb)
-      for (uint32_t j = m_bin_head[bb]; j != kNil; j = m_bin_next[j])
-        if (j > i && bbox_candidate(p[j].x - p[i].x, p[j].y - p[i].y, D)) m_found.push_back(j);
-    std::sort(m_found.begin(), m_found.end());
-    for (uint32_t j : m_found) check_pair(p[i], p[j], p[j].x - p[i].x, p[j].y - p[i].y, w);
+  }
+  std::sort(m_cand.begin(), m_cand.end());
+  for (const uint64_t c : m_cand) {
+    Record& a = p[c >> 32];
+    Record& b = p[c & 0xffffffffu];
+    check_pair(a, b, b.x - a.x, b.y - a.y, w);
   }
   // Boundary strips with the next column: particles within 2R of the shared boundary.
   if (k + 1 < columns()) {
     std::vector<Record>& q = m_cols[static_cast<size_t>(k + 1)].p;
     const int64_t edge = m_bound[static_cast<size_t>(k + 1)];
     const int64_t base_k = m_bound[static_cast<size_t>(k)];
-    std::vector<uint32_t> left, right;
+    m_left.clear();
+    m_right.clear();
     for (size_t i = 0; i < M; ++i)
-      if (base_k + p[i].x >= edge - D) left.push_back(static_cast<uint32_t>(i));
+      if (base_k + p[i].x >= edge - D) m_left.push_back(static_cast<uint32_t>(i));
     for (size_t j = 0; j < q.size(); ++j)
-      if (edge + q[j].x < edge + D) right.push_back(static_cast<uint32_t>(j));
-    w.pairs_cross = left.size() * right.size();
-    build_bins(q, right);
-    for (uint32_t i : left) {
-      m_found.clear();
-      const size_t b = bin_of(p[i].y);
-      const int64_t xi = base_k + p[i].x;
-      for (size_t bb = b - 1; bb <= b + 1; ++bb)
-        for (uint32_t j = m_bin_head[bb]; j != kNil; j = m_bin_next[j])
-          if (bbox_candidate(edge + q[j].x - xi, q[j].y - p[i].y, D)) m_found.push_back(j);
-      std::sort(m_found.begin(), m_found.end());
-      for (uint32_t j : m_found) check_pair(p[i], q[j], edge + q[j].x - xi, q[j].y - p[i].y, w);
+      if (edge + q[j].x < edge + D) m_right.push_back(static_cast<uint32_t>(j));
+    w.pairs_cross = m_left.size() * m_right.size();
+    if (!m_left.empty() && !m_right.empty()) {
+      Binned& R = m_strip;
+      bin_members(q, m_right.data(), m_right.size(), R);
+      m_cand.clear();
+      for (const uint32_t i : m_left) {
+        const size_t b = bin_of(p[i].y);
+        const int64_t xi = base_k + p[i].x - edge, yi = p[i].y;
+        for (uint32_t v = R.start[b - 1]; v < R.start[b + 2]; ++v)  // bins b-1, b, b+1
+          if (bbox_candidate(R.x[v] - xi, R.y[v] - yi, D))
+            m_cand.push_back((uint64_t{i} << 32) | R.idx[v]);
+      }
+      std::sort(m_cand.begin(), m_cand.end());
+      for (const uint64_t c : m_cand) {
+        Record& a = p[c >> 32];
+        Record& b = q[c & 0xffffffffu];
+        check_pair(a, b, edge + b.x - (base_k + a.x), b.y - a.y, w);
+      }
     }
   }
   m_stats.pair_checks += w.pairs();
@@ -255,23 +302,28 @@ IfWork ColumnEngine::store(int k) {
   const int64_t base = m_bound[static_cast<size_t>(k)];
   const int64_t lo = m_bound_next[static_cast<size_t>(k)];
   const int64_t hi = m_bound_next[static_cast<size_t>(k + 1)];
+  const int64_t lo_k = k > 0 ? lo : INT64_MIN;                     // leaves to the left
+  const int64_t hi_k = k + 1 < columns() ? hi : INT64_MAX;         // leaves to the right
+  const size_t n = p.size();
   size_t keep = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    Record r = p[i];
+  for (size_t i = 0; i < n; ++i) {
+    Record& r = p[i];
     const int64_t xg = base + r.x;
-    int dest = k;
-    if (xg < lo && k > 0) dest = k - 1;
-    if (xg >= hi && k + 1 < columns()) dest = k + 1;
-    r.x = static_cast<int32_t>(xg - m_bound_next[static_cast<size_t>(dest)]);
-    if (dest == k) {
-      p[keep++] = r;
+    if (xg >= lo_k && xg < hi_k) {  // stays: re-based in place, compacted over any movers
+      r.x = static_cast<int32_t>(xg - lo);
+      if (keep != i) p[keep] = r;
+      ++keep;
       continue;
     }
+    // A mover (the right neighbour wins if both tests held, as before: lo <= hi always).
+    const int dest = xg >= hi_k ? k + 1 : k - 1;
     ++w.moved;
     ++m_stats.reboxed;
     m_where[r.id] = Where{};
     Column& d = m_cols[static_cast<size_t>(dest)];
-    (dest < k ? d.from_right : d.from_left).push_back(r);
+    std::vector<Record>& to = dest < k ? d.from_right : d.from_left;
+    to.push_back(r);
+    to.back().x = static_cast<int32_t>(xg - m_bound_next[static_cast<size_t>(dest)]);
   }
   p.resize(keep);
   if (w.moved) reindex(k);

@@ -128,9 +128,20 @@ class ColumnEngine {
   int64_t m_min_width = 0;       // pos raw
   int m_slots = 6;
   EngineStats m_stats;
-  // scratch for the contact check
-  std::vector<uint32_t> m_bin_head, m_bin_next;
-  std::vector<uint32_t> m_found;
+  // Scratch for the contact check (kept across calls: no allocation in the step loop). The
+  // members of one column (or boundary strip) counting-sorted into y-bins of height 2R.
+  struct Binned {
+    std::vector<uint32_t> start;  // bins + 1 entries: members of bin b at [start[b], start[b+1])
+    std::vector<uint32_t> idx;    // record index, ascending within each bin
+    std::vector<int32_t> x, y;    // that record's x (column-relative) and y
+  };
+  void bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n, Binned& out);
+  size_t bin_of(int64_t y) const;
+  std::vector<uint32_t> m_bin_count;
+  std::vector<uint32_t> m_bin_id;  // bin of each member, while binning
+  Binned m_within, m_strip;
+  std::vector<uint32_t> m_left, m_right;
+  std::vector<uint64_t> m_cand;  // candidate pairs, (i << 32) | j, sorted into the visit order
 };
 
 // The host's initial column layout (section 4.3.8, Fig. 7): particles sorted by x, a boundary

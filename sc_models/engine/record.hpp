@@ -20,12 +20,22 @@ enum class SlotState : uint8_t {
 // bits of the neighbour's id, `tag`) and the stored normal and shear force of that contact.
 // `id` is the simulator's full id of the neighbour, kept to find its record and to count
 // reference aliases (two neighbours with the same tag), which the hardware could not detect.
+//
+// Packed into 12 bytes (speed: the engine streams every record each step): fn and state share
+// one 32-bit word. fn and fs are saturated to the datapath word (fpga.word_bits <= 24), so a
+// 24-bit signed field holds every value they can take; state needs 2 bits.
 struct Slot {
-  uint32_t id = 0;
-  SlotState state = SlotState::empty;
-  int32_t fn = 0, fs = 0;
+  uint32_t id;
+  int32_t fn : 24;
+  SlotState state : 8;
+  int32_t fs;
+  Slot() : id(0), fn(0), state(SlotState::empty), fs(0) {}
+  Slot(uint32_t id_, SlotState state_, int32_t fn_, int32_t fs_)
+      : id(id_), fn(fn_), state(state_), fs(fs_) {}
   uint16_t tag() const { return static_cast<uint16_t>(id & 0xffffu); }
 };
+static_assert(sizeof(Slot) == 12, "Slot is packed into three 32-bit words");
+constexpr int kSlotForceBits = 24;  // fn: the widest datapath word (fpga.word_bits <= 24)
 
 // The block-RAM record of one particle: 16-bit x, y, theta, vx, vy, omega, Fx, Fy, M, a type
 // flag, the particle's 32-bit id, and `slots` neighbour references with their normal and shear
