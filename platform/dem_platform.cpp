@@ -1,2 +1,244 @@
+// dem_platform: one platform simulation. Parses the options, builds the top, sets the global
+// quantum once, runs, and writes the report (docs/user-guide.md).
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
-int main() { std::cout << "dem_platform: under construction\n"; return 0; }
+#include <memory>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+#include <systemc>
+#include <tlm>
+
+#include "host/cost_model.hpp"
+#include "reference/reference.hpp"
+#include "report.hpp"
+#include "top.hpp"
+#include "vcd_tracer.hpp"
+
+namespace po = boost::program_options;
+using namespace demvp;
+
+namespace {
+
+struct Options {
+  std::string config, report, vcd, trace_steps = "0:0", debugger;
+  std::vector<std::string> sets;
+  bool print_config = false, no_software = false, quiet = false;
+  uint64_t vcd_max_bytes = 256ull << 20;
+};
+
+// Progress on a terminal: steps done, simulated time, wall time, estimated time left.
+class Progress : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(Progress);
+  Progress(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step, int64_t steps)
+      : sc_core::sc_module(n), m_step(step), m_steps(steps), m_t0(std::chrono::steady_clock::now()) {
+    SC_METHOD(tick);
+    sensitive << m_step;
+    dont_initialize();
+  }
+  ~Progress() override {
+    if (m_printed) std::fprintf(stderr, "\r%78s\r", "");
+  }
+
+ private:
+  void tick() {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
+    if (wall - m_last < 0.5) return;
+    m_last = wall;
+    const int64_t s = m_step.read();
+    const double left = s > 0 ? wall * static_cast<double>(m_steps - s) / static_cast<double>(s) : 0;
+    std::fprintf(stderr, "\rstep %lld/%lld  simulated %.4g s  wall %.1f s  left ~%.0f s   ",
+                 static_cast<long long>(s), static_cast<long long>(m_steps),
+                 sc_core::sc_time_stamp().to_seconds(), wall, left);
+    m_printed = true;
+  }
+  const sc_core::sc_signal<int>& m_step;
+  int64_t m_steps;
+  std::chrono::steady_clock::time_point m_t0;
+  double m_last = 0;
+  bool m_printed = false;
+};
+
+// The paper's debugger (section 4.3.10): float reference and platform side by side, per step.
+class Debugger {
+ public:
+  Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
+      : m_ref(cfg, a), m_out(csv), m_path(csv) {
+    m_out << "step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
+             "centroid_diff_m,hw_particles,sw_particles\n";
+  }
+  bool ok() const { return static_cast<bool>(m_out); }
+  const std::string& path() const { return m_path; }
+  void step(int64_t steps_done, const hw::ColumnEngine& e) {
+    while (m_ref.steps_done() < steps_done) m_ref.step();
+    const Snapshot h = e.snapshot(), s = m_ref.snapshot();
+    double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0;
+    size_t i = 0, j = 0, n = 0;
+    while (i < h.size() && j < s.size()) {  // both ordered by id; lost particles drop out
+      if (h.id[i] < s.id[j]) { ++i; continue; }
+      if (s.id[j] < h.id[i]) { ++j; continue; }
+      const double d = std::hypot(h.x[i] - s.x[j], h.y[i] - s.y[j]);
+      sum += d;
+      mx = std::max(mx, d);
+      vsum += std::hypot(h.vx[i] - s.vx[j], h.vy[i] - s.vy[j]);
+      hcx += h.x[i]; hcy += h.y[i]; scx += s.x[j]; scy += s.y[j];
+      ++n; ++i; ++j;
+    }
+    const double dn = n ? static_cast<double>(n) : 1.0;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
+                  static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
+                  std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), h.size(), s.size());
+    m_out << buf;
+  }
+  const ReferenceSim& reference() const { return m_ref; }
+
+ private:
+  ReferenceSim m_ref;
+  std::ofstream m_out;
+  std::string m_path;
+};
+
+int run(const Options& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Config cfg = opt.config.empty() ? Config{} : load_config_file(opt.config);
+  for (const std::string& s : opt.sets) apply_override(cfg, s);
+  validate(cfg);
+  if (opt.print_config) {
+    std::cout << print_config(cfg);
+    return 0;
+  }
+  const Assembly assembly = generate(cfg);
+  RunInfo info;
+  info.config_text = print_config(cfg);
+  info.warnings = assembly.warnings;
+  if (!opt.quiet) {
+    std::cout << "effective configuration:\n" << info.config_text;
+    for (const std::string& w : assembly.warnings) std::cerr << "warning: " << w << "\n";
+  }
+  int64_t first = 0, last = 0;
+  if (!opt.vcd.empty()) {
+    const size_t colon = opt.trace_steps.find(':');
+    try {
+      first = std::stoll(opt.trace_steps.substr(0, colon));
+      last = colon == std::string::npos ? first : std::stoll(opt.trace_steps.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps");
+    }
+    if (first < 0 || last < first || last >= std::max<int64_t>(cfg.run.steps, 1))
+      throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps = " +
+                        std::to_string(cfg.run.steps));
+  }
+
+  tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty());
+  std::unique_ptr<VcdTracer> vcd;
+  if (!opt.vcd.empty()) {
+    vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
+    sc::Board& b = top->board(0);
+    vcd->set_step_signal(b.control().s_step);
+    vcd->watch(b.control().s_state, "top.board0.control_unit.state", 8);
+    vcd->watch(b.control().s_step, "top.board0.control_unit.step", 32);
+    for (int i = 0; i < b.ccus(); ++i) {
+      const std::string p = "top.board0.contact_check_unit" + std::to_string(i);
+      vcd->watch(b.ccu(i).s_busy, p + ".busy");
+      vcd->watch(b.ccu(i).s_column, p + ".column", 16);
+    }
+    auto unit = [&](sc::FpgaUnit& u, const std::string& n) {
+      vcd->watch(u.s_busy, "top.board0." + n + ".busy");
+      vcd->watch(u.s_column, "top.board0." + n + ".column", 16);
+    };
+    unit(b.force_update(), "force_update_unit");
+    unit(b.movement_update(), "movement_update_unit");
+    unit(b.interface_unit(), "interface_unit");
+    unit(b.write_back(), "write_back_unit");
+    for (int i = 0; i < sc::Board::kBramSlots; ++i) {
+      vcd->watch(b.bram(i).s_column, "top.board0.bram" + std::to_string(i) + ".column", 16);
+      vcd->watch(b.bram(i).s_ports, "top.board0.bram" + std::to_string(i) + ".ports", 2);
+    }
+    for (int i = 0; i < b.banks(); ++i)
+      vcd->watch(b.bank(i).s_owner, "top.board0.sram_bank" + std::to_string(i) + ".owner", 2);
+    vcd->watch(b.dma().s_busy, "top.board0.dma.busy");
+    vcd->watch(top->bus().s_owner, "top.pci_bus.owner", 8);
+    vcd->watch(top->bus().s_burst_bytes, "top.pci_bus.burst_bytes", 16);
+  }
+  std::unique_ptr<Progress> progress;
+  if (isatty(STDERR_FILENO) && !opt.quiet)
+    progress = std::make_unique<Progress>("progress", top->board(0).control().s_step, cfg.run.steps);
+  std::unique_ptr<Debugger> dbg;
+  if (!opt.debugger.empty()) {
+    dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
+    if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
+    top->host().on_step = [&](int64_t s) { dbg->step(s, top->engine()); };
+  }
+
+  sc_core::sc_start();
+  progress.reset();
+  if (!top->host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
+  std::string err;
+  if (vcd && !vcd->finish(err)) throw std::runtime_error(err);
+  if (dbg) {
+    const std::string tmp = dbg->path();
+    dbg.reset();
+    if (std::rename(tmp.c_str(), opt.debugger.c_str()) != 0)
+      throw std::runtime_error("cannot rename '" + tmp + "' to '" + opt.debugger + "'");
+  }
+  if (!opt.no_software) {
+    ReferenceSim ref(cfg, assembly);
+    ref.run(cfg.run.steps);
+    info.software_run = true;
+    info.software_counts = ref.counts();
+    info.software_time_s = HostCostModel(cfg.host).seconds(ref.counts());
+  }
+  info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const Json report = make_report(*top, info);
+  if (!opt.quiet) std::cout << summary_text(report);
+  if (!opt.report.empty() && !write_file_atomic(opt.report, report.dump(), err))
+    throw std::runtime_error(err);
+  return 0;
+}
+
+}  // namespace
+
+int sc_main(int argc, char* argv[]) {
+  Options opt;
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
+  po::options_description desc("dem_platform: simulate the DEM accelerator platform");
+  desc.add_options()("help,h", "this help")
+      ("config", po::value(&opt.config), "initialisation file (INI); defaults if omitted")
+      ("set", po::value(&opt.sets)->composing(), "override section.key=value (repeatable)")
+      ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
+      ("report", po::value(&opt.report), "write the JSON report to this file")
+      ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
+      ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps to trace (default 0:0, the first)")
+      ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
+      ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
+      ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
+      ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    if (vm.count("help")) {
+      std::cout << desc << "\n";
+      return 0;
+    }
+    po::notify(vm);
+    return run(opt);
+  } catch (const po::error& e) {
+    std::cerr << "dem_platform: " << e.what() << "\n" << desc << "\n";
+    return 2;
+  } catch (const ConfigError& e) {
+    std::cerr << "dem_platform: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dem_platform: error: " << e.what() << "\n";
+    return 1;
+  }
+}

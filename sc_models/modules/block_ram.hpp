@@ -11,10 +11,15 @@ namespace demvp::sc {
 class BlockRam : public sc_core::sc_module {
  public:
   sc_core::sc_signal<int> s_column{"s_column", -1};  // column held, -1 free (VCD)
-  sc_core::sc_signal<int, sc_core::SC_MANY_WRITERS> s_ports{"s_ports", 0};  // ports in use (VCD)
+  sc_core::sc_signal<int> s_ports{"s_ports", 0};     // ports in use (VCD)
 
+  SC_HAS_PROCESS(BlockRam);
   BlockRam(sc_core::sc_module_name name, int capacity_particles, int ports = 2)
-      : sc_core::sc_module(name), p_capacity(capacity_particles), p_ports(ports) {}
+      : sc_core::sc_module(name), p_capacity(capacity_particles), p_ports(ports) {
+    SC_METHOD(drive_ports);  // the only writer of s_ports
+    sensitive << m_ports_changed;
+    dont_initialize();
+  }
 
   int capacity() const { return p_capacity; }
   int column() const { return m_column; }
@@ -38,7 +43,7 @@ class BlockRam : public sc_core::sc_module {
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     while (m_in_use >= p_ports) sc_core::wait(m_port_freed);
     ++m_in_use;
-    s_ports.write(m_in_use);
+    m_ports_changed.notify(sc_core::SC_ZERO_TIME);
     const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
     m_port_wait += waited;
     if (waited > sc_core::SC_ZERO_TIME) ++m_conflicts;
@@ -46,7 +51,7 @@ class BlockRam : public sc_core::sc_module {
   }
   void release() {
     --m_in_use;
-    s_ports.write(m_in_use);
+    m_ports_changed.notify(sc_core::SC_ZERO_TIME);
     m_port_freed.notify(sc_core::SC_ZERO_TIME);
   }
   int ports_in_use() const { return m_in_use; }
@@ -58,6 +63,8 @@ class BlockRam : public sc_core::sc_module {
   uint64_t conflicts() const { return m_conflicts; }
 
  private:
+  void drive_ports() { s_ports.write(m_in_use); }
+  sc_core::sc_event m_ports_changed;
   const int p_capacity;  // particles (fpga.bram_capacity)
   const int p_ports;     // dual port
   int m_column = -1;

@@ -85,7 +85,7 @@ void ControlUnit::run_step() {
   m_slot.assign(C, -1);
   m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
   set_state(State::prime);
-  for (int u = 0; u < kUnits; ++u) m_wait_since[u] = sc_core::sc_time_stamp();
+  account_waits();  // books the wait since the last step ended
   sc_core::sc_event_or_list any;
   any |= m_cc_done;
   any |= m_u.fu->done_event();

@@ -1,0 +1,245 @@
+#include "report.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+namespace demvp {
+
+namespace {
+
+double secs(const sc_core::sc_time& t) { return t.to_seconds(); }
+
+Json stalls_json(const sc::StallLedger& own, const sc::StallLedger* starve) {
+  Json j = Json::object();
+  std::map<std::string, double> all;
+  for (const auto& [c, t] : own.by_cause) all[c] += secs(t);
+  if (starve)
+    for (const auto& [c, t] : starve->by_cause) all["waiting_for_" + c] += secs(t);
+  for (const auto& [c, t] : all) j[c] = t;
+  return j;
+}
+
+}  // namespace
+
+Json make_report(PlatformTop& top, const RunInfo& info) {
+  hw::ColumnEngine& e = top.engine();
+  sc::Board& b = top.board(0);
+  sc::ControlUnit& cu = b.control();
+  const auto& ph = top.host().phases();
+  const double compute = secs(ph.compute);
+  const int64_t steps = cu.steps_done();
+  Json r = Json::object();
+  r["complete"] = info.complete;
+  r["particles"] = static_cast<int64_t>(e.particles());
+  r["particles_at_start"] = static_cast<int64_t>(e.particles() + static_cast<int64_t>(e.stats().lost.size()));
+  r["steps"] = steps;
+  r["boards"] = top.boards();
+  r["columns"] = e.columns();
+  r["config"] = info.config_text;
+  Json w = Json::array();
+  for (const std::string& s : info.warnings) w.push(s);
+  r["warnings"] = w;
+  r["simulated_time_s"] = secs(ph.total);
+  r["time_per_step_s"] = steps > 0 ? compute / static_cast<double>(steps) : 0.0;
+  Json p = Json::object();
+  p["download_s"] = secs(ph.download);
+  p["compute_s"] = compute;
+  p["readback_s"] = secs(ph.readback);
+  r["phases"] = p;
+  if (!cu.step_times().empty()) {
+    const auto [mn, mx] = std::minmax_element(cu.step_times().begin(), cu.step_times().end());
+    Json st = Json::object();
+    st["min_s"] = secs(*mn);
+    st["max_s"] = secs(*mx);
+    r["fpga_step_time"] = st;
+  }
+  // Units: busy time, utilisation over the compute phase, stalls by cause.
+  const auto& starve = cu.starvation();
+  auto find = [&](const char* n) -> const sc::StallLedger* {
+    auto it = starve.find(n);
+    return it == starve.end() ? nullptr : &it->second;
+  };
+  Json units = Json::object();
+  auto unit = [&](const std::string& name, const sc::FpgaUnit& u, const sc::StallLedger* st) {
+    Json j = Json::object();
+    j["clock_hz"] = u.clock_hz();
+    j["busy_s"] = secs(u.busy_time());
+    j["utilisation"] = compute > 0 ? secs(u.busy_time()) / compute : 0.0;
+    j["jobs"] = u.jobs();
+    j["stalls"] = stalls_json(u.stalls(), st);
+    units[name] = j;
+  };
+  for (int i = 0; i < b.ccus(); ++i)
+    unit("contact_check_unit" + std::to_string(i), b.ccu(i), find("contact_check"));
+  unit("force_update_unit", b.force_update(), find("force_update"));
+  unit("movement_update_unit", b.movement_update(), find("movement_update"));
+  unit("interface_unit", b.interface_unit(), find("interface"));
+  unit("write_back_unit", b.write_back(), nullptr);
+  r["units"] = units;
+  // The unit that binds: the busiest.
+  std::string binding;
+  double most = -1;
+  auto consider = [&](const std::string& n, const sc::FpgaUnit& u) {
+    if (secs(u.busy_time()) > most) { most = secs(u.busy_time()); binding = n; }
+  };
+  consider("contact_check_unit", b.ccu(0));
+  consider("force_update_unit", b.force_update());
+  consider("movement_update_unit", b.movement_update());
+  consider("interface_unit", b.interface_unit());
+  consider("write_back_unit", b.write_back());
+  r["binding_unit"] = binding;
+  Json bram = Json::array();
+  for (int i = 0; i < sc::Board::kBramSlots; ++i) {
+    Json j = Json::object();
+    j["occupied_s"] = secs(b.bram(i).occupied_time());
+    j["occupancy"] = compute > 0 ? secs(b.bram(i).occupied_time()) / compute : 0.0;
+    j["port_wait_s"] = secs(b.bram(i).port_wait());
+    j["port_conflicts"] = b.bram(i).conflicts();
+    bram.push(j);
+  }
+  r["bram_slots"] = bram;
+  r["bram_slot_waits"] = cu.slot_waits();
+  Json banks = Json::array();
+  for (int i = 0; i < b.banks(); ++i) {
+    Json j = Json::object();
+    const auto& f = b.bank(i).stats(sc::Owner::fpga);
+    const auto& h = b.bank(i).stats(sc::Owner::host);
+    j["fpga_wait_s"] = secs(f.wait_time);
+    j["host_wait_s"] = secs(h.wait_time);
+    j["fpga_bytes"] = f.bytes_read + f.bytes_written;
+    j["host_bytes"] = h.bytes_read + h.bytes_written;
+    banks.push(j);
+  }
+  r["sram_banks"] = banks;
+  Json pci = Json::object();
+  pci["bytes"] = top.bus().total_bytes();
+  pci["busy_s"] = secs(top.bus().busy_time());
+  pci["utilisation"] = top.bus().utilisation(ph.total);
+  r["pci"] = pci;
+  const hw::EngineStats& s = e.stats();
+  Json lost = Json::array();
+  for (size_t i = 0; i < s.lost.size() && i < 1000; ++i) {
+    Json l = Json::object();
+    l["id"] = static_cast<int64_t>(s.lost[i].id);
+    l["step"] = s.lost[i].step;
+    l["column"] = s.lost[i].column;
+    l["reason"] = s.lost[i].reason;
+    lost.push(l);
+  }
+  r["lost_particles"] = static_cast<uint64_t>(s.lost.size());
+  r["lost_list"] = lost;
+  r["lost_list_truncated"] = s.lost.size() > 1000;
+  r["slot_overflows"] = s.slot_overflows;
+  r["slot_overflows_touching"] = s.slot_overflow_touching;
+  r["reference_aliases"] = s.ref_aliases;
+  Json sat = Json::object();
+  sat["total"] = s.saturations.total();
+  for (int i = 0; i < static_cast<int>(hw::Sat::count); ++i)
+    sat[hw::sat_name(static_cast<hw::Sat>(i))] = s.saturations[static_cast<hw::Sat>(i)];
+  r["saturations"] = sat;
+  Json work = Json::object();
+  work["pair_checks"] = s.pair_checks;
+  work["candidates"] = s.candidates;
+  work["contacts_evaluated"] = s.contacts_evaluated;
+  work["touching"] = s.touching;
+  work["wall_contacts"] = s.wall_contacts;
+  work["reboxed"] = s.reboxed;
+  work["boundary_moves"] = s.boundary_moves;
+  work["boundary_clamps"] = s.boundary_clamps;
+  work["max_column_population"] = s.max_column_population;
+  r["work"] = work;
+  if (info.software_run) {
+    r["software_time_s"] = info.software_time_s;
+    r["speedup"] = secs(ph.total) > 0 ? info.software_time_s / secs(ph.total) : 0.0;
+    Json sw = Json::object();
+    sw["pair_checks"] = info.software_counts.pair_checks;
+    sw["contacts"] = info.software_counts.contacts;
+    sw["wall_contacts"] = info.software_counts.wall_contacts;
+    sw["position_updates"] = info.software_counts.position_updates;
+    sw["reboxes"] = info.software_counts.reboxes;
+    r["software_work"] = sw;
+  } else {
+    r["software_time_s"] = Json();
+    r["speedup"] = Json();
+  }
+  r["wall_time_s"] = info.wall_time_s;
+  return r;
+}
+
+std::string summary_text(const Json& r) {
+  std::ostringstream o;
+  char buf[256];
+  auto line = [&](const char* fmt, auto... v) {
+    std::snprintf(buf, sizeof buf, fmt, v...);
+    o << buf;
+  };
+  line("demvp platform: %lld particles, %lld steps, %lld board(s), %lld columns%s\n",
+       static_cast<long long>(r.at("particles").integer()), static_cast<long long>(r.at("steps").integer()),
+       static_cast<long long>(r.at("boards").integer()), static_cast<long long>(r.at("columns").integer()),
+       r.at("complete").num() ? "" : "  [INCOMPLETE]");
+  for (const Json& w : r.at("warnings").items()) o << "  warning: " << w.str() << "\n";
+  const Json& ph = r.at("phases");
+  line("simulated hardware time: %.6g s (download %.6g s, compute %.6g s, read-back %.6g s)\n",
+       r.at("simulated_time_s").num(), ph.at("download_s").num(), ph.at("compute_s").num(),
+       ph.at("readback_s").num());
+  line("time per step: %.6g s; binding unit: %s\n", r.at("time_per_step_s").num(),
+       r.at("binding_unit").str().c_str());
+  o << "units (busy, utilisation, stalls):\n";
+  for (const auto& [name, u] : r.at("units").members()) {
+    line("  %-24s %10.6g s %6.1f %%", name.c_str(), u.at("busy_s").num(), 100 * u.at("utilisation").num());
+    for (const auto& [cause, t] : u.at("stalls").members()) line("  %s %.3g s", cause.c_str(), t.num());
+    o << "\n";
+  }
+  o << "block RAM slots (occupancy, port waits):";
+  for (const Json& s : r.at("bram_slots").items()) line(" %.0f%%/%.3gs", 100 * s.at("occupancy").num(), s.at("port_wait_s").num());
+  line("; slot waits %lld\n", static_cast<long long>(r.at("bram_slot_waits").integer()));
+  o << "SRAM bank waits (fpga/host):";
+  for (const Json& s : r.at("sram_banks").items()) line(" %.3g/%.3g s", s.at("fpga_wait_s").num(), s.at("host_wait_s").num());
+  o << "\n";
+  const Json& pci = r.at("pci");
+  line("PCI: %lld bytes, utilisation %.2f %%\n", static_cast<long long>(pci.at("bytes").integer()),
+       100 * pci.at("utilisation").num());
+  line("lost particles: %lld; contact-slot overflows: %lld (%lld true contacts); fixed-point saturations: %lld\n",
+       static_cast<long long>(r.at("lost_particles").integer()), static_cast<long long>(r.at("slot_overflows").integer()),
+       static_cast<long long>(r.at("slot_overflows_touching").integer()),
+       static_cast<long long>(r.at("saturations").at("total").integer()));
+  int shown = 0;
+  for (const Json& l : r.at("lost_list").items()) {
+    if (shown++ == 10) { o << "    ...\n"; break; }
+    line("    lost particle %lld at step %lld, column %lld: %s\n", static_cast<long long>(l.at("id").integer()),
+         static_cast<long long>(l.at("step").integer()), static_cast<long long>(l.at("column").integer()),
+         l.at("reason").str().c_str());
+  }
+  if (!r.at("software_time_s").is_null())
+    line("software reference on the host cost model: %.6g s; speedup %.3g\n", r.at("software_time_s").num(),
+         r.at("speedup").num());
+  line("wall time: %.3f s\n", r.at("wall_time_s").num());
+  return o.str();
+}
+
+bool write_file_atomic(const std::string& path, const std::string& text, std::string& error) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) {
+    error = "cannot write '" + tmp + "': " + std::strerror(errno);
+    return false;
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int err = errno;
+  if (std::fclose(f) != 0 || !ok) {
+    error = "cannot write '" + tmp + "': " + std::strerror(ok ? errno : err);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace demvp

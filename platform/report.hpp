@@ -1,0 +1,27 @@
+// The run's report: the same figures as JSON (--report) and as the printed summary.
+#pragma once
+
+#include <string>
+
+#include "json.hpp"
+#include "reference/reference.hpp"
+#include "top.hpp"
+
+namespace demvp {
+
+struct RunInfo {
+  std::string config_text;        // print_config of the effective configuration
+  std::vector<std::string> warnings;
+  bool software_run = false;
+  double software_time_s = 0;     // host cost model on the float reference's work
+  ReferenceCounts software_counts;
+  double wall_time_s = 0;
+  bool complete = true;
+};
+
+Json make_report(PlatformTop& top, const RunInfo& info);
+std::string summary_text(const Json& report);
+// Writes text to path atomically (path.tmp, then rename). False with `error` on failure.
+bool write_file_atomic(const std::string& path, const std::string& text, std::string& error);
+
+}  // namespace demvp

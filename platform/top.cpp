@@ -1,0 +1,46 @@
+#include "top.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace demvp {
+
+PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
+                         bool per_step)
+    : sc_core::sc_module(name), m_cfg(cfg) {
+  if (cfg.platform.boards != 1)
+    throw std::runtime_error("platform.boards = " + std::to_string(cfg.platform.boards) +
+                             ": this build models one board; allowed: 1 (several boards: issue 4)");
+  m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
+  const uint64_t host_bytes =
+      static_cast<uint64_t>(assembly.particles.size()) * static_cast<uint64_t>(cfg.fpga.record_bytes) + 4096;
+  m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
+  m_bus = std::make_unique<sc::PciBus>("pci_bus", cfg.pci.bus_bandwidth,
+                                       sc_core::sc_time(cfg.pci.transaction_overhead, sc_core::SC_SEC),
+                                       static_cast<unsigned>(cfg.pci.burst_bytes));
+  m_bus->i_targets.bind(m_hostmem->t_pci);
+  m_bus->map(0, 0, m_hostmem->size_bytes());
+  sc::HostCpu::Params hp;
+  hp.steps = cfg.run.steps;
+  hp.per_step = per_step;
+  hp.interrupt_latency = sc_core::sc_time(cfg.host.interrupt_latency, sc_core::SC_SEC);
+  hp.record_bytes = cfg.fpga.record_bytes;
+  std::vector<sc::Board*> boards;
+  for (int b = 0; b < cfg.platform.boards; ++b) {
+    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine));
+    sc::Board& bd = *m_boards.back();
+    const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * kBoardWindowStride;
+    m_bus->i_targets.bind(bd.bridge().t_pci);
+    m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
+    bd.dma().i_pci.bind(m_bus->t_masters);
+    hp.board_base.push_back(base);
+    m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
+    bd.irq_o(*m_irq.back());
+    boards.push_back(&bd);
+  }
+  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);
+  m_host->i_pci.bind(m_bus->t_masters);
+  for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
+}
+
+}  // namespace demvp

@@ -1,0 +1,46 @@
+// The whole platform (sections 4.1, 4.2 and 6, Figs. 1, 2 and 11): the host PC and its memory on
+// one PCI bus with platform.boards RC1000 boards. Only instantiates and binds.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <systemc>
+
+#include "config/config.hpp"
+#include "engine/column_engine.hpp"
+#include "modules/board.hpp"
+#include "modules/host_cpu.hpp"
+#include "modules/host_memory.hpp"
+#include "modules/pci_bus.hpp"
+#include "scenario/scenario.hpp"
+
+namespace demvp {
+
+class PlatformTop : public sc_core::sc_module {
+ public:
+  static constexpr uint64_t kBoardWindowBase = 0x1'0000'0000ull;  // boards above host memory
+  static constexpr uint64_t kBoardWindowStride = 0x0100'0000ull;  // 16 MB per board
+
+  PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
+              bool per_step);
+
+  const Config& config() const { return m_cfg; }
+  hw::ColumnEngine& engine() { return *m_engine; }
+  sc::PciBus& bus() { return *m_bus; }
+  sc::HostCpu& host() { return *m_host; }
+  sc::HostMemory& host_memory() { return *m_hostmem; }
+  sc::Board& board(int i) { return *m_boards[static_cast<size_t>(i)]; }
+  int boards() const { return static_cast<int>(m_boards.size()); }
+
+ private:
+  Config m_cfg;
+  std::unique_ptr<hw::ColumnEngine> m_engine;
+  std::unique_ptr<sc::HostMemory> m_hostmem;
+  std::unique_ptr<sc::PciBus> m_bus;
+  std::vector<std::unique_ptr<sc::Board>> m_boards;
+  std::vector<std::unique_ptr<sc_core::sc_signal<bool>>> m_irq;
+  std::unique_ptr<sc::HostCpu> m_host;
+};
+
+}  // namespace demvp
