@@ -112,13 +112,29 @@ struct MoveState {
 constexpr OpCounts kMovementOps{8, 0, 0, 15, 0, 0, 4};
 
 namespace detail {
+// The rounding modes, either as run-time values (RuntimeModes: any Constants) or as
+// compile-time constants (FixedModes: lets a caller with known modes, such as the engine's
+// column loop, have the switches folded away). Both run the same code, so the results agree.
+struct RuntimeModes {
+  fx::Round move, prod;
+};
+template <fx::Round Move, fx::Round Prod>
+struct FixedModes {
+  static constexpr fx::Round move = Move, prod = Prod;
+};
+inline RuntimeModes modes_of(const Constants& k) { return {k.fmt.move, k.fmt.prod}; }
+
 // Cundall local damping: f - alpha |f| sign(v).
-inline int64_t damp(const Constants& k, int64_t f, int64_t v, uint64_t& s) {
+template <class Modes>
+inline int64_t damp(const Constants& k, const Modes& md, int64_t f, int64_t v, uint64_t& s) {
   // f == 0 short cut (speed only): alpha |0| quantises to 0 without saturating, so f stays 0.
   if (v == 0 || f == 0 || k.alpha.raw == 0) return f;
-  const fx::Format& V = k.fmt.vel;
-  const int64_t a = k.alpha.apply(f < 0 ? -f : f, V.f, V, k.fmt.prod, s);
+  const fx::Format V = k.fmt.vel;
+  const int64_t a = k.alpha.apply(f < 0 ? -f : f, V.f, V, md.prod, s);
   return fx::saturate(v > 0 ? f - a : f + a, V, s);
+}
+inline int64_t damp(const Constants& k, int64_t f, int64_t v, uint64_t& s) {
+  return damp(k, modes_of(k), f, v, s);
 }
 // Reflecting wall at `lo` (centre may not go below lo): mirror position, velocity inwards.
 inline void reflect_low(int64_t& pos, int64_t& v, int64_t lo) {
@@ -130,24 +146,26 @@ inline void reflect_high(int64_t& pos, int64_t& v, int64_t hi) {
 }  // namespace detail
 
 // x_base: the column's left boundary (pos raw, control-unit register). fx, fy, m: the sums the
-// force update unit wrote back (vel raw).
-inline void move_particle(const Constants& k, MoveState& s, int64_t fx_, int64_t fy_, int64_t m,
-                          int64_t x_base, SatCounts& sat) {
-  const fx::Format& P = k.fmt.pos;
-  const fx::Format& V = k.fmt.vel;
+// force update unit wrote back (vel raw). md: k's rounding modes (detail::modes_of(k)), possibly
+// as compile-time constants.
+template <class Modes>
+inline void move_particle(const Constants& k, const Modes& md, MoveState& s, int64_t fx_,
+                          int64_t fy_, int64_t m, int64_t x_base, SatCounts& sat) {
+  const fx::Format P = k.fmt.pos;
+  const fx::Format V = k.fmt.vel;
   uint64_t& sv = sat[Sat::mu_v];
-  const int64_t fxd = detail::damp(k, fx_, s.vx, sv);
-  const int64_t fyd = detail::damp(k, fx::saturate(fy_ - k.gravity, V, sv), s.vy, sv);
+  const int64_t fxd = detail::damp(k, md, fx_, s.vx, sv);
+  const int64_t fyd = detail::damp(k, md, fx::saturate(fy_ - k.gravity, V, sv), s.vy, sv);
   s.vx = fx::saturate(s.vx + fxd, V, sv);
   s.vy = fx::saturate(s.vy + fyd, V, sv);
   uint64_t& sp = sat[Sat::mu_pos];
-  s.x = fx::saturate(s.x + fx::requantise(s.vx, V.f - P.f, k.fmt.move), P, sp);
-  s.y = fx::saturate(s.y + fx::requantise(s.vy, V.f - P.f, k.fmt.move), P, sp);
+  s.x = fx::saturate(s.x + fx::requantise(s.vx, V.f - P.f, md.move), P, sp);
+  s.y = fx::saturate(s.y + fx::requantise(s.vy, V.f - P.f, md.move), P, sp);
   uint64_t& sw = sat[Sat::mu_omega];
-  const int64_t md = detail::damp(k, m, s.w, sw);
-  s.w = fx::saturate(s.w + 4 * md, V, sw);  // dw = M dt^2 / I = 4 Ft for R = d/2, I = m R^2/2
+  const int64_t mdamp = detail::damp(k, md, m, s.w, sw);
+  s.w = fx::saturate(s.w + 4 * mdamp, V, sw);  // dw = M dt^2 / I = 4 Ft for R = d/2, I = m R^2/2
   s.theta = fx::wrap(s.theta + fx::requantise(s.w * k.omega_to_angle.raw, k.omega_to_angle.f,
-                                               k.fmt.prod),
+                                               md.prod),
                      k.fmt.w);
   if (k.walls == WallKind::reflect) {
     int64_t xg = x_base + s.x;
@@ -157,6 +175,10 @@ inline void move_particle(const Constants& k, MoveState& s, int64_t fx_, int64_t
     detail::reflect_low(s.y, s.vy, -k.half_height + k.radius);
     detail::reflect_high(s.y, s.vy, k.half_height - k.radius);
   }
+}
+inline void move_particle(const Constants& k, MoveState& s, int64_t fx_, int64_t fy_, int64_t m,
+                          int64_t x_base, SatCounts& sat) {
+  move_particle(k, detail::modes_of(k), s, fx_, fy_, m, x_base, sat);
 }
 
 }  // namespace demvp::hw

@@ -66,6 +66,9 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
   m_bin_count.assign(static_cast<size_t>(bins) + 1, 0);
+  m_diam_shift = -1;
+  for (int sh = 0; sh < 62; ++sh)
+    if (m_k.diameter == int64_t{1} << sh) m_diam_shift = sh;
 }
 
 int64_t ColumnEngine::particles() const {
@@ -143,7 +146,9 @@ void ColumnEngine::check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWo
 }
 
 size_t ColumnEngine::bin_of(int64_t y) const {
-  const int64_t b = (y + m_k.half_height) / m_k.diameter + 2;
+  // (y + H) / 2R, truncating; a shift when 2R is a power of two and y + H >= 0 (the same value).
+  const int64_t v = y + m_k.half_height;
+  const int64_t b = (v >= 0 && m_diam_shift >= 0 ? v >> m_diam_shift : v / m_k.diameter) + 2;
   return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(m_bin_count.size()) - 3));
 }
 
@@ -219,12 +224,19 @@ CcWork ColumnEngine::contact_check(int k) {
     std::vector<Record>& q = m_cols[static_cast<size_t>(k + 1)].p;
     const int64_t edge = m_bound[static_cast<size_t>(k + 1)];
     const int64_t base_k = m_bound[static_cast<size_t>(k)];
-    m_left.clear();
-    m_right.clear();
-    for (size_t i = 0; i < M; ++i)
-      if (base_k + p[i].x >= edge - D) m_left.push_back(static_cast<uint32_t>(i));
-    for (size_t j = 0; j < q.size(); ++j)
-      if (edge + q[j].x < edge + D) m_right.push_back(static_cast<uint32_t>(j));
+    m_left.resize(M);
+    m_right.resize(q.size());
+    size_t nl = 0, nr = 0;
+    for (size_t i = 0; i < M; ++i) {
+      m_left[nl] = static_cast<uint32_t>(i);
+      nl += base_k + p[i].x >= edge - D;
+    }
+    for (size_t j = 0; j < q.size(); ++j) {
+      m_right[nr] = static_cast<uint32_t>(j);
+      nr += edge + q[j].x < edge + D;
+    }
+    m_left.resize(nl);
+    m_right.resize(nr);
     w.pairs_cross = m_left.size() * m_right.size();
     if (!m_left.empty() && !m_right.empty()) {
       Binned& R = m_strip;
@@ -336,78 +348,95 @@ FuWork ColumnEngine::force_update(int k) {
   w.particles = p.size();
   const int64_t base = m_bound[static_cast<size_t>(k)];
   const bool spring_walls = m_k.walls == WallKind::spring;
-  const fx::Format& V = m_k.fmt.vel;
+  const bool left_wall = k == 0, right_wall = k + 1 == columns();
+  const int64_t radius = m_k.radius, width = m_k.width, half_height = m_k.half_height;
+  const fx::Format V = m_k.fmt.vel;
+  const int slots = m_slots;
+  SatCounts sat;  // this column's saturations, added to the totals at the end
+  uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
   for (Record& r : p) {
     int64_t sx = 0, sy = 0, sm = 0;
     const int64_t xi = base + r.x;
-    const uint64_t before = w.contacts + w.wall_contacts;
-    for (int s = 0; s < m_slots; ++s) {
-      Slot& sl = r.slots[static_cast<size_t>(s)];
-      if (sl.state == SlotState::old) sl = Slot{};
-      if (sl.state != SlotState::current) continue;
-      const Where wj = m_where[sl.id];
-      if (wj.col < 0) {  // the neighbour was dropped by an overflow
-        sl = Slot{};
-        continue;
+    uint64_t evaluated = 0;  // contacts and wall contacts of this particle
+    unsigned used = 0;       // any slot not empty? (an all-empty record has nothing to do)
+    for (int s = 0; s < slots; ++s) used |= static_cast<unsigned>(r.slots[static_cast<size_t>(s)].state);
+    if (used != 0) {
+      for (int s = 0; s < slots; ++s) {
+        Slot& sl = r.slots[static_cast<size_t>(s)];
+        if (sl.state == SlotState::old) sl = Slot{};
+        if (sl.state != SlotState::current) continue;
+        const Where wj = m_where[sl.id];
+        if (wj.col < 0) {  // the neighbour was dropped by an overflow
+          sl = Slot{};
+          continue;
+        }
+        const Record& j = m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
+        ContactIn in;
+        in.dx = m_bound[static_cast<size_t>(wj.col)] + j.x - xi;
+        in.dy = j.y - r.y;
+        in.dvx = j.vx - r.vx;
+        in.dvy = j.vy - r.vy;
+        in.wi = r.w;
+        in.wj = j.w;
+        in.fs_old = sl.fs;
+        ++contacts;
+        ++evaluated;
+        const ContactOut out = force_contact(m_k, in, sat);
+        if (!out.touching) {
+          sl = Slot{};
+          continue;
+        }
+        ++touching;
+        sl.fn = static_cast<int32_t>(out.fn);
+        sl.fs = static_cast<int32_t>(out.fs);
+        sl.state = SlotState::old;
+        sx += out.fx;
+        sy += out.fy;
+        sm += out.m;
       }
-      const Record& j = m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
-      ContactIn in;
-      in.dx = m_bound[static_cast<size_t>(wj.col)] + j.x - xi;
-      in.dy = j.y - r.y;
-      in.dvx = j.vx - r.vx;
-      in.dvy = j.vy - r.vy;
-      in.wi = r.w;
-      in.wj = j.w;
-      in.fs_old = sl.fs;
-      ++w.contacts;
-      const ContactOut out = force_contact(m_k, in, m_stats.saturations);
-      if (!out.touching) {
-        sl = Slot{};
-        continue;
-      }
-      ++w.touching;
-      sl.fn = static_cast<int32_t>(out.fn);
-      sl.fs = static_cast<int32_t>(out.fs);
-      sl.state = SlotState::old;
-      sx += out.fx;
-      sy += out.fy;
-      sm += out.m;
     }
     if (spring_walls) {
-      SatCounts& sat = m_stats.saturations;
-      auto wall = [&](int64_t h, int64_t v_in) {
+      // wall_force is 0 at h >= R; the test here only saves the call.
+      auto wall = [&](int64_t h, int64_t v_in) -> int64_t {
+        if (h >= radius) return 0;
         const int64_t f = wall_force(m_k, h, v_in, sat);
-        if (f != 0) ++w.wall_contacts;
+        if (f != 0) ++evaluated, ++wall_contacts;
         return f;
       };
-      if (k == 0) sx += wall(xi, -r.vx);
-      if (k + 1 == columns()) sx -= wall(m_k.width - xi, r.vx);
-      sy += wall(r.y + m_k.half_height, -r.vy);
-      sy -= wall(m_k.half_height - r.y, r.vy);
+      if (left_wall) sx += wall(xi, -r.vx);
+      if (right_wall) sx -= wall(width - xi, r.vx);
+      sy += wall(r.y + half_height, -r.vy);
+      sy -= wall(half_height - r.y, r.vy);
     }
-    w.cycles += std::max<uint64_t>(1, w.contacts + w.wall_contacts - before);
-    r.fx = static_cast<int32_t>(fx::saturate(sx, V, m_stats.saturations[Sat::fu_fsum]));
-    r.fy = static_cast<int32_t>(fx::saturate(sy, V, m_stats.saturations[Sat::fu_fsum]));
-    r.m = static_cast<int32_t>(fx::saturate(sm, V, m_stats.saturations[Sat::fu_msum]));
+    cycles += std::max<uint64_t>(1, evaluated);
+    r.fx = static_cast<int32_t>(fx::saturate(sx, V, sat[Sat::fu_fsum]));
+    r.fy = static_cast<int32_t>(fx::saturate(sy, V, sat[Sat::fu_fsum]));
+    r.m = static_cast<int32_t>(fx::saturate(sm, V, sat[Sat::fu_msum]));
   }
+  w.contacts = contacts;
+  w.touching = touching;
+  w.wall_contacts = wall_contacts;
+  w.cycles = cycles;
+  m_stats.saturations += sat;
   m_stats.contacts_evaluated += w.contacts;
   m_stats.touching += w.touching;
   m_stats.wall_contacts += w.wall_contacts;
   return w;
 }
 
-MuWork ColumnEngine::movement_update(int k) {
-  MuWork w;
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  w.particles = p.size();
-  const int64_t base = m_bound[static_cast<size_t>(k)];
+namespace {
+// The movement unit over one column, with the rounding modes as `Modes` (compile-time constants
+// for the common configurations) and the saturation counts gathered locally.
+template <class Modes>
+void move_column(const Constants& k, const Modes& md, std::vector<Record>& p, int64_t base,
+                 SatCounts& sat) {
   for (Record& r : p) {
     if (r.fixed()) {
       r.vx = r.vy = r.w = 0;
       continue;
     }
     MoveState s{r.x, r.y, r.theta, r.vx, r.vy, r.w};
-    move_particle(m_k, s, r.fx, r.fy, r.m, base, m_stats.saturations);
+    move_particle(k, md, s, r.fx, r.fy, r.m, base, sat);
     r.x = static_cast<int32_t>(s.x);
     r.y = static_cast<int32_t>(s.y);
     r.theta = static_cast<int32_t>(s.theta);
@@ -415,6 +444,26 @@ MuWork ColumnEngine::movement_update(int k) {
     r.vy = static_cast<int32_t>(s.vy);
     r.w = static_cast<int32_t>(s.w);
   }
+}
+}  // namespace
+
+MuWork ColumnEngine::movement_update(int k) {
+  MuWork w;
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  w.particles = p.size();
+  const int64_t base = m_bound[static_cast<size_t>(k)];
+  SatCounts sat;
+  using fx::Round;
+  using detail::FixedModes;
+  if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::trn_zero)
+    move_column(m_k, FixedModes<Round::trn_zero, Round::rnd_inf>{}, p, base, sat);
+  else if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::rnd_inf)
+    move_column(m_k, FixedModes<Round::rnd_inf, Round::rnd_inf>{}, p, base, sat);
+  else if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::trn)
+    move_column(m_k, FixedModes<Round::trn, Round::rnd_inf>{}, p, base, sat);
+  else
+    move_column(m_k, detail::modes_of(m_k), p, base, sat);
+  m_stats.saturations += sat;
   return w;
 }
 

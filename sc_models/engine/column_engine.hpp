@@ -138,6 +138,7 @@ class ColumnEngine {
   void bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n, Binned& out);
   size_t bin_of(int64_t y) const;
   std::vector<uint32_t> m_bin_count;
+  int m_diam_shift = -1;           // 2R = 2^m_diam_shift pos raw (-1: not a power of two)
   std::vector<uint32_t> m_bin_id;  // bin of each member, while binning
   Binned m_within, m_strip;
   std::vector<uint32_t> m_left, m_right;
