@@ -67,9 +67,11 @@ constexpr int64_t requantise(int64_t v, int shift, Round mode) {
 // Symmetric saturation into fmt; counts a saturation in `sat`.
 inline int64_t saturate(int64_t v, const Format& fmt, uint64_t& sat) {
   const int64_t hi = fmt.max_raw();
-  if (v > hi) { ++sat; return hi; }
-  if (v < -hi) { ++sat; return -hi; }
-  return v;
+  // -hi <= v <= hi as one unsigned comparison (speed only): v + hi wraps for v < -hi.
+  const uint64_t uhi = static_cast<uint64_t>(hi);
+  if (__builtin_expect(static_cast<uint64_t>(v) + uhi <= 2 * uhi, 1)) return v;
+  ++sat;
+  return v > hi ? hi : -hi;
 }
 
 // Quantises raw value v (with from_f fraction bits) into fmt: round, then saturate.
