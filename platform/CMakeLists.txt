@@ -1,5 +1,5 @@
 # Board and system assembly, and the executables.
-add_library(demvp_platform_lib top.cpp report.cpp json.cpp vcd_tracer.cpp)
+add_library(demvp_platform_lib top.cpp report.cpp json.cpp vcd_tracer.cpp state_dump.cpp)
 target_include_directories(demvp_platform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demvp_platform_lib PUBLIC demvp_sc_models demvp_engine demvp_software
                       SystemC::systemc SystemC::tlm)
@@ -9,3 +9,6 @@ target_link_libraries(dem_platform PRIVATE demvp_platform_lib Boost::program_opt
 
 add_executable(dem_fit_host dem_fit_host.cpp)
 target_link_libraries(dem_fit_host PRIVATE demvp_software Boost::program_options)
+
+add_executable(dem_functional dem_functional.cpp state_dump.cpp)
+target_link_libraries(dem_functional PRIVATE demvp_engine demvp_software Boost::program_options)

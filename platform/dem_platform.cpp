@@ -17,6 +17,7 @@
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
 #include "report.hpp"
+#include "state_dump.hpp"
 #include "top.hpp"
 #include "vcd_tracer.hpp"
 
@@ -26,7 +27,7 @@ using namespace demvp;
 namespace {
 
 struct Options {
-  std::string config, report, vcd, trace_steps = "0:0", debugger;
+  std::string config, report, vcd, trace_steps = "0:0", debugger, state_out;
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false;
   uint64_t vcd_max_bytes = 256ull << 20;
@@ -190,6 +191,8 @@ int run(const Options& opt) {
     if (std::rename(tmp.c_str(), opt.debugger.c_str()) != 0)
       throw std::runtime_error("cannot rename '" + tmp + "' to '" + opt.debugger + "'");
   }
+  if (!opt.state_out.empty() && !write_file_atomic(opt.state_out, dump_state(top->engine()), err))
+    throw std::runtime_error(err);
   if (!opt.no_software) {
     ReferenceSim ref(cfg, assembly);
     ref.run(cfg.run.steps);
@@ -209,7 +212,6 @@ int run(const Options& opt) {
 
 int sc_main(int argc, char* argv[]) {
   Options opt;
-  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0);
   po::options_description desc("dem_platform: simulate the DEM accelerator platform");
   desc.add_options()("help,h", "this help")
       ("config", po::value(&opt.config), "initialisation file (INI); defaults if omitted")
@@ -220,6 +222,7 @@ int sc_main(int argc, char* argv[]) {
       ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps to trace (default 0:0, the first)")
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
+      ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
