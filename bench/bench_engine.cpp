@@ -11,11 +11,13 @@
 //               step and every statistics counter, saturations and lost particles included. Two
 //               builds with the same hash computed the same thing, bit for bit.
 //   --repeat N  run the whole case N times (fresh engine each time) and report best and median.
+// ns/particle-step is wall time (the figure the goal refers to); the CPU time is printed too.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,14 @@ struct Fnv1a {
     for (char c : s) byte(static_cast<uint8_t>(c));
   }
 };
+
+// CPU time of this process: on a shared machine the wall time also counts time spent waiting
+// for a core; the CPU time does not (cache sharing with other processes still shows).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
   using namespace demvp::hw;
@@ -114,19 +124,24 @@ int main(int argc, char** argv) {
     cfg.scenario.particles = n;
     validate(cfg);
     const Assembly a = generate(cfg);
-    std::vector<double> times;
+    std::vector<double> times, cpus;
     for (int rep = 0; rep < repeat; ++rep) {
       hw::ColumnEngine e(cfg, a);
+      const double c0 = cpu_seconds();
       const auto t0 = std::chrono::steady_clock::now();
       e.run(steps);
       const double s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = cpu_seconds() - c0;
       times.push_back(s);
+      cpus.push_back(cpu);
       const double ps = static_cast<double>(n) * static_cast<double>(steps);
       std::printf("engine: %lld particles, %lld steps, %d columns: %.1f ns/particle-step, "
-                  "%.2f contacts/particle (evaluations per particle-step), %.3f s\n",
+                  "%.2f contacts/particle (evaluations per particle-step), %.3f s "
+                  "(CPU time %.3f s: %.1f ns/particle-step)\n",
                   static_cast<long long>(n), static_cast<long long>(steps), e.columns(),
-                  s * 1e9 / ps, static_cast<double>(e.stats().contacts_evaluated) / ps, s);
+                  s * 1e9 / ps, static_cast<double>(e.stats().contacts_evaluated) / ps, s, cpu,
+                  cpu * 1e9 / ps);
       if (want_hash && rep == 0)
         std::printf("state hash: %016llx (step %lld, %lld particles, %llu reboxed, %llu slot "
                     "overflows, %zu lost)\n",
@@ -137,12 +152,18 @@ int main(int argc, char** argv) {
                     e.stats().lost.size());
     }
     if (repeat > 1) {
-      std::sort(times.begin(), times.end());
       const double ps = static_cast<double>(n) * static_cast<double>(steps);
-      const double med = times.size() % 2 ? times[times.size() / 2]
-                                          : (times[times.size() / 2 - 1] + times[times.size() / 2]) / 2;
-      std::printf("best %.1f ns/particle-step, median %.1f over %d runs\n",
-                  times.front() * 1e9 / ps, med * 1e9 / ps, repeat);
+      auto best_median = [&](std::vector<double> v, double& best, double& med) {
+        std::sort(v.begin(), v.end());
+        const size_t h = v.size() / 2;
+        best = v.front() * 1e9 / ps;
+        med = (v.size() % 2 ? v[h] : (v[h - 1] + v[h]) / 2) * 1e9 / ps;
+      };
+      double wb, wm, cb, cm;
+      best_median(times, wb, wm);
+      best_median(cpus, cb, cm);
+      std::printf("best %.1f ns/particle-step, median %.1f over %d runs (CPU time: best %.1f, "
+                  "median %.1f)\n", wb, wm, repeat, cb, cm);
     }
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "bench_engine: %s\n", ex.what());
