@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include "modules/transfer_time.hpp"
+
 namespace demvp::sc {
 
 using sc_core::sc_time;
@@ -99,8 +101,7 @@ tlm::tlm_response_status DmaEngine::run(const DmaJob& job) {
     if (to_board) bank.write(Owner::host, job.bank_offset + done, buffer.data(), n);
 
     // The local-bus side overlaps the PCI side through the FIFO; the rate cap bounds the burst.
-    const sc_time floor = std::max(local_time, sc_time(static_cast<double>(n) / m_bandwidth,
-                                                       sc_core::SC_SEC));
+    const sc_time floor = std::max(local_time, transfer_time(n, m_bandwidth));
     const sc_time elapsed = sc_core::sc_time_stamp() - t_start;
     if (elapsed < floor) sc_core::wait(floor - elapsed);
     m_bytes += n;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "modules/transfer_time.hpp"
+
 namespace demvp::sc {
 
 using sc_core::sc_time;
@@ -58,7 +60,7 @@ void PciBus::end_of_elaboration() {
 }
 
 sc_time PciBus::burst_time(uint64_t bytes) const {
-  return m_overhead + sc_time(static_cast<double>(bytes) / m_bandwidth, sc_core::SC_SEC);
+  return m_overhead + transfer_time(bytes, m_bandwidth);
 }
 
 const PciBus::Region* PciBus::decode(uint64_t addr, uint64_t len) const {
@@ -81,8 +83,12 @@ const PciBus::MasterStats& PciBus::master_stats(unsigned master) const {
   return master < m_master_stats.size() ? m_master_stats[master] : none;
 }
 
+sc_time PciBus::busy_time() const {
+  return m_held ? m_busy_time + (sc_core::sc_time_stamp() - m_granted_at) : m_busy_time;
+}
+
 double PciBus::utilisation(sc_time over) const {
-  return over > sc_core::SC_ZERO_TIME ? m_busy_time / over : 0.0;
+  return over > sc_core::SC_ZERO_TIME ? busy_time() / over : 0.0;
 }
 
 void PciBus::acquire() {
@@ -147,6 +153,7 @@ void PciBus::b_transport(int master, tlm::tlm_generic_payload& gp, sc_time& dela
     const sc_time t_request = sc_core::sc_time_stamp();
     acquire();
     const sc_time t_granted = sc_core::sc_time_stamp();
+    m_granted_at = t_granted;
     ms.wait_time += t_granted - t_request;
     m_owner = master;
     m_burst_in_flight = static_cast<unsigned>(n);

@@ -48,7 +48,8 @@ class PciBus : public sc_core::sc_module {
   // `target_port`, with base subtracted. Overlapping or empty regions are reported as errors.
   void map(unsigned target_port, uint64_t base, uint64_t size);
 
-  // Time one burst of `bytes` holds the bus: transaction_overhead + bytes / bus_bandwidth.
+  // Time one burst of `bytes` holds the bus: transaction_overhead + bytes / bus_bandwidth
+  // (the latter rounded up to the time resolution, so the bus is never faster than its rate).
   sc_core::sc_time burst_time(uint64_t bytes) const;
 
   double bus_bandwidth() const { return m_bandwidth; }
@@ -56,7 +57,7 @@ class PciBus : public sc_core::sc_module {
   unsigned burst_bytes() const { return m_burst_bytes; }
 
   uint64_t total_bytes() const { return m_total_bytes; }
-  sc_core::sc_time busy_time() const { return m_busy_time; }   // bus held, completed bursts
+  sc_core::sc_time busy_time() const;  // time the bus has been held, including a burst in flight
   unsigned masters() const { return static_cast<unsigned>(m_master_stats.size()); }
   const MasterStats& master_stats(unsigned master) const;
   // Busy time so far divided by `over` (pass the elapsed time of interest, e.g. sc_time_stamp()).
@@ -96,7 +97,8 @@ class PciBus : public sc_core::sc_module {
   unsigned m_burst_in_flight = 0;
 
   uint64_t m_total_bytes = 0;
-  sc_core::sc_time m_busy_time;
+  sc_core::sc_time m_busy_time;        // completed bursts
+  sc_core::sc_time m_granted_at;       // start of the burst in flight
   std::vector<MasterStats> m_master_stats;
 };
 
