@@ -66,6 +66,8 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
   m_bin_count.assign(static_cast<size_t>(bins) + 1, 0);
+  m_k_move = m_k;
+  m_k_move.lut = {};
   m_diam_shift = -1;
   for (int sh = 0; sh < 62; ++sh)
     if (m_k.diameter == int64_t{1} << sh) m_diam_shift = sh;
@@ -157,32 +159,44 @@ size_t ColumnEngine::bin_of(int64_t y) const {
 void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
                                Binned& out) {
   const size_t nb = m_bin_count.size() - 1;
+  // Locals (not members) in the loops: the counter stores could otherwise alias them.
+  const int64_t hh = m_k.half_height, D = m_k.diameter;
+  const int sh = m_diam_shift;
+  const int64_t top = static_cast<int64_t>(nb) - 2;
+  const Record* rec = q.data();
   std::fill(m_bin_count.begin(), m_bin_count.end(), 0u);
   m_bin_id.resize(n);
-  for (size_t t = 0; t < n; ++t) {
-    const size_t b = bin_of(q[members[t]].y);
-    m_bin_id[t] = static_cast<uint32_t>(b);
-    ++m_bin_count[b + 1];
-  }
   out.start.resize(nb + 1);
-  uint32_t acc = 0;
-  for (size_t b = 0; b <= nb; ++b) {
-    acc += m_bin_count[b];
-    out.start[b] = acc;  // start of bin b (count[b] holds bin b-1's count)
-  }
   out.idx.resize(n);
   out.x.resize(n);
   out.y.resize(n);
+  uint32_t* const count = m_bin_count.data();
+  uint32_t* const bin = m_bin_id.data();
   for (size_t t = 0; t < n; ++t) {
-    const uint32_t slot = out.start[m_bin_id[t]]++;
-    const Record& r = q[members[t]];
-    out.idx[slot] = members[t];
-    out.x[slot] = r.x;
-    out.y[slot] = r.y;
+    const int64_t v = rec[members[t]].y + hh;  // bin_of(), inlined
+    const int64_t b = std::clamp<int64_t>((v >= 0 && sh >= 0 ? v >> sh : v / D) + 2, 1, top);
+    bin[t] = static_cast<uint32_t>(b);
+    ++count[b + 1];
+  }
+  uint32_t* const start = out.start.data();
+  uint32_t acc = 0;
+  for (size_t b = 0; b <= nb; ++b) {
+    acc += count[b];
+    start[b] = acc;  // start of bin b (count[b] holds bin b-1's count)
+  }
+  uint32_t* const idx = out.idx.data();
+  int32_t* const xs = out.x.data();
+  int32_t* const ys = out.y.data();
+  for (size_t t = 0; t < n; ++t) {
+    const uint32_t slot = start[bin[t]]++;
+    const Record& r = rec[members[t]];
+    idx[slot] = members[t];
+    xs[slot] = r.x;
+    ys[slot] = r.y;
   }
   // start[b] now holds the end of bin b: shift back by one bin.
-  for (size_t b = nb; b > 0; --b) out.start[b] = out.start[b - 1];
-  out.start[0] = 0;
+  for (size_t b = nb; b > 0; --b) start[b] = start[b - 1];
+  start[0] = 0;
 }
 
 CcWork ColumnEngine::contact_check(int k) {
@@ -453,16 +467,19 @@ MuWork ColumnEngine::movement_update(int k) {
   w.particles = p.size();
   const int64_t base = m_bound[static_cast<size_t>(k)];
   SatCounts sat;
+  // A local copy of the constants (without the force unit's LUT, so no allocation): the
+  // record stores in the loop cannot alias it, so its fields stay in registers.
+  const Constants kl = m_k_move;
   using fx::Round;
   using detail::FixedModes;
   if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::trn_zero)
-    move_column(m_k, FixedModes<Round::trn_zero, Round::rnd_inf>{}, p, base, sat);
+    move_column(kl, FixedModes<Round::trn_zero, Round::rnd_inf>{}, p, base, sat);
   else if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::rnd_inf)
-    move_column(m_k, FixedModes<Round::rnd_inf, Round::rnd_inf>{}, p, base, sat);
+    move_column(kl, FixedModes<Round::rnd_inf, Round::rnd_inf>{}, p, base, sat);
   else if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::trn)
-    move_column(m_k, FixedModes<Round::trn, Round::rnd_inf>{}, p, base, sat);
+    move_column(kl, FixedModes<Round::trn, Round::rnd_inf>{}, p, base, sat);
   else
-    move_column(m_k, detail::modes_of(m_k), p, base, sat);
+    move_column(kl, detail::modes_of(m_k), p, base, sat);
   m_stats.saturations += sat;
   return w;
 }

@@ -120,6 +120,7 @@ class ColumnEngine {
   Config m_cfg;
   Physics m_phys;
   Constants m_k;
+  Constants m_k_move;            // m_k without the LUT: copied per column by the movement loop
   std::vector<Column> m_cols;
   std::vector<int64_t> m_bound;  // column k spans [m_bound[k], m_bound[k+1]), pos raw
   std::vector<int64_t> m_bound_next;  // the boundaries of the next step
