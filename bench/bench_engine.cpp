@@ -10,6 +10,9 @@
 //               (records(), by id), each column's population and id order, the boundaries, the
 //               step and every statistics counter, saturations and lost particles included. Two
 //               builds with the same hash computed the same thing, bit for bit.
+//   --shuffle-ids  permute the particle ids (fixed seed), so that neighbours' 16-bit slot
+//               references alias (a test of the engine's aliasing rule; ids of the scenarios
+//               follow position, so neighbours rarely share their low 16 bits).
 //   --repeat N  run the whole case N times (fresh engine each time) and report best and median.
 // ns/particle-step is wall time (the figure the goal refers to); the CPU time is printed too.
 #include <algorithm>
@@ -18,6 +21,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -103,11 +108,13 @@ uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
 int main(int argc, char** argv) {
   using namespace demvp;
   std::vector<std::string> pos, sets;
-  bool want_hash = false;
+  bool want_hash = false, shuffle_ids = false;
   int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--hash")) {
       want_hash = true;
+    } else if (!std::strcmp(argv[i], "--shuffle-ids")) {
+      shuffle_ids = true;
     } else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) {
       sets.emplace_back(argv[++i]);
     } else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
@@ -123,7 +130,15 @@ int main(int argc, char** argv) {
     for (const std::string& s : sets) apply_override(cfg, s);
     cfg.scenario.particles = n;
     validate(cfg);
-    const Assembly a = generate(cfg);
+    Assembly a = generate(cfg);
+    if (shuffle_ids) {
+      std::vector<uint32_t> perm(a.particles.size());
+      std::iota(perm.begin(), perm.end(), 0u);
+      std::mt19937_64 rng(12345);
+      for (size_t i = perm.size(); i > 1; --i)  // Fisher-Yates, not std::shuffle: fixed order
+        std::swap(perm[i - 1], perm[static_cast<size_t>(rng() % i)]);
+      for (size_t i = 0; i < a.particles.size(); ++i) a.particles[i].id = perm[i];
+    }
     std::vector<double> times, cpus;
     for (int rep = 0; rep < repeat; ++rep) {
       hw::ColumnEngine e(cfg, a);
@@ -143,12 +158,16 @@ int main(int argc, char** argv) {
                   s * 1e9 / ps, static_cast<double>(e.stats().contacts_evaluated) / ps, s, cpu,
                   cpu * 1e9 / ps);
       if (want_hash && rep == 0)
-        std::printf("state hash: %016llx (step %lld, %lld particles, %llu reboxed, %llu slot "
-                    "overflows, %zu lost)\n",
+        std::printf("state hash: %016llx (step %lld, %lld particles, %llu contacts evaluated, "
+                    "%llu reboxed, %llu slot overflows, %llu reference aliases, %llu "
+                    "saturations, %zu lost)\n",
                     static_cast<unsigned long long>(state_hash(e)),
                     static_cast<long long>(e.step()), static_cast<long long>(e.particles()),
+                    static_cast<unsigned long long>(e.stats().contacts_evaluated),
                     static_cast<unsigned long long>(e.stats().reboxed),
                     static_cast<unsigned long long>(e.stats().slot_overflows),
+                    static_cast<unsigned long long>(e.stats().ref_aliases),
+                    static_cast<unsigned long long>(e.stats().saturations.total()),
                     e.stats().lost.size());
     }
     if (repeat > 1) {
