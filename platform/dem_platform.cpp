@@ -72,14 +72,14 @@ class Debugger {
   Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
       : m_ref(cfg, a), m_out(csv), m_path(csv) {
     m_out << "step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
-             "centroid_diff_m,hw_particles,sw_particles\n";
+             "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n";
   }
   bool ok() const { return static_cast<bool>(m_out); }
   const std::string& path() const { return m_path; }
   void step(int64_t steps_done, const hw::ColumnEngine& e) {
     while (m_ref.steps_done() < steps_done) m_ref.step();
     const Snapshot h = e.snapshot(), s = m_ref.snapshot();
-    double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0;
+    double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0, hs = 0, ss = 0;
     size_t i = 0, j = 0, n = 0;
     while (i < h.size() && j < s.size()) {  // both ordered by id; lost particles drop out
       if (h.id[i] < s.id[j]) { ++i; continue; }
@@ -89,13 +89,16 @@ class Debugger {
       mx = std::max(mx, d);
       vsum += std::hypot(h.vx[i] - s.vx[j], h.vy[i] - s.vy[j]);
       hcx += h.x[i]; hcy += h.y[i]; scx += s.x[j]; scy += s.y[j];
+      hs += std::hypot(h.vx[i], h.vy[i]);
+      ss += std::hypot(s.vx[j], s.vy[j]);
       ++n; ++i; ++j;
     }
     const double dn = n ? static_cast<double>(n) : 1.0;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
+    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
                   static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
-                  std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), h.size(), s.size());
+                  std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), hs / dn, ss / dn, h.size(),
+                  s.size());
     m_out << buf;
   }
   const ReferenceSim& reference() const { return m_ref; }

@@ -12,6 +12,21 @@
 
 namespace demvp::hw {
 
+namespace detail {
+// The rounding modes, either as run-time values (RuntimeModes: any Constants) or as
+// compile-time constants (FixedModes: lets a caller with known modes, such as the engine's
+// column loop, have the switches folded away). Both run the same code, so the results agree.
+struct RuntimeModes {
+  fx::Round move, prod;
+};
+template <fx::Round Move, fx::Round Prod>
+struct FixedModes {
+  static constexpr fx::Round move = Move, prod = Prod;
+};
+inline RuntimeModes modes_of(const Constants& k) { return {k.fmt.move, k.fmt.prod}; }
+
+}  // namespace detail
+
 // Operation counts per evaluation, for the resource model and the docs (compare Table 4).
 struct OpCounts {
   int adders, subtractors, multipliers, kcms, dividers, luts, comparators;
@@ -41,12 +56,15 @@ struct ContactOut {
 };
 constexpr OpCounts kForceUpdateOps{8, 6, 12, 6, 1, 1, 6};
 
-inline ContactOut force_contact(const Constants& k, const ContactIn& in, SatCounts& sat) {
+// md: k's rounding modes (detail::modes_of(k)), possibly as compile-time constants.
+template <class Modes>
+inline ContactOut force_contact(const Constants& k, const Modes& md, const ContactIn& in,
+                                SatCounts& sat) {
   ContactOut out;
   const fx::Format& P = k.fmt.pos;
   const fx::Format& V = k.fmt.vel;
   const fx::Format& N = k.fmt.nrm;
-  const fx::Round r = k.fmt.prod;
+  const fx::Round r = md.prod;
   const int64_t d2 = in.dx * in.dx + in.dy * in.dy;  // two multipliers, one adder
   if (d2 >= k.d2_contact) return out;                 // not touching: history is dropped
   out.touching = true;
@@ -90,6 +108,9 @@ inline ContactOut force_contact(const Constants& k, const ContactIn& in, SatCoun
   out.m = ft;
   return out;
 }
+inline ContactOut force_contact(const Constants& k, const ContactIn& in, SatCounts& sat) {
+  return force_contact(k, detail::modes_of(k), in, sat);
+}
 
 // A frictionless spring wall (docs/physics.md): h is the distance from the centre to the wall
 // (pos raw), v_in the velocity component towards the wall (vel raw). Returns the force
@@ -112,18 +133,6 @@ struct MoveState {
 constexpr OpCounts kMovementOps{8, 0, 0, 15, 0, 0, 4};
 
 namespace detail {
-// The rounding modes, either as run-time values (RuntimeModes: any Constants) or as
-// compile-time constants (FixedModes: lets a caller with known modes, such as the engine's
-// column loop, have the switches folded away). Both run the same code, so the results agree.
-struct RuntimeModes {
-  fx::Round move, prod;
-};
-template <fx::Round Move, fx::Round Prod>
-struct FixedModes {
-  static constexpr fx::Round move = Move, prod = Prod;
-};
-inline RuntimeModes modes_of(const Constants& k) { return {k.fmt.move, k.fmt.prod}; }
-
 // Cundall local damping: f - alpha |f| sign(v).
 template <class Modes>
 inline int64_t damp(const Constants& k, const Modes& md, int64_t f, int64_t v, uint64_t& s) {

@@ -17,15 +17,23 @@ std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const
   std::sort(xs.begin(), xs.end());
   const int64_t min_width =
       static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, k.fmt.pos.f)));
+  // Cut only between distinct x, half-way, so that no particle starts next to a boundary (a
+  // lattice column split by a boundary would cross it within a few steps), and before the group
+  // of equal x that would take the column past fpga.col_target.
   std::vector<int64_t> b{0};
   size_t in_col = 0;
-  for (size_t i = 0; i + 1 < xs.size(); ++i) {
-    ++in_col;
-    if (in_col < static_cast<size_t>(cfg.fpga.col_target)) continue;
-    const int64_t cut = (xs[i] + xs[i + 1]) / 2 + 1;  // between two particles, in LSB
-    if (cut - b.back() < min_width || k.width - cut < min_width) continue;
-    b.push_back(cut);
-    in_col = 0;
+  for (size_t i = 0; i < xs.size();) {
+    size_t j = i;
+    while (j < xs.size() && xs[j] == xs[i]) ++j;  // the group [i, j) shares one x
+    if (in_col > 0 && in_col + (j - i) > static_cast<size_t>(cfg.fpga.col_target)) {
+      const int64_t cut = (xs[i - 1] + xs[i]) / 2 + 1;
+      if (cut - b.back() >= min_width && k.width - cut >= min_width) {
+        b.push_back(cut);
+        in_col = 0;
+      }
+    }
+    in_col += j - i;
+    i = j;
   }
   b.push_back(k.width);
   return b;
@@ -366,6 +374,7 @@ FuWork ColumnEngine::force_update(int k) {
   const int64_t radius = m_k.radius, width = m_k.width, half_height = m_k.half_height;
   const fx::Format V = m_k.fmt.vel;
   const int slots = m_slots;
+  const bool prod_rnd_inf = m_k.fmt.prod == fx::Round::rnd_inf;  // the usual mode, inlined
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
   for (Record& r : p) {
@@ -395,7 +404,11 @@ FuWork ColumnEngine::force_update(int k) {
         in.fs_old = sl.fs;
         ++contacts;
         ++evaluated;
-        const ContactOut out = force_contact(m_k, in, sat);
+        const ContactOut out =
+            prod_rnd_inf
+                ? force_contact(m_k, detail::FixedModes<fx::Round::trn_zero, fx::Round::rnd_inf>{},
+                                in, sat)
+                : force_contact(m_k, in, sat);  // the movement mode is not used here
         if (!out.touching) {
           sl = Slot{};
           continue;

@@ -28,7 +28,8 @@ class FpgaUnit : public sc_core::sc_module {
 
   double clock_hz() const { return m_clock_hz; }
   sc_core::sc_time period() const { return m_period; }
-  sc_core::sc_time cycles(double n) const { return m_period * n; }
+  // n cycles, rounded once to the time resolution (not n times the rounded period).
+  sc_core::sc_time cycles(double n) const { return sc_core::sc_time(n / m_clock_hz, sc_core::SC_SEC); }
   const sc_core::sc_time& busy_time() const { return m_busy; }
   const StallLedger& stalls() const { return m_stalls; }
   StallLedger& stalls() { return m_stalls; }

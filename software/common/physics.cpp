@@ -6,7 +6,7 @@ namespace demvp {
 
 double max_stiffness(const Config& cfg) {
   const double d = 2 * cfg.physics.radius;
-  const double q = cfg.fpga.movement_rounding == Rounding::nearest ? 0.5 : 1.0;
+  const double q = cfg.fpga.min_step_lsb;
   const double lsb = d * std::ldexp(1.0, -cfg.fpga.pos_frac_bits);
   const double s = cfg.scenario.speed * cfg.physics.dt_fraction / (q * lsb);
   return cfg.physics.mass * s * s;

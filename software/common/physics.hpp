@@ -23,9 +23,10 @@ struct Physics {
 };
 
 // The largest normal stiffness the fixed-point datapath allows (docs/fixed-point.md):
-// at the benchmark's initial speed v, one time step dt = f sqrt(m/kn) must still move a disc by
-// at least the smallest displacement the movement update can represent, q LSB of position
-// (q = 1 for rounding towards zero or down, 1/2 for rounding to nearest), so
+// at the benchmark's initial speed v, one time step dt = f sqrt(m/kn) must move a disc by at
+// least q = fpga.min_step_lsb LSB of position, so that the movement update's rounding loses at
+// most 1/q of a step's motion per axis (q = 1 is the hard limit: beyond it a disc at the
+// benchmark speed does not move at all), so
 //   v f sqrt(m / kn) >= q d 2^-F   =>   kn <= m (v f 2^F / (q d))^2.
 double max_stiffness(const Config& cfg);
 

@@ -151,6 +151,9 @@ const std::vector<Key>& keys() {
               "Address bits of the distance look-up table."),
       KEY_WORD(fpga, movement_rounding, Rounding, "zero nearest floor",
                "Rounding of the movement update's position increment."),
+      KEY_INT(fpga, min_step_lsb, i32, "LSB", 1, 1024,
+              "physics.kn = max: the benchmark speed must advance a disc by at least this many "
+              "position LSB per step (1 is the hard limit; docs/fixed-point.md)."),
       KEY_INT(fpga, ccu_pipeline_depth, i32, "fast cycles", 1, 1024,
               "Contact check pipeline depth."),
       KEY_INT(fpga, fu_pipeline_depth, i32, "slow cycles", 1, 1024,

@@ -60,9 +60,10 @@ struct FpgaConfig {
   OverflowPolicy overflow = OverflowPolicy::drop;
   int word_bits = 16;                // datapath word length
   int pos_frac_bits = 10;            // fraction bits of positions, in diameters (y: +-32 d)
-  int vel_frac_bits = 16;            // fraction bits of velocities/forces, in diameters per step
+  int vel_frac_bits = 18;            // fraction bits of velocities/forces, in diameters per step
   int lut_bits = 10;                 // address bits of the distance look-up table
   Rounding movement_rounding = Rounding::zero;
+  int min_step_lsb = 8;              // kn = max: LSB of motion per step at the benchmark speed
   int ccu_pipeline_depth = 3;        // fast-clock cycles
   int fu_pipeline_depth = 16;        // slow-clock cycles (Fig. 5 stages)
   int mu_pipeline_depth = 8;         // slow-clock cycles (Fig. 6 stages)
