@@ -27,7 +27,7 @@ constexpr int64_t kCalibrationSteps = 1000;
 // host.software_scale = fit uses this value: the scale that makes the model give 3120 s on
 // configs/benchmark.ini at 100,000 particles x 1000 steps. Reproduce with
 // `build/release/platform/dem_fit_host --config configs/benchmark.ini`; a test re-derives it.
-constexpr double kFittedScale = 164.625362;  // dem_fit_host, reference of 2026-12-13
+constexpr double kFittedScale = 161.944106;  // dem_fit_host on configs/benchmark.ini
 
 class HostCostModel {
  public:

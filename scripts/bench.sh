@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# make bench: the benchmarks of docs/performance.md, one core each, in one run so that ratios
+# are comparable. Usage: scripts/bench.sh BUILD_DIR
+set -euo pipefail
+b=${1:-build/release}
+echo "== functional engine (issue 2, section 8)"
+"$b/bench/bench_engine" 50000 1000
+"$b/bench/bench_engine" 200000 1000
+echo "== float reference (issue 2, section 8)"
+"$b/bench/bench_reference"
+echo "== platform vs functional engine, 200,000 particles x 1000 steps (issue 3, section 7)"
+/usr/bin/time -f "functional engine: %e s wall, %M KB peak" "$b/platform/dem_functional" --config configs/benchmark.ini --set scenario.particles=200000
+/usr/bin/time -f "platform: %e s wall, %M KB peak" "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=200000 --no-software -q
