@@ -73,7 +73,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   }
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
-  m_bin_count.assign(static_cast<size_t>(bins) + 1, 0);
+  m_nbins = static_cast<size_t>(bins);
   m_k_move = m_k;
   m_k_move.lut = {};
   m_diam_shift = -1;
@@ -155,56 +155,57 @@ void ColumnEngine::check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWo
   insert_contact(b, a.id, touching);
 }
 
+namespace {
+// Scratch buffers only grow (no zero-filling of re-grown tails on every call).
+template <class T>
+T* grow(std::vector<T>& v, size_t n) {
+  if (v.size() < n) v.resize(n);
+  return v.data();
+}
+}  // namespace
+
 size_t ColumnEngine::bin_of(int64_t y) const {
   // (y + H) / 2R, truncating; a shift when 2R is a power of two and y + H >= 0 (the same value).
   const int64_t v = y + m_k.half_height;
   const int64_t b = (v >= 0 && m_diam_shift >= 0 ? v >> m_diam_shift : v / m_k.diameter) + 2;
-  return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(m_bin_count.size()) - 3));
+  return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(m_nbins) - 2));
 }
 
-// Counting sort of the members (ascending record indices) into y-bins, stable, so that each
-// bin lists its members in ascending index order. Bins 0 and nb-1 stay empty.
+// Counting sort of the members (ascending record indices; null: all of q) into y-bins, stable,
+// so that each bin lists its members in ascending index order. Bins 0 and nb-1 stay empty.
 void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
                                Binned& out) {
-  const size_t nb = m_bin_count.size() - 1;
+  const size_t nb = m_nbins;
   // Locals (not members) in the loops: the counter stores could otherwise alias them.
   const int64_t hh = m_k.half_height, D = m_k.diameter;
   const int sh = m_diam_shift;
   const int64_t top = static_cast<int64_t>(nb) - 2;
   const Record* rec = q.data();
-  std::fill(m_bin_count.begin(), m_bin_count.end(), 0u);
-  m_bin_id.resize(n);
-  out.start.resize(nb + 1);
-  out.idx.resize(n);
-  out.x.resize(n);
-  out.y.resize(n);
-  uint32_t* const count = m_bin_count.data();
-  uint32_t* const bin = m_bin_id.data();
+  uint32_t* const start = grow(out.start, nb + 1);
+  std::fill(start, start + nb + 1, 0u);
+  uint32_t* const bin = grow(out.bin, n);
   for (size_t t = 0; t < n; ++t) {
-    const int64_t v = rec[members[t]].y + hh;  // bin_of(), inlined
+    const int64_t v = rec[members ? members[t] : t].y + hh;  // bin_of(), inlined
     const int64_t b = std::clamp<int64_t>((v >= 0 && sh >= 0 ? v >> sh : v / D) + 2, 1, top);
     bin[t] = static_cast<uint32_t>(b);
-    ++count[b + 1];
+    ++start[b];
   }
-  uint32_t* const start = out.start.data();
   uint32_t acc = 0;
   for (size_t b = 0; b <= nb; ++b) {
-    acc += count[b];
-    start[b] = acc;  // start of bin b (count[b] holds bin b-1's count)
+    acc += start[b];
+    start[b] = acc;  // for now: the end of bin b
   }
-  uint32_t* const idx = out.idx.data();
-  int32_t* const xs = out.x.data();
-  int32_t* const ys = out.y.data();
-  for (size_t t = 0; t < n; ++t) {
-    const uint32_t slot = start[bin[t]]++;
-    const Record& r = rec[members[t]];
-    idx[slot] = members[t];
+  uint32_t* const idx = grow(out.idx, n);
+  int32_t* const xs = grow(out.x, n);
+  int32_t* const ys = grow(out.y, n);
+  for (size_t t = n; t-- > 0;) {  // backwards from each bin's end: leaves start[b] at its start
+    const uint32_t slot = --start[bin[t]];
+    const uint32_t i = members ? members[t] : static_cast<uint32_t>(t);
+    const Record& r = rec[i];
+    idx[slot] = i;
     xs[slot] = r.x;
     ys[slot] = r.y;
   }
-  // start[b] now holds the end of bin b: shift back by one bin.
-  for (size_t b = nb; b > 0; --b) start[b] = start[b - 1];
-  start[0] = 0;
 }
 
 CcWork ColumnEngine::contact_check(int k) {
@@ -214,14 +215,12 @@ CcWork ColumnEngine::contact_check(int k) {
   const size_t M = p.size();
   w.particles = M;
   w.pairs_within = M * (M - (M > 0 ? 1 : 0)) / 2;
-  const size_t nb = m_bin_count.size() - 1;
+  const size_t nb = m_nbins;
   // Bins of height 2R by y: a functional shortcut that finds exactly the pairs the hardware's
   // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
   // hardware's order (i ascending, then j ascending) by sorting the candidate pairs.
-  m_left.resize(M);
-  for (size_t i = 0; i < M; ++i) m_left[i] = static_cast<uint32_t>(i);
   Binned& B = m_within;
-  bin_members(p, m_left.data(), M, B);
+  bin_members(p, nullptr, M, B);
   m_cand.clear();
   for (size_t b = 1; b + 1 < nb; ++b) {
     const uint32_t s0 = B.start[b], s1 = B.start[b + 1], s2 = B.start[b + 2];
@@ -246,26 +245,25 @@ CcWork ColumnEngine::contact_check(int k) {
     std::vector<Record>& q = m_cols[static_cast<size_t>(k + 1)].p;
     const int64_t edge = m_bound[static_cast<size_t>(k + 1)];
     const int64_t base_k = m_bound[static_cast<size_t>(k)];
-    m_left.resize(M);
-    m_right.resize(q.size());
+    uint32_t* const left = grow(m_left, M);
+    uint32_t* const right = grow(m_right, q.size());
     size_t nl = 0, nr = 0;
     for (size_t i = 0; i < M; ++i) {
-      m_left[nl] = static_cast<uint32_t>(i);
+      left[nl] = static_cast<uint32_t>(i);
       nl += base_k + p[i].x >= edge - D;
     }
     for (size_t j = 0; j < q.size(); ++j) {
-      m_right[nr] = static_cast<uint32_t>(j);
+      right[nr] = static_cast<uint32_t>(j);
       nr += edge + q[j].x < edge + D;
     }
-    m_left.resize(nl);
-    m_right.resize(nr);
-    w.pairs_cross = m_left.size() * m_right.size();
-    if (!m_left.empty() && !m_right.empty()) {
+    w.pairs_cross = nl * nr;
+    if (nl > 0 && nr > 0) {
       Binned& R = m_strip;
-      bin_members(q, m_right.data(), m_right.size(), R);
+      bin_members(q, right, nr, R);
       m_cand.clear();
-      for (const uint32_t i : m_left) {
-        const size_t b = bin_of(p[i].y);
+      for (size_t t = 0; t < nl; ++t) {
+        const uint32_t i = left[t];
+        const size_t b = B.bin[i];  // bin_of(p[i].y), from the within-column binning
         const int64_t xi = base_k + p[i].x - edge, yi = p[i].y;
         for (uint32_t v = R.start[b - 1]; v < R.start[b + 2]; ++v)  // bins b-1, b, b+1
           if (bbox_candidate(R.x[v] - xi, R.y[v] - yi, D))

@@ -135,12 +135,12 @@ class ColumnEngine {
     std::vector<uint32_t> start;  // bins + 1 entries: members of bin b at [start[b], start[b+1])
     std::vector<uint32_t> idx;    // record index, ascending within each bin
     std::vector<int32_t> x, y;    // that record's x (column-relative) and y
+    std::vector<uint32_t> bin;    // bin of the t-th member (input order)
   };
   void bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n, Binned& out);
   size_t bin_of(int64_t y) const;
-  std::vector<uint32_t> m_bin_count;
+  size_t m_nbins = 0;              // y-bins, the two always-empty guard bins included
   int m_diam_shift = -1;           // 2R = 2^m_diam_shift pos raw (-1: not a power of two)
-  std::vector<uint32_t> m_bin_id;  // bin of each member, while binning
   Binned m_within, m_strip;
   std::vector<uint32_t> m_left, m_right;
   std::vector<uint64_t> m_cand;  // candidate pairs, (i << 32) | j, sorted into the visit order
