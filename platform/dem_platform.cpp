@@ -147,6 +147,7 @@ int run(const Options& opt) {
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
     sc::Board& b = top->board(0);
+    b.enable_signals();
     vcd->set_step_signal(b.control().s_step);
     vcd->watch(b.control().s_state, "top.board0.control_unit.state", 8);
     vcd->watch(b.control().s_step, "top.board0.control_unit.step", 32);

@@ -22,6 +22,7 @@ class BlockRam : public sc_core::sc_module {
   }
 
   int capacity() const { return p_capacity; }
+  void enable_signals(bool on) { m_signals = on; }  // see FpgaUnit::enable_signals
   int column() const { return m_column; }
   bool free() const { return m_column < 0; }
 
@@ -29,21 +30,25 @@ class BlockRam : public sc_core::sc_module {
   void assign(int column) {
     m_column = column;
     m_since = sc_core::sc_time_stamp();
-    s_column.write(column);
+    if (m_signals) s_column.write(column);
   }
   void clear() {
     m_occupied += sc_core::sc_time_stamp() - m_since;
     m_column = -1;
-    s_column.write(-1);
+    if (m_signals) s_column.write(-1);
   }
 
   // A unit takes one port for the duration of its work; waits if both are taken. Returns the
   // time it waited (a stall of cause "bram_port" for the caller).
   sc_core::sc_time acquire() {
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (m_in_use >= p_ports) sc_core::wait(m_port_freed);
+    while (m_in_use >= p_ports) {
+      ++m_waiters;
+      sc_core::wait(m_port_freed);
+      --m_waiters;
+    }
     ++m_in_use;
-    m_ports_changed.notify(sc_core::SC_ZERO_TIME);
+    if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);
     const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
     m_port_wait += waited;
     if (waited > sc_core::SC_ZERO_TIME) ++m_conflicts;
@@ -51,8 +56,8 @@ class BlockRam : public sc_core::sc_module {
   }
   void release() {
     --m_in_use;
-    m_ports_changed.notify(sc_core::SC_ZERO_TIME);
-    m_port_freed.notify(sc_core::SC_ZERO_TIME);
+    if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);
+    if (m_waiters) m_port_freed.notify(sc_core::SC_ZERO_TIME);
   }
   int ports_in_use() const { return m_in_use; }
 
@@ -69,6 +74,8 @@ class BlockRam : public sc_core::sc_module {
   const int p_ports;     // dual port
   int m_column = -1;
   int m_in_use = 0;
+  int m_waiters = 0;
+  bool m_signals = false;
   sc_core::sc_event m_port_freed;
   sc_core::sc_time m_since, m_occupied, m_port_wait;
   uint64_t m_conflicts = 0;

@@ -53,6 +53,15 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   m_control->irq_o(irq_o);
 }
 
+void Board::enable_signals() {
+  for (auto& c : m_ccus) c->enable_signals(true);
+  for (auto& b : m_brams) b->enable_signals(true);
+  m_fu->enable_signals(true);
+  m_mu->enable_signals(true);
+  m_ifu->enable_signals(true);
+  m_wb->enable_signals(true);
+}
+
 std::pair<int, uint64_t> Board::column_location(int k) const {
   return {k / m_cols_per_bank, static_cast<uint64_t>(k % m_cols_per_bank) * m_column_bytes};
 }

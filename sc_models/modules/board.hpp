@@ -44,6 +44,8 @@ class Board : public sc_core::sc_module {
   int ccus() const { return static_cast<int>(m_ccus.size()); }
   BlockRam& bram(int i) { return *m_brams[static_cast<size_t>(i)]; }
   hw::ColumnEngine& engine() { return m_engine; }
+  // Drive the units' and block RAMs' busy/column/port signals (for a VCD or a monitor).
+  void enable_signals();
 
  private:
   hw::ColumnEngine& m_engine;

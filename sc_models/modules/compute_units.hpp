@@ -109,7 +109,7 @@ class ForceUpdateUnit : public ColumnUnit {
       m_contacts += w.contacts + w.wall_contacts;
       auto job = m_wb.post(w.particles * static_cast<uint64_t>(p_wb_entries), k);
       work(k, cycles(static_cast<double>(w.cycles + (w.particles ? p_pipeline_depth : 0))));
-      await(job, "write_back");
+      await(m_wb, job, "write_back");
     });
   }
   const int p_pipeline_depth;  // slow-clock cycles (Fig. 5 columns)
@@ -143,7 +143,7 @@ class MovementUpdateUnit : public ColumnUnit {
       auto job = m_wb.post(w.particles, k);
       const double n = static_cast<double>(w.particles);
       work(k, cycles(n * p_cycles_per_particle + (w.particles ? p_pipeline_depth : 0)));
-      await(job, "write_back");
+      await(m_wb, job, "write_back");
     });
   }
   const double p_cycles_per_particle;

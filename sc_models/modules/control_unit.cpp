@@ -235,7 +235,7 @@ void ControlUnit::cc_controller() {
     for (ContactCheckUnit* u : m_u.ccus)
       while (!u->idle()) sc_core::wait(u->done_event());
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (!job->done) sc_core::wait(job->finished);
+    while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
     for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", sc_core::sc_time_stamp() - t0);
     for (BlockRam* b : r) b->release();
     m_cc_idle = true;

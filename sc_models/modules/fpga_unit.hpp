@@ -34,6 +34,10 @@ class FpgaUnit : public sc_core::sc_module {
   const StallLedger& stalls() const { return m_stalls; }
   StallLedger& stalls() { return m_stalls; }
   uint64_t jobs() const { return m_jobs; }
+  // The busy/column signals are driven only when someone watches them (a VCD, a test monitor):
+  // signal updates cost simulation time on every job.
+  void enable_signals(bool on) { m_signals = on; }
+  bool signals_enabled() const { return m_signals; }
 
  protected:
   FpgaUnit(sc_core::sc_module_name name, double clock_hz)
@@ -43,18 +47,21 @@ class FpgaUnit : public sc_core::sc_module {
 
   // Busy for `t` on `column`: the unit's own service time.
   void work(int column, const sc_core::sc_time& t) {
-    s_busy.write(true);
-    s_column.write(column);
+    if (m_signals) {
+      s_busy.write(true);
+      s_column.write(column);
+    }
     sc_core::wait(t);
     m_busy += t;
-    s_busy.write(false);
+    if (m_signals) s_busy.write(false);
     ++m_jobs;
   }
-  // Waits until `done` and books the time as a stall of `cause`.
-  template <class Job>
-  void await(const Job& job, const char* cause) {
+  // Waits until the write back unit `wb` has written ticket `t`; books a stall of `cause`.
+  template <class WriteBack, class Ticket>
+  void await(WriteBack& wb, Ticket t, const char* cause) {
+    if (wb.done(t)) return;
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (!job->done) sc_core::wait(job->finished);
+    while (!wb.done(t)) sc_core::wait(wb.finished_event());
     m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
   }
   // Waits on `ev` and books the time as a stall of `cause`.
@@ -70,6 +77,7 @@ class FpgaUnit : public sc_core::sc_module {
   sc_core::sc_time m_busy;
   StallLedger m_stalls;
   uint64_t m_jobs = 0;
+  bool m_signals = false;
 };
 
 }  // namespace demvp::sc

@@ -14,40 +14,40 @@ namespace demvp::sc {
 
 class WriteBackUnit : public FpgaUnit {
  public:
-  struct Job {
-    uint64_t entries = 0;
-    int column = -1;
-    bool done = false;
-    sc_core::sc_event finished;
-  };
+  // A job is a ticket: the unit's column is written back when `done(ticket)`.
+  using Ticket = uint64_t;
 
   SC_HAS_PROCESS(WriteBackUnit);
   WriteBackUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {
     SC_THREAD(serve);
   }
 
-  std::shared_ptr<Job> post(uint64_t entries, int column) {
-    auto j = std::make_shared<Job>();
-    j->entries = entries;
-    j->column = column;
-    m_queue.push_back(j);
+  Ticket post(uint64_t entries, int column) {
+    m_queue.push_back({entries, column});
     m_arrival.notify(sc_core::SC_ZERO_TIME);
-    return j;
+    return ++m_posted;
   }
+  bool done(Ticket t) const { return m_finished >= t; }
+  sc_core::sc_event& finished_event() { return m_finished_ev; }
 
  private:
+  struct Job {
+    uint64_t entries;
+    int column;
+  };
   void serve() {
     for (;;) {
       while (m_queue.empty()) sc_core::wait(m_arrival);
-      std::shared_ptr<Job> j = m_queue.front();
+      const Job j = m_queue.front();
       m_queue.pop_front();
-      work(j->column, cycles(static_cast<double>(j->entries)));
-      j->done = true;
-      j->finished.notify(sc_core::SC_ZERO_TIME);
+      work(j.column, cycles(static_cast<double>(j.entries)));
+      ++m_finished;
+      m_finished_ev.notify(sc_core::SC_ZERO_TIME);
     }
   }
-  std::deque<std::shared_ptr<Job>> m_queue;
-  sc_core::sc_event m_arrival;
+  std::deque<Job> m_queue;
+  sc_core::sc_event m_arrival, m_finished_ev;
+  Ticket m_posted = 0, m_finished = 0;
 };
 
 }  // namespace demvp::sc

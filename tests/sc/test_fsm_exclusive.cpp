@@ -12,6 +12,7 @@ using namespace demvp;
 struct Monitor : sc_core::sc_module {
   SC_HAS_PROCESS(Monitor);
   Monitor(sc_core::sc_module_name n, sc::Board& b) : sc_core::sc_module(n), m_b(b) {
+    b.enable_signals();
     SC_METHOD(check);
     for (sc::FpgaUnit* u : units()) sensitive << u->s_busy << u->s_column;
     for (int i = 0; i < sc::Board::kBramSlots; ++i) sensitive << b.bram(i).s_column;
