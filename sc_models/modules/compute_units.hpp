@@ -57,7 +57,9 @@ class ContactCheckUnit : public FpgaUnit {
   SC_HAS_PROCESS(ContactCheckUnit);
   ContactCheckUnit(sc_core::sc_module_name name, double clock_hz, int pipeline_depth)
       : FpgaUnit(name, clock_hz), p_pipeline_depth(pipeline_depth) {
-    SC_THREAD(serve);
+    SC_METHOD(serve);  // a method, not a thread: no context switch per column
+    sensitive << m_start;
+    dont_initialize();
   }
   void start(int column, uint64_t pairs) {
     m_column = column;
@@ -70,19 +72,24 @@ class ContactCheckUnit : public FpgaUnit {
   uint64_t pairs_checked() const { return m_total_pairs; }
 
  private:
+  // Triggered by start(); re-triggered when its share of the pairs is checked.
   void serve() {
-    for (;;) {
-      while (m_idle) sc_core::wait(m_start);
-      if (m_pairs > 0) work(m_column, cycles(static_cast<double>(m_pairs + p_pipeline_depth)));
-      m_total_pairs += m_pairs;
-      m_idle = true;
-      m_done.notify(sc_core::SC_ZERO_TIME);
+    if (!m_running && m_pairs > 0) {
+      m_running = true;
+      begin_work(m_column);
+      next_trigger(cycles(static_cast<double>(m_pairs + p_pipeline_depth)));
+      return;
     }
+    if (m_running) end_work();
+    m_running = false;
+    m_total_pairs += m_pairs;
+    m_idle = true;
+    m_done.notify(sc_core::SC_ZERO_TIME);
   }
   const int p_pipeline_depth;  // fast-clock cycles of the compare pipeline
   int m_column = -1;
   uint64_t m_pairs = 0, m_total_pairs = 0;
-  bool m_idle = true;
+  bool m_idle = true, m_running = false;
   sc_core::sc_event m_start, m_done;
 };
 

@@ -56,6 +56,19 @@ class FpgaUnit : public sc_core::sc_module {
     if (m_signals) s_busy.write(false);
     ++m_jobs;
   }
+  // For units that are SC_METHODs: the same accounting as work(), in two halves.
+  void begin_work(int column) {
+    if (m_signals) {
+      s_busy.write(true);
+      s_column.write(column);
+    }
+    m_work_start = sc_core::sc_time_stamp();
+  }
+  void end_work() {
+    m_busy += sc_core::sc_time_stamp() - m_work_start;
+    if (m_signals) s_busy.write(false);
+    ++m_jobs;
+  }
   // Waits until the write back unit `wb` has written ticket `t`; books a stall of `cause`.
   template <class WriteBack, class Ticket>
   void await(WriteBack& wb, Ticket t, const char* cause) {
@@ -78,6 +91,7 @@ class FpgaUnit : public sc_core::sc_module {
   StallLedger m_stalls;
   uint64_t m_jobs = 0;
   bool m_signals = false;
+  sc_core::sc_time m_work_start;
 };
 
 }  // namespace demvp::sc

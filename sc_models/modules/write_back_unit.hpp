@@ -19,12 +19,14 @@ class WriteBackUnit : public FpgaUnit {
 
   SC_HAS_PROCESS(WriteBackUnit);
   WriteBackUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {
-    SC_THREAD(serve);
+    SC_METHOD(serve);  // a method, not a thread: no context switch per job
+    sensitive << m_arrival;
+    dont_initialize();
   }
 
   Ticket post(uint64_t entries, int column) {
     m_queue.push_back({entries, column});
-    m_arrival.notify(sc_core::SC_ZERO_TIME);
+    if (!m_active) m_arrival.notify(sc_core::SC_ZERO_TIME);
     return ++m_posted;
   }
   bool done(Ticket t) const { return m_finished >= t; }
@@ -35,19 +37,26 @@ class WriteBackUnit : public FpgaUnit {
     uint64_t entries;
     int column;
   };
+  // Runs when a job arrives (static sensitivity) or when the job in progress is written
+  // (timed trigger); starts the next queued job if any.
   void serve() {
-    for (;;) {
-      while (m_queue.empty()) sc_core::wait(m_arrival);
-      const Job j = m_queue.front();
-      m_queue.pop_front();
-      work(j.column, cycles(static_cast<double>(j.entries)));
+    if (m_active) {
+      m_active = false;
+      end_work();
       ++m_finished;
       m_finished_ev.notify(sc_core::SC_ZERO_TIME);
     }
+    if (m_queue.empty()) return;  // back to waiting for m_arrival
+    const Job j = m_queue.front();
+    m_queue.pop_front();
+    m_active = true;
+    begin_work(j.column);
+    next_trigger(cycles(static_cast<double>(j.entries)));
   }
   std::deque<Job> m_queue;
   sc_core::sc_event m_arrival, m_finished_ev;
   Ticket m_posted = 0, m_finished = 0;
+  bool m_active = false;
 };
 
 }  // namespace demvp::sc
