@@ -1,0 +1,18 @@
+# Flattens a demvp JSON report (one member per line, as platform/json.cpp prints it) into
+# "path value" lines for numbers and strings, skipping the configuration text and wall times.
+function path(   i, p) { p = ""; for (i = 1; i <= depth; i++) p = p (p == "" ? "" : ".") stack[i]; return p }
+{
+  line = $0
+  sub(/^[ \t]+/, "", line)
+  if (line ~ /^[}\]],?$/) { depth--; next }
+  key = ""
+  if (match(line, /^"[^"]*": /)) { key = substr(line, 2, RLENGTH - 4); line = substr(line, RLENGTH + 1) }
+  else if (depth > 0 && isarr[depth]) { key = idx[depth]++ }
+  if (line ~ /^[{\[]$/) {
+    depth++; stack[depth] = key; isarr[depth] = (line == "["); idx[depth] = 0; next
+  }
+  sub(/,$/, "", line)
+  p = path(); full = (p == "" ? key : p "." key)
+  if (full == "config" || full ~ /wall_time_s$/) next
+  print full, line
+}

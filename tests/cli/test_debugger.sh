@@ -1,0 +1,24 @@
+# The paper's debugger (section 4.3.10, issue 3 section 5): float reference and platform side by
+# side on a 5,000-particle implosion for 500 steps; the per-step differences stay bounded.
+# Bounds (measured values in docs/fixed-point.md): centroid difference < 0.5 % of the domain
+# width at every step, mean speeds within 5 %, mean position difference < 0.5 d, no particle lost.
+source "$(dirname "$0")/lib.sh"
+"$PLATFORM" --set scenario.particles=5000 --set run.steps=500 --no-software -q \
+  --debugger "$WORK/diff.csv" --report "$WORK/r.json" >/dev/null
+[ -f "$WORK/diff.csv" ] && [ ! -e "$WORK/diff.csv.tmp" ] || fail "no debugger CSV"
+head -1 "$WORK/diff.csv" | grep -q '^step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles$' ||
+  fail "unexpected CSV header: $(head -1 "$WORK/diff.csv")"
+rows=$(($(wc -l < "$WORK/diff.csv") - 1))
+[ "$rows" -eq 500 ] || fail "$rows rows, want 500"
+# Domain width of the default implosion: ceil(5000 / 39 rows) lattice columns of 1.01 d, d = 1 m.
+width=$(awk 'BEGIN {print int((5000 + 38) / 39) * 1.01}')
+awk -F, -v w="$width" 'NR > 1 {
+    if ($5 > 0.005 * w) { print "step " $1 ": centroid difference " $5 " m > 0.5 % of " w; bad = 1 }
+    if ($2 > 0.5) { print "step " $1 ": mean position difference " $2 " m"; bad = 1 }
+    if ($8 != 5000 || $9 != 5000) { print "step " $1 ": particles " $8 "/" $9; bad = 1 }
+    last = $0; hs = $6; ss = $7 }
+  END { r = (hs - ss) / ss; if (r < 0) r = -r
+        printf "last step: %s\nmean speed 16-bit %.5g, float %.5g (%.2f %% apart)\n", last, hs, ss, 100 * r
+        if (r > 0.05) { print "mean speeds differ by more than 5 %"; bad = 1 }
+        exit bad }' "$WORK/diff.csv" || fail "debugger differences out of bounds"
+pass "debugger differences bounded over 500 steps"
