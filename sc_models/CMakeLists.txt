@@ -16,3 +16,7 @@ target_link_libraries(demvp_engine PUBLIC demvp_datapath demvp_software)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/CMakeLists.txt)
   add_subdirectory(modules)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/resources/CMakeLists.txt)
+  add_subdirectory(resources)
+endif()

@@ -51,6 +51,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   m_bound = layout_columns(cfg, m_k, a);
   m_bound_next = m_bound;
   m_cols.resize(m_bound.size() - 1);
+  for (Column& c : m_cols) c.p.reserve(static_cast<size_t>(cfg.fpga.bram_capacity));
   m_min_width = static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, m_k.fmt.pos.f)));
   uint32_t max_id = 0;
   for (const ParticleInit& p : a.particles) max_id = std::max(max_id, p.id);

@@ -16,12 +16,20 @@
 
 namespace demvp::sc {
 
+// The block RAMs one job touches (at most three: k-1, k, k+1), in slot order.
+struct RamSet {
+  BlockRam* ram[3] = {nullptr, nullptr, nullptr};
+  int n = 0;
+  BlockRam** begin() { return ram; }
+  BlockRam** end() { return ram + n; }
+};
+
 // Common start/done handshake with the control unit.
 class ColumnUnit : public FpgaUnit {
  public:
-  void start(int column, std::vector<BlockRam*> rams) {
+  void start(int column, const RamSet& rams) {
     m_job_column = column;
-    m_rams = std::move(rams);
+    m_rams = rams;
     m_idle = false;
     m_start.notify(sc_core::SC_ZERO_TIME);
   }
@@ -44,7 +52,7 @@ class ColumnUnit : public FpgaUnit {
 
  private:
   int m_job_column = -1;
-  std::vector<BlockRam*> m_rams;
+  RamSet m_rams;
   bool m_idle = true;
   sc_core::sc_event m_start, m_done;
 };

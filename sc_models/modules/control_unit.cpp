@@ -46,15 +46,22 @@ BlockRam* ControlUnit::slot_of(int column) const {
 }
 
 // The block RAMs a unit touches, in slot order (ordered acquisition cannot deadlock).
-std::vector<BlockRam*> ControlUnit::rams(std::initializer_list<int> columns) const {
-  std::vector<std::pair<int, BlockRam*>> v;
-  for (int c : columns)
-    if (c >= 0 && c < m_cols && m_slot[static_cast<size_t>(c)] >= 0)
-      v.emplace_back(m_slot[static_cast<size_t>(c)], slot_of(c));
-  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<BlockRam*> out;
-  for (auto& p : v) out.push_back(p.second);
-  return out;
+RamSet ControlUnit::rams(std::initializer_list<int> columns) const {
+  RamSet r;
+  int slot[3];
+  for (int c : columns) {
+    if (c < 0 || c >= m_cols || m_slot[static_cast<size_t>(c)] < 0) continue;
+    int i = r.n++;
+    const int s = m_slot[static_cast<size_t>(c)];
+    while (i > 0 && slot[i - 1] > s) {  // insertion by slot index
+      slot[i] = slot[i - 1];
+      r.ram[i] = r.ram[i - 1];
+      --i;
+    }
+    slot[i] = s;
+    r.ram[i] = m_u.slots[static_cast<size_t>(s)];
+  }
+  return r;
 }
 
 void ControlUnit::fsm() {
@@ -196,7 +203,7 @@ void ControlUnit::account_waits() {
   static const char* names[kUnits] = {"contact_check", "force_update", "movement_update",
                                       "interface"};
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
-  std::string cause[kUnits];
+  const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
   if (m_run[kCc] < 0)
     cause[kCc] = m_next_cc < m_cols ? "interface" : "step_end";
   if (m_run[kFu] < 0)
@@ -211,9 +218,9 @@ void ControlUnit::account_waits() {
   }
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   for (int u = 0; u < kUnits; ++u) {
-    if (cause[u] == m_wait_cause[u]) continue;
-    if (!m_wait_cause[u].empty()) m_starve[names[u]].add(m_wait_cause[u], now - m_wait_since[u]);
-    if (cause[u] == "slot") ++m_slot_waits;
+    if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
+    if (m_wait_cause[u]) m_starve[names[u]].add(m_wait_cause[u], now - m_wait_since[u]);
+    if (cause[u] && std::strcmp(cause[u], "slot") == 0) ++m_slot_waits;
     m_wait_cause[u] = cause[u];
     m_wait_since[u] = now;
   }
@@ -223,7 +230,7 @@ void ControlUnit::cc_controller() {
   for (;;) {
     while (m_cc_idle) sc_core::wait(m_cc_start);
     const int k = m_cc_column;
-    std::vector<BlockRam*> r = rams({k, k + 1});
+    RamSet r = rams({k, k + 1});
     for (BlockRam* b : r) {
       const sc_core::sc_time w = b->acquire();
       for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);

@@ -71,7 +71,7 @@ class ControlUnit : public FpgaUnit {
   void drive_irq();  // SC_METHOD: the only writer of irq_o
   void set_irq(bool level);
   BlockRam* slot_of(int column) const;
-  std::vector<BlockRam*> rams(std::initializer_list<int> columns) const;
+  RamSet rams(std::initializer_list<int> columns) const;
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 
@@ -95,7 +95,7 @@ class ControlUnit : public FpgaUnit {
   int m_next_load = 0, m_next_cc = 0, m_next_fu = 0, m_next_mu = 0, m_next_store = 0;
   int m_run[kUnits] = {-1, -1, -1, -1};
   bool m_if_store = false;
-  std::string m_wait_cause[kUnits];
+  const char* m_wait_cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};  // string literals
   sc_core::sc_time m_wait_since[kUnits];
   std::map<std::string, StallLedger> m_starve;
   std::vector<sc_core::sc_time> m_step_times;
