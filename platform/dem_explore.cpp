@@ -1,0 +1,372 @@
+// dem_explore: architecture exploration over dem_platform runs (issue 5): parameter sweeps run in
+// parallel subprocesses (resumable), job lists for GNU parallel / Slurm and their collection, the
+// contact-check-unit study (Fig. 9), and the binding-unit / CCU-knee search. docs/exploration.md.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "explore_study.hpp"
+#include "explore_sweep.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using namespace demvp::explore;
+using demvp::Json;
+
+#ifndef DEMVP_SOURCE_DIR
+#define DEMVP_SOURCE_DIR "."
+#endif
+
+namespace {
+
+struct Options {
+  std::string config, out, emit_jobs, collect, study, balance_table, platform, gnuplot_script;
+  std::vector<std::string> sweeps, sets;
+  int jobs = 0;
+  int steps = 0;
+  int max_ccus = 16;
+  bool binding = false;
+  bool quiet = false;
+};
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+KeyValues parse_sets(const std::vector<std::string>& sets) {
+  KeyValues kv;
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw BadInput("--set '" + s + "' must be section.key=value");
+    const std::string k = s.substr(0, eq), v = s.substr(eq + 1);
+    bool found = false;
+    for (auto& x : kv)
+      if (x.first == k) { x.second = v; found = true; }
+    if (!found) kv.emplace_back(k, v);
+  }
+  return kv;
+}
+
+Plan base_plan(const Options& o) {
+  Plan p;
+  if (!o.platform.empty()) {
+    p.platform = fs::absolute(o.platform).string();
+  } else {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw std::runtime_error("cannot resolve /proc/self/exe: " + ec.message());
+    p.platform = (self.parent_path() / "dem_platform").string();
+  }
+  if (access(p.platform.c_str(), X_OK) != 0) throw BadInput("dem_platform not found at '" + p.platform + "'");
+  if (!o.config.empty()) {
+    if (!fs::is_regular_file(o.config)) throw BadInput("configuration '" + o.config + "' not found");
+    p.config = fs::absolute(o.config).lexically_normal().string();
+  }
+  p.sets = parse_sets(o.sets);
+  if (o.steps > 0) {
+    KeyValues s{{"run.steps", std::to_string(o.steps)}};
+    for (auto& kv : p.sets)
+      if (kv.first == "run.steps") kv.second = s[0].second;
+    bool has = false;
+    for (auto& kv : p.sets) has |= kv.first == "run.steps";
+    if (!has) p.sets.push_back(s[0]);
+  }
+  if (o.out.empty()) throw BadInput("--out DIR is required");
+  p.out = fs::absolute(o.out).lexically_normal();
+  return p;
+}
+
+int jobs_of(const Options& o) {
+  if (o.jobs > 0) return o.jobs;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n ? static_cast<int>(n) : 1;
+}
+
+bool progress_of(const Options& o) { return !o.quiet && isatty(STDERR_FILENO); }
+
+int finish(const Plan& p, const std::vector<PointResult>& res, const RunCounts& c, bool quiet) {
+  const int bad = write_results(p, res);
+  if (!quiet)
+    std::printf("dem_explore: %zu points: %d run, %d skipped, %d failed; results in %s\n", p.points.size(), c.run,
+                c.skipped, bad, (p.out / "results.csv").c_str());
+  for (size_t i = 0; i < res.size(); ++i)
+    if (res[i].status != "ok")
+      std::fprintf(stderr, "dem_explore: point %s %s (exit code %d): %s\n", p.points[i].id.c_str(),
+                   res[i].status.c_str(), res[i].exit_code, res[i].error.c_str());
+  return bad ? 1 : 0;
+}
+
+int cmd_sweep(const Options& o) {
+  Plan p = base_plan(o);
+  std::vector<std::pair<std::string, std::vector<std::string>>> sw;
+  try {
+    for (const std::string& s : o.sweeps) sw.push_back(parse_sweep(s));
+    p.points = cross_product(sw);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  for (const auto& s : sw) p.keys.push_back(s.first);
+  if (p.points.size() > 100000) throw BadInput("more than 100000 points");
+  write_plan(p);
+  if (!o.emit_jobs.empty()) {
+    emit_jobs(p, fs::absolute(o.emit_jobs));
+    if (!o.quiet)
+      std::printf("dem_explore: %zu job lines in %s; merge with dem_explore --collect %s\n", p.points.size(),
+                  fs::absolute(o.emit_jobs).c_str(), p.out.c_str());
+    return 0;
+  }
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  return finish(p, res, c, o.quiet);
+}
+
+int cmd_collect(const Options& o) {
+  Plan p;
+  std::string err;
+  if (!read_plan(o.collect, p, err)) throw BadInput(err);
+  std::vector<PointResult> res;
+  RunCounts c;
+  for (const Point& pt : p.points) {
+    res.push_back(load_point(p, pt));
+    if (res.back().status == "ok") ++c.skipped;
+  }
+  const int bad = write_results(p, res);
+  if (!o.quiet)
+    std::printf("dem_explore: collected %zu points: %d ok, %d not ok; results in %s\n", p.points.size(), c.skipped,
+                bad, (p.out / "results.csv").c_str());
+  for (size_t i = 0; i < res.size(); ++i)
+    if (res[i].status != "ok")
+      std::fprintf(stderr, "dem_explore: point %s %s: %s\n", p.points[i].id.c_str(), res[i].status.c_str(),
+                   res[i].error.c_str());
+  return bad ? 1 : 0;
+}
+
+double busy(const Json& rep, const std::string& unit) { return rep.at("units").at(unit).at("busy_s").num(); }
+
+double per_column(const Json& rep) {
+  const double cols = rep.at("columns").num();
+  const double steps = std::atof(config_value(rep.at("config").str(), "run.steps").c_str());
+  return cols * steps;
+}
+
+// The longest busy time of the contact check units (they share a column's pairs evenly).
+double ccu_busy(const Json& rep) {
+  double m = 0;
+  for (const auto& [name, u] : rep.at("units").members())
+    if (name.rfind("contact_check_unit", 0) == 0) m = std::max(m, u.at("busy_s").num());
+  return m;
+}
+
+void print_fig9(const std::vector<Fig9Row>& rows) {
+  std::printf("particles/column  balanced CCUs  movement+interface us  contact check us (1..%zu CCUs)\n",
+              rows.empty() ? size_t{0} : rows[0].cc_s.size());
+  for (const Fig9Row& r : rows) {
+    std::printf("%8d (%6.1f)  %13s  %21.2f ", r.m, r.population,
+                r.balanced ? std::to_string(r.balanced).c_str() : "none", r.mi_s * 1e6);
+    for (const double c : r.cc_s) std::printf(" %8.2f", c * 1e6);
+    std::printf("\n");
+  }
+}
+
+int plot_fig9(const Options& o, const fs::path& dir, int nccu) {
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/fig9.gnuplot"
+                                                      : o.gnuplot_script;
+  if (!fs::is_regular_file(script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", script.c_str());
+    return 1;
+  }
+  const std::string vars = "csv='" + (dir / "fig9.csv").string() + "'; png='" + (dir / "fig9.png").string() +
+                           "'; svg='" + (dir / "fig9.svg").string() + "'; nccu=" + std::to_string(nccu);
+  const int rc = run_command({"gnuplot", "-e", vars, script}, (dir / "gnuplot.out").string(),
+                             (dir / "gnuplot.err").string());
+  if (rc != 0)
+    std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", rc,
+                 (dir / "gnuplot.err").c_str());
+  return rc;
+}
+
+int cmd_study(const Options& o) {
+  if (o.study != "ccu") throw BadInput("--study '" + o.study + "': the only study is 'ccu'");
+  Plan p = base_plan(o);
+  const int nccu = 8, rows_per_lattice_column = 5, columns = 16;
+  const std::string steps = o.steps > 0 ? std::to_string(o.steps) : "3";
+  p.keys = {"M", "fpga.ccus"};
+  for (int m = 25; m <= 250; m += 25)
+    for (int n = 1; n <= nccu; ++n) {
+      Point pt;
+      pt.shown = {{"M", std::to_string(m)}, {"fpga.ccus", std::to_string(n)}};
+      // Implosion lattice of 5 rows (height 5.5 d, spacing 1.01 d): the host's layout puts whole
+      // lattice columns of 5 discs into a column up to fpga.col_target = M, so every column holds
+      // exactly M; 16 columns; thresholds at M and 0 (no boundary moves), block RAM above M.
+      pt.sets = {{"scenario.kind", "implosion"},
+                 {"scenario.height", "5.5"},
+                 {"scenario.spacing", "1.01"},
+                 {"scenario.particles", std::to_string(columns * m)},
+                 {"fpga.bram_capacity", "256"},
+                 {"fpga.col_low", "0"},
+                 {"fpga.col_target", std::to_string(m)},
+                 {"fpga.col_high", std::to_string(m)},
+                 {"fpga.ccus", std::to_string(n)},
+                 {"run.steps", steps}};
+      pt.id = point_id(pt.shown);
+      p.points.push_back(pt);
+    }
+  (void)rows_per_lattice_column;
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  int rc = finish(p, res, c, o.quiet);
+  if (rc != 0) return rc;
+  std::vector<Fig9Row> rows;
+  for (size_t i = 0; i < p.points.size(); i += nccu) {
+    Fig9Row r;
+    r.m = std::atoi(p.points[i].shown[0].second.c_str());
+    double mi = 0;
+    for (int n = 0; n < nccu; ++n) {
+      const Json& rep = res[i + static_cast<size_t>(n)].report;
+      const double k = per_column(rep);
+      r.cc_s.push_back(ccu_busy(rep) / k);
+      mi += (busy(rep, "movement_update_unit") + busy(rep, "interface_unit") / 2) / k;
+      r.population = rep.at("particles").num() / rep.at("columns").num();
+    }
+    r.mi_s = mi / nccu;
+    r.balanced = balanced_ccus(r.cc_s, r.mi_s);
+    rows.push_back(r);
+  }
+  const fs::path csv = p.out / "fig9.csv";
+  {
+    FILE* f = std::fopen(csv.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + csv.string());
+    const std::string t = fig9_csv(rows);
+    std::fwrite(t.data(), 1, t.size(), f);
+    std::fclose(f);
+  }
+  if (!o.quiet) print_fig9(rows);
+  plot_fig9(o, p.out, nccu);
+  if (!o.quiet) std::printf("dem_explore: %s, %s, %s\n", csv.c_str(), (p.out / "fig9.png").c_str(),
+                            (p.out / "fig9.svg").c_str());
+  return 0;
+}
+
+int cmd_balance_table(const Options& o) {
+  std::vector<Fig9Row> rows;
+  std::string err;
+  if (!read_fig9_csv(o.balance_table, rows, err)) throw BadInput(err);
+  for (const Fig9Row& r : rows) std::printf("M=%d balanced_ccus=%d\n", r.m, r.balanced);
+  return 0;
+}
+
+int cmd_binding(const Options& o) {
+  Options oo = o;
+  bool temp = false;
+  if (oo.out.empty()) {
+    char tmpl[] = "/tmp/dem_explore_binding.XXXXXX";
+    if (!mkdtemp(tmpl)) throw std::runtime_error("cannot create a temporary directory");
+    oo.out = tmpl;
+    temp = true;
+  }
+  Plan p = base_plan(oo);
+  if (o.max_ccus < 1 || o.max_ccus > 64) throw BadInput("--max-ccus must be 1..64");
+  // The configured CCU count, from the platform's resolved configuration.
+  fs::create_directories(p.out);
+  std::vector<std::string> pc{p.platform};
+  if (!p.config.empty()) { pc.push_back("--config"); pc.push_back(p.config); }
+  for (const auto& [k, v] : p.sets) { pc.push_back("--set"); pc.push_back(k + "=" + v); }
+  pc.push_back("--print-config");
+  const int prc = run_command(pc, (p.out / "config.ini").string(), (p.out / "config.err").string());
+  if (prc != 0) {
+    std::FILE* f = std::fopen((p.out / "config.err").c_str(), "r");
+    char buf[512] = "";
+    if (f) { if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0; std::fclose(f); }
+    throw BadInput(std::string("the configuration does not load: ") + buf);
+  }
+  std::string cfg;
+  {
+    std::FILE* f = std::fopen((p.out / "config.ini").c_str(), "r");
+    char buf[4096];
+    size_t n;
+    while (f && (n = std::fread(buf, 1, sizeof buf, f)) > 0) cfg.append(buf, n);
+    if (f) std::fclose(f);
+  }
+  const int configured = std::atoi(config_value(cfg, "fpga.ccus").c_str());
+  p.keys = {"fpga.ccus"};
+  p.points = cross_product({{"fpga.ccus", parse_spec("1.." + std::to_string(o.max_ccus))}});
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  int rc = finish(p, res, c, true);
+  if (rc != 0) return rc;
+  std::vector<double> t;
+  for (const PointResult& r : res) t.push_back(r.report.at("time_per_step_s").num());
+  const int knee = knee_ccus(t, 0.01);
+  std::printf("ccus  time_per_step_s  binding_unit\n");
+  for (size_t i = 0; i < res.size(); ++i)
+    std::printf("%4zu  %15.6g  %s%s\n", i + 1, t[i], res[i].report.at("binding_unit").str().c_str(),
+                static_cast<int>(i + 1) == configured ? "   <- configured" : "");
+  if (configured >= 1 && configured <= o.max_ccus)
+    std::printf("binding unit at fpga.ccus=%d: %s\n", configured,
+                res[static_cast<size_t>(configured - 1)].report.at("binding_unit").str().c_str());
+  std::printf("knee: %d CCUs (more units shorten a step by less than 1 %%; at %d CCUs the %s binds)\n", knee, knee,
+              res[static_cast<size_t>(knee - 1)].report.at("binding_unit").str().c_str());
+  if (temp) {
+    std::error_code ec;
+    fs::remove_all(p.out, ec);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  po::options_description desc("dem_explore: sweeps and studies over dem_platform runs (docs/exploration.md)");
+  desc.add_options()("help,h", "this help")
+      ("config", po::value(&o.config), "initialisation file (INI) of every point")
+      ("sweep", po::value(&o.sweeps)->composing(), "section.key=SPEC, SPEC a..b, a..b:step or v1,v2,... (repeatable)")
+      ("set", po::value(&o.sets)->composing(), "override section.key=value in every point (repeatable)")
+      ("out", po::value(&o.out), "output directory (points/<id>/report.json, results.csv, results.json)")
+      ("jobs,j", po::value(&o.jobs), "parallel simulations (default: the number of cores)")
+      ("steps", po::value(&o.steps), "shorthand for --set run.steps=N")
+      ("emit-jobs", po::value(&o.emit_jobs), "write one shell command per point to this file instead of running")
+      ("collect", po::value(&o.collect), "merge the reports of DIR (after --emit-jobs) into results.csv/json")
+      ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9) into --out")
+      ("binding", po::bool_switch(&o.binding), "which unit binds, and the CCU count past which more units stop helping")
+      ("max-ccus", po::value(&o.max_ccus), "--binding: largest CCU count tried (default 16)")
+      ("balance-table", po::value(&o.balance_table), "balanced CCU counts from a fig9.csv-style table")
+      ("platform", po::value(&o.platform), "dem_platform to run (default: next to dem_explore)")
+      ("gnuplot-script", po::value(&o.gnuplot_script), "the Fig. 9 gnuplot script (default scripts/fig9.gnuplot)")
+      ("quiet,q", po::bool_switch(&o.quiet), "no progress or summary");
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    if (vm.count("help")) {
+      std::cout << desc << "\n";
+      return 0;
+    }
+    po::notify(vm);
+    if (o.jobs < 0) throw BadInput("--jobs must be positive");
+    if (!o.collect.empty()) return cmd_collect(o);
+    if (!o.balance_table.empty()) return cmd_balance_table(o);
+    if (!o.study.empty()) return cmd_study(o);
+    if (o.binding) return cmd_binding(o);
+    return cmd_sweep(o);
+  } catch (const po::error& e) {
+    std::cerr << "dem_explore: " << e.what() << "\n" << desc << "\n";
+    return 2;
+  } catch (const BadInput& e) {
+    std::cerr << "dem_explore: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dem_explore: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,125 @@
+// Resource model of the DEM accelerator on a Virtex-E (issue 5, section 3): operator counts per
+// unit from the paper's Table 4, per-operator slice costs for a w-bit word, block RAM per column
+// slot, and the fit against the XCV2000E. Pure C++, header-only (docs/exploration.md states every
+// figure and where it comes from).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace demvp::resources {
+
+// Operators of one unit. The Table 4 columns are adders..lut; comparators are the contact check
+// unit's four bounding-box comparisons (|dx| < 2R, |dy| < 2R as two-sided tests), listed in the
+// paper's text (section 4.3.1) but not in Table 4.
+struct Operators {
+  int adders = 0;
+  int subtractors = 0;
+  int multipliers = 0;
+  int kcms = 0;
+  int dividers = 0;
+  int luts = 0;
+  int comparators = 0;
+};
+
+// The paper's Table 4, as data.
+inline Operators contact_check_ops() { Operators o; o.adders = 2; o.subtractors = 2; o.comparators = 4; return o; }
+inline Operators force_update_ops() {
+  Operators o; o.adders = 20; o.multipliers = 10; o.kcms = 8; o.dividers = 1; o.luts = 1; return o;
+}
+inline Operators movement_update_ops() { Operators o; o.adders = 8; o.kcms = 15; return o; }
+
+// The device: Xilinx Virtex-E data sheet (DS022, XCV2000E row of the family table): 19,200 slices
+// (38,400 4-input LUTs, two per slice), 160 block RAMs of 4,096 bits each.
+struct Device {
+  std::string name = "XCV2000E";
+  int64_t slices = 19200;
+  int64_t luts = 38400;
+  int64_t brams = 160;
+  int64_t bram_bits = 4096;
+};
+
+// Per-operator costs in 4-input LUTs for a w-bit operand (one Virtex-E slice = 2 LUTs + 2 FFs +
+// carry logic; results are registered in the same slices, so FFs add no slices). Derived from the
+// structure of the operators as the Virtex-E carry chain maps them; see docs/exploration.md.
+struct Costs {
+  // ripple-carry adder / subtractor / magnitude comparator on the dedicated carry chain: 1 LUT/bit
+  static int64_t adder(int w) { return w; }
+  static int64_t comparator(int w) { return w; }
+  // w x w array multiplier (MULT_AND + carry chain): one LUT per partial-product bit, w^2 LUTs
+  static int64_t multiplier(int w) { return int64_t{w} * w; }
+  // constant-coefficient multiplier (Chapman's KCM): ceil(w/4) 16-entry tables of (w+4) bits,
+  // summed by an adder tree of ceil(w/4)-1 adders of about w+4 bits
+  static int64_t kcm(int w) {
+    const int64_t t = (w + 3) / 4;
+    return t * (w + 4) + (t - 1) * (w + 4);
+  }
+  // w-bit restoring array divider: w stages of a w-bit subtract-and-select (2 LUTs per bit)
+  static int64_t divider(int w) { return 2 * int64_t{w} * w; }
+  // the distance look-up table lives in block RAM (see brams); its address logic: w LUTs
+  static int64_t lut_logic(int w) { return w; }
+  // fixed logic per contact check unit beyond Table 4: pair address counters and candidate
+  // registers' enables (2 x 8-bit counters + w-bit slot-index logic)
+  static int64_t ccu_glue(int w) { return 16 + w; }
+  // control unit FSM, address generation, write-back merge, interface unit and the host
+  // registers: an assumed 1,500 slices (3,000 LUTs) at 16 bits, scaled with w
+  static int64_t infrastructure(int w) { return 3000 * int64_t{w} / 16; }
+};
+
+inline int64_t op_luts(const Operators& o, int w) {
+  return (o.adders + o.subtractors) * Costs::adder(w) + o.multipliers * Costs::multiplier(w) +
+         o.kcms * Costs::kcm(w) + o.dividers * Costs::divider(w) + o.luts * Costs::lut_logic(w) +
+         o.comparators * Costs::comparator(w);
+}
+
+struct Design {
+  int ccus = 4;
+  int word_bits = 16;
+  int bram_capacity = 128;  // particles per column slot
+  int lut_bits = 10;        // distance LUT address bits
+  int slots = 6;            // block-RAM column slots
+  int entries_per_particle = 2;
+  int entry_bits_16 = 256;  // one entry at 16-bit words (scales with word_bits)
+};
+
+struct Estimate {
+  int64_t luts = 0;
+  int64_t slices = 0;
+  int64_t brams = 0;
+  int64_t brams_columns = 0;
+  int64_t brams_lut = 0;
+  int64_t slices_ccus = 0, slices_force = 0, slices_movement = 0, slices_infrastructure = 0;
+  bool fits = false;
+  double slice_fraction = 0, bram_fraction = 0;
+};
+
+inline int64_t ceil_div(int64_t a, int64_t b) { return (a + b - 1) / b; }
+
+inline Estimate estimate(const Design& d, const Device& dev = Device{}) {
+  Estimate e;
+  const int w = d.word_bits;
+  const int64_t ccu = op_luts(contact_check_ops(), w) + Costs::ccu_glue(w);
+  const int64_t fu = op_luts(force_update_ops(), w);
+  const int64_t mu = op_luts(movement_update_ops(), w);
+  const int64_t infra = Costs::infrastructure(w);
+  e.slices_ccus = ceil_div(int64_t{d.ccus} * ccu, 2);
+  e.slices_force = ceil_div(fu, 2);
+  e.slices_movement = ceil_div(mu, 2);
+  e.slices_infrastructure = ceil_div(infra, 2);
+  e.luts = int64_t{d.ccus} * ccu + fu + mu + infra;
+  e.slices = e.slices_ccus + e.slices_force + e.slices_movement + e.slices_infrastructure;
+  // Column slots: entries_per_particle entries of entry_bits_16 * w / 16 bits per particle.
+  const int64_t entry_bits = ceil_div(int64_t{d.entry_bits_16} * w, 16);
+  e.brams_columns = int64_t{d.slots} *
+                    ceil_div(int64_t{d.bram_capacity} * d.entries_per_particle * entry_bits, dev.bram_bits);
+  e.brams_lut = ceil_div((int64_t{1} << d.lut_bits) * w, dev.bram_bits);
+  e.brams = e.brams_columns + e.brams_lut;
+  e.fits = e.slices <= dev.slices && e.brams <= dev.brams;
+  e.slice_fraction = static_cast<double>(e.slices) / static_cast<double>(dev.slices);
+  e.bram_fraction = static_cast<double>(e.brams) / static_cast<double>(dev.brams);
+  return e;
+}
+
+}  // namespace demvp::resources
