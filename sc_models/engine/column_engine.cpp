@@ -72,6 +72,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
     r.w = static_cast<int32_t>(fx::from_double(p.omega * dt, m_k.fmt.vel, sat));
     append(k, r, "column overflow at load");
   }
+  decide_boundaries();
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
   m_nbins = static_cast<size_t>(bins);
@@ -149,11 +150,14 @@ void ColumnEngine::insert_contact(Record& a, uint32_t b_id, bool touching) {
   if (touching) ++m_stats.slot_overflow_touching;
 }
 
-void ColumnEngine::check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWork& w) {
-  ++w.candidates;
+// A pair that passed the filter goes into both records' slots, or into the one this board owns
+// when the other record is a neighbour board's edge copy (null).
+void ColumnEngine::check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx,
+                              int64_t dy, CcWork& w) {
   const bool touching = dx * dx + dy * dy < m_k.d2_contact;
-  insert_contact(a, b.id, touching);
-  insert_contact(b, a.id, touching);
+  if (a) { insert_contact(*a, b_id, touching); ++w.inserts; }
+  if (b) { insert_contact(*b, a_id, touching); ++w.inserts; }
+  if (a) ++w.candidates;  // counted once, by the board that owns the left record
 }
 
 namespace {
@@ -216,6 +220,11 @@ CcWork ColumnEngine::contact_check(int k) {
   const size_t M = p.size();
   w.particles = M;
   w.pairs_within = M * (M - (M > 0 ? 1 : 0)) / 2;
+  // The first column of a board checks the pairs with the left neighbour board's edge copy
+  // first: on one board those pairs are written by the previous column's check, before this one.
+  if (k > 0 && board_of(k - 1) != board_of(k))
+    cross_check(m_halo[static_cast<size_t>(k - 1)].rec, m_bound[static_cast<size_t>(k - 1)], p,
+                m_bound[static_cast<size_t>(k)], false, true, w, w.pairs_halo);
   const size_t nb = m_nbins;
   // Bins of height 2R by y: a functional shortcut that finds exactly the pairs the hardware's
   // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
@@ -239,90 +248,142 @@ CcWork ColumnEngine::contact_check(int k) {
   for (const uint64_t c : m_cand) {
     Record& a = p[c >> 32];
     Record& b = p[c & 0xffffffffu];
-    check_pair(a, b, b.x - a.x, b.y - a.y, w);
+    check_pair(&a, &b, a.id, b.id, b.x - a.x, b.y - a.y, w);
   }
-  // Boundary strips with the next column: particles within 2R of the shared boundary.
+  // Boundary strips with the next column: particles within 2R of the shared boundary. When the
+  // next column belongs to another board, it is that board's edge copy, and only this board's
+  // records are written (the other board checks the same pairs for its own).
   if (k + 1 < columns()) {
-    std::vector<Record>& q = m_cols[static_cast<size_t>(k + 1)].p;
-    const int64_t edge = m_bound[static_cast<size_t>(k + 1)];
-    const int64_t base_k = m_bound[static_cast<size_t>(k)];
-    uint32_t* const left = grow(m_left, M);
-    uint32_t* const right = grow(m_right, q.size());
-    size_t nl = 0, nr = 0;
-    for (size_t i = 0; i < M; ++i) {
-      left[nl] = static_cast<uint32_t>(i);
-      nl += base_k + p[i].x >= edge - D;
-    }
-    for (size_t j = 0; j < q.size(); ++j) {
-      right[nr] = static_cast<uint32_t>(j);
-      nr += edge + q[j].x < edge + D;
-    }
-    w.pairs_cross = nl * nr;
-    if (nl > 0 && nr > 0) {
-      Binned& R = m_strip;
-      bin_members(q, right, nr, R);
-      m_cand.clear();
-      for (size_t t = 0; t < nl; ++t) {
-        const uint32_t i = left[t];
-        const size_t b = B.bin[i];  // bin_of(p[i].y), from the within-column binning
-        const int64_t xi = base_k + p[i].x - edge, yi = p[i].y;
-        for (uint32_t v = R.start[b - 1]; v < R.start[b + 2]; ++v)  // bins b-1, b, b+1
-          if (bbox_candidate(R.x[v] - xi, R.y[v] - yi, D))
-            m_cand.push_back((uint64_t{i} << 32) | R.idx[v]);
-      }
-      std::sort(m_cand.begin(), m_cand.end());
-      for (const uint64_t c : m_cand) {
-        Record& a = p[c >> 32];
-        Record& b = q[c & 0xffffffffu];
-        check_pair(a, b, edge + b.x - (base_k + a.x), b.y - a.y, w);
-      }
-    }
+    const bool foreign = board_of(k + 1) != board_of(k);
+    std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec
+                                     : m_cols[static_cast<size_t>(k + 1)].p;
+    cross_check(p, m_bound[static_cast<size_t>(k)], q, m_bound[static_cast<size_t>(k + 1)], true,
+                !foreign, w, w.pairs_cross);
   }
-  m_stats.pair_checks += w.pairs();
+  m_stats.pair_checks += w.pairs_within + w.pairs_cross;
+  m_stats.halo_pair_checks += w.pairs_halo;
   m_stats.candidates += w.candidates;
-  adapt_boundary(k, w);
   return w;
 }
 
-// Adaptive cell boundaries (section 4.3.9): the boundary between columns k and k+1 moves by R
-// away from a column above fpga.col_high, or towards one below fpga.col_low, never making a
-// column narrower than fpga.col_min_width. Decided here, effective at the step boundary.
-void ColumnEngine::adapt_boundary(int k, CcWork& w) {
-  if (k + 1 >= columns()) return;
-  const int mk = population(k), mn = population(k + 1);
-  const int hi = m_cfg.fpga.col_high, lo = m_cfg.fpga.col_low;
-  int dir = 0;  // -1: boundary moves left (k shrinks), +1: right (k+1 shrinks)
-  if (mk > hi && mn <= hi) dir = -1;
-  else if (mn > hi && mk <= hi) dir = +1;
-  else if (mk < lo && mn >= lo) dir = +1;
-  else if (mn < lo && mk >= lo) dir = -1;
-  if (dir == 0) return;
-  const size_t b = static_cast<size_t>(k + 1);
-  const int64_t shrinking = dir < 0 ? m_bound_next[b] - m_bound_next[b - 1]
-                                    : m_bound_next[b + 1] - m_bound_next[b];
-  if (shrinking - m_k.radius < m_min_width) {
-    ++m_stats.boundary_clamps;
-    return;
+// The pairs between the right strip of `left` (a column whose left boundary is base_l) and the
+// left strip of `right` (whose left boundary is `edge`), visited in the hardware's order (left
+// index, then right index), written into the records asked for.
+void ColumnEngine::cross_check(std::vector<Record>& left, int64_t base_l, std::vector<Record>& right,
+                               int64_t edge, bool into_left, bool into_right, CcWork& w,
+                               uint64_t& pairs) {
+  const int64_t D = m_k.diameter;
+  const size_t M = left.size();
+  uint32_t* const l = grow(m_left, M);
+  uint32_t* const r = grow(m_right, right.size());
+  size_t nl = 0, nr = 0;
+  for (size_t i = 0; i < M; ++i) {
+    l[nl] = static_cast<uint32_t>(i);
+    nl += base_l + left[i].x >= edge - D;
   }
-  m_bound_next[b] += dir * m_k.radius;
-  w.boundary_shift = dir;
-  ++m_stats.boundary_moves;
+  for (size_t j = 0; j < right.size(); ++j) {
+    r[nr] = static_cast<uint32_t>(j);
+    nr += right[j].x < D;
+  }
+  pairs += nl * nr;
+  if (nl == 0 || nr == 0) return;
+  Binned& R = m_strip;
+  bin_members(right, r, nr, R);
+  m_cand.clear();
+  for (size_t t = 0; t < nl; ++t) {
+    const uint32_t i = l[t];
+    const size_t b = bin_of(left[i].y);
+    const int64_t xi = base_l + left[i].x - edge, yi = left[i].y;
+    for (uint32_t v = R.start[b - 1]; v < R.start[b + 2]; ++v)  // bins b-1, b, b+1
+      if (bbox_candidate(R.x[v] - xi, R.y[v] - yi, D)) m_cand.push_back((uint64_t{i} << 32) | R.idx[v]);
+  }
+  std::sort(m_cand.begin(), m_cand.end());
+  for (const uint64_t c : m_cand) {
+    Record& a = left[c >> 32];
+    Record& b = right[c & 0xffffffffu];
+    check_pair(into_left ? &a : nullptr, into_right ? &b : nullptr, a.id, b.id,
+               edge + b.x - (base_l + a.x), b.y - a.y, w);
+  }
 }
 
-// Interface unit, reading column k into block RAM: records that crossed into k at the last step
-// boundary join it (from the left neighbour first). A column already at fpga.bram_capacity
-// loses the excess, as the hardware would (section 4.3.9); each loss is recorded by id.
+// Adaptive cell boundaries (section 4.3.9): at each step boundary, the boundary between columns
+// k and k+1 moves by R away from a column above fpga.col_high, or towards one below
+// fpga.col_low, effective at the next step boundary. A move is refused (and counted) when the
+// column it shrinks would be narrower than fpga.col_min_width even if its other boundary moved
+// inwards too. Decided from the step's starting populations and widths only, so that every
+// board decides a shared boundary alike.
+void ColumnEngine::decide_boundaries() {
+  m_bound_next = m_bound;
+  const int hi = m_cfg.fpga.col_high, lo = m_cfg.fpga.col_low;
+  for (int k = 0; k + 1 < columns(); ++k) {
+    const int mk = population(k), mn = population(k + 1);
+    int dir = 0;  // -1: boundary moves left (k shrinks), +1: right (k+1 shrinks)
+    if (mk > hi && mn <= hi) dir = -1;
+    else if (mn > hi && mk <= hi) dir = +1;
+    else if (mk < lo && mn >= lo) dir = +1;
+    else if (mn < lo && mk >= lo) dir = -1;
+    if (dir == 0) continue;
+    const size_t b = static_cast<size_t>(k + 1);
+    const int64_t shrinking = dir < 0 ? m_bound[b] - m_bound[b - 1] : m_bound[b + 1] - m_bound[b];
+    if (shrinking - 2 * m_k.radius < m_min_width) {
+      ++m_stats.boundary_clamps;
+      continue;
+    }
+    m_bound_next[b] += dir * m_k.radius;
+    ++m_stats.boundary_moves;
+  }
+}
+
+// Records that crossed into a column at the step boundary join it, from the left neighbour
+// first. A column already at fpga.bram_capacity loses the excess, as the hardware would
+// (section 4.3.9); each loss is recorded by id.
+void ColumnEngine::merge_arrivals() {
+  m_arrived.assign(m_cols.size(), 0);
+  for (size_t k = 0; k < m_cols.size(); ++k) {
+    Column& c = m_cols[k];
+    for (std::vector<Record>* in : {&c.from_left, &c.from_right}) {
+      for (const Record& r : *in) {
+        ++m_arrived[k];
+        append(static_cast<int>(k), r, "column overflow");
+      }
+      in->clear();
+    }
+  }
+}
+
+void ColumnEngine::set_partition(const std::vector<int>& first) {
+  m_board_of.assign(m_cols.size(), 0);
+  for (size_t b = 0; b < first.size(); ++b)
+    for (int k = std::max(0, first[b]); k < columns(); ++k) m_board_of[static_cast<size_t>(k)] = static_cast<int>(b);
+  take_halos();
+}
+
+void ColumnEngine::take_halos() {
+  m_halo.assign(m_cols.size(), Halo{});
+  if (m_board_of.empty()) return;
+  for (int k = 0; k < columns(); ++k) {
+    const bool edge = (k > 0 && board_of(k - 1) != board_of(k)) ||
+                      (k + 1 < columns() && board_of(k + 1) != board_of(k));
+    if (!edge) continue;
+    Halo& h = m_halo[static_cast<size_t>(k)];
+    h.rec = m_cols[static_cast<size_t>(k)].p;
+    for (size_t i = 0; i < h.rec.size(); ++i) h.by_id.emplace_back(h.rec[i].id, static_cast<uint32_t>(i));
+    std::sort(h.by_id.begin(), h.by_id.end());
+  }
+}
+
+const Record* ColumnEngine::halo_find(int col, uint32_t id) const {
+  if (col < 0 || col >= columns()) return nullptr;
+  const Halo& h = m_halo[static_cast<size_t>(col)];
+  auto it = std::lower_bound(h.by_id.begin(), h.by_id.end(), std::make_pair(id, 0u));
+  return it != h.by_id.end() && it->first == id ? &h.rec[it->second] : nullptr;
+}
+
+// Interface unit, reading column k into block RAM (its arrivals joined it at the step boundary).
 IfWork ColumnEngine::load(int k) {
   IfWork w;
-  Column& c = m_cols[static_cast<size_t>(k)];
-  for (std::vector<Record>* in : {&c.from_left, &c.from_right}) {
-    for (const Record& r : *in) {
-      ++w.arrived;
-      append(k, r, "column overflow");
-    }
-    in->clear();
-  }
-  w.records = c.p.size();
+  w.records = m_cols[static_cast<size_t>(k)].p.size();
+  w.arrived = m_arrived.empty() ? 0 : m_arrived[static_cast<size_t>(k)];
   return w;
 }
 
@@ -370,6 +431,9 @@ FuWork ColumnEngine::force_update(int k) {
   const int64_t base = m_bound[static_cast<size_t>(k)];
   const bool spring_walls = m_k.walls == WallKind::spring;
   const bool left_wall = k == 0, right_wall = k + 1 == columns();
+  // Neighbours in another board's columns are read from that board's edge copy.
+  const int halo_l = k > 0 && board_of(k - 1) != board_of(k) ? k - 1 : -1;
+  const int halo_r = k + 1 < columns() && board_of(k + 1) != board_of(k) ? k + 1 : -1;
   const int64_t radius = m_k.radius, width = m_k.width, half_height = m_k.half_height;
   const fx::Format V = m_k.fmt.vel;
   const int slots = m_slots;
@@ -387,14 +451,22 @@ FuWork ColumnEngine::force_update(int k) {
         Slot& sl = r.slots[static_cast<size_t>(s)];
         if (sl.state == SlotState::old) sl = Slot{};
         if (sl.state != SlotState::current) continue;
-        const Where wj = m_where[sl.id];
-        if (wj.col < 0) {  // the neighbour was dropped by an overflow
-          sl = Slot{};
-          continue;
+        const Record* jp = nullptr;
+        int jcol = -1;
+        if (halo_l >= 0 && (jp = halo_find(halo_l, sl.id))) jcol = halo_l;
+        else if (halo_r >= 0 && (jp = halo_find(halo_r, sl.id))) jcol = halo_r;
+        if (!jp) {
+          const Where wj = m_where[sl.id];
+          if (wj.col < 0) {  // the neighbour was dropped by an overflow
+            sl = Slot{};
+            continue;
+          }
+          jcol = wj.col;
+          jp = &m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
         }
-        const Record& j = m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
+        const Record& j = *jp;
         ContactIn in;
-        in.dx = m_bound[static_cast<size_t>(wj.col)] + j.x - xi;
+        in.dx = m_bound[static_cast<size_t>(jcol)] + j.x - xi;
         in.dy = j.y - r.y;
         in.dvx = j.vx - r.vx;
         in.dvy = j.vy - r.vy;
@@ -499,6 +571,9 @@ MuWork ColumnEngine::movement_update(int k) {
 void ColumnEngine::end_step() {
   m_bound = m_bound_next;
   ++m_step;
+  merge_arrivals();
+  decide_boundaries();
+  take_halos();
 }
 
 void ColumnEngine::run_step() {

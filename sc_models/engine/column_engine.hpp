@@ -35,8 +35,9 @@ struct CcWork {
   uint64_t pairs_within = 0;    // M (M - 1) / 2: the hardware checks every pair of the column
   uint64_t pairs_cross = 0;     // boundary-strip pairs with the next column
   uint64_t candidates = 0;      // pairs that passed the bounding-box filter
-  int boundary_shift = 0;       // -1, 0, +1: this step's move of the column's right boundary
-  uint64_t pairs() const { return pairs_within + pairs_cross; }
+  uint64_t pairs_halo = 0;      // pairs with a neighbour board's edge column (several boards)
+  uint64_t inserts = 0;         // neighbour-slot writes (two per candidate, one for halo pairs)
+  uint64_t pairs() const { return pairs_within + pairs_cross + pairs_halo; }
 };
 struct FuWork {
   uint64_t particles = 0;
@@ -63,6 +64,7 @@ struct LostParticle {
 
 struct EngineStats {
   uint64_t pair_checks = 0, candidates = 0, contacts_evaluated = 0, touching = 0;
+  uint64_t halo_pair_checks = 0;  // pairs checked again by the board on the other side
   uint64_t wall_contacts = 0, reboxed = 0, boundary_moves = 0, boundary_clamps = 0;
   uint64_t slot_overflows = 0;        // candidates refused because all slots were in use
   uint64_t slot_overflow_touching = 0;  // of those, true contacts (force lost)
@@ -86,7 +88,17 @@ class ColumnEngine {
   FuWork force_update(int k);
   MuWork movement_update(int k);
   IfWork store(int k);
-  void end_step();  // after the last store of a step: boundaries take their new values
+  // After the last store of a step (of every board): boundaries take their new values, movers
+  // join their new columns, the adaptive logic decides the next boundaries, and the edge
+  // columns every board will see of its neighbours are taken.
+  void end_step();
+
+  // Several boards (section 6): board b owns the columns [first[b], first[b+1]). A board sees a
+  // neighbour board's edge column as it was at the start of the step (the copy exchanged over
+  // PCI), checks the pairs across the shared boundary itself, and writes only its own records.
+  // The result is the same for every partition (tests/cli/test_multiboard_*).
+  void set_partition(const std::vector<int>& first);
+  int board_of(int k) const { return m_board_of.empty() ? 0 : m_board_of[static_cast<size_t>(k)]; }
 
   void run_step();  // the sequential schedule
   void run(int64_t steps);
@@ -110,8 +122,14 @@ class ColumnEngine {
   };
 
   void insert_contact(Record& a, uint32_t b_id, bool touching);
-  void check_pair(Record& a, Record& b, int64_t dx, int64_t dy, CcWork& w);
-  void adapt_boundary(int k, CcWork& w);
+  void check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx, int64_t dy,
+                  CcWork& w);
+  void decide_boundaries();
+  void merge_arrivals();
+  void take_halos();
+  void cross_check(std::vector<Record>& left, int64_t base_l, std::vector<Record>& right,
+                   int64_t edge, bool into_left, bool into_right, CcWork& w, uint64_t& pairs);
+  const Record* halo_find(int col, uint32_t id) const;
   void reindex(int k);
   bool append(int k, const Record& r, const char* why);
   const Record& find(uint32_t id) const;
@@ -124,6 +142,13 @@ class ColumnEngine {
   std::vector<Column> m_cols;
   std::vector<int64_t> m_bound;  // column k spans [m_bound[k], m_bound[k+1]), pos raw
   std::vector<int64_t> m_bound_next;  // the boundaries of the next step
+  std::vector<int> m_board_of;        // by column; empty: one board
+  struct Halo {
+    std::vector<Record> rec;                          // the column at the start of the step
+    std::vector<std::pair<uint32_t, uint32_t>> by_id;  // (id, index), sorted
+  };
+  std::vector<Halo> m_halo;           // by column: filled for columns next to a board boundary
+  std::vector<uint32_t> m_arrived;    // by column: movers taken in at the last step boundary
   std::vector<Where> m_where;    // by id
   int64_t m_step = 0;
   int64_t m_min_width = 0;       // pos raw

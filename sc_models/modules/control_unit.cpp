@@ -237,7 +237,7 @@ void ControlUnit::cc_controller() {
     }
     const hw::CcWork w = m_engine.contact_check(k);
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
-    auto job = m_u.wb->post(2 * w.candidates, k);
+    auto job = m_u.wb->post(w.inserts, k);
     for (uint64_t i = 0; i < n; ++i) m_u.ccus[i]->start(k, pairs / n + (i < pairs % n ? 1 : 0));
     for (ContactCheckUnit* u : m_u.ccus)
       while (!u->idle()) sc_core::wait(u->done_event());

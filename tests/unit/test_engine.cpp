@@ -180,3 +180,44 @@ TEST(Engine, AdaptiveBoundariesMoveByRadius) {
     EXPECT_GE(e.boundary(k + 1) - e.boundary(k), static_cast<int64_t>(2 * e.constants().diameter));
   EXPECT_EQ(e.particles(), 200);
 }
+
+// Several boards (section 6): each board runs its own columns in its own order, seeing its
+// neighbours' edge columns as they were at the start of the step; the physics is the same for
+// every partition, bit for bit (boards run here one after the other, last board first).
+TEST(Engine, PartitionIndependent) {
+  Config c = base_config();
+  c.fpga.col_target = 15;
+  c.physics.local_damping = 0.05;
+  Assembly a = cluster(20, 10, 50, 30, 13, 2.0);
+  ColumnEngine one(c, a);
+  const int C = one.columns();
+  ASSERT_GE(C, 8);
+  for (int boards : {2, 3, 4}) {
+    ColumnEngine e(c, a);
+    std::vector<int> first;
+    for (int b = 0; b < boards; ++b) first.push_back(b * C / boards);
+    first[1] = 1;  // a one-column board as well
+    e.set_partition(first);
+    first.push_back(C);
+    ColumnEngine ref(c, a);
+    for (int s = 0; s < 150; ++s) {
+      ref.run_step();
+      for (int b = boards; b-- > 0;) {
+        const int lo = first[static_cast<size_t>(b)], hi = first[static_cast<size_t>(b) + 1];
+        for (int k = lo; k < hi; ++k) e.load(k);
+        for (int k = lo; k < hi; ++k) e.contact_check(k);
+        for (int k = lo; k < hi; ++k) e.force_update(k);
+        for (int k = lo; k < hi; ++k) e.movement_update(k);
+        for (int k = hi; k-- > lo;) e.store(k);
+      }
+      e.end_step();
+    }
+    EXPECT_GT(ref.stats().reboxed, 0u);
+    EXPECT_GT(e.stats().halo_pair_checks, 0u);
+    EXPECT_TRUE(same(ref.snapshot(), e.snapshot())) << boards << " boards";
+    EXPECT_EQ(ref.stats().pair_checks, e.stats().pair_checks);
+    EXPECT_EQ(ref.stats().candidates, e.stats().candidates);
+    EXPECT_EQ(ref.stats().slot_overflows, e.stats().slot_overflows);
+    EXPECT_EQ(ref.stats().touching, e.stats().touching);
+  }
+}
