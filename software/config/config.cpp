@@ -2,6 +2,8 @@
 // docs/configuration.md (tools/gen_config_doc.cpp), so they cannot drift apart.
 #include "config/config.hpp"
 
+#include "common/physics.hpp"  // max_stiffness: validate checks the resolved kn and dt
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -678,13 +680,90 @@ void validate(const Config& c) {
         bad("scenario.height = " + fmt(c.scenario.height) + " is less than one diameter");
       break;
   }
+  // A column is about fpga.col_target particles wide, and x is stored relative to the column's
+  // left boundary in the same signed position word as y: a domain so low (or so sparse) that
+  // such a column is wider than the word cannot be held; its particles would saturate at load.
+  {
+    const ScenarioConfig& s = c.scenario;
+    double width_d = 0, column_d = 0;  // domain and expected column width, diameters
+    if (s.kind == ScenarioKind::implosion) {
+      const double rows = std::min(std::floor(s.height / s.spacing), static_cast<double>(s.particles));
+      const double lattice_cols = std::ceil(static_cast<double>(s.particles) / rows);
+      width_d = lattice_cols * s.spacing;
+      column_d = std::min(lattice_cols, std::max(1.0, std::floor(f.col_target / rows))) * s.spacing;
+    } else {
+      const double kPi = 3.14159265358979323846;
+      width_d = static_cast<double>(s.particles) * kPi / (4 * s.packing * s.height);
+      if (!std::isfinite(width_d) || !(width_d >= 1))
+        bad("scenario.particles = " + std::to_string(s.particles) + " at scenario.packing = " +
+            fmt(s.packing) + " in scenario.height = " + fmt(s.height) +
+            " diameters give a box " + fmt(width_d) + " diameters wide; allowed: a finite "
+            "width of at least one diameter (particles * pi / (4 * packing * height) >= 1)");
+      column_d = std::min(width_d, f.col_target * kPi / (4 * s.packing * s.height));
+    }
+    if (!(column_d < y_limit))
+      bad("a column of fpga.col_target = " + std::to_string(f.col_target) +
+          " particles would be about " + fmt(column_d) + " diameters wide in this domain "
+          "(scenario.height = " + fmt(s.height) + " diameters" +
+          (s.kind == ScenarioKind::implosion ? std::string()
+                                             : ", scenario.packing = " + fmt(s.packing)) +
+          "), but x is stored relative to the column's left boundary in the signed position "
+          "word; allowed: less than 2^(fpga.word_bits-1-fpga.pos_frac_bits) = " + fmt(y_limit) +
+          " diameters (raise scenario.height, or lower fpga.col_target)");
+  }
   if (!(c.physics.dt_fraction <= 0.5))
     bad("physics.dt_fraction = " + fmt(c.physics.dt_fraction) +
         " is unstable; allowed: physics.dt_fraction <= 0.5");
+  // The resolved stiffness and time step. Each key is in range on its own, but their products
+  // can still reach 0 or infinity (physics.kn = max with scenario.speed = 0 gives kn = 0 and
+  // dt = inf; an extreme radius or mass gives dt = 0): refuse them here, before anything runs,
+  // rather than in the float reference after the platform has already run and written.
+  const PhysicsConfig& ph = c.physics;
+  const double kn_limit = max_stiffness(c);  // with q = fpga.min_step_lsb
+  const double kn = ph.kn_is_max ? kn_limit : ph.kn;
+  const std::string kn_text =
+      ph.kn_is_max ? "physics.kn = max (= " + fmt(kn) + " N/m, derived from scenario.speed = " +
+                         fmt(c.scenario.speed) + ", physics.mass, physics.radius, "
+                         "physics.dt_fraction, fpga.pos_frac_bits, fpga.min_step_lsb)"
+                   : "physics.kn = " + fmt(kn);
+  if (!(kn > 0) || !std::isfinite(kn))
+    bad(kn_text + " is not a positive finite stiffness" +
+        (ph.kn_is_max ? std::string("; with scenario.speed = 0 there is no derived limit: set "
+                                    "physics.kn to a number in (0, 1e+15]")
+                      : std::string()));
+  const double dt = ph.dt_fraction * std::sqrt(ph.mass / kn);
+  if (!(dt > 0) || !std::isfinite(dt))
+    bad("the time step physics.dt_fraction * sqrt(physics.mass / physics.kn) = " +
+        fmt(ph.dt_fraction) + " * sqrt(" + fmt(ph.mass) + " / " + fmt(kn) + ") = " + fmt(dt) +
+        " s is not a positive finite number; allowed: physics.mass / physics.kn in [1e-300, "
+        "1e+300]");
+  if (!(0.5 * ph.mass * ph.radius * ph.radius > 0))
+    bad("the moment of inertia physics.mass * physics.radius^2 / 2 = " + fmt(ph.mass) + " * " +
+        fmt(ph.radius) + "^2 / 2 underflows to 0");
+  // Stiffness past what the datapath can integrate: a disc at scenario.speed must advance by at
+  // least one position LSB per step (q = 1, the hard limit of docs/fixed-point.md), or the
+  // movement update's rounding leaves it standing still. Only where the speed is the initial
+  // motion (implosion, random); deposit starts at rest.
+  if (!ph.kn_is_max && c.scenario.kind != ScenarioKind::deposit && c.scenario.speed > 0) {
+    const double hard = kn_limit * f.min_step_lsb * f.min_step_lsb;  // q = 1
+    if (kn > hard)
+      bad("physics.kn = " + fmt(kn) + " N/m is stiffer than the " + std::to_string(f.word_bits) +
+          "-bit datapath can integrate at scenario.speed = " + fmt(c.scenario.speed) +
+          " m/s: a disc would move less than one position LSB per step and stand still; "
+          "allowed: physics.kn <= physics.mass * (scenario.speed * physics.dt_fraction * "
+          "2^fpga.pos_frac_bits / (2 * physics.radius))^2 = " + fmt(hard) +
+          " N/m (physics.kn = max gives " + fmt(kn_limit) + " N/m, " +
+          std::to_string(f.min_step_lsb) + " LSB per step)");
+  }
 }
 
 std::string print_config(const Config& cfg) {
-  std::string out = "# demvp configuration, fully resolved (from " + cfg.source + ")\n";
+  // The source name goes into a comment line: a control character in it (a file name with a
+  // newline) would end the comment and make the text unreadable, so it is shown as '?'.
+  std::string source = cfg.source;
+  for (char& ch : source)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
+  std::string out = "# demvp configuration, fully resolved (from " + source + ")\n";
   const char* section = nullptr;
   for (const Key& k : keys()) {
     if (!section || std::strcmp(section, k.section) != 0) {

@@ -271,7 +271,9 @@ void generate_random(const Config& cfg, Assembly& a, bool moving) {
   if (!(phi > 0 && phi < 0.8))
     cannot_place(cfg, "scenario.packing must be in (0, 0.8)");
   const double w = static_cast<double>(n64) * kPi * r * r / (phi * h);
-  if (w < d || h < d)
+  // !(w >= d) also catches a width that overflowed to infinity or is NaN (a packing so small,
+  // e.g. 1e-320, that N pi R^2 / (packing H) is not finite): the grid below would cast it.
+  if (!(w >= d) || !(h >= d) || !std::isfinite(w))
     cannot_place(cfg, "the box would be " + fmt(w / d) + " x " + fmt(h / d) +
                           " diameters, narrower than one disc");
   const size_t n = static_cast<size_t>(n64);
