@@ -204,11 +204,14 @@ int cmd_study(const Options& o) {
     for (int n = 1; n <= nccu; ++n) {
       Point pt;
       pt.shown = {{"M", std::to_string(m)}, {"fpga.ccus", std::to_string(n)}};
-      // Implosion lattice of 5 rows (height 5.5 d, spacing 1.01 d): the host's layout puts whole
-      // lattice columns of 5 discs into a column up to fpga.col_target = M, so every column holds
-      // exactly M; 16 columns; thresholds at M and 0 (no boundary moves), block RAM above M.
+      // Implosion lattice of M/5 rows (spacing 1.01 d, height M/5 x 1.01 + 0.5 d): the host's layout
+      // puts whole lattice columns into a column up to fpga.col_target = M, so every column is five
+      // lattice columns wide and holds exactly M; 16 columns; thresholds at M and 0 (no boundary
+      // moves), block RAM above M.
+      char height[32];
+      std::snprintf(height, sizeof height, "%.2f", (m / 5) * 1.01 + 0.5);
       pt.sets = {{"scenario.kind", "implosion"},
-                 {"scenario.height", "5.5"},
+                 {"scenario.height", height},
                  {"scenario.spacing", "1.01"},
                  {"scenario.particles", std::to_string(columns * m)},
                  {"fpga.bram_capacity", "256"},
