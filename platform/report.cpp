@@ -114,6 +114,39 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     banks.push(j);
   }
   r["sram_banks"] = banks;
+  if (top.boards() > 1) {
+    // Several boards: each board's compute and barrier time, the edge exchange (section 6).
+    const auto& bt = top.host().board_times();
+    Json boards = Json::array();
+    double slowest = 0;
+    for (int i = 0; i < top.boards(); ++i) {
+      Json j = Json::object();
+      j["first_column"] = top.board(i).first_column();
+      j["columns"] = top.board(i).columns();
+      j["compute_s"] = secs(bt[static_cast<size_t>(i)].compute);
+      j["barrier_wait_s"] = secs(bt[static_cast<size_t>(i)].barrier_wait);
+      j["movement_update_busy_s"] = secs(top.board(i).movement_update().busy_time());
+      slowest = std::max(slowest, secs(bt[static_cast<size_t>(i)].compute));
+      boards.push(j);
+    }
+    r["boards_detail"] = boards;
+    const auto& x = top.host().exchange();
+    Json ex = Json::object();
+    ex["bytes"] = x.bytes;
+    ex["bytes_per_step"] = steps > 0 ? static_cast<double>(x.bytes) / static_cast<double>(steps) : 0.0;
+    ex["transfers"] = x.transfers;
+    ex["hidden_share"] = x.bytes > 0 ? static_cast<double>(x.hidden_bytes) / static_cast<double>(x.bytes) : 1.0;
+    ex["exposed_s"] = secs(x.exposed);
+    ex["bank_wait_s"] = secs(x.bank_wait);
+    // Eq. 6 for the same column capacity, as an independent bound on what was moved.
+    const Config& c = top.config();
+    ex["eq6_bytes_per_step"] = static_cast<double>(c.fpga.record_bytes) * c.fpga.bram_capacity * 4.0 * top.boards();
+    r["exchange"] = ex;
+    // What binds the step: the exposed exchange (the bus) or the slowest board's compute.
+    r["binding_resource"] = secs(x.exposed) > 0.1 * compute ? "pci_bus" : "board_compute";
+  } else {
+    r["binding_resource"] = "board_compute";
+  }
   Json pci = Json::object();
   pci["bytes"] = top.bus().total_bytes();
   pci["busy_s"] = secs(top.bus().busy_time());
@@ -200,8 +233,19 @@ std::string summary_text(const Json& r) {
   for (const Json& s : r.at("sram_banks").items()) line(" %.3g/%.3g s", s.at("fpga_wait_s").num(), s.at("host_wait_s").num());
   o << "\n";
   const Json& pci = r.at("pci");
-  line("PCI: %lld bytes, utilisation %.2f %%\n", static_cast<long long>(pci.at("bytes").integer()),
-       100 * pci.at("utilisation").num());
+  line("PCI: %lld bytes, utilisation %.2f %%; binding resource: %s\n",
+       static_cast<long long>(pci.at("bytes").integer()), 100 * pci.at("utilisation").num(),
+       r.at("binding_resource").str().c_str());
+  if (!r.at("exchange").is_null()) {
+    const Json& x = r.at("exchange");
+    line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, "
+         "%.6g s exposed\n", x.at("bytes_per_step").num(), x.at("eq6_bytes_per_step").num(),
+         100 * x.at("hidden_share").num(), x.at("exposed_s").num());
+    for (const Json& b : r.at("boards_detail").items())
+      line("  board: columns %lld from %lld, compute %.6g s, barrier wait %.6g s\n",
+           static_cast<long long>(b.at("columns").integer()), static_cast<long long>(b.at("first_column").integer()),
+           b.at("compute_s").num(), b.at("barrier_wait_s").num());
+  }
   line("lost particles: %lld; contact-slot overflows: %lld (%lld true contacts); fixed-point saturations: %lld\n",
        static_cast<long long>(r.at("lost_particles").integer()), static_cast<long long>(r.at("slot_overflows").integer()),
        static_cast<long long>(r.at("slot_overflows_touching").integer()),

@@ -8,10 +8,24 @@ namespace demvp {
 PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
                          bool per_step)
     : sc_core::sc_module(name), m_cfg(cfg) {
-  if (cfg.platform.boards != 1)
-    throw std::runtime_error("platform.boards = " + std::to_string(cfg.platform.boards) +
-                             ": this build models one board; allowed: 1 (several boards: issue 4)");
   m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
+  // Contiguous column ranges of equal particle counts, one per board (section 6.1).
+  const int B = cfg.platform.boards, C = m_engine->columns();
+  if (B > C)
+    throw std::runtime_error("platform.boards = " + std::to_string(B) + " but the assembly has only " +
+                             std::to_string(C) + " columns; allowed: at most one board per column");
+  std::vector<int> first{0};
+  {
+    int64_t total = 0, acc = 0;
+    for (int k = 0; k < C; ++k) total += m_engine->population(k);
+    for (int k = 0; k < C && static_cast<int>(first.size()) < B; ++k) {
+      acc += m_engine->population(k);
+      const int left = C - (k + 1), boards_left = B - static_cast<int>(first.size());
+      if (acc * B >= total * static_cast<int64_t>(first.size()) || left == boards_left) first.push_back(k + 1);
+    }
+  }
+  if (B > 1) m_engine->set_partition(first);
+  first.push_back(C);
   const uint64_t host_bytes =
       static_cast<uint64_t>(assembly.particles.size()) * static_cast<uint64_t>(cfg.fpga.record_bytes) + 4096;
   m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
@@ -27,7 +41,9 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.record_bytes = cfg.fpga.record_bytes;
   std::vector<sc::Board*> boards;
   for (int b = 0; b < cfg.platform.boards; ++b) {
-    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine));
+    const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
+    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine,
+                                                   f, n, B == 1));
     sc::Board& bd = *m_boards.back();
     const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * kBoardWindowStride;
     m_bus->i_targets.bind(bd.bridge().t_pci);

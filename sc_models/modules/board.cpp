@@ -5,14 +5,17 @@
 
 namespace demvp::sc {
 
-Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine)
-    : sc_core::sc_module(name), irq_o("irq_o"), m_engine(engine) {
+Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine,
+             int first_column, int columns, bool owns_step_end)
+    : sc_core::sc_module(name), irq_o("irq_o"), m_engine(engine), m_first(first_column), m_ncols(columns) {
   const FpgaConfig& f = cfg.fpga;
   m_column_bytes = static_cast<uint64_t>(f.bram_capacity) * static_cast<uint64_t>(f.record_bytes);
   m_cols_per_bank = static_cast<int>(static_cast<uint64_t>(cfg.sram.bank_bytes) / m_column_bytes);
-  if (m_cols_per_bank < 1 || engine.columns() > m_cols_per_bank * cfg.sram.banks)
+  // The first two column areas of bank 0 hold the neighbours' edge columns.
+  if (m_cols_per_bank < 1 || columns + 2 > m_cols_per_bank * cfg.sram.banks)
     throw std::runtime_error(
-        "the assembly needs " + std::to_string(engine.columns()) + " columns but one board's SRAM holds " +
+        std::string(basename()) + " needs " + std::to_string(columns) +
+        " columns (+2 for its neighbours' edge columns) but one board's SRAM holds " +
         std::to_string(std::max(0, m_cols_per_bank) * cfg.sram.banks) +
         " (sram.banks x sram.bank_bytes / (fpga.bram_capacity x fpga.record_bytes), Eq. 9)");
   const sc_core::sc_time access(cfg.sram.access_ns, sc_core::SC_NS);
@@ -48,7 +51,8 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   u.mu = m_mu.get();
   u.ifu = m_ifu.get();
   u.wb = m_wb.get();
-  m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u);
+  m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u, first_column,
+                                            columns, owns_step_end);
   m_bridge->i_regs.bind(m_control->t_regs);
   m_control->irq_o(irq_o);
 }
@@ -63,7 +67,12 @@ void Board::enable_signals() {
 }
 
 std::pair<int, uint64_t> Board::column_location(int k) const {
-  return {k / m_cols_per_bank, static_cast<uint64_t>(k % m_cols_per_bank) * m_column_bytes};
+  const int area = k - m_first + 2;  // areas 0 and 1: the neighbours' edge columns
+  return {area / m_cols_per_bank, static_cast<uint64_t>(area % m_cols_per_bank) * m_column_bytes};
+}
+
+uint64_t Board::halo_offset(int which) const {
+  return static_cast<uint64_t>(which) * m_column_bytes;  // bank 0, area 0 (left) or 1 (right)
 }
 
 }  // namespace demvp::sc

@@ -25,11 +25,18 @@ class Board : public sc_core::sc_module {
 
   sc_core::sc_out<bool> irq_o;
 
-  Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine);
+  // The board holds the engine's columns [first_column, first_column + columns).
+  Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine, int first_column,
+        int columns, bool owns_step_end);
 
   // Where column k lives in SRAM (Eq. 9: columns per bank = bank bytes / (capacity x record)).
   std::pair<int, uint64_t> column_location(int k) const;
   int columns_per_bank() const { return m_cols_per_bank; }
+  int first_column() const { return m_first; }
+  int columns() const { return m_ncols; }
+  // Where a neighbour's edge column lands: bank 0, which the FPGA releases once it has moved on
+  // to bank 1 and re-acquires first in the next step (Fig. 12). which: 0 left, 1 right.
+  uint64_t halo_offset(int which) const;
 
   PciBridge& bridge() { return *m_bridge; }
   DmaEngine& dma() { return *m_dma; }
@@ -49,6 +56,7 @@ class Board : public sc_core::sc_module {
 
  private:
   hw::ColumnEngine& m_engine;
+  int m_first = 0, m_ncols = 0;
   int m_cols_per_bank = 1;
   uint64_t m_column_bytes = 0;
   std::vector<std::unique_ptr<SramBank>> m_banks;

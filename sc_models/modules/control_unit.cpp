@@ -17,8 +17,9 @@ const char* ControlUnit::state_name(State s) {
 }
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
-                         Units units)
-    : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_engine(engine), m_u(std::move(units)) {
+                         Units units, int first_column, int columns, bool owns_step_end)
+    : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_engine(engine), m_u(std::move(units)),
+      m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
   SC_THREAD(fsm);
@@ -79,6 +80,7 @@ void ControlUnit::fsm() {
       s_step.write(static_cast<int>(m_steps_done));
     }
     m_u.ifu->release_banks();  // the host may take every bank back
+    m_done_time = sc_core::sc_time_stamp();
     m_done_flag = true;
     set_state(State::done);
     set_irq(true);
@@ -86,7 +88,7 @@ void ControlUnit::fsm() {
 }
 
 void ControlUnit::run_step() {
-  m_cols = m_engine.columns();
+  m_cols = m_ncols;  // local indices 0..m_cols-1; global = m_first + local
   const size_t C = static_cast<size_t>(m_cols);
   for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
   m_slot.assign(C, -1);
@@ -107,7 +109,7 @@ void ControlUnit::run_step() {
   }
   account_waits();
   set_state(State::step_end);
-  m_engine.end_step();
+  if (m_owns_step_end) m_engine.end_step();
 }
 
 void ControlUnit::collect() {
@@ -145,17 +147,17 @@ bool ControlUnit::dispatch() {
     if (store_ready) {
       m_if_store = true;
       m_u.ifu->set_direction(true);
-      m_u.ifu->start(s, rams({s}));
+      m_u.ifu->start(m_first + s, rams({s}));
       m_run[kIf] = s;
       ++m_next_store;
       started = true;
     } else if (m_next_load < m_cols && free_slot >= 0) {
       const int l = m_next_load++;
       m_slot[static_cast<size_t>(l)] = free_slot;
-      m_u.slots[static_cast<size_t>(free_slot)]->assign(l);
+      m_u.slots[static_cast<size_t>(free_slot)]->assign(m_first + l);
       m_if_store = false;
       m_u.ifu->set_direction(false);
-      m_u.ifu->start(l, rams({l}));
+      m_u.ifu->start(m_first + l, rams({l}));
       m_run[kIf] = l;
       started = true;
     }
@@ -176,7 +178,7 @@ bool ControlUnit::dispatch() {
   if (m_run[kFu] < 0) {
     const int f = m_next_fu;
     if (f < m_cols && m_cc[static_cast<size_t>(f)]) {
-      m_u.fu->start(f, rams({f - 1, f, f + 1}));
+      m_u.fu->start(m_first + f, rams({f - 1, f, f + 1}));
       m_run[kFu] = f;
       ++m_next_fu;
       started = true;
@@ -187,7 +189,7 @@ bool ControlUnit::dispatch() {
     const int m = m_next_mu;
     if (m < m_cols && m_fu[static_cast<size_t>(m)] &&
         (m + 1 >= m_cols || m_fu[static_cast<size_t>(m + 1)])) {
-      m_u.mu->start(m, rams({m}));
+      m_u.mu->start(m_first + m, rams({m}));
       m_run[kMu] = m;
       ++m_next_mu;
       started = true;
@@ -235,10 +237,10 @@ void ControlUnit::cc_controller() {
       const sc_core::sc_time w = b->acquire();
       for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
     }
-    const hw::CcWork w = m_engine.contact_check(k);
+    const hw::CcWork w = m_engine.contact_check(m_first + k);
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
-    auto job = m_u.wb->post(w.inserts, k);
-    for (uint64_t i = 0; i < n; ++i) m_u.ccus[i]->start(k, pairs / n + (i < pairs % n ? 1 : 0));
+    auto job = m_u.wb->post(w.inserts, m_first + k);
+    for (uint64_t i = 0; i < n; ++i) m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0));
     for (ContactCheckUnit* u : m_u.ccus)
       while (!u->idle()) sc_core::wait(u->done_event());
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();

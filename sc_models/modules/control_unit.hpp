@@ -49,10 +49,13 @@ class ControlUnit : public FpgaUnit {
   };
 
   SC_HAS_PROCESS(ControlUnit);
+  // The board's columns are [first_column, first_column + columns); with owns_step_end the
+  // control unit ends the engine's step itself (one board), else the host does at its barrier.
   ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
-              Units units);
+              Units units, int first_column, int columns, bool owns_step_end);
 
   State state() const { return m_state; }
+  const sc_core::sc_time& done_time() const { return m_done_time; }
   int64_t steps_done() const { return m_steps_done; }
   const std::vector<sc_core::sc_time>& step_times() const { return m_step_times; }
   // Time each unit spent waiting for work, by what it waited for (the FSM's view).
@@ -77,10 +80,14 @@ class ControlUnit : public FpgaUnit {
 
   hw::ColumnEngine& m_engine;
   Units m_u;
+  const int m_first;        // global index of the board's first column
+  const int m_ncols;        // the board's columns
+  const bool m_owns_step_end;
   State m_state = State::idle;
   uint32_t m_reg_steps = 1;
   bool m_done_flag = false;
   bool m_start_pending = false;
+  sc_core::sc_time m_done_time;
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;

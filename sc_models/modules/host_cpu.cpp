@@ -1,12 +1,14 @@
+#define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "modules/host_cpu.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace demvp::sc {
 
 HostCpu::HostCpu(sc_core::sc_module_name name, Params p, std::vector<Board*> boards)
     : sc_core::sc_module(name), i_pci("i_pci"), irq_i("irq_i", boards.size()), m_p(std::move(p)),
-      m_boards(std::move(boards)) {
+      m_boards(std::move(boards)), m_board_times(m_boards.size()), m_dma_started(m_boards.size(), 0) {
   SC_THREAD(driver);
 }
 
@@ -33,10 +35,11 @@ void HostCpu::write_reg(size_t board, uint64_t reg, uint32_t value) {
 void HostCpu::dma_all(DmaJob::Dir dir) {
   m_qk.sync();
   uint64_t host_off = 0;
-  for (Board* b : m_boards) {
+  for (size_t bi = 0; bi < m_boards.size(); ++bi) {
+    Board* b = m_boards[bi];
     hw::ColumnEngine& e = b->engine();
     std::vector<uint64_t> bank_bytes(static_cast<size_t>(b->banks()), 0);
-    for (int k = 0; k < e.columns(); ++k)
+    for (int k = b->first_column(); k < b->first_column() + b->columns(); ++k)
       bank_bytes[static_cast<size_t>(b->column_location(k).first)] +=
           static_cast<uint64_t>(e.population(k)) * static_cast<uint64_t>(m_p.record_bytes);
     for (int i = 0; i < b->banks(); ++i) {
@@ -50,6 +53,7 @@ void HostCpu::dma_all(DmaJob::Dir dir) {
       j.bytes = bank_bytes[static_cast<size_t>(i)];
       host_off += j.bytes;
       b->dma().start(j);
+      ++m_dma_started[bi];
     }
   }
   for (Board* b : m_boards)
@@ -70,6 +74,9 @@ void HostCpu::driver() {
   m_phases.download = t1 - t0;
   for (Board* b : m_boards)
     for (int i = 0; i < b->banks(); ++i) b->bank(i).release(Owner::host);
+  if (m_boards.size() > 1) {
+    run_steps_together();
+  } else {
   const int64_t per_start = m_p.per_step ? 1 : m_p.steps;
   for (int64_t done = 0; done < m_p.steps; done += per_start) {
     for (size_t b = 0; b < m_boards.size(); ++b) {
@@ -81,6 +88,7 @@ void HostCpu::driver() {
     m_qk.sync();
     if (on_step) on_step(done + per_start);
   }
+  }
   const sc_core::sc_time t2 = sc_core::sc_time_stamp();
   m_phases.compute = t2 - t1;
   dma_all(DmaJob::from_board);
@@ -88,6 +96,105 @@ void HostCpu::driver() {
   m_phases.total = sc_core::sc_time_stamp() - t0;
   m_finished = true;
   sc_core::sc_stop();
+}
+
+sc_core::sc_mutex& HostCpu::host_bank_lock(size_t board, int bank) {
+  auto& m = m_bank_locks[{board, bank}];
+  if (!m) m = std::make_unique<sc_core::sc_mutex>();
+  return *m;
+}
+
+void HostCpu::dma_and_wait(size_t board, const DmaJob& job) {
+  DmaEngine& d = m_boards[board]->dma();
+  const uint64_t ticket = ++m_dma_started[board];
+  d.start(job);
+  while (d.jobs_done() < ticket) sc_core::wait(d.done_event());
+}
+
+// One edge column of board `src` to board `dst`'s bank 0 (section 6.1, Fig. 12): waits until
+// the FPGAs have released both banks, moves the records by the source board's DMA engine over
+// the bus, and gives the banks back. Banks are taken in (board, bank) order: no deadlock.
+void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int which) {
+  Board& s = *m_boards[src];
+  Board& d = *m_boards[dst];
+  const auto [sbank, soff] = s.column_location(column);
+  std::pair<size_t, int> a{src, sbank}, b{dst, 0};
+  if (b < a) std::swap(a, b);
+  host_bank_lock(a.first, a.second).lock();
+  host_bank_lock(b.first, b.second).lock();
+  const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+  s.bank(sbank).request(Owner::host);
+  d.bank(0).request(Owner::host);
+  m_exchange.bank_wait += sc_core::sc_time_stamp() - t0;
+  if (bytes > 0) {
+    DmaJob j;
+    j.dir = DmaJob::from_board;
+    j.bus_addr = m_p.board_base[dst] + d.bridge().bank_base(0) + d.halo_offset(which);
+    j.bank = static_cast<unsigned>(sbank);
+    j.bank_offset = soff;
+    j.bytes = bytes;
+    dma_and_wait(src, j);
+  }
+  s.bank(sbank).release(Owner::host);
+  if (&s.bank(sbank) != &d.bank(0)) d.bank(0).release(Owner::host);
+  host_bank_lock(b.first, b.second).unlock();
+  host_bank_lock(a.first, a.second).unlock();
+  m_exchange.bytes += bytes;
+  ++m_exchange.transfers;
+  if (m_all_done == sc_core::SC_ZERO_TIME) m_exchange.hidden_bytes += bytes;
+  --m_pending;
+  m_transfer_done.notify(sc_core::SC_ZERO_TIME);
+}
+
+// Several boards: one start per step on every board; meanwhile each board's edge columns go to
+// its neighbours; the host waits for every board and every transfer (the barrier: the slowest
+// sets the pace), then the step ends for all of them.
+void HostCpu::run_steps_together() {
+  hw::ColumnEngine& e = m_boards[0]->engine();
+  const size_t B = m_boards.size();
+  for (int64_t step = 0; step < m_p.steps; ++step) {
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    for (size_t b = 0; b < B; ++b) {
+      write_reg(b, ControlUnit::kRegSteps, 1u);
+      write_reg(b, ControlUnit::kRegCtrl, 1u);
+    }
+    m_qk.sync();
+    m_all_done = sc_core::SC_ZERO_TIME;
+    for (size_t b = 0; b < B; ++b) {
+      const int first = m_boards[b]->first_column(), last = first + m_boards[b]->columns() - 1;
+      auto bytes = [&](int k) {
+        return static_cast<uint64_t>(e.population(k)) * static_cast<uint64_t>(m_p.record_bytes);
+      };
+      if (b > 0) {
+        ++m_pending;
+        const uint64_t n = bytes(first);
+        sc_core::sc_spawn([this, b, first, n] { transfer(b, first, n, b - 1, 1); });
+      }
+      if (b + 1 < B) {
+        ++m_pending;
+        const uint64_t n = bytes(last);
+        sc_core::sc_spawn([this, b, last, n] { transfer(b, last, n, b + 1, 0); });
+      }
+    }
+    std::vector<sc_core::sc_time> done(B);
+    for (size_t b = 0; b < B; ++b) {
+      while (!irq_i[b].read()) sc_core::wait(irq_i[b].value_changed_event());
+      done[b] = m_boards[b]->control().done_time();
+    }
+    m_all_done = *std::max_element(done.begin(), done.end());
+    while (m_pending > 0) sc_core::wait(m_transfer_done);
+    if (sc_core::sc_time_stamp() > m_all_done) m_exchange.exposed += sc_core::sc_time_stamp() - m_all_done;
+    sc_core::wait(m_p.interrupt_latency);
+    const sc_core::sc_time barrier = sc_core::sc_time_stamp();
+    for (size_t b = 0; b < B; ++b) {
+      m_board_times[b].compute += done[b] - t0;
+      m_board_times[b].barrier_wait += barrier - done[b];
+      write_reg(b, ControlUnit::kRegCtrl, 2u);
+    }
+    m_qk.sync();
+    e.end_step();  // the host's barrier ends the step for every board
+    if (on_step) on_step(step + 1);
+  }
 }
 
 }  // namespace demvp::sc

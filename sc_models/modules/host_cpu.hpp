@@ -6,6 +6,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <vector>
 
 #include <systemc>
@@ -30,6 +32,17 @@ class HostCpu : public sc_core::sc_module {
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
   };
+  // Several boards (section 6): per board, time computing and time waiting at the step barrier;
+  // the edge-column exchange over PCI.
+  struct BoardTimes {
+    sc_core::sc_time compute, barrier_wait;
+  };
+  struct Exchange {
+    uint64_t bytes = 0, transfers = 0;
+    uint64_t hidden_bytes = 0;          // transfers finished before the last board was done
+    sc_core::sc_time exposed;           // barrier time after the last board was done
+    sc_core::sc_time bank_wait;         // transfers waiting for a bank the FPGA held
+  };
 
   tlm_utils::simple_initiator_socket<HostCpu> i_pci;
   sc_core::sc_vector<sc_core::sc_in<bool>> irq_i;
@@ -40,6 +53,8 @@ class HostCpu : public sc_core::sc_module {
   // Called in per-step mode after every step, with the step count completed.
   std::function<void(int64_t)> on_step;
   const Phases& phases() const { return m_phases; }
+  const std::vector<BoardTimes>& board_times() const { return m_board_times; }
+  const Exchange& exchange() const { return m_exchange; }
   bool finished() const { return m_finished; }
 
  private:
@@ -47,12 +62,23 @@ class HostCpu : public sc_core::sc_module {
   void write_reg(size_t board, uint64_t reg, uint32_t value);
   void dma_all(DmaJob::Dir dir);
   void wait_irqs();
+  void run_steps_together();
+  void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which);
+  void dma_and_wait(size_t board, const DmaJob& job);
+  sc_core::sc_mutex& host_bank_lock(size_t board, int bank);
 
   Params m_p;
   std::vector<Board*> m_boards;
   tlm_utils::tlm_quantumkeeper m_qk;
   Phases m_phases;
   bool m_finished = false;
+  std::vector<BoardTimes> m_board_times;
+  Exchange m_exchange;
+  std::vector<uint64_t> m_dma_started;  // jobs given to each board's DMA engine
+  std::map<std::pair<size_t, int>, std::unique_ptr<sc_core::sc_mutex>> m_bank_locks;
+  int m_pending = 0;                    // exchange transfers of this step still running
+  sc_core::sc_event m_transfer_done;
+  sc_core::sc_time m_all_done;
 };
 
 }  // namespace demvp::sc
