@@ -22,8 +22,8 @@ if(DEMVP_FUZZ_CXX)
   if(probe_rc EQUAL 0)
     set(DEMVP_FUZZ_OK TRUE)
   else()
-    set(DEMVP_FUZZ_WHY "${DEMVP_FUZZ_CXX} cannot link -fsanitize=fuzzer,address,undefined "
-                       "(install the Debian package libclang-rt-14-dev)")
+    string(CONCAT DEMVP_FUZZ_WHY "${DEMVP_FUZZ_CXX} cannot link -fsanitize=fuzzer,address,"
+           "undefined (install the Debian package libclang-rt-14-dev)")
   endif()
 endif()
 
