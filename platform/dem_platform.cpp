@@ -75,6 +75,13 @@ class Debugger {
              "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n";
   }
   bool ok() const { return static_cast<bool>(m_out); }
+  // Flushes and closes the CSV; false if any write failed (a full disk).
+  bool close() {
+    m_out.flush();
+    const bool good = static_cast<bool>(m_out);
+    m_out.close();
+    return good && !m_out.fail();
+  }
   const std::string& path() const { return m_path; }
   void step(int64_t steps_done, const hw::ColumnEngine& e) {
     while (m_ref.steps_done() < steps_done) m_ref.step();
@@ -191,7 +198,12 @@ int run(const Options& opt) {
   if (vcd && !vcd->finish(err)) throw std::runtime_error(err);
   if (dbg) {
     const std::string tmp = dbg->path();
+    const bool written = dbg->close();
     dbg.reset();
+    if (!written) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write the debugger CSV '" + tmp + "' (disk full?)");
+    }
     if (std::rename(tmp.c_str(), opt.debugger.c_str()) != 0)
       throw std::runtime_error("cannot rename '" + tmp + "' to '" + opt.debugger + "'");
   }

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Weak-scaling board sweep (issue 4): a fixed load per board (default 20,000 particles of the
+# section-5 benchmark), boards = 1, 2, 4, ... on one PCI bus; prints boards, time per step,
+# efficiency against one board (t1 / tN at N times the load on N boards), PCI utilisation, the
+# binding resource and the exposed exchange per step. Usage:
+#   scripts/board_sweep.sh BUILD_DIR [per_board] [steps] [boards...]
+set -euo pipefail
+b=${1:-build/release}; per=${2:-20000}; steps=${3:-3}; shift $(( $# > 3 ? 3 : $# )) || true
+boards=${*:-1 2 4 8 16 32 64 128}
+out=$(mktemp -d)
+printf "%8s %14s %10s %8s %14s %12s %10s\n" boards time_per_step efficiency pci binding exposed_s wall_s
+t1=""
+for n in $boards; do
+  "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=$((per * n)) \
+    --set platform.boards=$n --set run.steps=$steps --no-software -q --report "$out/r$n.json" 2>/dev/null >/dev/null
+  t=$(grep -m1 '"time_per_step_s"' "$out/r$n.json" | sed 's/.*: //; s/,$//')
+  u=$(awk '/"pci": {/ {f=1} f && /"utilisation"/ {sub(/,$/, "", $2); print $2; exit}' "$out/r$n.json")
+  bind=$(grep -m1 '"binding_resource"' "$out/r$n.json" | sed 's/.*: "//; s/".*//')
+  ex=$(awk '/"exposed_s"/ {sub(/,$/, "", $2); print $2; exit}' "$out/r$n.json"); ex=${ex:-0}
+  w=$(grep -m1 '"wall_time_s"' "$out/r$n.json" | sed 's/.*: //; s/,$//')
+  [ -n "$t1" ] || t1=$t
+  printf "%8d %14.6g %10.3f %8.3f %14s %12.4g %10.2f\n" "$n" "$t" "$(awk -v a="$t1" -v b="$t" 'BEGIN {print a / b}')" \
+    "$u" "$bind" "$(awk -v e="$ex" -v s="$steps" 'BEGIN {print e / s}')" "$w"
+done
+rm -rf "$out"
