@@ -126,6 +126,16 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
       j["compute_s"] = secs(bt[static_cast<size_t>(i)].compute);
       j["barrier_wait_s"] = secs(bt[static_cast<size_t>(i)].barrier_wait);
       j["movement_update_busy_s"] = secs(top.board(i).movement_update().busy_time());
+      double bank_wait = 0;
+      for (int k = 0; k < top.board(i).banks(); ++k)
+        bank_wait += secs(top.board(i).bank(k).stats(sc::Owner::fpga).wait_time);
+      j["fpga_sram_wait_s"] = bank_wait;
+      double starve = 0;
+      for (const auto& [unit, led] : top.board(i).control().starvation())
+        if (unit == "movement_update")
+          for (const auto& [cause, t] : led.by_cause)
+            if (cause != "step_end") starve += secs(t);
+      j["movement_update_starved_s"] = starve;
       slowest = std::max(slowest, secs(bt[static_cast<size_t>(i)].compute));
       boards.push(j);
     }
@@ -242,9 +252,11 @@ std::string summary_text(const Json& r) {
          "%.6g s exposed\n", x.at("bytes_per_step").num(), x.at("eq6_bytes_per_step").num(),
          100 * x.at("hidden_share").num(), x.at("exposed_s").num());
     for (const Json& b : r.at("boards_detail").items())
-      line("  board: columns %lld from %lld, compute %.6g s, barrier wait %.6g s\n",
+      line("  board: columns %lld from %lld, compute %.6g s, barrier wait %.6g s, SRAM bank wait %.3g s, "
+           "movement unit starved %.3g s\n",
            static_cast<long long>(b.at("columns").integer()), static_cast<long long>(b.at("first_column").integer()),
-           b.at("compute_s").num(), b.at("barrier_wait_s").num());
+           b.at("compute_s").num(), b.at("barrier_wait_s").num(), b.at("fpga_sram_wait_s").num(),
+           b.at("movement_update_starved_s").num());
   }
   line("lost particles: %lld; contact-slot overflows: %lld (%lld true contacts); fixed-point saturations: %lld\n",
        static_cast<long long>(r.at("lost_particles").integer()), static_cast<long long>(r.at("slot_overflows").integer()),

@@ -126,6 +126,9 @@ void ControlUnit::collect() {
   if ((k = finished(kIf, m_u.ifu->idle())) >= 0) {
     if (m_if_store) {
       m_stored[static_cast<size_t>(k)] = 1;
+      if (m_store_step.empty()) m_store_step.assign(static_cast<size_t>(m_ncols), -1);
+      m_store_step[static_cast<size_t>(k)] = m_steps_done;
+      m_stored_event.notify(sc_core::SC_ZERO_TIME);
       slot_of(k)->clear();
       m_slot[static_cast<size_t>(k)] = -1;
     } else {

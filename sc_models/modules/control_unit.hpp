@@ -56,6 +56,13 @@ class ControlUnit : public FpgaUnit {
 
   State state() const { return m_state; }
   const sc_core::sc_time& done_time() const { return m_done_time; }
+  // Several boards: the step (0-based) in which the board's local column was last written back
+  // to SRAM (-1: never), and an event at every write-back, so the host can send an edge column
+  // once it is in SRAM.
+  int64_t stored_in_step(int local) const {
+    return m_store_step.empty() ? -1 : m_store_step[static_cast<size_t>(local)];
+  }
+  sc_core::sc_event& stored_event() { return m_stored_event; }
   int64_t steps_done() const { return m_steps_done; }
   const std::vector<sc_core::sc_time>& step_times() const { return m_step_times; }
   // Time each unit spent waiting for work, by what it waited for (the FSM's view).
@@ -88,6 +95,8 @@ class ControlUnit : public FpgaUnit {
   bool m_done_flag = false;
   bool m_start_pending = false;
   sc_core::sc_time m_done_time;
+  std::vector<int64_t> m_store_step;
+  sc_core::sc_event m_stored_event;
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;

@@ -114,9 +114,12 @@ void HostCpu::dma_and_wait(size_t board, const DmaJob& job) {
 // One edge column of board `src` to board `dst`'s bank 0 (section 6.1, Fig. 12): waits until
 // the FPGAs have released both banks, moves the records by the source board's DMA engine over
 // the bus, and gives the banks back. Banks are taken in (board, bank) order: no deadlock.
-void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int which) {
+void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step) {
   Board& s = *m_boards[src];
   Board& d = *m_boards[dst];
+  // The edge column leaves once this step has written it back to SRAM.
+  const int local = column - s.first_column();
+  while (s.control().stored_in_step(local) < step) sc_core::wait(s.control().stored_event());
   const auto [sbank, soff] = s.column_location(column);
   std::pair<size_t, int> a{src, sbank}, b{dst, 0};
   if (b < a) std::swap(a, b);
@@ -168,12 +171,12 @@ void HostCpu::run_steps_together() {
       if (b > 0) {
         ++m_pending;
         const uint64_t n = bytes(first);
-        sc_core::sc_spawn([this, b, first, n] { transfer(b, first, n, b - 1, 1); });
+        sc_core::sc_spawn([this, b, first, n, step] { transfer(b, first, n, b - 1, 1, step); });
       }
       if (b + 1 < B) {
         ++m_pending;
         const uint64_t n = bytes(last);
-        sc_core::sc_spawn([this, b, last, n] { transfer(b, last, n, b + 1, 0); });
+        sc_core::sc_spawn([this, b, last, n, step] { transfer(b, last, n, b + 1, 0, step); });
       }
     }
     std::vector<sc_core::sc_time> done(B);

@@ -63,7 +63,7 @@ class HostCpu : public sc_core::sc_module {
   void dma_all(DmaJob::Dir dir);
   void wait_irqs();
   void run_steps_together();
-  void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which);
+  void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step);
   void dma_and_wait(size_t board, const DmaJob& job);
   sc_core::sc_mutex& host_bank_lock(size_t board, int bank);
 
