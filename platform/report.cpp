@@ -152,8 +152,13 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     const Config& c = top.config();
     ex["eq6_bytes_per_step"] = static_cast<double>(c.fpga.record_bytes) * c.fpga.bram_capacity * 4.0 * top.boards();
     r["exchange"] = ex;
-    // What binds the step: the exposed exchange (the bus) or the slowest board's compute.
-    r["binding_resource"] = secs(x.exposed) > 0.1 * compute ? "pci_bus" : "board_compute";
+    // The share of the compute phase the bus spent moving edge columns (its bandwidth and
+    // per-transaction overhead applied to what was moved): above 10 % the bus binds, through
+    // exposed transfers and through SRAM banks the FPGAs wait for while the host holds them.
+    const double bus_s = static_cast<double>(x.bytes) / c.pci.bus_bandwidth +
+                         static_cast<double>(x.transfers) * c.pci.transaction_overhead;
+    ex["bus_share_of_compute"] = compute > 0 ? bus_s / compute : 0.0;
+    r["binding_resource"] = compute > 0 && bus_s > 0.1 * compute ? "pci_bus" : "board_compute";
   } else {
     r["binding_resource"] = "board_compute";
   }
