@@ -221,3 +221,47 @@ TEST(Engine, PartitionIndependent) {
     EXPECT_EQ(ref.stats().touching, e.stats().touching);
   }
 }
+
+// Issue 4, section 3: over 1,000 steps of an implosion on 4 boards, every particle is in exactly
+// one place after every step (none lost or duplicated), and particles do cross board boundaries.
+TEST(Engine, FourBoardsConserveParticlesEveryStep) {
+  Config c;
+  c.scenario.particles = 3000;
+  c.scenario.speed = 1.0;
+  validate(c);
+  const Assembly a = generate(c);
+  ColumnEngine e(c, a);
+  const int C = e.columns();
+  std::vector<int> first{0, C / 4, C / 2, 3 * C / 4};
+  e.set_partition(first);
+  first.push_back(C);
+  uint64_t crossings = 0;
+  std::vector<int> board_of_id(a.particles.size(), -1);
+  for (int s = 0; s < 1000; ++s) {
+    for (int b = 3; b >= 0; --b) {
+      const int lo = first[static_cast<size_t>(b)], hi = first[static_cast<size_t>(b) + 1];
+      for (int k = lo; k < hi; ++k) e.load(k);
+      for (int k = lo; k < hi; ++k) e.contact_check(k);
+      for (int k = lo; k < hi; ++k) e.force_update(k);
+      for (int k = lo; k < hi; ++k) e.movement_update(k);
+      for (int k = hi; k-- > lo;) e.store(k);
+    }
+    e.end_step();
+    std::vector<int> seen(a.particles.size(), 0);
+    for (int k = 0; k < C; ++k)
+      for (const Record& r : e.column(k)) {
+        ++seen[r.id];
+        if (board_of_id[r.id] >= 0 && board_of_id[r.id] != e.board_of(k)) ++crossings;
+        board_of_id[r.id] = e.board_of(k);
+      }
+    size_t lost = e.stats().lost.size();
+    for (const LostParticle& l : e.stats().lost) ASSERT_EQ(seen[l.id], 0);
+    size_t present = 0;
+    for (int n : seen) {
+      ASSERT_LE(n, 1) << "a particle is in two places after step " << s;
+      present += static_cast<size_t>(n);
+    }
+    ASSERT_EQ(present + lost, a.particles.size()) << "step " << s;
+  }
+  EXPECT_GT(crossings, 10u);
+}
