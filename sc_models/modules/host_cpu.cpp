@@ -152,9 +152,26 @@ void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int w
 // Several boards: one start per step on every board; meanwhile each board's edge columns go to
 // its neighbours; the host waits for every board and every transfer (the barrier: the slowest
 // sets the pace), then the step ends for all of them.
+void HostCpu::lane(size_t b, int side) {
+  for (;;) {
+    while (!m_lane_work[2 * b + static_cast<size_t>(side)].pending) sc_core::wait(m_step_start);
+    Lane w = m_lane_work[2 * b + static_cast<size_t>(side)];
+    m_lane_work[2 * b + static_cast<size_t>(side)].pending = false;
+    if (side == 0) transfer(b, w.column, w.bytes, b - 1, 1, w.step);
+    else transfer(b, w.column, w.bytes, b + 1, 0, w.step);
+  }
+}
+
 void HostCpu::run_steps_together() {
   hw::ColumnEngine& e = m_boards[0]->engine();
   const size_t B = m_boards.size();
+  // Two exchange lanes per board (its left and right edge), each one thread for the whole run:
+  // started per step by m_step_start (spawning threads per step would cost more than the rest).
+  m_lane_work.assign(2 * B, Lane{});
+  for (size_t b = 0; b < B; ++b)
+    for (int side = 0; side < 2; ++side)
+      if ((side == 0 && b > 0) || (side == 1 && b + 1 < B))
+        sc_core::sc_spawn([this, b, side] { lane(b, side); });
   for (int64_t step = 0; step < m_p.steps; ++step) {
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     for (size_t b = 0; b < B; ++b) {
@@ -170,15 +187,14 @@ void HostCpu::run_steps_together() {
       };
       if (b > 0) {
         ++m_pending;
-        const uint64_t n = bytes(first);
-        sc_core::sc_spawn([this, b, first, n, step] { transfer(b, first, n, b - 1, 1, step); });
+        m_lane_work[2 * b] = Lane{true, first, bytes(first), step};
       }
       if (b + 1 < B) {
         ++m_pending;
-        const uint64_t n = bytes(last);
-        sc_core::sc_spawn([this, b, last, n, step] { transfer(b, last, n, b + 1, 0, step); });
+        m_lane_work[2 * b + 1] = Lane{true, last, bytes(last), step};
       }
     }
+    m_step_start.notify(sc_core::SC_ZERO_TIME);
     std::vector<sc_core::sc_time> done(B);
     for (size_t b = 0; b < B; ++b) {
       while (!irq_i[b].read()) sc_core::wait(irq_i[b].value_changed_event());

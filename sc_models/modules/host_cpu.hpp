@@ -64,6 +64,15 @@ class HostCpu : public sc_core::sc_module {
   void wait_irqs();
   void run_steps_together();
   void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step);
+  void lane(size_t board, int side);
+  struct Lane {
+    bool pending = false;
+    int column = 0;
+    uint64_t bytes = 0;
+    int64_t step = 0;
+  };
+  std::vector<Lane> m_lane_work;  // [2 b] left edge, [2 b + 1] right edge of board b
+  sc_core::sc_event m_step_start;
   void dma_and_wait(size_t board, const DmaJob& job);
   sc_core::sc_mutex& host_bank_lock(size_t board, int bank);
 
