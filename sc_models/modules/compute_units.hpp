@@ -69,9 +69,12 @@ class ContactCheckUnit : public FpgaUnit {
     sensitive << m_start;
     dont_initialize();
   }
-  void start(int column, uint64_t pairs) {
+  // `remaining` counts the group's units still checking; the last one notifies `all_done`.
+  void start(int column, uint64_t pairs, int* remaining, sc_core::sc_event* all_done) {
     m_column = column;
     m_pairs = pairs;
+    m_remaining = remaining;
+    m_all_done = all_done;
     m_idle = false;
     m_start.notify(sc_core::SC_ZERO_TIME);
   }
@@ -93,8 +96,11 @@ class ContactCheckUnit : public FpgaUnit {
     m_total_pairs += m_pairs;
     m_idle = true;
     m_done.notify(sc_core::SC_ZERO_TIME);
+    if (m_remaining && --*m_remaining == 0) m_all_done->notify(sc_core::SC_ZERO_TIME);
   }
   const int p_pipeline_depth;  // fast-clock cycles of the compare pipeline
+  int* m_remaining = nullptr;
+  sc_core::sc_event* m_all_done = nullptr;
   int m_column = -1;
   uint64_t m_pairs = 0, m_total_pairs = 0;
   bool m_idle = true, m_running = false;

@@ -243,9 +243,10 @@ void ControlUnit::cc_controller() {
     const hw::CcWork w = m_engine.contact_check(m_first + k);
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
     auto job = m_u.wb->post(w.inserts, m_first + k);
-    for (uint64_t i = 0; i < n; ++i) m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0));
-    for (ContactCheckUnit* u : m_u.ccus)
-      while (!u->idle()) sc_core::wait(u->done_event());
+    int remaining = static_cast<int>(n);
+    for (uint64_t i = 0; i < n; ++i)
+      m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0), &remaining, &m_ccus_done);
+    while (remaining > 0) sc_core::wait(m_ccus_done);
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
     for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", sc_core::sc_time_stamp() - t0);

@@ -100,7 +100,7 @@ class ControlUnit : public FpgaUnit {
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;
-  sc_core::sc_event m_start, m_cc_start, m_cc_done;
+  sc_core::sc_event m_start, m_cc_start, m_cc_done, m_ccus_done;
   int m_cc_column = -1;
   bool m_cc_idle = true;
 
