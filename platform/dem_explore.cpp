@@ -1,6 +1,7 @@
 // dem_explore: architecture exploration over dem_platform runs (issue 5): parameter sweeps run in
 // parallel subprocesses (resumable), job lists for GNU parallel / Slurm and their collection, the
-// contact-check-unit study (Fig. 9), and the binding-unit / CCU-knee search. docs/exploration.md.
+// contact-check-unit study (Fig. 9), the binding-unit / CCU-knee search, and the section-5
+// reproduction (--reproduce section5, docs/results.md). docs/exploration.md.
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
@@ -14,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "explore_reproduce.hpp"
 #include "explore_study.hpp"
 #include "explore_sweep.hpp"
 
@@ -30,6 +32,7 @@ namespace {
 
 struct Options {
   std::string config, out, emit_jobs, collect, study, balance_table, platform, gnuplot_script;
+  std::string reproduce, particles, command;
   std::vector<std::string> sweeps, sets;
   int jobs = 0;
   int steps = 0;
@@ -260,6 +263,56 @@ int cmd_study(const Options& o) {
   return 0;
 }
 
+// --reproduce section5 (platform/explore_reproduce.cpp, docs/results.md): the benchmark at the
+// paper's particle counts (or --particles), one board with the software reference and two boards.
+int cmd_reproduce(const Options& o) {
+  if (o.reproduce != "section5") throw BadInput("--reproduce '" + o.reproduce + "': the only one is 'section5'");
+  Options oo = o;
+  if (oo.config.empty()) oo.config = std::string(DEMVP_SOURCE_DIR) + "/configs/benchmark.ini";
+  if (oo.steps <= 0) oo.steps = 1000;
+  Plan p = base_plan(oo);
+  std::vector<long> particles;
+  try {
+    particles = o.particles.empty() ? section5_particles() : parse_particle_list(o.particles);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  p.keys = {"scenario.particles", "platform.boards"};
+  p.points = section5_points(particles);
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  const int rc = finish(p, res, c, o.quiet);
+  if (rc != 0) return rc;
+  const std::vector<Section5Row> rows = section5_rows(p.points, res);
+  auto put = [](const fs::path& f, const std::string& t) {
+    FILE* fp = std::fopen(f.c_str(), "w");
+    if (!fp) throw std::runtime_error("cannot write " + f.string());
+    std::fwrite(t.data(), 1, t.size(), fp);
+    std::fclose(fp);
+  };
+  const std::string md = section5_markdown(rows, oo.steps, o.command);
+  put(p.out / "table.md", md);
+  put(p.out / "table.csv", section5_csv(rows));
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/section5.gnuplot"
+                                                      : o.gnuplot_script;
+  if (!fs::is_regular_file(script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", script.c_str());
+  } else {
+    const std::string vars = "csv='" + (p.out / "table.csv").string() + "'; png='" +
+                             (p.out / "section5.png").string() + "'; svg='" + (p.out / "section5.svg").string() +
+                             "'; steps=" + std::to_string(oo.steps);
+    const int g = run_command({"gnuplot", "-e", vars, script}, (p.out / "gnuplot.out").string(),
+                              (p.out / "gnuplot.err").string());
+    if (g != 0)
+      std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", g,
+                   (p.out / "gnuplot.err").c_str());
+  }
+  if (!o.quiet) std::printf("%sdem_explore: %s, %s, %s\n", md.c_str(), (p.out / "table.md").c_str(),
+                            (p.out / "table.csv").c_str(), (p.out / "section5.png").c_str());
+  return 0;
+}
+
 int cmd_balance_table(const Options& o) {
   std::vector<Fig9Row> rows;
   std::string err;
@@ -345,6 +398,8 @@ int main(int argc, char** argv) {
       ("binding", po::bool_switch(&o.binding), "which unit binds, and the CCU count past which more units stop helping")
       ("max-ccus", po::value(&o.max_ccus), "--binding: largest CCU count tried (default 16)")
       ("balance-table", po::value(&o.balance_table), "balanced CCU counts from a fig9.csv-style table")
+      ("reproduce", po::value(&o.reproduce), "'section5': the paper's benchmark at 50,000..200,000 particles, 1 and 2 boards, into --out (table.md, table.csv, section5.png/svg)")
+      ("particles", po::value(&o.particles), "--reproduce: comma-separated particle counts instead of the paper's 50000..200000")
       ("platform", po::value(&o.platform), "dem_platform to run (default: next to dem_explore)")
       ("gnuplot-script", po::value(&o.gnuplot_script), "the Fig. 9 gnuplot script (default scripts/fig9.gnuplot)")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress or summary");
@@ -360,6 +415,11 @@ int main(int argc, char** argv) {
     if (!o.collect.empty()) return cmd_collect(o);
     if (!o.balance_table.empty()) return cmd_balance_table(o);
     if (!o.study.empty()) return cmd_study(o);
+    if (!o.reproduce.empty()) {
+      o.command = "dem_explore";
+      for (int i = 1; i < argc; ++i) o.command += " " + shell_quote(argv[i]);
+      return cmd_reproduce(o);
+    }
     if (o.binding) return cmd_binding(o);
     return cmd_sweep(o);
   } catch (const po::error& e) {

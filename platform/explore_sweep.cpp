@@ -183,7 +183,7 @@ std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
   for (const auto& [k, v] : sets) { a.push_back("--set"); a.push_back(k + "=" + v); }
   a.push_back("--report");
   a.push_back((point_dir(p, pt) / "report.json").string());
-  a.push_back("--no-software");
+  if (!pt.software) a.push_back("--no-software");
   a.push_back("-q");
   return a;
 }
@@ -373,6 +373,7 @@ void write_plan(const Plan& p) {
     o["id"] = pt.id;
     o["shown"] = kvs(pt.shown);
     o["sets"] = kvs(pt.sets);
+    if (pt.software) o["software"] = true;
     pts.push(o);
   }
   j["points"] = pts;
@@ -399,6 +400,7 @@ bool read_plan(const fs::path& dir, Plan& p, std::string& error) {
     pt.id = o.at("id").str();
     pt.shown = kvs(o.at("shown"));
     pt.sets = kvs(o.at("sets"));
+    pt.software = o.at("software").num() == 1.0;
     p.points.push_back(pt);
   }
   p.out = fs::absolute(dir);
