@@ -125,6 +125,7 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
       j["columns"] = top.board(i).columns();
       j["compute_s"] = secs(bt[static_cast<size_t>(i)].compute);
       j["barrier_wait_s"] = secs(bt[static_cast<size_t>(i)].barrier_wait);
+      j["bytes_sent"] = bt[static_cast<size_t>(i)].bytes_sent;
       j["movement_update_busy_s"] = secs(top.board(i).movement_update().busy_time());
       double bank_wait = 0;
       for (int k = 0; k < top.board(i).banks(); ++k)

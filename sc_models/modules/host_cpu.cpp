@@ -143,6 +143,7 @@ void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int w
   host_bank_lock(b.first, b.second).unlock();
   host_bank_lock(a.first, a.second).unlock();
   m_exchange.bytes += bytes;
+  m_board_times[src].bytes_sent += bytes;
   ++m_exchange.transfers;
   if (m_all_done == sc_core::SC_ZERO_TIME) m_exchange.hidden_bytes += bytes;
   --m_pending;

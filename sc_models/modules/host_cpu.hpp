@@ -36,6 +36,7 @@ class HostCpu : public sc_core::sc_module {
   // the edge-column exchange over PCI.
   struct BoardTimes {
     sc_core::sc_time compute, barrier_wait;
+    uint64_t bytes_sent = 0;  // edge columns this board sent to its neighbours
   };
   struct Exchange {
     uint64_t bytes = 0, transfers = 0;
