@@ -5,7 +5,7 @@
 # table.csv columns: 1 particles, 3 software_s, 4 hw1_s, 5 compute1_s, 6 speedup1, 8 hw2_s, 10 speedup2.
 if (!exists("steps")) steps = 1000
 set datafile separator ","
-set key top left box opaque font ",9"
+set key outside bottom center horizontal maxrows 2 font ",9"
 set xlabel "particles"
 set ylabel sprintf("run time for %d steps (s, log scale)", steps)
 set y2label "speedup"
@@ -21,10 +21,10 @@ plotcmd = plotcmd . " csv using 1:4 skip 1 axes x1y1 with linespoints pt 5 lw 2 
 plotcmd = plotcmd . " csv using 1:8 skip 1 axes x1y1 with linespoints pt 9 lw 2 lc rgb '#009e73' title 'hardware, 2 boards',"
 plotcmd = plotcmd . " csv using 1:6 skip 1 axes x1y2 with linespoints pt 4 lw 2 dt 2 lc rgb '#0072b2' title 'speedup 1 board vs software (right)',"
 plotcmd = plotcmd . " csv using 1:($3/$8) skip 1 axes x1y2 with linespoints pt 8 lw 2 dt 2 lc rgb '#009e73' title 'speedup 2 boards vs software (right)'"
-set terminal pngcairo size 900,600 font ",10"
+set terminal pngcairo size 900,650 font ",10"
 set output png
 eval plotcmd
-set terminal svg size 900,600 dynamic font ",10"
+set terminal svg size 900,650 dynamic font ",10"
 set output svg
 eval plotcmd
 unset output
