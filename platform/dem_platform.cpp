@@ -29,7 +29,7 @@ namespace {
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out;
   std::vector<std::string> sets;
-  bool print_config = false, no_software = false, quiet = false;
+  bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   uint64_t vcd_max_bytes = 256ull << 20;
 };
 
@@ -149,7 +149,10 @@ int run(const Options& opt) {
 
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty());
+  if (opt.software_on_host && !opt.debugger.empty())
+    throw ConfigError("--software-on-host and --debugger exclude each other");
+  auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
+                                           opt.software_on_host);
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
@@ -209,7 +212,11 @@ int run(const Options& opt) {
   }
   if (!opt.state_out.empty() && !write_file_atomic(opt.state_out, dump_state(top->engine()), err))
     throw std::runtime_error(err);
-  if (!opt.no_software) {
+  if (opt.software_on_host) {
+    info.software_run = true;
+    info.software_counts = top->host().software()->counts();
+    info.software_time_s = top->host().phases().total.to_seconds();
+  } else if (!opt.no_software) {
     ReferenceSim ref(cfg, assembly);
     ref.run(cfg.run.steps);
     info.software_run = true;
@@ -240,6 +247,8 @@ int sc_main(int argc, char* argv[]) {
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
+      ("software-on-host", po::bool_switch(&opt.software_on_host),
+       "the host runs the float reference instead of the boards (simulated time = cost model)")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;

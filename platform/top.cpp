@@ -6,8 +6,8 @@
 namespace demvp {
 
 PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
-                         bool per_step)
-    : sc_core::sc_module(name), m_cfg(cfg) {
+                         bool per_step, bool software_on_host)
+    : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly) {
   m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
   // Contiguous column ranges of equal particle counts, one per board (section 6.1).
   const int B = cfg.platform.boards, C = m_engine->columns();
@@ -39,6 +39,10 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.per_step = per_step;
   hp.interrupt_latency = sc_core::sc_time(cfg.host.interrupt_latency, sc_core::SC_SEC);
   hp.record_bytes = cfg.fpga.record_bytes;
+  if (software_on_host) {
+    hp.software_config = &m_cfg;
+    hp.software_assembly = &m_assembly;
+  }
   std::vector<sc::Board*> boards;
   for (int b = 0; b < cfg.platform.boards; ++b) {
     const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;

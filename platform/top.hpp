@@ -22,8 +22,9 @@ class PlatformTop : public sc_core::sc_module {
   static constexpr uint64_t kBoardWindowBase = 0x1'0000'0000ull;  // boards above host memory
   static constexpr uint64_t kBoardWindowStride = 0x0100'0000ull;  // 16 MB per board
 
+  // software_on_host: the host runs the float reference instead of the boards.
   PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
-              bool per_step);
+              bool per_step, bool software_on_host = false);
 
   const Config& config() const { return m_cfg; }
   hw::ColumnEngine& engine() { return *m_engine; }
@@ -35,6 +36,7 @@ class PlatformTop : public sc_core::sc_module {
 
  private:
   Config m_cfg;
+  Assembly m_assembly;
   std::unique_ptr<hw::ColumnEngine> m_engine;
   std::unique_ptr<sc::HostMemory> m_hostmem;
   std::unique_ptr<sc::PciBus> m_bus;

@@ -67,7 +67,29 @@ void HostCpu::wait_irqs() {
   sc_core::wait(m_p.interrupt_latency);
 }
 
+// The host computing the steps itself: the float reference, one step at a time, each step
+// taking the time the host cost model gives for the work that step did.
+void HostCpu::run_software() {
+  m_software = std::make_unique<ReferenceSim>(*m_p.software_config, *m_p.software_assembly);
+  const HostCostModel model(m_p.software_config->host);
+  double charged = 0;
+  for (int64_t s = 0; s < m_p.steps; ++s) {
+    m_software->step();
+    const double total = model.seconds(m_software->counts());
+    sc_core::wait(sc_core::sc_time(total - charged, sc_core::SC_SEC));
+    charged = total;
+    if (on_step) on_step(s + 1);
+  }
+  m_phases.compute = m_phases.total = sc_core::sc_time_stamp();
+  m_finished = true;
+  sc_core::sc_stop();
+}
+
 void HostCpu::driver() {
+  if (m_p.software_config) {
+    run_software();
+    return;
+  }
   const sc_core::sc_time t0 = sc_core::sc_time_stamp();
   dma_all(DmaJob::to_board);
   const sc_core::sc_time t1 = sc_core::sc_time_stamp();

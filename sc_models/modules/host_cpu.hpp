@@ -15,7 +15,9 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include "host/cost_model.hpp"
 #include "modules/board.hpp"
+#include "reference/reference.hpp"
 
 namespace demvp::sc {
 
@@ -28,6 +30,10 @@ class HostCpu : public sc_core::sc_module {
     uint64_t host_buffer_base = 0;        // PCI address of the particle buffer in host memory
     std::vector<uint64_t> board_base;     // PCI address of each board's window
     int record_bytes = 34;
+    // Run the float reference on the host instead of the boards (section 4.2: "the user can
+    // decide to run the simulation in software"), each step taking the cost model's time.
+    const Config* software_config = nullptr;
+    const Assembly* software_assembly = nullptr;
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
@@ -56,6 +62,7 @@ class HostCpu : public sc_core::sc_module {
   const Phases& phases() const { return m_phases; }
   const std::vector<BoardTimes>& board_times() const { return m_board_times; }
   const Exchange& exchange() const { return m_exchange; }
+  const ReferenceSim* software() const { return m_software.get(); }
   bool finished() const { return m_finished; }
 
  private:
@@ -64,6 +71,7 @@ class HostCpu : public sc_core::sc_module {
   void dma_all(DmaJob::Dir dir);
   void wait_irqs();
   void run_steps_together();
+  void run_software();
   void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step);
   void lane(size_t board, int side);
   struct Lane {
@@ -81,6 +89,7 @@ class HostCpu : public sc_core::sc_module {
   std::vector<Board*> m_boards;
   tlm_utils::tlm_quantumkeeper m_qk;
   Phases m_phases;
+  std::unique_ptr<ReferenceSim> m_software;
   bool m_finished = false;
   std::vector<BoardTimes> m_board_times;
   Exchange m_exchange;
