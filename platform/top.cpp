@@ -49,7 +49,9 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine,
                                                    f, n, B == 1));
     sc::Board& bd = *m_boards.back();
-    const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * kBoardWindowStride;
+    uint64_t stride = kBoardWindowStride;
+    while (stride < bd.bridge().window_bytes()) stride *= 2;
+    const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * stride;
     m_bus->i_targets.bind(bd.bridge().t_pci);
     m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
     bd.dma().i_pci.bind(m_bus->t_masters);

@@ -20,7 +20,8 @@ namespace demvp {
 class PlatformTop : public sc_core::sc_module {
  public:
   static constexpr uint64_t kBoardWindowBase = 0x1'0000'0000ull;  // boards above host memory
-  static constexpr uint64_t kBoardWindowStride = 0x0100'0000ull;  // 16 MB per board
+  static constexpr uint64_t kBoardWindowStride = 0x0100'0000ull;  // 16 MB per board, or the
+                                                                  // window rounded up to 2^k
 
   // software_on_host: the host runs the float reference instead of the boards.
   PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,

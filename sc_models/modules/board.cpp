@@ -26,8 +26,11 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
                                                  static_cast<unsigned>(cfg.sram.word_bits / 8), access));
     banks.push_back(m_banks.back().get());
   }
-  m_bridge = std::make_unique<PciBridge>("bridge", static_cast<unsigned>(cfg.sram.banks),
-                                         static_cast<uint64_t>(cfg.sram.bank_bytes));
+  // The register window follows the banks, whatever their size.
+  m_bridge = std::make_unique<PciBridge>(
+      "bridge", static_cast<unsigned>(cfg.sram.banks), static_cast<uint64_t>(cfg.sram.bank_bytes),
+      sc_core::sc_time(250, sc_core::SC_NS),
+      static_cast<uint64_t>(cfg.sram.banks) * static_cast<uint64_t>(cfg.sram.bank_bytes));
   for (int i = 0; i < cfg.sram.banks; ++i) m_bridge->i_bank[static_cast<size_t>(i)].bind(m_banks[static_cast<size_t>(i)]->t_host);
   m_dma = std::make_unique<DmaEngine>("dma", cfg.pci.dma_bandwidth, static_cast<unsigned>(cfg.pci.burst_bytes));
   m_dma->bind_banks(banks);

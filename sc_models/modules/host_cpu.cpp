@@ -15,7 +15,7 @@ HostCpu::HostCpu(sc_core::sc_module_name name, Params p, std::vector<Board*> boa
 void HostCpu::write_reg(size_t board, uint64_t reg, uint32_t value) {
   tlm::tlm_generic_payload gp;
   gp.set_command(tlm::TLM_WRITE_COMMAND);
-  gp.set_address(m_p.board_base[board] + PciBridge::default_regs_offset + reg);
+  gp.set_address(m_p.board_base[board] + m_boards[board]->bridge().regs_offset() + reg);
   gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
   gp.set_data_length(4);
   gp.set_streaming_width(4);
