@@ -47,6 +47,20 @@ Assembly cluster(int nx, int ny, double width, double height, uint64_t seed, dou
   return a;
 }
 
+// One step of several boards, each running its own columns in its own order, the last board
+// first (first: every board's first column, then the column count).
+void step_boards_last_first(ColumnEngine& e, const std::vector<int>& first) {
+  for (size_t b = first.size() - 1; b-- > 0;) {
+    const int lo = first[b], hi = first[b + 1];
+    for (int k = lo; k < hi; ++k) e.load(k);
+    for (int k = lo; k < hi; ++k) e.contact_check(k);
+    for (int k = lo; k < hi; ++k) e.force_update(k);
+    for (int k = lo; k < hi; ++k) e.movement_update(k);
+    for (int k = hi; k-- > lo;) e.store(k);
+  }
+  e.end_step();
+}
+
 bool same(const Snapshot& a, const Snapshot& b) {
   return a.id == b.id && a.x == b.x && a.y == b.y && a.vx == b.vx && a.vy == b.vy &&
          a.omega == b.omega;
@@ -202,15 +216,7 @@ TEST(Engine, PartitionIndependent) {
     ColumnEngine ref(c, a);
     for (int s = 0; s < 150; ++s) {
       ref.run_step();
-      for (int b = boards; b-- > 0;) {
-        const int lo = first[static_cast<size_t>(b)], hi = first[static_cast<size_t>(b) + 1];
-        for (int k = lo; k < hi; ++k) e.load(k);
-        for (int k = lo; k < hi; ++k) e.contact_check(k);
-        for (int k = lo; k < hi; ++k) e.force_update(k);
-        for (int k = lo; k < hi; ++k) e.movement_update(k);
-        for (int k = hi; k-- > lo;) e.store(k);
-      }
-      e.end_step();
+      step_boards_last_first(e, first);
     }
     EXPECT_GT(ref.stats().reboxed, 0u);
     EXPECT_GT(e.stats().halo_pair_checks, 0u);
@@ -238,15 +244,7 @@ TEST(Engine, FourBoardsConserveParticlesEveryStep) {
   uint64_t crossings = 0;
   std::vector<int> board_of_id(a.particles.size(), -1);
   for (int s = 0; s < 1000; ++s) {
-    for (int b = 3; b >= 0; --b) {
-      const int lo = first[static_cast<size_t>(b)], hi = first[static_cast<size_t>(b) + 1];
-      for (int k = lo; k < hi; ++k) e.load(k);
-      for (int k = lo; k < hi; ++k) e.contact_check(k);
-      for (int k = lo; k < hi; ++k) e.force_update(k);
-      for (int k = lo; k < hi; ++k) e.movement_update(k);
-      for (int k = hi; k-- > lo;) e.store(k);
-    }
-    e.end_step();
+    step_boards_last_first(e, first);
     std::vector<int> seen(a.particles.size(), 0);
     for (int k = 0; k < C; ++k)
       for (const Record& r : e.column(k)) {
