@@ -153,6 +153,19 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     const Config& c = top.config();
     ex["eq6_bytes_per_step"] = static_cast<double>(c.fpga.record_bytes) * c.fpga.bram_capacity * 4.0 * top.boards();
     r["exchange"] = ex;
+    // Per step (issue 4): the step's length, the slowest board, the longest barrier wait, the
+    // bytes moved and the share hidden behind computation.
+    Json rows = Json::array();
+    for (const auto& row : top.host().step_rows()) {
+      Json j = Json::object();
+      j["time_s"] = secs(row.time);
+      j["slowest_compute_s"] = secs(row.slowest_compute);
+      j["barrier_wait_max_s"] = secs(row.barrier_wait_max);
+      j["bytes"] = row.bytes;
+      j["hidden_share"] = row.bytes ? static_cast<double>(row.hidden_bytes) / static_cast<double>(row.bytes) : 1.0;
+      rows.push(j);
+    }
+    r["per_step"] = rows;
     // The share of the compute phase the bus spent moving edge columns (its bandwidth and
     // per-transaction overhead applied to what was moved): above 10 % the bus binds, through
     // exposed transfers and through SRAM banks the FPGAs wait for while the host holds them.

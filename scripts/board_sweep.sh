@@ -10,6 +10,7 @@ boards=${*:-1 2 4 8 16 32 64 128}
 out=$(mktemp -d)
 printf "%8s %14s %10s %8s %14s %12s %10s\n" boards time_per_step efficiency pci binding exposed_s wall_s
 t1=""
+knee=""
 for n in $boards; do
   "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=$((per * n)) \
     --set platform.boards=$n --set run.steps=$steps --no-software -q --report "$out/r$n.json" 2>/dev/null >/dev/null
@@ -19,7 +20,11 @@ for n in $boards; do
   ex=$(awk '/"exposed_s"/ {sub(/,$/, "", $2); print $2; exit}' "$out/r$n.json"); ex=${ex:-0}
   w=$(grep -m1 '"wall_time_s"' "$out/r$n.json" | sed 's/.*: //; s/,$//')
   [ -n "$t1" ] || t1=$t
+  eff=$(awk -v a="$t1" -v b="$t" 'BEGIN {print a / b}')
+  if [ -z "$knee" ] && awk -v e="$eff" 'BEGIN {exit !(e < 0.9)}'; then knee=$n; fi
   printf "%8d %14.6g %10.3f %8.3f %14s %12.4g %10.2f\n" "$n" "$t" "$(awk -v a="$t1" -v b="$t" 'BEGIN {print a / b}')" \
     "$u" "$bind" "$(awk -v e="$ex" -v s="$steps" 'BEGIN {print e / s}')" "$w"
 done
+# The knee, from the data: the first board count whose efficiency is below 90 %.
+echo "knee: ${knee:-beyond the sweep} boards (first efficiency below 0.9)"
 rm -rf "$out"

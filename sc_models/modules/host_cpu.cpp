@@ -197,6 +197,7 @@ void HostCpu::run_steps_together() {
         sc_core::sc_spawn([this, b, side] { lane(b, side); });
   for (int64_t step = 0; step < m_p.steps; ++step) {
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    const uint64_t bytes0 = m_exchange.bytes, hidden0 = m_exchange.hidden_bytes;
     for (size_t b = 0; b < B; ++b) {
       write_reg(b, ControlUnit::kRegSteps, 1u);
       write_reg(b, ControlUnit::kRegCtrl, 1u);
@@ -228,12 +229,19 @@ void HostCpu::run_steps_together() {
     if (sc_core::sc_time_stamp() > m_all_done) m_exchange.exposed += sc_core::sc_time_stamp() - m_all_done;
     sc_core::wait(m_p.interrupt_latency);
     const sc_core::sc_time barrier = sc_core::sc_time_stamp();
+    StepRow row;
     for (size_t b = 0; b < B; ++b) {
       m_board_times[b].compute += done[b] - t0;
       m_board_times[b].barrier_wait += barrier - done[b];
+      row.slowest_compute = std::max(row.slowest_compute, done[b] - t0);
+      row.barrier_wait_max = std::max(row.barrier_wait_max, barrier - done[b]);
       write_reg(b, ControlUnit::kRegCtrl, 2u);
     }
+    row.bytes = m_exchange.bytes - bytes0;
+    row.hidden_bytes = m_exchange.hidden_bytes - hidden0;
     m_qk.sync();
+    row.time = sc_core::sc_time_stamp() - t0;
+    m_step_rows.push_back(row);
     e.end_step();  // the host's barrier ends the step for every board
     if (on_step) on_step(step + 1);
   }

@@ -44,6 +44,14 @@ class HostCpu : public sc_core::sc_module {
     sc_core::sc_time compute, barrier_wait;
     uint64_t bytes_sent = 0;  // edge columns this board sent to its neighbours
   };
+  // One row per step with several boards.
+  struct StepRow {
+    sc_core::sc_time time;             // the step's length, barrier to barrier
+    sc_core::sc_time slowest_compute;  // the slowest board's compute
+    sc_core::sc_time barrier_wait_max; // the longest wait of a board at the barrier
+    uint64_t bytes = 0;                // edge bytes moved over the bus in this step
+    uint64_t hidden_bytes = 0;         // of those, finished before the last board was done
+  };
   struct Exchange {
     uint64_t bytes = 0, transfers = 0;
     uint64_t hidden_bytes = 0;          // transfers finished before the last board was done
@@ -62,6 +70,7 @@ class HostCpu : public sc_core::sc_module {
   const Phases& phases() const { return m_phases; }
   const std::vector<BoardTimes>& board_times() const { return m_board_times; }
   const Exchange& exchange() const { return m_exchange; }
+  const std::vector<StepRow>& step_rows() const { return m_step_rows; }
   const ReferenceSim* software() const { return m_software.get(); }
   bool finished() const { return m_finished; }
 
@@ -93,6 +102,7 @@ class HostCpu : public sc_core::sc_module {
   bool m_finished = false;
   std::vector<BoardTimes> m_board_times;
   Exchange m_exchange;
+  std::vector<StepRow> m_step_rows;
   std::vector<uint64_t> m_dma_started;  // jobs given to each board's DMA engine
   std::map<std::pair<size_t, int>, std::unique_ptr<sc_core::sc_mutex>> m_bank_locks;
   int m_pending = 0;                    // exchange transfers of this step still running
