@@ -2,6 +2,8 @@
 // quantum once, runs, and writes the report (docs/user-guide.md).
 #include <unistd.h>
 
+#include <csignal>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,10 +28,14 @@ using namespace demvp;
 
 namespace {
 
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out;
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
+  bool strict = false;
   uint64_t vcd_max_bytes = 256ull << 20;
 };
 
@@ -151,8 +157,12 @@ int run(const Options& opt) {
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   if (opt.software_on_host && !opt.debugger.empty())
     throw ConfigError("--software-on-host and --debugger exclude each other");
+  // SIGINT/SIGTERM: the run stops at the next step boundary, reads back, and writes a report
+  // marked incomplete; the exit code says which signal.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
-                                           opt.software_on_host);
+                                           opt.software_on_host, [] { return g_signal != 0; });
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
@@ -212,11 +222,13 @@ int run(const Options& opt) {
   }
   if (!opt.state_out.empty() && !write_file_atomic(opt.state_out, dump_state(top->engine()), err))
     throw std::runtime_error(err);
+  // Stopped early by a signal: the report says so (steps done < run.steps).
+  info.complete = top->board(0).control().steps_done() >= cfg.run.steps || opt.software_on_host;
   if (opt.software_on_host) {
     info.software_run = true;
     info.software_counts = top->host().software()->counts();
     info.software_time_s = top->host().phases().total.to_seconds();
-  } else if (!opt.no_software) {
+  } else if (!opt.no_software && g_signal == 0) {
     ReferenceSim ref(cfg, assembly);
     ref.run(cfg.run.steps);
     info.software_run = true;
@@ -228,6 +240,22 @@ int run(const Options& opt) {
   if (!opt.quiet) std::cout << summary_text(report);
   if (!opt.report.empty() && !write_file_atomic(opt.report, report.dump(), err))
     throw std::runtime_error(err);
+  if (g_signal != 0) {
+    std::cerr << "dem_platform: stopped by signal " << g_signal << " after "
+              << report.at("steps").integer() << " of " << cfg.run.steps << " steps"
+              << (info.complete ? "" : "; the report is marked incomplete") << "\n";
+    return 128 + g_signal;
+  }
+  if (opt.strict) {
+    const hw::EngineStats& s = top->engine().stats();
+    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases) {
+      std::cerr << "dem_platform: --strict: the hardware would have hidden " << s.lost.size()
+                << " lost particles, " << s.slot_overflows << " contact-slot overflows, "
+                << s.saturations.total() << " saturations, " << s.ref_aliases
+                << " reference aliases\n";
+      return 3;
+    }
+  }
   return 0;
 }
 
@@ -249,6 +277,9 @@ int sc_main(int argc, char* argv[]) {
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
+      ("strict", po::bool_switch(&opt.strict),
+       "exit 3 if the hardware would hide a failure: lost particles, slot overflows, saturations, "
+       "reference aliases")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;

@@ -6,7 +6,8 @@
 namespace demvp {
 
 PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
-                         bool per_step, bool software_on_host)
+                         bool per_step, bool software_on_host,
+                         std::function<bool()> stop_requested)
     : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly) {
   m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
   // Contiguous column ranges of equal particle counts, one per board (section 6.1).
@@ -39,6 +40,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.per_step = per_step;
   hp.interrupt_latency = sc_core::sc_time(cfg.host.interrupt_latency, sc_core::SC_SEC);
   hp.record_bytes = cfg.fpga.record_bytes;
+  hp.stop_requested = stop_requested;
   if (software_on_host) {
     hp.software_config = &m_cfg;
     hp.software_assembly = &m_assembly;
@@ -58,6 +60,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     hp.board_base.push_back(base);
     m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
     bd.irq_o(*m_irq.back());
+    if (stop_requested) bd.control().set_stop_check(stop_requested);
     boards.push_back(&bd);
   }
   m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);

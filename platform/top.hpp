@@ -2,6 +2,7 @@
 // one PCI bus with platform.boards RC1000 boards. Only instantiates and binds.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -25,7 +26,8 @@ class PlatformTop : public sc_core::sc_module {
 
   // software_on_host: the host runs the float reference instead of the boards.
   PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
-              bool per_step, bool software_on_host = false);
+              bool per_step, bool software_on_host = false,
+              std::function<bool()> stop_requested = {});
 
   const Config& config() const { return m_cfg; }
   hw::ColumnEngine& engine() { return *m_engine; }

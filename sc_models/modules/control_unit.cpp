@@ -78,6 +78,7 @@ void ControlUnit::fsm() {
       m_step_times.push_back(sc_core::sc_time_stamp() - t0);
       ++m_steps_done;
       s_step.write(static_cast<int>(m_steps_done));
+      if (m_stop && m_stop()) break;
     }
     m_u.ifu->release_banks();  // the host may take every bank back
     m_done_time = sc_core::sc_time_stamp();

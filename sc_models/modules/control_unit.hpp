@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstring>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -55,6 +56,8 @@ class ControlUnit : public FpgaUnit {
               Units units, int first_column, int columns, bool owns_step_end);
 
   State state() const { return m_state; }
+  // Asked after every step; true ends the run early (an abort from the host: SIGINT/SIGTERM).
+  void set_stop_check(std::function<bool()> f) { m_stop = std::move(f); }
   const sc_core::sc_time& done_time() const { return m_done_time; }
   // Several boards: the step (0-based) in which the board's local column was last written back
   // to SRAM (-1: never), and an event at every write-back, so the host can send an edge column
@@ -95,6 +98,7 @@ class ControlUnit : public FpgaUnit {
   bool m_done_flag = false;
   bool m_start_pending = false;
   sc_core::sc_time m_done_time;
+  std::function<bool()> m_stop;
   std::vector<int64_t> m_store_step;
   sc_core::sc_event m_stored_event;
   bool m_irq_level = false;

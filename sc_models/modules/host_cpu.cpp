@@ -79,6 +79,7 @@ void HostCpu::run_software() {
     sc_core::wait(sc_core::sc_time(total - charged, sc_core::SC_SEC));
     charged = total;
     if (on_step) on_step(s + 1);
+    if (m_p.stop_requested && m_p.stop_requested()) break;
   }
   m_phases.compute = m_phases.total = sc_core::sc_time_stamp();
   m_finished = true;
@@ -109,6 +110,7 @@ void HostCpu::driver() {
     for (size_t b = 0; b < m_boards.size(); ++b) write_reg(b, ControlUnit::kRegCtrl, 2u);
     m_qk.sync();
     if (on_step) on_step(done + per_start);
+    if (m_p.stop_requested && m_p.stop_requested()) break;
   }
   }
   const sc_core::sc_time t2 = sc_core::sc_time_stamp();
@@ -244,6 +246,7 @@ void HostCpu::run_steps_together() {
     m_step_rows.push_back(row);
     e.end_step();  // the host's barrier ends the step for every board
     if (on_step) on_step(step + 1);
+    if (m_p.stop_requested && m_p.stop_requested()) break;
   }
 }
 

@@ -34,6 +34,7 @@ class HostCpu : public sc_core::sc_module {
     // decide to run the simulation in software"), each step taking the cost model's time.
     const Config* software_config = nullptr;
     const Assembly* software_assembly = nullptr;
+    std::function<bool()> stop_requested;  // checked between steps (SIGINT/SIGTERM)
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
