@@ -5,6 +5,8 @@
 #include <csignal>
 
 #include <chrono>
+#include <filesystem>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +24,7 @@
 #include "state_dump.hpp"
 #include "top.hpp"
 #include "vcd_tracer.hpp"
+#include "vtk_output.hpp"
 
 namespace po = boost::program_options;
 using namespace demvp;
@@ -32,7 +35,8 @@ volatile std::sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
-  std::string config, report, vcd, trace_steps = "0:0", debugger, state_out;
+  std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
+  int64_t vtk_every = 0;
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false;
@@ -70,6 +74,25 @@ class Progress : public sc_core::sc_module {
   std::chrono::steady_clock::time_point m_t0;
   double m_last = 0;
   bool m_printed = false;
+};
+
+// Calls `f` with the step count every time one board-0 step ends (one board: the engine's step
+// has ended then).
+class StepWatcher : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(StepWatcher);
+  StepWatcher(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step,
+              std::function<void(int64_t)> f)
+      : sc_core::sc_module(n), m_step(step), m_f(std::move(f)) {
+    SC_METHOD(tick);
+    sensitive << m_step;
+    dont_initialize();
+  }
+
+ private:
+  void tick() { m_f(m_step.read()); }
+  const sc_core::sc_signal<int>& m_step;
+  std::function<void(int64_t)> m_f;
 };
 
 // The paper's debugger (section 4.3.10): float reference and platform side by side, per step.
@@ -194,6 +217,27 @@ int run(const Options& opt) {
     vcd->watch(top->bus().s_owner, "top.pci_bus.owner", 8);
     vcd->watch(top->bus().s_burst_bytes, "top.pci_bus.burst_bytes", 16);
   }
+  std::unique_ptr<VtkOutput> vtk;
+  std::unique_ptr<StepWatcher> vtk_watch;
+  if (opt.vtk_every > 0 || !opt.vtk_dir.empty()) {
+    if (opt.vtk_every < 1 || opt.vtk_dir.empty())
+      throw ConfigError("--vtk-every N and --vtk-dir DIR go together; allowed: N >= 1");
+    std::error_code ec;
+    std::filesystem::create_directories(opt.vtk_dir, ec);
+    if (ec) throw ConfigError("--vtk-dir '" + opt.vtk_dir + "': " + ec.message());
+    vtk = std::make_unique<VtkOutput>(opt.vtk_dir, opt.vtk_every);
+    vtk->maybe_write(top->engine(), 0);
+    if (cfg.platform.boards > 1) {
+      auto previous = top->host().on_step;
+      top->host().on_step = [&, previous](int64_t s) {
+        if (previous) previous(s);
+        vtk->maybe_write(top->engine(), s);
+      };
+    } else {
+      vtk_watch = std::make_unique<StepWatcher>("vtk_watch", top->board(0).control().s_step,
+                                                [&](int64_t s) { vtk->maybe_write(top->engine(), s); });
+    }
+  }
   std::unique_ptr<Progress> progress;
   if (isatty(STDERR_FILENO) && !opt.quiet)
     progress = std::make_unique<Progress>("progress", top->board(0).control().s_step, cfg.run.steps);
@@ -220,6 +264,7 @@ int run(const Options& opt) {
     if (std::rename(tmp.c_str(), opt.debugger.c_str()) != 0)
       throw std::runtime_error("cannot rename '" + tmp + "' to '" + opt.debugger + "'");
   }
+  if (vtk) vtk->finish();
   if (!opt.state_out.empty() && !write_file_atomic(opt.state_out, dump_state(top->engine()), err))
     throw std::runtime_error(err);
   // Stopped early by a signal: the report says so (steps done < run.steps).
@@ -274,6 +319,8 @@ int sc_main(int argc, char* argv[]) {
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
+      ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
+      ("vtk-dir", po::value(&opt.vtk_dir), "directory of the VTK files and particles.pvd (created)")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
