@@ -23,6 +23,17 @@ class SparseMemory {
   // Callers check contains() first; these do not range-check.
   void read(uint64_t offset, uint8_t* dst, uint64_t bytes) const;
   void write(uint64_t offset, const uint8_t* src, uint64_t bytes);
+  // Range-checked versions (debug access): false, nothing moved, when out of range.
+  bool read_checked(uint64_t offset, void* dst, uint64_t bytes) const {
+    if (!contains(offset, bytes)) return false;
+    read(offset, static_cast<uint8_t*>(dst), bytes);
+    return true;
+  }
+  bool write_checked(uint64_t offset, const void* src, uint64_t bytes) {
+    if (!contains(offset, bytes)) return false;
+    write(offset, static_cast<const uint8_t*>(src), bytes);
+    return true;
+  }
   uint64_t pages_allocated() const { return m_pages.size(); }
 
  private:

@@ -1,5 +1,7 @@
 #include "modules/sram_bank.hpp"
 
+#include "modules/memory_payload.hpp"
+
 #include <algorithm>
 #include <string>
 
@@ -149,15 +151,11 @@ bool SramBank::write(Owner side, uint64_t offset, const void* src, uint64_t byte
 }
 
 bool SramBank::dbg_read(uint64_t offset, void* dst, uint64_t bytes) const {
-  if (!m_mem.contains(offset, bytes)) return false;
-  m_mem.read(offset, static_cast<uint8_t*>(dst), bytes);
-  return true;
+  return m_mem.read_checked(offset, dst, bytes);
 }
 
 bool SramBank::dbg_write(uint64_t offset, const void* src, uint64_t bytes) {
-  if (!m_mem.contains(offset, bytes)) return false;
-  m_mem.write(offset, static_cast<const uint8_t*>(src), bytes);
-  return true;
+  return m_mem.write_checked(offset, src, bytes);
 }
 
 const SramBank::SideStats& SramBank::stats(Owner side) const { return m_stats[side_index(side)]; }
@@ -165,16 +163,9 @@ const SramBank::SideStats& SramBank::stats(Owner side) const { return m_stats[si
 void SramBank::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
   const uint64_t addr = gp.get_address();
   const uint64_t len = gp.get_data_length();
-  if (gp.get_byte_enable_ptr() != nullptr) {
-    gp.set_response_status(tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
-    return;
-  }
-  if (gp.get_streaming_width() < len) {
-    gp.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
-    return;
-  }
-  if (!m_mem.contains(addr, len)) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  const tlm::tlm_response_status check = check_payload(m_mem, gp);
+  if (check != tlm::TLM_OK_RESPONSE) {
+    gp.set_response_status(check);
     return;
   }
   if (m_owner != Owner::host) {
@@ -183,37 +174,14 @@ void SramBank::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     return;
   }
   SideStats& st = m_stats[side_index(Owner::host)];
-  switch (gp.get_command()) {
-    case tlm::TLM_READ_COMMAND:
-      m_mem.read(addr, gp.get_data_ptr(), len);
-      st.bytes_read += len;
-      break;
-    case tlm::TLM_WRITE_COMMAND:
-      m_mem.write(addr, gp.get_data_ptr(), len);
-      st.bytes_written += len;
-      break;
-    case tlm::TLM_IGNORE_COMMAND:
-      break;
-  }
+  const Moved moved = move_payload(m_mem, gp);
+  st.bytes_read += moved.read;
+  st.bytes_written += moved.written;
   delay += m_access_time * static_cast<double>(words_spanned(addr, len));
   gp.set_dmi_allowed(false);
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
-unsigned int SramBank::transport_dbg(tlm::tlm_generic_payload& gp) {
-  const uint64_t addr = gp.get_address();
-  const uint64_t len = gp.get_data_length();
-  if (!m_mem.contains(addr, len)) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return 0;
-  }
-  if (gp.get_command() == tlm::TLM_READ_COMMAND) {
-    m_mem.read(addr, gp.get_data_ptr(), len);
-  } else if (gp.get_command() == tlm::TLM_WRITE_COMMAND) {
-    m_mem.write(addr, gp.get_data_ptr(), len);
-  }
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
-  return static_cast<unsigned int>(len);
-}
+unsigned int SramBank::transport_dbg(tlm::tlm_generic_payload& gp) { return debug_payload(m_mem, gp); }
 
 }  // namespace demvp::sc
