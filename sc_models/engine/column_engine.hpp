@@ -13,7 +13,7 @@
 //   store(k)            after movement_update(k) and load(k+1)
 // and a step's loads start after the previous step's stores. Particles that crossed a column
 // boundary, and boundary moves decided by the adaptive logic, take effect at the step boundary:
-// store(k) hands movers to the neighbour column, whose next load(k) takes them in. That keeps
+// store(k) hands movers to the neighbour column, which takes them in at end_step(). That keeps
 // the physics independent of how columns are split between boards (docs/hardware-rules.md).
 // run_step() is one sequential order that satisfies all of this.
 #pragma once
@@ -115,7 +115,7 @@ class ColumnEngine {
  private:
   struct Column {
     std::vector<Record> p;
-    std::vector<Record> from_left, from_right;  // movers waiting for the next load
+    std::vector<Record> from_left, from_right;  // movers waiting for end_step()
   };
   struct Where {
     int32_t col = -1, idx = -1;
