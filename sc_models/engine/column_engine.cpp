@@ -115,11 +115,6 @@ void ColumnEngine::reindex(int k) {
   for (size_t i = 0; i < p.size(); ++i) m_where[p[i].id] = Where{k, static_cast<int32_t>(i)};
 }
 
-const Record& ColumnEngine::find(uint32_t id) const {
-  const Where w = m_where[id];
-  return m_cols[static_cast<size_t>(w.col)].p[static_cast<size_t>(w.idx)];
-}
-
 // The contact check unit writes neighbour b into a's slots (section 4.3.2: "the addresses of the
 // two particles are added to each others' adjacency list"). A slot whose 16-bit reference
 // matches is confirmed (keeping its shear history); otherwise the first empty slot is taken;

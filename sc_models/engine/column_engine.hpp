@@ -132,8 +132,6 @@ class ColumnEngine {
   const Record* halo_find(int col, uint32_t id) const;
   void reindex(int k);
   bool append(int k, const Record& r, const char* why);
-  const Record& find(uint32_t id) const;
-  int64_t global_x(int k, const Record& r) const { return m_bound[static_cast<size_t>(k)] + r.x; }
 
   Config m_cfg;
   Physics m_phys;

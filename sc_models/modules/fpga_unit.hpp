@@ -77,12 +77,6 @@ class FpgaUnit : public sc_core::sc_module {
     while (!wb.done(t)) sc_core::wait(wb.finished_event());
     m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
   }
-  // Waits on `ev` and books the time as a stall of `cause`.
-  void stall_on(sc_core::sc_event& ev, const char* cause) {
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    sc_core::wait(ev);
-    m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
-  }
 
  private:
   double m_clock_hz;
