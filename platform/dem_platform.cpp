@@ -18,6 +18,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "checkpoint.hpp"
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
 #include "report.hpp"
@@ -36,7 +37,8 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
-  int64_t vtk_every = 0;
+  std::string checkpoint_dir, restart;
+  int64_t vtk_every = 0, checkpoint_every = 0;
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false;
@@ -147,9 +149,40 @@ class Debugger {
 
 int run(const Options& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  Config cfg = opt.config.empty() ? Config{} : load_config_file(opt.config);
-  for (const std::string& s : opt.sets) apply_override(cfg, s);
+  Config cfg;
+  Checkpoint ckpt;
+  if (!opt.restart.empty()) {
+    // The configuration comes from the checkpoint; only run.steps may change (to go further).
+    if (!opt.config.empty())
+      throw ConfigError("--restart takes the configuration from the checkpoint; --config is not allowed with it");
+    ckpt = read_checkpoint(opt.restart);
+    cfg = parse_config_text(ckpt.config_text, opt.restart);
+    cfg.source = ckpt.config_source;
+    for (const std::string& s : opt.sets) {
+      const size_t eq = s.find('=');
+      std::string key = s.substr(0, eq);
+      key.erase(0, key.find_first_not_of(" \t"));
+      key.erase(key.find_last_not_of(" \t") + 1);
+      if (key != "run.steps")
+        throw ConfigError("--set '" + s + "' with --restart: allowed: only run.steps (the rest of the "
+                          "configuration is the checkpoint's)");
+      apply_override(cfg, s);
+    }
+    if (cfg.run.steps < ckpt.step)
+      throw ConfigError("--set run.steps = " + std::to_string(cfg.run.steps) + " with --restart '" + opt.restart +
+                        "': allowed: run.steps >= " + std::to_string(ckpt.step) + ", the checkpoint's step");
+  } else {
+    cfg = opt.config.empty() ? Config{} : load_config_file(opt.config);
+    for (const std::string& s : opt.sets) apply_override(cfg, s);
+  }
   validate(cfg);
+  if (opt.checkpoint_every < 0)
+    throw ConfigError("--checkpoint-every " + std::to_string(opt.checkpoint_every) + ": allowed: N >= 1");
+  if (opt.checkpoint_every == 0 && !opt.checkpoint_dir.empty())
+    throw ConfigError("--checkpoint-dir needs --checkpoint-every N (N >= 1)");
+  if (opt.software_on_host && (opt.checkpoint_every > 0 || !opt.restart.empty()))
+    throw ConfigError("--software-on-host cannot checkpoint or restart (the host's float reference is not "
+                      "part of the platform state)");
   if (opt.print_config) {
     std::cout << print_config(cfg);
     return 0;
@@ -186,6 +219,34 @@ int run(const Options& opt) {
   std::signal(SIGTERM, on_signal);
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
+  const int64_t start_step = opt.restart.empty() ? 0 : ckpt.step;
+  if (!opt.restart.empty()) {
+    restore_checkpoint(*top, ckpt, opt.restart);
+    if (!opt.quiet) std::cout << "restarting from " << opt.restart << " at step " << ckpt.step << "\n";
+  }
+  // Checkpoints: every N steps, and when a signal stops the run (into --checkpoint-dir, or the
+  // current directory). A write error stops the simulation with a clear error.
+  const std::string ckpt_dir = opt.checkpoint_dir.empty() ? "." : opt.checkpoint_dir;
+  if (!opt.checkpoint_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.checkpoint_dir, ec);
+    if (ec) throw ConfigError("--checkpoint-dir '" + opt.checkpoint_dir + "': " + ec.message());
+  }
+  std::string ckpt_error, ckpt_last;
+  if (!opt.software_on_host) {
+    top->set_boundary_hook([&](int64_t steps, bool stopping) {
+      const bool periodic = opt.checkpoint_every > 0 && steps % opt.checkpoint_every == 0;
+      if (!periodic && !stopping) return;
+      const std::string path = ckpt_dir + "/" + checkpoint_name(steps);
+      std::string err;
+      if (!write_file_atomic(path, make_checkpoint(*top, cfg, steps), err)) {
+        ckpt_error = "checkpoint after step " + std::to_string(steps) + ": " + err;
+        sc_core::sc_stop();
+        return;
+      }
+      ckpt_last = path;
+    });
+  }
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
@@ -226,7 +287,7 @@ int run(const Options& opt) {
     std::filesystem::create_directories(opt.vtk_dir, ec);
     if (ec) throw ConfigError("--vtk-dir '" + opt.vtk_dir + "': " + ec.message());
     vtk = std::make_unique<VtkOutput>(opt.vtk_dir, opt.vtk_every);
-    vtk->maybe_write(top->engine(), 0);
+    vtk->maybe_write(top->engine(), start_step);
     if (cfg.platform.boards > 1) {
       auto previous = top->host().on_step;
       top->host().on_step = [&, previous](int64_t s) {
@@ -250,6 +311,7 @@ int run(const Options& opt) {
 
   sc_core::sc_start();
   progress.reset();
+  if (!ckpt_error.empty()) throw std::runtime_error(ckpt_error);
   if (!top->host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
   std::string err;
   if (vcd && !vcd->finish(err)) throw std::runtime_error(err);
@@ -288,7 +350,8 @@ int run(const Options& opt) {
   if (g_signal != 0) {
     std::cerr << "dem_platform: stopped by signal " << g_signal << " after "
               << report.at("steps").integer() << " of " << cfg.run.steps << " steps"
-              << (info.complete ? "" : "; the report is marked incomplete") << "\n";
+              << (info.complete ? "" : "; the report is marked incomplete")
+              << (ckpt_last.empty() ? "" : "; checkpoint " + ckpt_last + " (continue with --restart)") << "\n";
     return 128 + g_signal;
   }
   if (opt.strict) {
@@ -321,6 +384,12 @@ int sc_main(int argc, char* argv[]) {
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
       ("vtk-dir", po::value(&opt.vtk_dir), "directory of the VTK files and particles.pvd (created)")
+      ("checkpoint-every", po::value(&opt.checkpoint_every),
+       "write a checkpoint every N steps (into --checkpoint-dir)")
+      ("checkpoint-dir", po::value(&opt.checkpoint_dir),
+       "directory of the checkpoints (created; default: the current directory, for a signal's)")
+      ("restart", po::value(&opt.restart),
+       "continue the run saved in this checkpoint (its configuration; --set run.steps=N to go further)")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")

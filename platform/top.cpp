@@ -8,7 +8,7 @@ namespace demvp {
 PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
                          bool per_step, bool software_on_host,
                          std::function<bool()> stop_requested)
-    : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly) {
+    : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly), m_per_step(per_step) {
   m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
   // Contiguous column ranges of equal particle counts, one per board (section 6.1).
   const int B = cfg.platform.boards, C = m_engine->columns();
@@ -66,6 +66,26 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);
   m_host->i_pci.bind(m_bus->t_masters);
   for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
+}
+
+}  // namespace demvp
+
+namespace demvp {
+
+void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
+  if (m_boards.size() == 1 && !m_per_step && !m_host->software())
+    m_boards[0]->control().set_step_hook(std::move(f));
+  else
+    m_host->on_boundary = std::move(f);
+}
+
+void PlatformTop::checkpoint(Archive& ar) {
+  ar.expect(static_cast<int64_t>(m_boards.size()), "boards");
+  m_engine->checkpoint(ar);
+  m_hostmem->checkpoint(ar);
+  m_bus->checkpoint(ar);
+  for (auto& b : m_boards) b->checkpoint(ar);
+  m_host->checkpoint(ar);
 }
 
 }  // namespace demvp

@@ -37,9 +37,18 @@ class PlatformTop : public sc_core::sc_module {
   sc::Board& board(int i) { return *m_boards[static_cast<size_t>(i)]; }
   int boards() const { return static_cast<int>(m_boards.size()); }
 
+  // Checkpoint and restart (issue 6, section 2; platform/checkpoint.hpp). `f` is called at every
+  // step boundary where the whole platform is quiescent, with the steps done and whether the
+  // run stops there: inside the control unit's FSM with one board running all steps in one
+  // start, else in the host's step loop.
+  void set_boundary_hook(std::function<void(int64_t steps_done, bool stopping)> f);
+  // The state of every module and of the engine (not the simulated time: the caller's).
+  void checkpoint(Archive& ar);
+
  private:
   Config m_cfg;
   Assembly m_assembly;
+  bool m_per_step = false;
   std::unique_ptr<hw::ColumnEngine> m_engine;
   std::unique_ptr<sc::HostMemory> m_hostmem;
   std::unique_ptr<sc::PciBus> m_bus;

@@ -589,6 +589,73 @@ void ColumnEngine::run_step() {
   end_step();
 }
 
+namespace {
+
+void io(Archive& ar, Record& r) {
+  ar & r.id & r.type & r.x & r.y & r.theta & r.vx & r.vy & r.w & r.fx & r.fy & r.m;
+  for (Slot& s : r.slots) {
+    int32_t fn = s.fn;
+    uint8_t st = static_cast<uint8_t>(s.state);
+    ar & s.id & fn & st & s.fs;
+    if (ar.is_loading()) {
+      if (st > static_cast<uint8_t>(SlotState::current))
+        throw ArchiveError("the checkpoint is corrupted (a contact slot state of " + std::to_string(st) + ")");
+      s.fn = fn;
+      s.state = static_cast<SlotState>(st);
+    }
+  }
+}
+
+void io(Archive& ar, std::vector<Record>& v) {
+  uint64_t n = v.size();
+  ar & n;
+  if (ar.is_loading()) {
+    if (n > (uint64_t{1} << 32)) throw ArchiveError("the checkpoint is corrupted (a column of " + std::to_string(n) + " records)");
+    v.assign(n, Record{});
+  }
+  for (Record& r : v) io(ar, r);
+}
+
+void io(Archive& ar, EngineStats& s) {
+  ar & s.pair_checks & s.candidates & s.contacts_evaluated & s.touching & s.halo_pair_checks &
+      s.wall_contacts & s.reboxed & s.boundary_moves & s.boundary_clamps & s.slot_overflows &
+      s.slot_overflow_touching & s.ref_aliases & s.max_column_population & s.saturations.n;
+  uint64_t n = s.lost.size();
+  ar & n;
+  if (ar.is_loading()) {
+    if (n > (uint64_t{1} << 32)) throw ArchiveError("the checkpoint is corrupted (" + std::to_string(n) + " lost particles)");
+    s.lost.assign(n, LostParticle{});
+  }
+  for (LostParticle& l : s.lost) ar & l.id & l.step & l.column & l.reason;
+}
+
+}  // namespace
+
+void ColumnEngine::checkpoint(Archive& ar) {
+  ar.expect(static_cast<int64_t>(m_cols.size()), "columns");
+  ar.expect(static_cast<int64_t>(m_where.size()), "particle ids");
+  ar.expect(static_cast<int64_t>(kMaxSlots), "contact slots per record");
+  ar & m_step & m_bound & m_bound_next & m_arrived;
+  for (Column& c : m_cols) {
+    if (!ar.is_loading() && (!c.from_left.empty() || !c.from_right.empty()))
+      throw std::logic_error("ColumnEngine::checkpoint: movers are waiting (not at a step boundary)");
+    io(ar, c.p);
+  }
+  io(ar, m_stats);
+  if (!ar.is_loading()) return;
+  if (m_bound.size() != m_cols.size() + 1 || m_bound_next.size() != m_bound.size() ||
+      (!m_arrived.empty() && m_arrived.size() != m_cols.size()))
+    throw ArchiveError("the checkpoint is corrupted (boundary or arrival lists of the wrong length)");
+  std::fill(m_where.begin(), m_where.end(), Where{});
+  for (int k = 0; k < columns(); ++k) {
+    for (const Record& r : m_cols[static_cast<size_t>(k)].p)
+      if (r.id >= m_where.size())
+        throw ArchiveError("the checkpoint is corrupted (particle id " + std::to_string(r.id) + " out of range)");
+    reindex(k);
+  }
+  take_halos();
+}
+
 void ColumnEngine::run(int64_t steps) {
   for (int64_t s = 0; s < steps; ++s) run_step();
 }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "common/physics.hpp"
+#include "engine/archive.hpp"
 #include "datapath/formats.hpp"
 #include "engine/record.hpp"
 #include "scenario/scenario.hpp"
@@ -111,6 +112,12 @@ class ColumnEngine {
   const Constants& constants() const { return m_k; }
   const Physics& physics() const { return m_phys; }
   Snapshot snapshot() const;  // SI, ordered by id, lost particles omitted
+
+  // The engine's state at a step boundary (records with their contact history, boundaries,
+  // the next step's boundaries, arrivals, statistics), written to or read from a checkpoint
+  // (issue 6, section 2). Loading needs an engine built from the same configuration; the
+  // partition (set_partition) must already be set. Only valid between steps.
+  void checkpoint(Archive& ar);
 
  private:
   struct Column {

@@ -2,6 +2,9 @@
 // most `capacity` particles; two ports, a third user waits for a port to come free.
 #pragma once
 
+#include <stdexcept>
+#include <string>
+
 #include <systemc>
 
 #include "modules/fpga_unit.hpp"
@@ -60,6 +63,12 @@ class BlockRam : public sc_core::sc_module {
     if (m_waiters) m_port_freed.notify(sc_core::SC_ZERO_TIME);
   }
   int ports_in_use() const { return m_in_use; }
+  // Statistics for a checkpoint (issue 6): only between steps, when the slot is free.
+  void checkpoint(Archive& ar) {
+    if (!ar.is_loading() && (m_column >= 0 || m_in_use))
+      throw std::logic_error(std::string(name()) + ": checkpoint of a block RAM in use");
+    ar & m_occupied & m_port_wait & m_conflicts;
+  }
 
   sc_core::sc_time occupied_time() const {
     return m_occupied + (m_column >= 0 ? sc_core::sc_time_stamp() - m_since : sc_core::SC_ZERO_TIME);

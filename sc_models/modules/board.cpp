@@ -79,3 +79,24 @@ uint64_t Board::halo_offset(int which) const {
 }
 
 }  // namespace demvp::sc
+
+namespace demvp::sc {
+
+void Board::checkpoint(Archive& ar) {
+  ar.expect(static_cast<int64_t>(m_first), "first column of the board");
+  ar.expect(static_cast<int64_t>(m_ncols), "columns of the board");
+  ar.expect(static_cast<int64_t>(m_banks.size()), "SRAM banks");
+  ar.expect(static_cast<int64_t>(m_ccus.size()), "contact check units");
+  for (auto& b : m_banks) b->checkpoint(ar);
+  m_bridge->checkpoint(ar);
+  m_dma->checkpoint(ar);
+  for (auto& r : m_brams) r->checkpoint(ar);
+  for (auto& u : m_ccus) u->checkpoint(ar);
+  m_wb->checkpoint(ar);
+  m_fu->checkpoint(ar);
+  m_mu->checkpoint(ar);
+  m_ifu->checkpoint(ar);
+  m_control->checkpoint(ar);
+}
+
+}  // namespace demvp::sc

@@ -81,6 +81,10 @@ class ContactCheckUnit : public FpgaUnit {
   bool idle() const { return m_idle; }
   sc_core::sc_event& done_event() { return m_done; }
   uint64_t pairs_checked() const { return m_total_pairs; }
+  void checkpoint(Archive& ar) override {
+    FpgaUnit::checkpoint(ar);
+    ar & m_total_pairs;
+  }
 
  private:
   // Triggered by start(); re-triggered when its share of the pairs is checked.
@@ -122,6 +126,10 @@ class ForceUpdateUnit : public ColumnUnit {
     SC_THREAD(serve);
   }
   uint64_t contacts() const { return m_contacts; }
+  void checkpoint(Archive& ar) override {
+    FpgaUnit::checkpoint(ar);
+    ar & m_contacts;
+  }
 
  private:
   void serve() {
@@ -155,6 +163,10 @@ class MovementUpdateUnit : public ColumnUnit {
     SC_THREAD(serve);
   }
   uint64_t particles() const { return m_particles; }
+  void checkpoint(Archive& ar) override {
+    FpgaUnit::checkpoint(ar);
+    ar & m_particles;
+  }
 
  private:
   void serve() {
@@ -196,6 +208,14 @@ class InterfaceUnit : public ColumnUnit {
   void set_direction(bool store) { m_store = store; }
   uint64_t bytes() const { return m_bytes; }
   int current_bank() const { return m_bank; }
+  // The bank the unit holds between steps is part of the state (SramBank::checkpoint restores
+  // its owner).
+  void checkpoint(Archive& ar) override {
+    FpgaUnit::checkpoint(ar);
+    ar & m_bytes & m_bank;
+    if (ar.is_loading() && (m_bank < -1 || m_bank >= static_cast<int>(m_banks.size())))
+      throw ArchiveError("the checkpoint is corrupted (interface unit bank " + std::to_string(m_bank) + ")");
+  }
   // Gives every bank back to the host side (end of run).
   void release_banks();
 

@@ -1,8 +1,18 @@
 #include "modules/control_unit.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace demvp::sc {
+
+namespace {
+// What an idle unit waits for (account_waits). One table, so that a cause restored from a
+// checkpoint is the same literal the FSM compares by pointer.
+const char* const kCauses[] = {"interface", "step_end", "contact_check", "force_update",
+                               "movement_update", "slot"};
+enum CauseIndex { kInterface, kStepEnd, kContactCheck, kForceUpdate, kMovementUpdate, kSlot };
+}  // namespace
 
 const char* ControlUnit::state_name(State s) {
   switch (s) {
@@ -78,7 +88,9 @@ void ControlUnit::fsm() {
       m_step_times.push_back(sc_core::sc_time_stamp() - t0);
       ++m_steps_done;
       s_step.write(static_cast<int>(m_steps_done));
-      if (m_stop && m_stop()) break;
+      const bool stop = m_stop && m_stop();
+      if (m_step_hook) m_step_hook(m_steps_done, stop);
+      if (stop) break;
     }
     m_u.ifu->release_banks();  // the host may take every bank back
     m_done_time = sc_core::sc_time_stamp();
@@ -211,22 +223,22 @@ void ControlUnit::account_waits() {
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
   if (m_run[kCc] < 0)
-    cause[kCc] = m_next_cc < m_cols ? "interface" : "step_end";
+    cause[kCc] = kCauses[m_next_cc < m_cols ? kInterface : kStepEnd];
   if (m_run[kFu] < 0)
-    cause[kFu] = m_next_fu < m_cols ? "contact_check" : "step_end";
+    cause[kFu] = kCauses[m_next_fu < m_cols ? kContactCheck : kStepEnd];
   if (m_run[kMu] < 0)
-    cause[kMu] = m_next_mu < m_cols ? "force_update" : "step_end";
+    cause[kMu] = kCauses[m_next_mu < m_cols ? kForceUpdate : kStepEnd];
   if (m_run[kIf] < 0) {
-    if (m_next_store >= m_cols) cause[kIf] = "step_end";
-    else if (m_next_load < m_cols) cause[kIf] = "slot";
-    else cause[kIf] = m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
-                          ? "interface" : "movement_update";
+    if (m_next_store >= m_cols) cause[kIf] = kCauses[kStepEnd];
+    else if (m_next_load < m_cols) cause[kIf] = kCauses[kSlot];
+    else cause[kIf] = kCauses[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
+                                  ? kInterface : kMovementUpdate];
   }
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   for (int u = 0; u < kUnits; ++u) {
     if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
     if (m_wait_cause[u]) m_starve[names[u]].add(m_wait_cause[u], now - m_wait_since[u]);
-    if (cause[u] && std::strcmp(cause[u], "slot") == 0) ++m_slot_waits;
+    if (cause[u] == kCauses[kSlot]) ++m_slot_waits;
     m_wait_cause[u] = cause[u];
     m_wait_since[u] = now;
   }
@@ -255,6 +267,32 @@ void ControlUnit::cc_controller() {
     m_cc_idle = true;
     m_cc_done.notify(sc_core::SC_ZERO_TIME);
   }
+}
+
+void ControlUnit::resume(uint32_t steps) {
+  m_reg_steps = steps;
+  m_start_pending = true;
+  m_start.notify(sc_core::SC_ZERO_TIME);
+}
+
+void ControlUnit::checkpoint(Archive& ar) {
+  FpgaUnit::checkpoint(ar);
+  for (int u = 0; u < kUnits; ++u) {
+    if (!ar.is_loading() && m_run[u] >= 0)
+      throw std::logic_error(std::string(name()) + ": checkpoint while a unit is running");
+    int cause = -1;
+    if (!ar.is_loading() && m_wait_cause[u])
+      for (int i = 0; i <= kSlot; ++i)
+        if (m_wait_cause[u] == kCauses[i]) cause = i;
+    ar & cause & m_wait_since[u];
+    if (ar.is_loading()) {
+      if (cause < -1 || cause > kSlot)
+        throw ArchiveError("the checkpoint is corrupted (wait cause " + std::to_string(cause) + ")");
+      m_wait_cause[u] = cause < 0 ? nullptr : kCauses[cause];
+    }
+  }
+  ar & m_steps_done & m_step_times & m_starve & m_slot_waits & m_store_step & m_done_time & m_done_flag;
+  if (ar.is_loading()) s_step.write(static_cast<int>(m_steps_done));
 }
 
 void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {

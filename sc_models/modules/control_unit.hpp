@@ -58,6 +58,15 @@ class ControlUnit : public FpgaUnit {
   State state() const { return m_state; }
   // Asked after every step; true ends the run early (an abort from the host: SIGINT/SIGTERM).
   void set_stop_check(std::function<bool()> f) { m_stop = std::move(f); }
+  // Called at every step boundary of a multi-step start, inside the FSM, with the steps done and
+  // whether the run stops there: the state is then quiescent (every unit idle, every slot
+  // free) and can be checkpointed (issue 6). The stop check is asked once per step.
+  void set_step_hook(std::function<void(int64_t steps_done, bool stopping)> f) { m_step_hook = std::move(f); }
+  // Restart from a checkpoint: starts the step loop for `steps` more steps without a register
+  // write (the run's start register was written before the checkpoint was taken).
+  void resume(uint32_t steps);
+  // Statistics and step state for a checkpoint (between steps).
+  void checkpoint(Archive& ar) override;
   const sc_core::sc_time& done_time() const { return m_done_time; }
   // Several boards: the step (0-based) in which the board's local column was last written back
   // to SRAM (-1: never), and an event at every write-back, so the host can send an edge column
@@ -99,6 +108,7 @@ class ControlUnit : public FpgaUnit {
   bool m_start_pending = false;
   sc_core::sc_time m_done_time;
   std::function<bool()> m_stop;
+  std::function<void(int64_t, bool)> m_step_hook;
   std::vector<int64_t> m_store_step;
   sc_core::sc_event m_stored_event;
   bool m_irq_level = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "modules/transfer_time.hpp"
@@ -108,6 +109,18 @@ tlm::tlm_response_status DmaEngine::run(const DmaJob& job) {
     done += n;
   }
   return tlm::TLM_OK_RESPONSE;
+}
+
+}  // namespace demvp::sc
+
+namespace demvp::sc {
+
+void DmaEngine::checkpoint(Archive& ar) {
+  if (!ar.is_loading() && busy())
+    throw std::logic_error(std::string(name()) + ": checkpoint with a DMA job in flight");
+  int status = static_cast<int>(m_last_status);
+  ar & m_jobs_done & m_jobs_failed & status & m_bytes & m_busy_time;
+  if (ar.is_loading()) m_last_status = static_cast<tlm::tlm_response_status>(status);
 }
 
 }  // namespace demvp::sc

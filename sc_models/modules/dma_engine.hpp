@@ -19,6 +19,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include "config/config.hpp"
+#include "modules/archive_sc.hpp"
 #include "modules/sram_bank.hpp"
 
 namespace demvp::sc {
@@ -57,6 +58,8 @@ class DmaEngine : public sc_core::sc_module {
   double dma_bandwidth() const { return m_bandwidth; }
   uint64_t bytes_moved() const { return m_bytes; }
   sc_core::sc_time busy_time() const { return m_busy_time; }
+  // Statistics for a checkpoint (issue 6), taken when no job is queued or running.
+  void checkpoint(Archive& ar);
 
   static constexpr const char* msg_type = "demvp/dma_engine";
 

@@ -7,6 +7,8 @@
 
 #include <systemc>
 
+#include "modules/archive_sc.hpp"
+
 namespace demvp::sc {
 
 struct StallLedger {
@@ -14,6 +16,7 @@ struct StallLedger {
   void add(const std::string& cause, const sc_core::sc_time& t) {
     if (t > sc_core::SC_ZERO_TIME) by_cause[cause] += t;
   }
+  void checkpoint(Archive& ar) { ar & by_cause; }
   sc_core::sc_time total() const {
     sc_core::sc_time s;
     for (const auto& [cause, t] : by_cause) s += t;
@@ -38,6 +41,8 @@ class FpgaUnit : public sc_core::sc_module {
   // signal updates cost simulation time on every job.
   void enable_signals(bool on) { m_signals = on; }
   bool signals_enabled() const { return m_signals; }
+  // Statistics for a checkpoint (issue 6), taken between steps when the unit is idle.
+  virtual void checkpoint(Archive& ar) { ar & m_busy & m_stalls & m_jobs; }
 
  protected:
   FpgaUnit(sc_core::sc_module_name name, double clock_hz)

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace demvp::sc {
 
@@ -92,34 +94,61 @@ void HostCpu::driver() {
     return;
   }
   const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-  dma_all(DmaJob::to_board);
-  const sc_core::sc_time t1 = sc_core::sc_time_stamp();
-  m_phases.download = t1 - t0;
-  for (Board* b : m_boards)
-    for (int i = 0; i < b->banks(); ++i) b->bank(i).release(Owner::host);
-  if (m_boards.size() > 1) {
-    run_steps_together();
+  int64_t first_step = 0;
+  if (m_resume) {
+    // Restart from a checkpoint: the boards hold the restored state; continue at its time.
+    sc_core::wait(m_resume_time - sc_core::sc_time_stamp());
+    m_qk.reset();
+    first_step = m_resume_step;
   } else {
-  const int64_t per_start = m_p.per_step ? 1 : m_p.steps;
-  for (int64_t done = 0; done < m_p.steps; done += per_start) {
-    for (size_t b = 0; b < m_boards.size(); ++b) {
-      write_reg(b, ControlUnit::kRegSteps, static_cast<uint32_t>(per_start));
-      write_reg(b, ControlUnit::kRegCtrl, 1u);
-    }
-    wait_irqs();
-    for (size_t b = 0; b < m_boards.size(); ++b) write_reg(b, ControlUnit::kRegCtrl, 2u);
-    m_qk.sync();
-    if (on_step) on_step(done + per_start);
-    if (m_p.stop_requested && m_p.stop_requested()) break;
+    dma_all(DmaJob::to_board);
+    m_compute_start = sc_core::sc_time_stamp();
+    m_phases.download = m_compute_start - t0;
+    for (Board* b : m_boards)
+      for (int i = 0; i < b->banks(); ++i) b->bank(i).release(Owner::host);
   }
+  if (m_boards.size() > 1) {
+    run_steps_together(first_step);
+  } else {
+    const int64_t per_start = m_p.per_step ? 1 : m_p.steps;
+    for (int64_t done = first_step; done < m_p.steps; done += per_start) {
+      const int64_t n = std::min(per_start, m_p.steps - done);
+      if (m_resume && !m_p.per_step && done == first_step) {
+        m_boards[0]->control().resume(static_cast<uint32_t>(n));  // its start was written before
+      } else {
+        write_reg(0, ControlUnit::kRegSteps, static_cast<uint32_t>(n));
+        write_reg(0, ControlUnit::kRegCtrl, 1u);
+      }
+      wait_irqs();
+      write_reg(0, ControlUnit::kRegCtrl, 2u);
+      m_qk.sync();
+      if (on_step) on_step(done + n);
+      if (m_p.per_step ? stop_here(done + n) : (m_p.stop_requested && m_p.stop_requested())) break;
+    }
   }
   const sc_core::sc_time t2 = sc_core::sc_time_stamp();
-  m_phases.compute = t2 - t1;
+  m_phases.compute = t2 - m_compute_start;
   dma_all(DmaJob::from_board);
   m_phases.readback = sc_core::sc_time_stamp() - t2;
   m_phases.total = sc_core::sc_time_stamp() - t0;
   m_finished = true;
   sc_core::sc_stop();
+}
+
+// A step boundary the host sees: asks the stop check once and tells on_boundary.
+bool HostCpu::stop_here(int64_t steps_done) {
+  const bool stop = m_p.stop_requested && m_p.stop_requested();
+  if (on_boundary) on_boundary(steps_done, stop);
+  return stop;
+}
+
+void HostCpu::checkpoint(Archive& ar) {
+  ar.expect(static_cast<int64_t>(m_boards.size()), "boards");
+  if (!ar.is_loading() && m_pending > 0)
+    throw std::logic_error(std::string(name()) + ": checkpoint with edge transfers in flight");
+  ar & m_phases & m_compute_start & m_board_times & m_exchange & m_step_rows & m_dma_started;
+  if (ar.is_loading() && (m_board_times.size() != m_boards.size() || m_dma_started.size() != m_boards.size()))
+    throw ArchiveError("the checkpoint is corrupted (host statistics for the wrong number of boards)");
 }
 
 sc_core::sc_mutex& HostCpu::host_bank_lock(size_t board, int bank) {
@@ -187,7 +216,7 @@ void HostCpu::lane(size_t b, int side) {
   }
 }
 
-void HostCpu::run_steps_together() {
+void HostCpu::run_steps_together(int64_t first_step) {
   hw::ColumnEngine& e = m_boards[0]->engine();
   const size_t B = m_boards.size();
   // Two exchange lanes per board (its left and right edge), each one thread for the whole run:
@@ -197,7 +226,7 @@ void HostCpu::run_steps_together() {
     for (int side = 0; side < 2; ++side)
       if ((side == 0 && b > 0) || (side == 1 && b + 1 < B))
         sc_core::sc_spawn([this, b, side] { lane(b, side); });
-  for (int64_t step = 0; step < m_p.steps; ++step) {
+  for (int64_t step = first_step; step < m_p.steps; ++step) {
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     const uint64_t bytes0 = m_exchange.bytes, hidden0 = m_exchange.hidden_bytes;
     for (size_t b = 0; b < B; ++b) {
@@ -246,7 +275,7 @@ void HostCpu::run_steps_together() {
     m_step_rows.push_back(row);
     e.end_step();  // the host's barrier ends the step for every board
     if (on_step) on_step(step + 1);
-    if (m_p.stop_requested && m_p.stop_requested()) break;
+    if (stop_here(step + 1)) break;
   }
 }
 

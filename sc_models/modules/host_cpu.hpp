@@ -38,12 +38,14 @@ class HostCpu : public sc_core::sc_module {
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
+    void checkpoint(Archive& ar) { ar & download & compute & readback & total; }
   };
   // Several boards (section 6): per board, time computing and time waiting at the step barrier;
   // the edge-column exchange over PCI.
   struct BoardTimes {
     sc_core::sc_time compute, barrier_wait;
     uint64_t bytes_sent = 0;  // edge columns this board sent to its neighbours
+    void checkpoint(Archive& ar) { ar & compute & barrier_wait & bytes_sent; }
   };
   // One row per step with several boards.
   struct StepRow {
@@ -52,12 +54,14 @@ class HostCpu : public sc_core::sc_module {
     sc_core::sc_time barrier_wait_max; // the longest wait of a board at the barrier
     uint64_t bytes = 0;                // edge bytes moved over the bus in this step
     uint64_t hidden_bytes = 0;         // of those, finished before the last board was done
+    void checkpoint(Archive& ar) { ar & time & slowest_compute & barrier_wait_max & bytes & hidden_bytes; }
   };
   struct Exchange {
     uint64_t bytes = 0, transfers = 0;
     uint64_t hidden_bytes = 0;          // transfers finished before the last board was done
     sc_core::sc_time exposed;           // barrier time after the last board was done
     sc_core::sc_time bank_wait;         // transfers waiting for a bank the FPGA held
+    void checkpoint(Archive& ar) { ar & bytes & transfers & hidden_bytes & exposed & bank_wait; }
   };
 
   tlm_utils::simple_initiator_socket<HostCpu> i_pci;
@@ -68,6 +72,20 @@ class HostCpu : public sc_core::sc_module {
 
   // Called in per-step mode after every step, with the step count completed.
   std::function<void(int64_t)> on_step;
+  // Called at every step boundary the host sees (one start per step: several boards, or
+  // per_step) after on_step, with whether the run stops there; the platform is quiescent then
+  // and can be checkpointed (issue 6). With one board and one start for all steps the control
+  // unit's step hook plays this part.
+  std::function<void(int64_t steps_done, bool stopping)> on_boundary;
+  // The host's statistics for a checkpoint (between steps).
+  void checkpoint(Archive& ar);
+  // Restart: instead of loading the particles, wait until `at` (the checkpoint's simulated time)
+  // and go on from step `step` with the state the checkpoint restored.
+  void resume_at(int64_t step, sc_core::sc_time at) {
+    m_resume = true;
+    m_resume_step = step;
+    m_resume_time = at;
+  }
   const Phases& phases() const { return m_phases; }
   const std::vector<BoardTimes>& board_times() const { return m_board_times; }
   const Exchange& exchange() const { return m_exchange; }
@@ -80,7 +98,8 @@ class HostCpu : public sc_core::sc_module {
   void write_reg(size_t board, uint64_t reg, uint32_t value);
   void dma_all(DmaJob::Dir dir);
   void wait_irqs();
-  void run_steps_together();
+  void run_steps_together(int64_t first_step);
+  bool stop_here(int64_t steps_done);
   void run_software();
   void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step);
   void lane(size_t board, int side);
@@ -99,6 +118,10 @@ class HostCpu : public sc_core::sc_module {
   std::vector<Board*> m_boards;
   tlm_utils::tlm_quantumkeeper m_qk;
   Phases m_phases;
+  sc_core::sc_time m_compute_start;  // when the first start was given (end of the download)
+  bool m_resume = false;
+  int64_t m_resume_step = 0;
+  sc_core::sc_time m_resume_time;
   std::unique_ptr<ReferenceSim> m_software;
   bool m_finished = false;
   std::vector<BoardTimes> m_board_times;

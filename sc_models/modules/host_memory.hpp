@@ -9,6 +9,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
+#include "modules/archive_sc.hpp"
 #include "modules/sparse_memory.hpp"
 
 namespace demvp::sc {
@@ -28,6 +29,8 @@ class HostMemory : public sc_core::sc_module {
   uint64_t size_bytes() const { return m_mem.size(); }
   uint64_t bytes_read() const { return m_bytes_read; }
   uint64_t bytes_written() const { return m_bytes_written; }
+  // Counters for a checkpoint; the contents are not saved (docs/robustness.md).
+  void checkpoint(Archive& ar) { ar & m_bytes_read & m_bytes_written; }
 
  private:
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);

@@ -13,6 +13,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "config/config.hpp"
+#include "modules/archive_sc.hpp"
 
 namespace demvp::sc {
 
@@ -41,6 +42,7 @@ class PciBridge : public sc_core::sc_module {
   uint64_t bank_bytes() const { return m_bank_bytes; }
   sc_core::sc_time bridge_latency() const { return m_latency; }
   uint64_t transactions() const { return m_transactions; }
+  void checkpoint(Archive& ar) { ar & m_transactions; }
 
   static constexpr const char* msg_type = "demvp/pci_bridge";
 

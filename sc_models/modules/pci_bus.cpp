@@ -1,6 +1,7 @@
 #include "modules/pci_bus.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "modules/transfer_time.hpp"
@@ -201,6 +202,16 @@ unsigned int PciBus::transport_dbg(int /*master*/, tlm::tlm_generic_payload& gp)
   const unsigned int n = i_targets[region->port]->transport_dbg(gp);
   gp.set_address(addr);
   return n;
+}
+
+}  // namespace demvp::sc
+
+namespace demvp::sc {
+
+void PciBus::checkpoint(Archive& ar) {
+  if (!ar.is_loading() && (m_held || !m_queue.empty()))
+    throw std::logic_error(std::string(name()) + ": checkpoint while the bus is in use");
+  ar & m_total_bytes & m_busy_time & m_master_stats;
 }
 
 }  // namespace demvp::sc

@@ -20,6 +20,7 @@
 #include <tlm_utils/multi_passthrough_target_socket.h>
 
 #include "config/config.hpp"
+#include "modules/archive_sc.hpp"
 
 namespace demvp::sc {
 
@@ -31,6 +32,7 @@ class PciBus : public sc_core::sc_module {
     uint64_t transactions = 0;
     uint64_t errors = 0;              // transactions that ended with an error response
     sc_core::sc_time wait_time;       // time spent in the arbitration queue
+    void checkpoint(Archive& ar) { ar & bytes & bursts & transactions & errors & wait_time; }
   };
 
   tlm_utils::multi_passthrough_target_socket<PciBus> t_masters;    // host CPU, DMA engines
@@ -62,6 +64,8 @@ class PciBus : public sc_core::sc_module {
   const MasterStats& master_stats(unsigned master) const;
   // Busy time so far divided by `over` (pass the elapsed time of interest, e.g. sc_time_stamp()).
   double utilisation(sc_core::sc_time over) const;
+  // Statistics for a checkpoint (issue 6), taken when the bus is idle.
+  void checkpoint(Archive& ar);
 
   static constexpr const char* msg_type = "demvp/pci_bus";
 

@@ -3,6 +3,7 @@
 #include "modules/memory_payload.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace demvp::sc {
@@ -183,5 +184,22 @@ void SramBank::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
 }
 
 unsigned int SramBank::transport_dbg(tlm::tlm_generic_payload& gp) { return debug_payload(m_mem, gp); }
+
+}  // namespace demvp::sc
+
+namespace demvp::sc {
+
+void SramBank::checkpoint(Archive& ar) {
+  if (!ar.is_loading() && !m_waiting.empty())
+    throw std::logic_error(std::string(name()) + ": checkpoint while a side waits for the bank");
+  int owner = static_cast<int>(m_owner);
+  ar & owner & m_stats;
+  if (ar.is_loading()) {
+    if (owner < 0 || owner > static_cast<int>(Owner::fpga))
+      throw ArchiveError("the checkpoint is corrupted (bank owner " + std::to_string(owner) + ")");
+    m_owner = static_cast<Owner>(owner);
+    m_owner_changed.notify(sc_core::SC_ZERO_TIME);
+  }
+}
 
 }  // namespace demvp::sc

@@ -17,6 +17,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "config/config.hpp"
+#include "modules/archive_sc.hpp"
 #include "modules/sparse_memory.hpp"
 
 namespace demvp::sc {
@@ -34,6 +35,7 @@ class SramBank : public sc_core::sc_module {
     uint64_t requests = 0;            // request() calls, including ones for a bank already held
     uint64_t grants = 0;              // times ownership passed to this side (start-up not counted)
     sc_core::sc_time wait_time;       // total time this side's requests waited for a grant
+    void checkpoint(Archive& ar) { ar & bytes_read & bytes_written & requests & grants & wait_time; }
   };
 
   tlm_utils::simple_target_socket<SramBank> t_host;  // host-side accesses, via the board's bridge
@@ -84,6 +86,10 @@ class SramBank : public sc_core::sc_module {
   unsigned word_bytes() const { return m_word_bytes; }
   sc_core::sc_time access_time() const { return m_access_time; }
   const SideStats& stats(Owner side) const;
+  // Owner and statistics for a checkpoint (issue 6), taken between steps (nobody waiting). The
+  // contents are not saved: the particle data lives in the functional engine, which the
+  // checkpoint holds (docs/robustness.md).
+  void checkpoint(Archive& ar);
 
   static constexpr const char* msg_type = "demvp/sram_bank";
 

@@ -7,6 +7,8 @@
 
 #include <deque>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "modules/fpga_unit.hpp"
 
@@ -31,6 +33,12 @@ class WriteBackUnit : public FpgaUnit {
   }
   bool done(Ticket t) const { return m_finished >= t; }
   sc_core::sc_event& finished_event() { return m_finished_ev; }
+  void checkpoint(Archive& ar) override {
+    if (!ar.is_loading() && (m_active || !m_queue.empty()))
+      throw std::logic_error(std::string(name()) + ": checkpoint with write-back jobs in flight");
+    FpgaUnit::checkpoint(ar);
+    ar & m_posted & m_finished;
+  }
 
  private:
   struct Job {

@@ -2,6 +2,7 @@
 # and exit 128 + signal; --strict turns a failure the hardware would hide (here contact-slot
 # overflows, with one slot per particle) into exit 3, and passes a clean run.
 source "$(dirname "$0")/lib.sh"
+cd "$WORK"  # a signal's checkpoint goes to the current directory without --checkpoint-dir
 "$PLATFORM" --config "$SRC/configs/small.ini" --set run.steps=100000 --no-software -q \
   --report "$WORK/int.json" >/dev/null 2>"$WORK/int.err" &
 pid=$!
@@ -14,7 +15,8 @@ grep -q "stopped by signal 15" "$WORK/int.err" || fail "no message: $(cat "$WORK
 [ "$(json_num "$WORK/int.json" complete)" = false ] || fail "report not marked incomplete"
 steps=$(json_num "$WORK/int.json" steps)
 [ "$steps" -gt 0 ] && [ "$steps" -lt 100000 ] || fail "steps done: $steps"
-pass "SIGTERM after $steps steps: report marked incomplete, exit 143"
+[ -f "$(printf 'checkpoint-%09d.ckpt' "$steps")" ] || fail "no checkpoint at step $steps in the current directory: $(ls)"
+pass "SIGTERM after $steps steps: report marked incomplete, checkpoint written, exit 143"
 set +e
 "$PLATFORM" --config "$SRC/tests/configs/dense.ini" --set fpga.slots=1 --set run.steps=5 --strict \
   --no-software -q --report "$WORK/s.json" >/dev/null 2>"$WORK/s.err"; rc=$?
