@@ -49,8 +49,9 @@ struct Options {
 class Progress : public sc_core::sc_module {
  public:
   SC_HAS_PROCESS(Progress);
-  Progress(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step, int64_t steps)
-      : sc_core::sc_module(n), m_step(step), m_steps(steps), m_t0(std::chrono::steady_clock::now()) {
+  Progress(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step, int64_t first, int64_t steps)
+      : sc_core::sc_module(n), m_step(step), m_first(first), m_steps(steps),
+        m_t0(std::chrono::steady_clock::now()) {
     SC_METHOD(tick);
     sensitive << m_step;
     dont_initialize();
@@ -65,14 +66,14 @@ class Progress : public sc_core::sc_module {
     if (wall - m_last < 0.5) return;
     m_last = wall;
     const int64_t s = m_step.read();
-    const double left = s > 0 ? wall * static_cast<double>(m_steps - s) / static_cast<double>(s) : 0;
+    const double left = s > m_first ? wall * static_cast<double>(m_steps - s) / static_cast<double>(s - m_first) : 0;
     std::fprintf(stderr, "\rstep %lld/%lld  simulated %.4g s  wall %.1f s  left ~%.0f s   ",
                  static_cast<long long>(s), static_cast<long long>(m_steps),
                  sc_core::sc_time_stamp().to_seconds(), wall, left);
     m_printed = true;
   }
   const sc_core::sc_signal<int>& m_step;
-  int64_t m_steps;
+  int64_t m_first, m_steps;  // a restarted run begins at m_first
   std::chrono::steady_clock::time_point m_t0;
   double m_last = 0;
   bool m_printed = false;
@@ -301,7 +302,8 @@ int run(const Options& opt) {
   }
   std::unique_ptr<Progress> progress;
   if (isatty(STDERR_FILENO) && !opt.quiet)
-    progress = std::make_unique<Progress>("progress", top->board(0).control().s_step, cfg.run.steps);
+    progress = std::make_unique<Progress>("progress", top->board(0).control().s_step, start_step,
+                                          cfg.run.steps);
   std::unique_ptr<Debugger> dbg;
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
