@@ -242,7 +242,7 @@ int run(const Options& opt) {
       std::string err;
       if (!write_file_atomic(path, make_checkpoint(*top, cfg, steps), err)) {
         ckpt_error = "checkpoint after step " + std::to_string(steps) + ": " + err;
-        sc_core::sc_stop();
+        if (!stopping) sc_core::sc_stop();  // a signal's stop still writes the report
         return;
       }
       ckpt_last = path;
@@ -313,7 +313,7 @@ int run(const Options& opt) {
 
   sc_core::sc_start();
   progress.reset();
-  if (!ckpt_error.empty()) throw std::runtime_error(ckpt_error);
+  if (!ckpt_error.empty() && g_signal == 0) throw std::runtime_error(ckpt_error);
   if (!top->host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
   std::string err;
   if (vcd && !vcd->finish(err)) throw std::runtime_error(err);
@@ -350,6 +350,7 @@ int run(const Options& opt) {
   if (!opt.report.empty() && !write_file_atomic(opt.report, report.dump(), err))
     throw std::runtime_error(err);
   if (g_signal != 0) {
+    if (!ckpt_error.empty()) std::cerr << "dem_platform: error: " << ckpt_error << "\n";
     std::cerr << "dem_platform: stopped by signal " << g_signal << " after "
               << report.at("steps").integer() << " of " << cfg.run.steps << " steps"
               << (info.complete ? "" : "; the report is marked incomplete")
