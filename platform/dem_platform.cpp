@@ -245,7 +245,11 @@ int run(const Options& opt) {
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
     if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
-    top->host().on_step = [&](int64_t s) { dbg->step(s, top->engine()); };
+    auto previous = top->host().on_step;  // keep --vtk-every's hook (several boards)
+    top->host().on_step = [&, previous](int64_t s) {
+      if (previous) previous(s);
+      dbg->step(s, top->engine());
+    };
   }
 
   sc_core::sc_start();
