@@ -1,0 +1,19 @@
+// A minimal PNG encoder (8-bit RGB, no interlace): a zlib stream of deflate "stored" blocks, so
+// no compression library is needed and the bytes depend on the pixels only. Files have the raw
+// size (3 bytes a pixel, 1 a row, 5 per 64 KiB block); docs/traces.md says what that costs.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace demvp {
+
+uint32_t crc32(const uint8_t* data, size_t n, uint32_t crc = 0);      // as PNG chunks use it
+uint32_t adler32(const uint8_t* data, size_t n, uint32_t adler = 1);  // as zlib streams use it
+
+// rgb: width x height pixels, row by row from the top, 3 bytes each. Returns the file's bytes.
+std::string encode_png(int width, int height, const std::vector<uint8_t>& rgb);
+
+}  // namespace demvp
