@@ -21,6 +21,7 @@
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
 #include "report.hpp"
+#include "signal_tracer.hpp"
 #include "state_dump.hpp"
 #include "top.hpp"
 #include "vcd_tracer.hpp"
@@ -189,33 +190,7 @@ int run(const Options& opt) {
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
-    sc::Board& b = top->board(0);
-    b.enable_signals();
-    vcd->set_step_signal(b.control().s_step);
-    vcd->watch(b.control().s_state, "top.board0.control_unit.state", 8);
-    vcd->watch(b.control().s_step, "top.board0.control_unit.step", 32);
-    for (int i = 0; i < b.ccus(); ++i) {
-      const std::string p = "top.board0.contact_check_unit" + std::to_string(i);
-      vcd->watch(b.ccu(i).s_busy, p + ".busy");
-      vcd->watch(b.ccu(i).s_column, p + ".column", 16);
-    }
-    auto unit = [&](sc::FpgaUnit& u, const std::string& n) {
-      vcd->watch(u.s_busy, "top.board0." + n + ".busy");
-      vcd->watch(u.s_column, "top.board0." + n + ".column", 16);
-    };
-    unit(b.force_update(), "force_update_unit");
-    unit(b.movement_update(), "movement_update_unit");
-    unit(b.interface_unit(), "interface_unit");
-    unit(b.write_back(), "write_back_unit");
-    for (int i = 0; i < sc::Board::kBramSlots; ++i) {
-      vcd->watch(b.bram(i).s_column, "top.board0.bram" + std::to_string(i) + ".column", 16);
-      vcd->watch(b.bram(i).s_ports, "top.board0.bram" + std::to_string(i) + ".ports", 2);
-    }
-    for (int i = 0; i < b.banks(); ++i)
-      vcd->watch(b.bank(i).s_owner, "top.board0.sram_bank" + std::to_string(i) + ".owner", 2);
-    vcd->watch(b.dma().s_busy, "top.board0.dma.busy");
-    vcd->watch(top->bus().s_owner, "top.pci_bus.owner", 8);
-    vcd->watch(top->bus().s_burst_bytes, "top.pci_bus.burst_bytes", 16);
+    trace_platform(*top, *vcd, 1);  // board 0
   }
   std::unique_ptr<VtkOutput> vtk;
   std::unique_ptr<StepWatcher> vtk_watch;

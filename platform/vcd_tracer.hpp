@@ -11,19 +11,21 @@
 
 #include <systemc>
 
+#include "signal_tracer.hpp"
+
 namespace demvp {
 
-class VcdTracer : public sc_core::sc_module {
+class VcdTracer : public sc_core::sc_module, public SignalTracer {
  public:
   VcdTracer(sc_core::sc_module_name name, std::string path, int64_t first_step, int64_t last_step,
             uint64_t max_bytes);
   ~VcdTracer() override;
 
   // The step counter that opens and closes the window (steps completed so far).
-  void set_step_signal(const sc_core::sc_signal<int>& step) { m_step = &step; }
-  void watch(const sc_core::sc_signal_in_if<bool>& s, const std::string& path);
-  void watch(const sc_core::sc_signal_in_if<int>& s, const std::string& path, int bits = 32);
-  void watch(const sc_core::sc_signal_in_if<unsigned>& s, const std::string& path, int bits = 32);
+  void set_step_signal(const sc_core::sc_signal<int>& step) override { m_step = &step; }
+  void watch(const sc_core::sc_signal_in_if<bool>& s, const std::string& path) override;
+  void watch(const sc_core::sc_signal_in_if<int>& s, const std::string& path, int bits = 32) override;
+  void watch(const sc_core::sc_signal_in_if<unsigned>& s, const std::string& path, int bits = 32) override;
 
   // Closes the file and renames it into place; false (with `error`) if it could not be written.
   bool finish(std::string& error);
