@@ -23,6 +23,7 @@
 #include "report.hpp"
 #include "signal_tracer.hpp"
 #include "state_dump.hpp"
+#include "timeline_tracer.hpp"
 #include "top.hpp"
 #include "vcd_tracer.hpp"
 #include "vtk_output.hpp"
@@ -37,11 +38,12 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
+  std::string timeline;
   int64_t vtk_every = 0;
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false;
-  uint64_t vcd_max_bytes = 256ull << 20;
+  uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
 };
 
 // Progress on a terminal: steps done, simulated time, wall time, estimated time left.
@@ -164,7 +166,7 @@ int run(const Options& opt) {
     for (const std::string& w : assembly.warnings) std::cerr << "warning: " << w << "\n";
   }
   int64_t first = 0, last = 0;
-  if (!opt.vcd.empty()) {
+  if (!opt.vcd.empty() || !opt.timeline.empty()) {
     const size_t colon = opt.trace_steps.find(':');
     try {
       first = std::stoll(opt.trace_steps.substr(0, colon));
@@ -190,7 +192,12 @@ int run(const Options& opt) {
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
-    trace_platform(*top, *vcd, 1);  // board 0
+    trace_platform(*top, *vcd, 1);  // board 0, as before the timeline existed
+  }
+  std::unique_ptr<TimelineTracer> timeline;
+  if (!opt.timeline.empty()) {
+    timeline = std::make_unique<TimelineTracer>("timeline", opt.timeline, first, last, opt.timeline_max_bytes);
+    trace_platform(*top, *timeline, top->boards());
   }
   std::unique_ptr<VtkOutput> vtk;
   std::unique_ptr<StepWatcher> vtk_watch;
@@ -232,6 +239,7 @@ int run(const Options& opt) {
   if (!top->host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
   std::string err;
   if (vcd && !vcd->finish(err)) throw std::runtime_error(err);
+  if (timeline && !timeline->finish(err)) throw std::runtime_error(err);
   if (dbg) {
     const std::string tmp = dbg->path();
     const bool written = dbg->close();
@@ -296,6 +304,10 @@ int sc_main(int argc, char* argv[]) {
       ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
       ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps to trace (default 0:0, the first)")
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
+      ("timeline", po::value(&opt.timeline),
+       "write a Chrome trace-event JSON (Perfetto UI) of the --trace-steps window, every board")
+      ("timeline-max-bytes", po::value(&opt.timeline_max_bytes),
+       "refuse a timeline larger than this (default 256 MiB)")
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
