@@ -20,6 +20,7 @@
 
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
+#include "png_output.hpp"
 #include "report.hpp"
 #include "signal_tracer.hpp"
 #include "state_dump.hpp"
@@ -38,8 +39,11 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
-  std::string timeline;
+  std::string timeline, png_dir;
   int64_t vtk_every = 0;
+  static constexpr int64_t kUnset = INT64_MIN;
+  int64_t png_every = kUnset, png_size = 1024;
+  double png_speed_max = 0;  // 0: default_speed_max
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false;
@@ -179,6 +183,19 @@ int run(const Options& opt) {
                         std::to_string(cfg.run.steps));
   }
 
+  const bool png_on = opt.png_every != Options::kUnset || !opt.png_dir.empty();
+  if (png_on) {
+    if (opt.png_every == Options::kUnset) throw ConfigError("--png-dir needs --png-every N (N >= 1)");
+    if (opt.png_every < 1)
+      throw ConfigError("--png-every " + std::to_string(opt.png_every) + ": allowed: N >= 1 (steps between images)");
+    if (opt.png_dir.empty()) throw ConfigError("--png-every needs --png-dir DIR");
+    if (opt.png_size < 32 || opt.png_size > 8192)
+      throw ConfigError("--png-size " + std::to_string(opt.png_size) +
+                        ": allowed: 32 .. 8192 (pixels of the domain's longer side)");
+    if (!(opt.png_speed_max >= 0) || !std::isfinite(opt.png_speed_max))
+      throw ConfigError("--png-speed-max: allowed: a finite speed > 0 in m/s (0 or absent: automatic)");
+  }
+
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   if (opt.software_on_host && !opt.debugger.empty())
@@ -232,6 +249,34 @@ int run(const Options& opt) {
       if (previous) previous(s);
       dbg->step(s, top->engine());
     };
+  }
+  // After the debugger's hook: the reference has reached the step when the image is drawn.
+  std::unique_ptr<PngOutput> png;
+  std::unique_ptr<StepWatcher> png_watch;
+  if (png_on) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.png_dir, ec);
+    if (ec) throw ConfigError("--png-dir '" + opt.png_dir + "': " + ec.message());
+    PngStyle style;
+    style.size_px = static_cast<int>(opt.png_size);
+    style.speed_max = opt.png_speed_max > 0 ? opt.png_speed_max
+                                            : default_speed_max(top->engine().snapshot(), top->engine().physics());
+    png = std::make_unique<PngOutput>(opt.png_dir, opt.png_every, style);
+    auto draw = [&](int64_t s) {
+      if (!dbg) return png->maybe_write(top->engine(), s);
+      const Snapshot ref = dbg->reference().snapshot();
+      png->maybe_write(top->engine(), s, &ref);
+    };
+    draw(0);
+    if (cfg.platform.boards > 1 || dbg) {
+      auto previous = top->host().on_step;
+      top->host().on_step = [draw, previous](int64_t s) {
+        if (previous) previous(s);
+        draw(s);
+      };
+    } else {
+      png_watch = std::make_unique<StepWatcher>("png_watch", top->board(0).control().s_step, draw);
+    }
   }
 
   sc_core::sc_start();
@@ -312,6 +357,11 @@ int sc_main(int argc, char* argv[]) {
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
       ("vtk-dir", po::value(&opt.vtk_dir), "directory of the VTK files and particles.pvd (created)")
+      ("png-every", po::value(&opt.png_every), "draw the assembly to PNG every N steps and at step 0 (with --png-dir)")
+      ("png-dir", po::value(&opt.png_dir), "directory of the step_NNNNNNNN.png images (created)")
+      ("png-size", po::value(&opt.png_size), "PNG: pixels of the domain's longer side (32 .. 8192, default 1024)")
+      ("png-speed-max", po::value(&opt.png_speed_max),
+       "PNG: m/s at the top of the colour scale (default: the fastest disc at step 0)")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
