@@ -1,6 +1,6 @@
-// A minimal PNG encoder (8-bit RGB, no interlace): a zlib stream of deflate "stored" blocks, so
-// no compression library is needed and the bytes depend on the pixels only. Files have the raw
-// size (3 bytes a pixel, 1 a row, 5 per 64 KiB block); docs/traces.md says what that costs.
+// A minimal PNG encoder (8-bit RGB, no interlace, filter "none") with its own deflate: one
+// fixed-Huffman block whose matches repeat the previous pixel or the scanline above, so no
+// compression library is needed and the bytes depend on the pixels only.
 #pragma once
 
 #include <cstddef>

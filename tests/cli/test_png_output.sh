@@ -161,7 +161,7 @@ bad "--png-dir '$WORK/file/png'" --png-every 5 --png-dir "$WORK/file/png"
 # A full disk: the first image does not fit; no step_*.png and no .tmp remain.
 mkdir "$WORK/full"
 set +e
-out=$( (trap '' XFSZ; ulimit -f 100; exec "$PLATFORM" "${CFG[@]}" --png-every 5 --png-dir "$WORK/full") 2>&1); rc=$?
+out=$( (trap '' XFSZ; ulimit -f 20; exec "$PLATFORM" "${CFG[@]}" --png-every 5 --png-dir "$WORK/full") 2>&1); rc=$?
 set -e
 [ $rc -ne 0 ] || fail "full disk: exit code 0"
 echo "$out" | grep -qF "File too large" || fail "full disk: unclear message: $out"
