@@ -1,8 +1,9 @@
 # Hostile sizes and physics (issue 6.1): each refused before anything runs, exit code 2, a message
 # naming the key and the limit, and no output file of any kind written (report, state, VCD,
-# debugger CSV, nor their .tmp).
+# debugger CSV, timeline, PNG directory, nor their .tmp).
 source "$(dirname "$0")/lib.sh"
-outputs=(--report "$WORK/r.json" --state-out "$WORK/s.txt" --vcd "$WORK/t.vcd" --debugger "$WORK/d.csv")
+outputs=(--report "$WORK/r.json" --state-out "$WORK/s.txt" --vcd "$WORK/t.vcd" --debugger "$WORK/d.csv"
+         --timeline "$WORK/t.json" --png-every 1 --png-dir "$WORK/png")
 refuse() {  # refuse "what" "expected text" args...
   local what=$1 want=$2; shift 2
   set +e
