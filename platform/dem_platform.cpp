@@ -263,7 +263,7 @@ int run(const Options& opt) {
                                             : default_speed_max(top->engine().snapshot(), top->engine().physics());
     png = std::make_unique<PngOutput>(opt.png_dir, opt.png_every, style);
     auto draw = [&](int64_t s) {
-      if (!dbg) return png->maybe_write(top->engine(), s);
+      if (!dbg || !png->due(s)) return png->maybe_write(top->engine(), s);
       const Snapshot ref = dbg->reference().snapshot();
       png->maybe_write(top->engine(), s, &ref);
     };

@@ -229,7 +229,7 @@ PngOutput::PngOutput(std::string dir, int64_t every, PngStyle style)
 }
 
 void PngOutput::maybe_write(const hw::ColumnEngine& e, int64_t step, const Snapshot* reference) {
-  if (step % m_every != 0) return;
+  if (!due(step)) return;
   const Snapshot hw = e.snapshot();
   const double raw_m = e.constants().fmt.pos.lsb() * e.constants().diameter_m;  // pos raw -> m
   PngPanel h{"HARDWARE (16-BIT)", &hw, {}, {}};
