@@ -21,8 +21,11 @@
 #include "checkpoint.hpp"
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
+#include "png_output.hpp"
 #include "report.hpp"
+#include "signal_tracer.hpp"
 #include "state_dump.hpp"
+#include "timeline_tracer.hpp"
 #include "top.hpp"
 #include "vcd_tracer.hpp"
 #include "vtk_output.hpp"
@@ -37,12 +40,15 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
-  std::string checkpoint_dir, restart;
+  std::string checkpoint_dir, restart, timeline, png_dir;
   int64_t vtk_every = 0, checkpoint_every = 0;
+  static constexpr int64_t kUnset = INT64_MIN;
+  int64_t png_every = kUnset, png_size = 1024;
+  double png_speed_max = 0;  // 0: default_speed_max
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false;
-  uint64_t vcd_max_bytes = 256ull << 20;
+  uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
 };
 
 // Progress on a terminal: steps done, simulated time, wall time, estimated time left.
@@ -197,7 +203,7 @@ int run(const Options& opt) {
     for (const std::string& w : assembly.warnings) std::cerr << "warning: " << w << "\n";
   }
   int64_t first = 0, last = 0;
-  if (!opt.vcd.empty()) {
+  if (!opt.vcd.empty() || !opt.timeline.empty()) {
     const size_t colon = opt.trace_steps.find(':');
     try {
       first = std::stoll(opt.trace_steps.substr(0, colon));
@@ -208,6 +214,19 @@ int run(const Options& opt) {
     if (first < 0 || last < first || last >= std::max<int64_t>(cfg.run.steps, 1))
       throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps = " +
                         std::to_string(cfg.run.steps));
+  }
+
+  const bool png_on = opt.png_every != Options::kUnset || !opt.png_dir.empty();
+  if (png_on) {
+    if (opt.png_every == Options::kUnset) throw ConfigError("--png-dir needs --png-every N (N >= 1)");
+    if (opt.png_every < 1)
+      throw ConfigError("--png-every " + std::to_string(opt.png_every) + ": allowed: N >= 1 (steps between images)");
+    if (opt.png_dir.empty()) throw ConfigError("--png-every needs --png-dir DIR");
+    if (opt.png_size < 32 || opt.png_size > 8192)
+      throw ConfigError("--png-size " + std::to_string(opt.png_size) +
+                        ": allowed: 32 .. 8192 (pixels of the domain's longer side)");
+    if (!(opt.png_speed_max >= 0) || !std::isfinite(opt.png_speed_max))
+      throw ConfigError("--png-speed-max: allowed: a finite speed > 0 in m/s (0 or absent: automatic)");
   }
 
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
@@ -251,33 +270,12 @@ int run(const Options& opt) {
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
-    sc::Board& b = top->board(0);
-    b.enable_signals();
-    vcd->set_step_signal(b.control().s_step);
-    vcd->watch(b.control().s_state, "top.board0.control_unit.state", 8);
-    vcd->watch(b.control().s_step, "top.board0.control_unit.step", 32);
-    for (int i = 0; i < b.ccus(); ++i) {
-      const std::string p = "top.board0.contact_check_unit" + std::to_string(i);
-      vcd->watch(b.ccu(i).s_busy, p + ".busy");
-      vcd->watch(b.ccu(i).s_column, p + ".column", 16);
-    }
-    auto unit = [&](sc::FpgaUnit& u, const std::string& n) {
-      vcd->watch(u.s_busy, "top.board0." + n + ".busy");
-      vcd->watch(u.s_column, "top.board0." + n + ".column", 16);
-    };
-    unit(b.force_update(), "force_update_unit");
-    unit(b.movement_update(), "movement_update_unit");
-    unit(b.interface_unit(), "interface_unit");
-    unit(b.write_back(), "write_back_unit");
-    for (int i = 0; i < sc::Board::kBramSlots; ++i) {
-      vcd->watch(b.bram(i).s_column, "top.board0.bram" + std::to_string(i) + ".column", 16);
-      vcd->watch(b.bram(i).s_ports, "top.board0.bram" + std::to_string(i) + ".ports", 2);
-    }
-    for (int i = 0; i < b.banks(); ++i)
-      vcd->watch(b.bank(i).s_owner, "top.board0.sram_bank" + std::to_string(i) + ".owner", 2);
-    vcd->watch(b.dma().s_busy, "top.board0.dma.busy");
-    vcd->watch(top->bus().s_owner, "top.pci_bus.owner", 8);
-    vcd->watch(top->bus().s_burst_bytes, "top.pci_bus.burst_bytes", 16);
+    trace_platform(*top, *vcd, 1);  // board 0, as before the timeline existed
+  }
+  std::unique_ptr<TimelineTracer> timeline;
+  if (!opt.timeline.empty()) {
+    timeline = std::make_unique<TimelineTracer>("timeline", opt.timeline, first, last, opt.timeline_max_bytes);
+    trace_platform(*top, *timeline, top->boards());
   }
   std::unique_ptr<VtkOutput> vtk;
   std::unique_ptr<StepWatcher> vtk_watch;
@@ -308,7 +306,40 @@ int run(const Options& opt) {
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
     if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
-    top->host().on_step = [&](int64_t s) { dbg->step(s, top->engine()); };
+    auto previous = top->host().on_step;  // keep --vtk-every's hook (several boards)
+    top->host().on_step = [&, previous](int64_t s) {
+      if (previous) previous(s);
+      dbg->step(s, top->engine());
+    };
+  }
+  // After the debugger's hook: the reference has reached the step when the image is drawn.
+  std::unique_ptr<PngOutput> png;
+  std::unique_ptr<StepWatcher> png_watch;
+  if (png_on) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.png_dir, ec);
+    if (ec) throw ConfigError("--png-dir '" + opt.png_dir + "': " + ec.message());
+    PngStyle style;
+    style.size_px = static_cast<int>(opt.png_size);
+    style.speed_max = opt.png_speed_max > 0 ? opt.png_speed_max
+                                            : default_speed_max(top->engine().snapshot(), top->engine().physics());
+    png = std::make_unique<PngOutput>(opt.png_dir, opt.png_every, style);
+    auto draw = [&](int64_t s) {
+      if (!dbg || !png->due(s)) return png->maybe_write(top->engine(), s);
+      const Snapshot ref = dbg->reference().snapshot();
+      png->maybe_write(top->engine(), s, &ref);
+    };
+    if (start_step == 0) draw(0);
+    else png->maybe_write(top->engine(), start_step);  // a restart: the reference is not there yet
+    if (cfg.platform.boards > 1 || dbg) {
+      auto previous = top->host().on_step;
+      top->host().on_step = [draw, previous](int64_t s) {
+        if (previous) previous(s);
+        draw(s);
+      };
+    } else {
+      png_watch = std::make_unique<StepWatcher>("png_watch", top->board(0).control().s_step, draw);
+    }
   }
 
   sc_core::sc_start();
@@ -317,6 +348,7 @@ int run(const Options& opt) {
   if (!top->host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
   std::string err;
   if (vcd && !vcd->finish(err)) throw std::runtime_error(err);
+  if (timeline && !timeline->finish(err)) throw std::runtime_error(err);
   if (dbg) {
     const std::string tmp = dbg->path();
     const bool written = dbg->close();
@@ -383,6 +415,10 @@ int sc_main(int argc, char* argv[]) {
       ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
       ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps to trace (default 0:0, the first)")
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
+      ("timeline", po::value(&opt.timeline),
+       "write a Chrome trace-event JSON (Perfetto UI) of the --trace-steps window, every board")
+      ("timeline-max-bytes", po::value(&opt.timeline_max_bytes),
+       "refuse a timeline larger than this (default 256 MiB)")
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
@@ -393,6 +429,11 @@ int sc_main(int argc, char* argv[]) {
        "directory of the checkpoints (created; default: the current directory, for a signal's)")
       ("restart", po::value(&opt.restart),
        "continue the run saved in this checkpoint (its configuration; --set run.steps=N to go further)")
+      ("png-every", po::value(&opt.png_every), "draw the assembly to PNG every N steps and at step 0 (with --png-dir)")
+      ("png-dir", po::value(&opt.png_dir), "directory of the step_NNNNNNNN.png images (created)")
+      ("png-size", po::value(&opt.png_size), "PNG: pixels of the domain's longer side (32 .. 8192, default 1024)")
+      ("png-speed-max", po::value(&opt.png_speed_max),
+       "PNG: m/s at the top of the colour scale (default: the fastest disc at step 0)")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
