@@ -56,6 +56,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   uint32_t max_id = 0;
   for (const ParticleInit& p : a.particles) max_id = std::max(max_id, p.id);
   m_where.assign(a.particles.empty() ? 0 : size_t{max_id} + 1, Where{});
+  m_outside.assign(m_where.size(), 0);
   const double d = m_k.diameter_m, dt = m_k.dt;
   uint64_t& sat = m_stats.saturations[Sat::host_load];
   for (const ParticleInit& p : a.particles) {
@@ -81,12 +82,31 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   m_diam_shift = -1;
   for (int sh = 0; sh < 62; ++sh)
     if (m_k.diameter == int64_t{1} << sh) m_diam_shift = sh;
+  save_step_start();
 }
 
 int64_t ColumnEngine::particles() const {
   int64_t n = 0;
   for (const Column& c : m_cols)
     n += static_cast<int64_t>(c.p.size() + c.from_left.size() + c.from_right.size());
+  return n;
+}
+
+namespace {
+bool in_domain(const Constants& k, int64_t xg, int64_t y) {
+  return xg >= 0 && xg <= k.width && y >= -k.half_height && y <= k.half_height;
+}
+}  // namespace
+
+int64_t ColumnEngine::outside_domain() const {
+  int64_t n = 0;
+  for (size_t k = 0; k < m_cols.size(); ++k) {
+    const Column& c = m_cols[k];
+    for (const Record& r : c.p) n += !in_domain(m_k, m_bound[k] + r.x, r.y);
+    // Waiting movers are already re-based to their new column's next boundary.
+    for (const std::vector<Record>* v : {&c.from_left, &c.from_right})
+      for (const Record& r : *v) n += !in_domain(m_k, m_bound_next[k] + r.x, r.y);
+  }
   return n;
 }
 
@@ -394,10 +414,24 @@ IfWork ColumnEngine::store(int k) {
   const int64_t lo_k = k > 0 ? lo : INT64_MIN;                     // leaves to the left
   const int64_t hi_k = k + 1 < columns() ? hi : INT64_MAX;         // leaves to the right
   const size_t n = p.size();
+  const int64_t width = m_k.width, half_height = m_k.half_height, edge = m_k.fmt.pos.max_raw();
+  if (m_next_pos.size() < m_next_n + n) m_next_pos.resize(m_next_n + n);
   size_t keep = 0;
   for (size_t i = 0; i < n; ++i) {
     Record& r = p[i];
     const int64_t xg = base + r.x;
+    m_next_pos[m_next_n++] = {xg, r.y, r.id};
+    // Outside the domain, or at the word's edge (where the movement unit clamps): noted when
+    // the record gets there, not again while it stays.
+    const unsigned where = static_cast<unsigned>(xg < 0 || xg > width || r.y < -half_height ||
+                                                 r.y > half_height) |
+                           static_cast<unsigned>(r.x == edge || r.x == -edge || r.y == edge ||
+                                                 r.y == -edge) << 1;
+    uint8_t& was = m_outside[r.id];
+    if (where != was) {
+      if (where & ~unsigned{was}) note_domain_event(r, k, where & ~unsigned{was});
+      was = static_cast<uint8_t>(where);
+    }
     if (xg >= lo_k && xg < hi_k) {  // stays: re-based in place, compacted over any movers
       r.x = static_cast<int32_t>(xg - lo);
       if (keep != i) p[keep] = r;
@@ -563,12 +597,106 @@ MuWork ColumnEngine::movement_update(int k) {
   return w;
 }
 
+// A record whose centre has just left the domain (kind bit 0) or whose x or y has just been
+// clamped at the position word's edge (bit 1): counted, and listed up to kMaxListed.
+void ColumnEngine::note_domain_event(const Record& r, int k, unsigned kind) {
+  static const char* const kWhy[] = {"", "left the domain", "position clamped at the word edge",
+                                     "left the domain, position clamped at the word edge"};
+  m_stats.domain_exits += kind & 1u;
+  m_stats.position_clamps += (kind >> 1) & 1u;
+  if (m_stats.left_domain.size() < EngineStats::kMaxListed)
+    m_stats.left_domain.push_back({r.id, m_step + 1, k, kWhy[kind & 3u]});
+}
+
+// The positions of every particle at the start of a step, so that a step whose contact check
+// finds no touching contact can be checked against them afterwards. store() collects the next
+// step's as it writes the records back; this is the same from the state (construction).
+void ColumnEngine::save_step_start() {
+  m_start_pos.clear();
+  for (size_t k = 0; k < m_cols.size(); ++k)
+    for (const Record& r : m_cols[k].p) m_start_pos.push_back({m_bound[k] + r.x, r.y, r.id});
+  m_next_n = 0;
+  m_touching_at_start = m_stats.touching;
+}
+
+// An independent check of the contact check unit (issue 6, section 3): a uniform cell grid
+// over the step's starting positions, every pair of neighbouring cells, the force unit's own
+// touching test (d^2 < (2R)^2 in pos raw). Run only after a step without touching contacts, so
+// it costs nothing in a packed assembly; a sparse one pays one O(N) pass per contact-free step.
+void ColumnEngine::check_missed_contacts() {
+  const std::vector<StartPos>& q = m_start_pos;
+  const size_t n = q.size();
+  if (n < 2) return;
+  // Cells of at least 2R, doubled while the grid would have many more cells than particles.
+  int64_t cell = m_k.diameter;
+  int64_t nx = 0, ny = 0;
+  for (;;) {
+    nx = m_k.width / cell + 1;
+    ny = 2 * m_k.half_height / cell + 1;
+    if (nx * ny <= 4 * static_cast<int64_t>(n) + 1024) break;
+    cell *= 2;
+  }
+  auto cell_of = [&](const StartPos& p) {
+    const int64_t cx = std::clamp<int64_t>(p.x / cell, 0, nx - 1);
+    const int64_t cy = std::clamp<int64_t>((p.y + m_k.half_height) / cell, 0, ny - 1);
+    return static_cast<size_t>(cx * ny + cy);
+  };
+  const size_t cells = static_cast<size_t>(nx * ny);
+  m_grid_start.assign(cells + 1, 0);
+  for (const StartPos& p : q) ++m_grid_start[cell_of(p) + 1];
+  for (size_t c = 0; c < cells; ++c) m_grid_start[c + 1] += m_grid_start[c];
+  m_grid_idx.resize(n);
+  {
+    std::vector<uint32_t> fill(m_grid_start.begin(), m_grid_start.end() - 1);
+    for (size_t i = 0; i < n; ++i) m_grid_idx[fill[cell_of(q[i])]++] = static_cast<uint32_t>(i);
+  }
+  uint64_t pairs = 0;
+  std::pair<uint32_t, uint32_t> first{UINT32_MAX, UINT32_MAX};
+  auto test = [&](const StartPos& a, const StartPos& b) {
+    const int64_t dx = b.x - a.x, dy = int64_t{b.y} - a.y;
+    if (dx * dx + dy * dy >= m_k.d2_contact) return;
+    ++pairs;
+    const std::pair<uint32_t, uint32_t> ab = a.id < b.id ? std::pair(a.id, b.id) : std::pair(b.id, a.id);
+    first = std::min(first, ab);
+  };
+  for (int64_t cx = 0; cx < nx; ++cx)
+    for (int64_t cy = 0; cy < ny; ++cy) {
+      const size_t c = static_cast<size_t>(cx * ny + cy);
+      for (uint32_t u = m_grid_start[c]; u < m_grid_start[c + 1]; ++u) {
+        const StartPos& a = q[m_grid_idx[u]];
+        for (uint32_t v = u + 1; v < m_grid_start[c + 1]; ++v) test(a, q[m_grid_idx[v]]);
+        // Half of the eight neighbours: (cx, cy + 1) and (cx + 1, cy - 1 .. cy + 1).
+        const int64_t nb[4][2] = {{cx, cy + 1}, {cx + 1, cy - 1}, {cx + 1, cy}, {cx + 1, cy + 1}};
+        for (const auto& [bx, by] : nb) {
+          if (bx >= nx || by < 0 || by >= ny) continue;
+          const size_t d = static_cast<size_t>(bx * ny + by);
+          for (uint32_t v = m_grid_start[d]; v < m_grid_start[d + 1]; ++v) test(a, q[m_grid_idx[v]]);
+        }
+      }
+    }
+  if (pairs == 0) return;
+  ++m_stats.missed_contact_steps;
+  if (m_stats.missed_contacts.size() < EngineStats::kMaxMissedListed)
+    m_stats.missed_contacts.push_back({m_step + 1, pairs, first.first, first.second});
+}
+
 void ColumnEngine::end_step() {
+  if (m_stats.touching == m_touching_at_start) check_missed_contacts();
   m_bound = m_bound_next;
   ++m_step;
+  const size_t lost = m_stats.lost.size();
   merge_arrivals();
   decide_boundaries();
   take_halos();
+  // The next step starts with the positions store() collected, less any mover just dropped.
+  m_next_pos.resize(m_next_n);
+  m_start_pos.swap(m_next_pos);
+  m_next_n = 0;
+  if (m_stats.lost.size() != lost)
+    m_start_pos.erase(std::remove_if(m_start_pos.begin(), m_start_pos.end(),
+                                     [&](const StartPos& p) { return m_where[p.id].col < 0; }),
+                      m_start_pos.end());
+  m_touching_at_start = m_stats.touching;
 }
 
 void ColumnEngine::run_step() {

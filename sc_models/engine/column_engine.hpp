@@ -59,7 +59,15 @@ struct LostParticle {
   uint32_t id;
   int64_t step;
   int column;
-  std::string reason;  // "column overflow", "left the domain"
+  std::string reason;  // "column overflow", "left the domain", "position clamped ..."
+};
+
+// A step whose contact check found no touching contact although two discs overlapped at the
+// step's start (an independent cell-grid check, run only for such steps; docs/robustness.md).
+struct MissedContactStep {
+  int64_t step;         // counted from 1, as LostParticle::step
+  uint64_t pairs;       // overlapping pairs the grid found
+  uint32_t id_a, id_b;  // the first of them (smallest ids)
 };
 
 struct EngineStats {
@@ -72,6 +80,18 @@ struct EngineStats {
   uint64_t max_column_population = 0;
   SatCounts saturations;
   std::vector<LostParticle> lost;
+  // Particles the hardware keeps but misplaces (it loses none this way: the edge columns hold
+  // whatever lies beyond the walls). A movement update that takes a centre from inside the
+  // domain to outside it counts a domain exit; one that clamps x or y at the position word's
+  // edge (not already there) counts a position clamp. Both are listed in `left_domain` (the
+  // first kMaxListed events; the counts go on).
+  uint64_t domain_exits = 0;
+  uint64_t position_clamps = 0;
+  std::vector<LostParticle> left_domain;
+  // Steps with no touching contact although discs overlapped (the first kMaxMissedListed).
+  uint64_t missed_contact_steps = 0;
+  std::vector<MissedContactStep> missed_contacts;
+  static constexpr size_t kMaxListed = 1000, kMaxMissedListed = 16;
 };
 
 class ColumnEngine {
@@ -81,6 +101,7 @@ class ColumnEngine {
   int columns() const { return static_cast<int>(m_cols.size()); }
   int64_t step() const { return m_step; }
   int64_t particles() const;  // still in the system
+  int64_t outside_domain() const;  // particles whose centre lies outside the domain now
 
   // Unit operations on column k (see the ordering above). Each returns the work done.
   IfWork load(int k);
@@ -132,6 +153,9 @@ class ColumnEngine {
   const Record* halo_find(int col, uint32_t id) const;
   void reindex(int k);
   bool append(int k, const Record& r, const char* why);
+  void save_step_start();    // the positions the next contact check will see
+  void check_missed_contacts();  // after a step without touching contacts
+  void note_domain_event(const Record& r, int k, unsigned kind);
 
   Config m_cfg;
   Physics m_phys;
@@ -167,6 +191,17 @@ class ColumnEngine {
   Binned m_within, m_strip;
   std::vector<uint32_t> m_left, m_right;
   std::vector<uint64_t> m_cand;  // candidate pairs, (i << 32) | j, sorted into the visit order
+  // The positions (global x, y, id) at the start of this step and of the next one (written by
+  // store(), where the records pass anyway), for check_missed_contacts. Both are derived from
+  // the state at a step boundary: a restored engine rebuilds them with save_step_start().
+  struct StartPos { int64_t x; int32_t y; uint32_t id; };
+  std::vector<StartPos> m_start_pos, m_next_pos;
+  size_t m_next_n = 0;  // entries of m_next_pos written this step
+  uint64_t m_touching_at_start = 0;  // m_stats.touching when the step began
+  std::vector<uint32_t> m_grid_start, m_grid_idx;  // scratch of the overlap check
+  // By id: bit 0 the record was outside the domain, bit 1 at the position word's edge, when it
+  // was last stored (so that each exit and clamp is noted once). Derived from the state.
+  std::vector<uint8_t> m_outside;
 };
 
 // The host's initial column layout (section 4.3.8, Fig. 7): particles sorted by x, a boundary
