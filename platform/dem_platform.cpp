@@ -186,6 +186,7 @@ int run(const Options& opt) {
   std::signal(SIGTERM, on_signal);
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
+  info.energy_at_start = mechanical_energy(top->engine());
   std::unique_ptr<VcdTracer> vcd;
   if (!opt.vcd.empty()) {
     vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, first, last, opt.vcd_max_bytes);
@@ -293,11 +294,14 @@ int run(const Options& opt) {
   }
   if (opt.strict) {
     const hw::EngineStats& s = top->engine().stats();
-    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases) {
+    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases ||
+        s.domain_exits || s.position_clamps || s.missed_contact_steps) {
       std::cerr << "dem_platform: --strict: the hardware would have hidden " << s.lost.size()
                 << " lost particles, " << s.slot_overflows << " contact-slot overflows, "
                 << s.saturations.total() << " saturations, " << s.ref_aliases
-                << " reference aliases\n";
+                << " reference aliases, " << s.domain_exits << " domain exits, "
+                << s.position_clamps << " position clamps, " << s.missed_contact_steps
+                << " steps with overlaps but no contacts found\n";
       return 3;
     }
   }
@@ -326,7 +330,7 @@ int sc_main(int argc, char* argv[]) {
        "the host runs the float reference instead of the boards (simulated time = cost model)")
       ("strict", po::bool_switch(&opt.strict),
        "exit 3 if the hardware would hide a failure: lost particles, slot overflows, saturations, "
-       "reference aliases")
+       "reference aliases, domain exits, position clamps, steps with overlaps but no contacts")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;

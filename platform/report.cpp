@@ -22,7 +22,32 @@ Json stalls_json(const sc::StallLedger& own, const sc::StallLedger* starve) {
   return j;
 }
 
+Json energy_json(const MechanicalEnergy& m) {
+  Json j = Json::object();
+  j["kinetic_j"] = m.kinetic;
+  j["rotational_j"] = m.rotational;
+  j["potential_gravity_j"] = m.potential_gravity;
+  j["total_j"] = m.total();
+  return j;
+}
+
 }  // namespace
+
+MechanicalEnergy mechanical_energy(const hw::ColumnEngine& e) {
+  // From the records (as ColumnEngine::snapshot converts them), without copying the state.
+  const hw::Constants& k = e.constants();
+  const Physics& p = e.physics();
+  const double d = k.diameter_m, dt = k.dt, lp = k.fmt.pos.lsb(), lv = k.fmt.vel.lsb();
+  MechanicalEnergy m;
+  for (int c = 0; c < e.columns(); ++c)
+    for (const hw::Record& r : e.column(c)) {
+      const double vx = r.vx * lv * d / dt, vy = r.vy * lv * d / dt, w = r.w * lv / dt;
+      m.kinetic += 0.5 * p.mass * (vx * vx + vy * vy);
+      m.rotational += 0.5 * p.inertia * w * w;
+      m.potential_gravity += p.mass * p.gravity * (static_cast<double>(r.y) * lp * d + p.height / 2);
+    }
+  return m;
+}
 
 Json make_report(PlatformTop& top, const RunInfo& info) {
   hw::ColumnEngine& e = top.engine();
@@ -194,6 +219,39 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   r["lost_particles"] = static_cast<uint64_t>(s.lost.size());
   r["lost_list"] = lost;
   r["lost_list_truncated"] = s.lost.size() > 1000;
+  // Particles leaving the domain (kept and misplaced by the hardware, not lost), sorted by step
+  // and id so that the list does not depend on the order the boards ran in.
+  std::vector<hw::LostParticle> left = s.left_domain;
+  std::stable_sort(left.begin(), left.end(), [](const hw::LostParticle& a, const hw::LostParticle& b) {
+    return a.step != b.step ? a.step < b.step : a.id < b.id;
+  });
+  Json exits = Json::array();
+  for (const hw::LostParticle& x : left) {
+    Json l = Json::object();
+    l["id"] = static_cast<int64_t>(x.id);
+    l["step"] = x.step;
+    l["column"] = x.column;
+    l["reason"] = x.reason;
+    exits.push(l);
+  }
+  r["domain_exits"] = s.domain_exits;
+  r["position_clamps"] = s.position_clamps;
+  r["particles_outside_domain"] = e.outside_domain();
+  r["domain_exit_list"] = exits;
+  r["domain_exit_list_truncated"] = left.size() >= hw::EngineStats::kMaxListed;
+  // Steps whose contact check found nothing although discs overlapped (an independent grid).
+  Json missed = Json::array();
+  for (const hw::MissedContactStep& m : s.missed_contacts) {
+    Json j = Json::object();
+    j["step"] = m.step;
+    j["overlapping_pairs"] = m.pairs;
+    j["first_pair"] = Json::array();
+    j["first_pair"].push(static_cast<int64_t>(m.id_a));
+    j["first_pair"].push(static_cast<int64_t>(m.id_b));
+    missed.push(j);
+  }
+  r["missed_contact_steps"] = s.missed_contact_steps;
+  r["missed_contact_list"] = missed;
   r["slot_overflows"] = s.slot_overflows;
   r["slot_overflows_touching"] = s.slot_overflow_touching;
   r["reference_aliases"] = s.ref_aliases;
@@ -227,6 +285,10 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     r["software_time_s"] = Json();
     r["speedup"] = Json();
   }
+  Json energy = Json::object();
+  energy["start"] = energy_json(info.energy_at_start);
+  energy["end"] = energy_json(mechanical_energy(e));
+  r["energy"] = energy;
   r["wall_time_s"] = info.wall_time_s;
   return r;
 }
@@ -288,6 +350,25 @@ std::string summary_text(const Json& r) {
          static_cast<long long>(l.at("step").integer()), static_cast<long long>(l.at("column").integer()),
          l.at("reason").str().c_str());
   }
+  line("domain exits: %lld; position clamps: %lld; outside the domain now: %lld; steps with overlaps "
+       "but no contacts found: %lld\n",
+       static_cast<long long>(r.at("domain_exits").integer()),
+       static_cast<long long>(r.at("position_clamps").integer()),
+       static_cast<long long>(r.at("particles_outside_domain").integer()),
+       static_cast<long long>(r.at("missed_contact_steps").integer()));
+  shown = 0;
+  for (const Json& l : r.at("domain_exit_list").items()) {
+    if (shown++ == 10) { o << "    ...\n"; break; }
+    line("    particle %lld at step %lld, column %lld: %s\n", static_cast<long long>(l.at("id").integer()),
+         static_cast<long long>(l.at("step").integer()), static_cast<long long>(l.at("column").integer()),
+         l.at("reason").str().c_str());
+  }
+  for (const Json& m : r.at("missed_contact_list").items())
+    line("    step %lld: %lld overlapping pairs, no contact found (first: %lld-%lld)\n",
+         static_cast<long long>(m.at("step").integer()),
+         static_cast<long long>(m.at("overlapping_pairs").integer()),
+         static_cast<long long>(m.at("first_pair").items()[0].integer()),
+         static_cast<long long>(m.at("first_pair").items()[1].integer()));
   if (!r.at("software_time_s").is_null())
     line("software reference on the host cost model: %.6g s; speedup %.3g\n", r.at("software_time_s").num(),
          r.at("speedup").num());

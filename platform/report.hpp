@@ -9,6 +9,14 @@
 
 namespace demvp {
 
+// Kinetic, rotational and gravitational energy of the engine's state (SI, J; the gravity
+// potential from the domain's floor; contact springs left out).
+struct MechanicalEnergy {
+  double kinetic = 0, rotational = 0, potential_gravity = 0;
+  double total() const { return kinetic + rotational + potential_gravity; }
+};
+MechanicalEnergy mechanical_energy(const hw::ColumnEngine& e);
+
 struct RunInfo {
   std::string config_text;        // print_config of the effective configuration
   std::vector<std::string> warnings;
@@ -17,6 +25,7 @@ struct RunInfo {
   ReferenceCounts software_counts;
   double wall_time_s = 0;
   bool complete = true;
+  MechanicalEnergy energy_at_start;  // the engine's state before the first step
 };
 
 Json make_report(PlatformTop& top, const RunInfo& info);
