@@ -246,7 +246,14 @@ int run(const Options& opt) {
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
     if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
-    top->host().on_step = [&](int64_t s) { dbg->step(s, top->engine()); };
+    // The reference's particles and contacts go beside the platform's (--vtk-dir).
+    if (vtk) vtk->maybe_write_reference(dbg->reference(), 0);
+    auto previous = top->host().on_step;  // several boards: the VTK output's
+    top->host().on_step = [&, previous](int64_t s) {
+      if (previous) previous(s);
+      dbg->step(s, top->engine());
+      if (vtk) vtk->maybe_write_reference(dbg->reference(), s);
+    };
   }
 
   sc_core::sc_start();
@@ -324,7 +331,9 @@ int sc_main(int argc, char* argv[]) {
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
-      ("vtk-dir", po::value(&opt.vtk_dir), "directory of the VTK files and particles.pvd (created)")
+      ("vtk-dir", po::value(&opt.vtk_dir),
+       "directory of the VTK particle and contact files and their .pvd collections (created); "
+       "with --debugger also the float reference's")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")

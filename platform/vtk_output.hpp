@@ -1,29 +1,46 @@
-// Particle output for ParaView (issue 6, section 4): legacy-VTK poly data, one file per output
-// step (positions; velocity, angular velocity, force, column, contact count and type per
-// particle), and a .pvd collection that lists them with their simulated time. Files are written
-// to FILE.tmp and renamed when complete.
+// Particle and contact output for ParaView (issue 6, section 4): legacy-VTK poly data, per
+// output step a particles file (positions; velocity, speed, angular velocity, force, column,
+// contact count, type and id per particle) and a contacts file (one line between the centres of
+// each touching contact, the force chains; normal force, shear force and overlap per line), and
+// .pvd collections that list them with their simulated time. From the platform (the engine's
+// records and contact slots) and, with --debugger, from the float reference beside it
+// (reference_* files). Files are written to FILE.tmp and renamed when complete
+// (docs/user-guide.md, "VTK output").
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "engine/column_engine.hpp"
+#include "reference/reference.hpp"
 
 namespace demvp {
 
 class VtkOutput {
  public:
   VtkOutput(std::string dir, int64_t every);
-  // Writes the state after `step` steps if step is a multiple of `every`. Throws on I/O errors.
+  // Writes the platform's state after `step` steps if step is a multiple of `every`. Throws on
+  // I/O errors.
   void maybe_write(const hw::ColumnEngine& e, int64_t step);
-  // Writes the .pvd collection. Throws on I/O errors.
+  // The same for the float reference (stepped to `step` by the caller).
+  void maybe_write_reference(const ReferenceSim& ref, int64_t step);
+  // Writes the .pvd collections. Throws on I/O errors.
   void finish();
-  size_t files() const { return m_entries.size(); }
+  size_t files() const { return m_particles.size(); }
+
+  // One line of a contacts file: the two discs (indices into the step's particles file), the
+  // normal force (N, >= 0), the shear spring force (N, signed) and the overlap (m).
+  struct Line {
+    uint32_t a, b;
+    double normal_force, shear_force, overlap;
+  };
 
  private:
+  using Collection = std::vector<std::pair<double, std::string>>;  // (time, file name)
+  void write(const std::string& name, const std::string& text, double time, Collection& c);
   std::string m_dir;
   int64_t m_every;
-  std::vector<std::pair<double, std::string>> m_entries;  // (time, file name)
+  Collection m_particles, m_contacts, m_ref_particles, m_ref_contacts;
 };
 
 }  // namespace demvp

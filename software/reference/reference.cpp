@@ -97,7 +97,8 @@ struct ReferenceSim::Impl {
 
   void init(const Config& cfg, const Assembly& a, double cell_size);
   template <bool kCommit>
-  void force_pass(float* FX, float* FY, float* MZ, EnergyAcc* e);
+  void force_pass(float* FX, float* FY, float* MZ, EnergyAcc* e,
+                  std::vector<ReferenceContact>* out = nullptr);
   void grow_history();
   template <bool kDamp, bool kReflect>
   void update_and_rebox();
@@ -254,8 +255,10 @@ void ReferenceSim::Impl::grow_history() {
 // Forces at the current positions x(t), with the velocities of the previous half step.
 // kCommit: the step's pass (writes the new contact history and the counts). Otherwise a
 // look-ahead for energy(): same forces, nothing stored, energies accumulated into *e.
+// out (look-ahead only): the touching contacts are appended to it.
 template <bool kCommit>
-void ReferenceSim::Impl::force_pass(float* FX, float* FY, float* MZ, EnergyAcc* e) {
+void ReferenceSim::Impl::force_pass(float* FX, float* FY, float* MZ, EnergyAcc* e,
+                                    std::vector<ReferenceContact>* out) {
   const float* __restrict X = x.data();
   const float* __restrict Y = y.data();
   const float* VX = vx.data();
@@ -310,6 +313,10 @@ void ReferenceSim::Impl::force_pass(float* FX, float* FY, float* MZ, EnergyAcc* 
     } else {
       e->normal += 0.5 * static_cast<double>(kn) * static_cast<double>(delta) * delta;
       if (kt > 0.0f) e->shear += static_cast<double>(fs) * fs / (2.0 * static_cast<double>(kt));
+      if (out) {
+        const uint32_t a = ids[pi], b = ids[pj];
+        out->push_back({std::min(a, b), std::max(a, b), Fn, fs, delta});
+      }
     }
     const Vec2 f = -Fn * n + Ft * t;  // on i
     fxi += f.x();
@@ -616,6 +623,18 @@ Energy ReferenceSim::energy() const {
     out.kinetic += 0.5 * m * (static_cast<double>(vx0) * vx1 + static_cast<double>(vy0) * vy1);
     out.rotational += 0.5 * I * static_cast<double>(w0) * w1;
   }
+  return out;
+}
+
+std::vector<ReferenceContact> ReferenceSim::contacts() const {
+  Impl& s = *m_impl;
+  std::vector<float> FX(s.N, 0.0f), FY(s.N, -s.mg), MZ(s.N, 0.0f);
+  EnergyAcc acc;
+  std::vector<ReferenceContact> out;
+  s.force_pass<false>(FX.data(), FY.data(), MZ.data(), &acc, &out);
+  std::sort(out.begin(), out.end(), [](const ReferenceContact& a, const ReferenceContact& b) {
+    return a.id_a != b.id_a ? a.id_a < b.id_a : a.id_b < b.id_b;
+  });
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "common/physics.hpp"
 #include "scenario/scenario.hpp"
@@ -29,6 +30,14 @@ struct Energy {
   }
 };
 
+// One touching contact of the current state (for output: force chains), SI.
+struct ReferenceContact {
+  uint32_t id_a, id_b;  // id_a < id_b
+  double normal_force;  // N, >= 0 (spring minus dashpot, never attractive)
+  double shear_force;   // N, the shear spring force (signed, Coulomb-limited)
+  double overlap;       // m, > 0
+};
+
 class ReferenceSim {
  public:
   ReferenceSim(const Config& cfg, const Assembly& assembly);
@@ -47,6 +56,9 @@ class ReferenceSim {
   Snapshot snapshot() const;           // ordered by id, SI, velocities at the latest half step
   const ReferenceCounts& counts() const;
   Energy energy() const;
+  // The touching contacts at the current positions, with the forces the next step will apply
+  // (the same look-ahead pass as energy(); nothing is changed). Ordered by (id_a, id_b).
+  std::vector<ReferenceContact> contacts() const;
   double cell_size() const;            // the decomposition's cell edge, m
   int cells_x() const;                 // grid columns (x) and rows (y)
   int cells_y() const;
