@@ -5,7 +5,7 @@
 // .pvd collections that list them with their simulated time. From the platform (the engine's
 // records and contact slots) and, with --debugger, from the float reference beside it
 // (reference_* files). Files are written to FILE.tmp and renamed when complete
-// (docs/user-guide.md, "VTK output").
+// (docs/visualisation.md).
 #pragma once
 
 #include <string>
