@@ -2,8 +2,8 @@
 # spring walls sinks through the floor: kn = 200 N/m holds no pile), --strict turns them into
 # exit 3; the same deposit at kn = 10^4 N/m and the section-5 benchmark show no exits, no
 # position clamps and no step with overlaps but no contacts found. (configs/deposit.ini's own
-# kn = max, ~650 N/m, lets some discs through the floor too: docs/robustness.md.) (A contact check that
-# misses overlaps cannot be configured: tests/unit/test_engine_hidden.cpp builds one.)
+# kn = max, 164 N/m, lets many discs through the floor too: docs/robustness.md. A contact
+# check that misses overlaps cannot be configured: tests/unit/test_engine_hidden.cpp builds one.)
 source "$(dirname "$0")/lib.sh"
 deposit=(--config "$SRC/configs/deposit.ini" --set scenario.particles=500 --set run.steps=400 --no-software)
 set +e

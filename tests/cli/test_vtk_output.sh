@@ -103,3 +103,12 @@ read -r lines slots <<<"$(check_contacts "$WORK/dense/step_00000020.vtk" "$WORK/
 [ "$lines" -gt 100 ] && [ $((2 * lines)) -eq "$touching" ] ||
   fail "dense, step 20: $lines lines, the force update found $touching / 2"
 pass "step 20 of tests/configs/dense.ini: $lines lines = its $touching touching evaluations / 2"
+
+# Two boards with --debugger: the same files (the debugger used to replace the boards' VTK hook,
+# leaving only step 0), and the platform's contacts as with one board.
+"$PLATFORM" --config "$SRC/configs/small.ini" --set run.steps=10 --set platform.boards=2 --vtk-every 5 \
+  --vtk-dir "$WORK/vtk2" --debugger "$WORK/dbg2.csv" -q --no-software >/dev/null
+for f in step_00000010.vtk contacts_00000010.vtk reference_contacts_00000010.vtk; do
+  cmp -s <(sed 1,2d "$WORK/vtk/$f") <(sed 1,2d "$WORK/vtk2/$f") || fail "two boards: $f differs from one board's"
+done
+pass "two boards with --debugger: the same particles and contacts as one board"
