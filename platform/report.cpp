@@ -74,11 +74,10 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   p["compute_s"] = compute;
   p["readback_s"] = secs(ph.readback);
   r["phases"] = p;
-  if (!cu.step_times().empty()) {
-    const auto [mn, mx] = std::minmax_element(cu.step_times().begin(), cu.step_times().end());
+  if (steps > 0) {
     Json st = Json::object();
-    st["min_s"] = secs(*mn);
-    st["max_s"] = secs(*mx);
+    st["min_s"] = secs(cu.step_time_min());
+    st["max_s"] = secs(cu.step_time_max());
     r["fpga_step_time"] = st;
   }
   // Units: busy time, utilisation over the compute phase, stalls by cause.

@@ -75,7 +75,9 @@ void ControlUnit::fsm() {
     for (uint32_t s = 0; s < steps; ++s) {
       const sc_core::sc_time t0 = sc_core::sc_time_stamp();
       run_step();
-      m_step_times.push_back(sc_core::sc_time_stamp() - t0);
+      const sc_core::sc_time t = sc_core::sc_time_stamp() - t0;
+      if (m_steps_done == 0 || t < m_step_time_min) m_step_time_min = t;
+      if (t > m_step_time_max) m_step_time_max = t;
       ++m_steps_done;
       s_step.write(static_cast<int>(m_steps_done));
       if (m_stop && m_stop()) break;

@@ -67,7 +67,10 @@ class ControlUnit : public FpgaUnit {
   }
   sc_core::sc_event& stored_event() { return m_stored_event; }
   int64_t steps_done() const { return m_steps_done; }
-  const std::vector<sc_core::sc_time>& step_times() const { return m_step_times; }
+  // The shortest and longest step (zero before the first); kept as a range, not per step, so
+  // that a long run's memory stays flat (docs/robustness.md, "Soak").
+  sc_core::sc_time step_time_min() const { return m_step_time_min; }
+  sc_core::sc_time step_time_max() const { return m_step_time_max; }
   // Time each unit spent waiting for work, by what it waited for (the FSM's view).
   const std::map<std::string, StallLedger>& starvation() const { return m_starve; }
   uint64_t slot_waits() const { return m_slot_waits; }
@@ -118,7 +121,7 @@ class ControlUnit : public FpgaUnit {
   const char* m_wait_cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};  // string literals
   sc_core::sc_time m_wait_since[kUnits];
   std::map<std::string, StallLedger> m_starve;
-  std::vector<sc_core::sc_time> m_step_times;
+  sc_core::sc_time m_step_time_min, m_step_time_max;
   uint64_t m_slot_waits = 0;
 };
 
