@@ -240,6 +240,8 @@ int run(const Options& opt) {
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
   const int64_t start_step = opt.restart.empty() ? 0 : ckpt.step;
+  // Before a restart's state is loaded: the engine holds the generated assembly, the run's start.
+  info.energy_at_start = mechanical_energy(top->engine());
   if (!opt.restart.empty()) {
     restore_checkpoint(*top, ckpt, opt.restart);
     if (!opt.quiet) std::cout << "restarting from " << opt.restart << " at step " << ckpt.step << "\n";
@@ -306,10 +308,13 @@ int run(const Options& opt) {
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
     if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
+    // The reference's particles and contacts go beside the platform's (--vtk-dir).
+    if (vtk && start_step == 0) vtk->maybe_write_reference(dbg->reference(), 0);
     auto previous = top->host().on_step;  // keep --vtk-every's hook (several boards)
     top->host().on_step = [&, previous](int64_t s) {
       if (previous) previous(s);
       dbg->step(s, top->engine());
+      if (vtk) vtk->maybe_write_reference(dbg->reference(), s);
     };
   }
   // After the debugger's hook: the reference has reached the step when the image is drawn.
@@ -391,11 +396,14 @@ int run(const Options& opt) {
   }
   if (opt.strict) {
     const hw::EngineStats& s = top->engine().stats();
-    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases) {
+    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases ||
+        s.domain_exits || s.position_clamps || s.missed_contact_steps) {
       std::cerr << "dem_platform: --strict: the hardware would have hidden " << s.lost.size()
                 << " lost particles, " << s.slot_overflows << " contact-slot overflows, "
                 << s.saturations.total() << " saturations, " << s.ref_aliases
-                << " reference aliases\n";
+                << " reference aliases, " << s.domain_exits << " domain exits, "
+                << s.position_clamps << " position clamps, " << s.missed_contact_steps
+                << " steps with overlaps but no contacts found\n";
       return 3;
     }
   }
@@ -422,7 +430,9 @@ int sc_main(int argc, char* argv[]) {
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
       ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
-      ("vtk-dir", po::value(&opt.vtk_dir), "directory of the VTK files and particles.pvd (created)")
+      ("vtk-dir", po::value(&opt.vtk_dir),
+       "directory of the VTK particle and contact files and their .pvd collections (created); "
+       "with --debugger also the float reference's")
       ("checkpoint-every", po::value(&opt.checkpoint_every),
        "write a checkpoint every N steps (into --checkpoint-dir)")
       ("checkpoint-dir", po::value(&opt.checkpoint_dir),
@@ -439,7 +449,7 @@ int sc_main(int argc, char* argv[]) {
        "the host runs the float reference instead of the boards (simulated time = cost model)")
       ("strict", po::bool_switch(&opt.strict),
        "exit 3 if the hardware would hide a failure: lost particles, slot overflows, saturations, "
-       "reference aliases")
+       "reference aliases, domain exits, position clamps, steps with overlaps but no contacts")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;

@@ -37,6 +37,16 @@ run --restart c3/checkpoint-000000010.ckpt --report n.json --state-out n.state
 same_run "two boards" m n
 pass "two boards: restart from step 10 of 30 (state and report)"
 
+# A deposit whose soft floor lets particles through: lost particles, domain exits and their
+# once-per-exit flags are part of the state.
+run --config "$SRC/configs/deposit.ini" --set scenario.particles=2000 --set run.steps=600 --no-software \
+  --checkpoint-every 300 --checkpoint-dir c7 --report p1.json --state-out p1.state
+run --restart c7/checkpoint-000000300.ckpt --no-software --report p2.json --state-out p2.state
+same_run "deposit" p1 p2
+[ "$(json_num p1.json domain_exits)" -gt 0 ] && [ "$(json_num p1.json lost_particles)" -gt 0 ] ||
+  fail "the deposit case should have domain exits and lost particles"
+pass "deposit with $(json_num p1.json domain_exits) domain exits and $(json_num p1.json lost_particles) lost particles: restart from 300 of 600"
+
 # The debugger's per-step mode: the CSV rows after the checkpoint are the same too.
 run --config "$CFG" --set run.steps=30 --debugger d1.csv --checkpoint-every 15 --checkpoint-dir c4 \
   --report d1.json --state-out d1.state
