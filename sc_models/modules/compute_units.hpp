@@ -59,52 +59,57 @@ class ColumnUnit : public FpgaUnit {
 
 // Contact check unit (section 4.3.2): one bounding-box pair test per fast-clock cycle; n of them
 // share a column's pairs (section 4.3.9). Started by the control unit's contact check
-// controller with its share of the pairs.
+// controller with its share of the pairs. A unit's service time is known when it starts, so the
+// controller ends the group's column with one timed event at the slowest unit's end instead of
+// one process activation per unit (the group shares no resource within a column); each unit
+// keeps its own busy time, jobs, stalls and trace signals.
 class ContactCheckUnit : public FpgaUnit {
  public:
   SC_HAS_PROCESS(ContactCheckUnit);
   ContactCheckUnit(sc_core::sc_module_name name, double clock_hz, int pipeline_depth)
       : FpgaUnit(name, clock_hz), p_pipeline_depth(pipeline_depth) {
-    SC_METHOD(serve);  // a method, not a thread: no context switch per column
-    sensitive << m_start;
+    SC_METHOD(trace_busy);  // drives s_busy/s_column; triggered only when signals are enabled
+    sensitive << m_trace;
     dont_initialize();
   }
-  // `remaining` counts the group's units still checking; the last one notifies `all_done`.
-  void start(int column, uint64_t pairs, int* remaining, sc_core::sc_event* all_done) {
+  // Starts checking `pairs` pairs of `column` now; returns the unit's service time (zero when it
+  // has no pairs). The controller calls finish() once the time has passed.
+  sc_core::sc_time start(int column, uint64_t pairs) {
     m_column = column;
     m_pairs = pairs;
-    m_remaining = remaining;
-    m_all_done = all_done;
+    m_service = pairs > 0 ? cycles(static_cast<double>(pairs + p_pipeline_depth)) : sc_core::SC_ZERO_TIME;
     m_idle = false;
-    m_start.notify(sc_core::SC_ZERO_TIME);
+    if (pairs > 0 && signals_enabled()) m_trace.notify(sc_core::SC_ZERO_TIME);
+    return m_service;
+  }
+  // The unit's share is checked (called at or after start + service time).
+  void finish() {
+    if (m_pairs > 0) book_work(m_service);
+    m_total_pairs += m_pairs;
+    m_idle = true;
   }
   bool idle() const { return m_idle; }
-  sc_core::sc_event& done_event() { return m_done; }
   uint64_t pairs_checked() const { return m_total_pairs; }
 
  private:
-  // Triggered by start(); re-triggered when its share of the pairs is checked.
-  void serve() {
-    if (!m_running && m_pairs > 0) {
-      m_running = true;
-      begin_work(m_column);
-      next_trigger(cycles(static_cast<double>(m_pairs + p_pipeline_depth)));
+  // Busy from start() to start + service time, on the VCD (the accounting is finish()'s).
+  void trace_busy() {
+    if (!m_trace_high) {
+      m_trace_high = true;
+      s_busy.write(true);
+      s_column.write(m_column);
+      next_trigger(m_service);
       return;
     }
-    if (m_running) end_work();
-    m_running = false;
-    m_total_pairs += m_pairs;
-    m_idle = true;
-    m_done.notify(sc_core::SC_ZERO_TIME);
-    if (m_remaining && --*m_remaining == 0) m_all_done->notify(sc_core::SC_ZERO_TIME);
+    m_trace_high = false;
+    s_busy.write(false);
   }
   const int p_pipeline_depth;  // fast-clock cycles of the compare pipeline
-  int* m_remaining = nullptr;
-  sc_core::sc_event* m_all_done = nullptr;
   int m_column = -1;
   uint64_t m_pairs = 0, m_total_pairs = 0;
-  bool m_idle = true, m_running = false;
-  sc_core::sc_event m_start, m_done;
+  sc_core::sc_time m_service;
+  bool m_idle = true, m_trace_high = false;
+  sc_core::sc_event m_trace;
 };
 
 // Force update unit (section 4.3.3, Fig. 5): pipelined, one contact per slow-clock cycle (at

@@ -24,6 +24,9 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Colu
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
   SC_THREAD(fsm);
   SC_THREAD(cc_controller);
+  SC_METHOD(cc_group_end);
+  sensitive << m_ccus_end;
+  dont_initialize();
   SC_METHOD(drive_irq);
   sensitive << m_irq_change;
   dont_initialize();
@@ -244,10 +247,11 @@ void ControlUnit::cc_controller() {
     const hw::CcWork w = m_engine.contact_check(m_first + k);
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
     auto job = m_u.wb->post(w.inserts, m_first + k);
-    int remaining = static_cast<int>(n);
+    sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;
     for (uint64_t i = 0; i < n; ++i)
-      m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0), &remaining, &m_ccus_done);
-    while (remaining > 0) sc_core::wait(m_ccus_done);
+      slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0)));
+    m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
+    while (!m_u.ccus[0]->idle()) sc_core::wait(m_ccus_done);
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
     for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", sc_core::sc_time_stamp() - t0);
@@ -255,6 +259,13 @@ void ControlUnit::cc_controller() {
     m_cc_idle = true;
     m_cc_done.notify(sc_core::SC_ZERO_TIME);
   }
+}
+
+// Every unit has checked its share (a method, as each unit's own end was: cc_controller resumes
+// one delta later, in the same order against the other units' completions).
+void ControlUnit::cc_group_end() {
+  for (ContactCheckUnit* u : m_u.ccus) u->finish();
+  m_ccus_done.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {

@@ -76,6 +76,7 @@ class ControlUnit : public FpgaUnit {
   enum Unit { kCc, kFu, kMu, kIf, kUnits };
   void fsm();
   void cc_controller();
+  void cc_group_end();  // SC_METHOD: the contact check units' column is checked
   void run_step();
   bool dispatch();
   void collect();
@@ -104,7 +105,7 @@ class ControlUnit : public FpgaUnit {
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;
-  sc_core::sc_event m_start, m_cc_start, m_cc_done, m_ccus_done;
+  sc_core::sc_event m_start, m_cc_start, m_cc_done, m_ccus_end, m_ccus_done;
   int m_cc_column = -1;
   bool m_cc_idle = true;
 

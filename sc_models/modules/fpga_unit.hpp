@@ -69,6 +69,12 @@ class FpgaUnit : public sc_core::sc_module {
     if (m_signals) s_busy.write(false);
     ++m_jobs;
   }
+  // For units whose service time is known when they start (the contact check units): the same
+  // accounting as work(), booked when the work is done; the unit drives its own signals.
+  void book_work(const sc_core::sc_time& t) {
+    m_busy += t;
+    ++m_jobs;
+  }
   // Waits until the write back unit `wb` has written ticket `t`; books a stall of `cause`.
   template <class WriteBack, class Ticket>
   void await(WriteBack& wb, Ticket t, const char* cause) {
