@@ -22,7 +22,8 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Colu
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
-  SC_THREAD(fsm);
+  SC_THREAD(fsm);  // statically sensitive to every unit's completion: wait() in run_step
+  sensitive << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event() << m_u.ifu->done_event();
   SC_THREAD(cc_controller);
   SC_METHOD(cc_group_end);
   sensitive << m_ccus_end;
@@ -99,17 +100,12 @@ void ControlUnit::run_step() {
   m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
-  sc_core::sc_event_or_list any;
-  any |= m_cc_done;
-  any |= m_u.fu->done_event();
-  any |= m_u.mu->done_event();
-  any |= m_u.ifu->done_event();
   for (;;) {
     collect();
     if (m_next_store >= m_cols && m_run[kIf] < 0) break;
     dispatch();
     account_waits();
-    sc_core::wait(any);
+    sc_core::wait();  // any unit done: the static sensitivity, cheaper than an or-list per wait
   }
   account_waits();
   set_state(State::step_end);
@@ -209,8 +205,8 @@ bool ControlUnit::dispatch() {
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
 void ControlUnit::account_waits() {
-  static const char* names[kUnits] = {"contact_check", "force_update", "movement_update",
-                                      "interface"};
+  static const std::string names[kUnits] = {"contact_check", "force_update", "movement_update",
+                                            "interface"};
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
   if (m_run[kCc] < 0)

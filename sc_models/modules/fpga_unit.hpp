@@ -14,6 +14,10 @@ struct StallLedger {
   void add(const std::string& cause, const sc_core::sc_time& t) {
     if (t > sc_core::SC_ZERO_TIME) by_cause[cause] += t;
   }
+  // The same for a literal: no string is built for the usual zero-length stall.
+  void add(const char* cause, const sc_core::sc_time& t) {
+    if (t > sc_core::SC_ZERO_TIME) by_cause[cause] += t;
+  }
   sc_core::sc_time total() const {
     sc_core::sc_time s;
     for (const auto& [cause, t] : by_cause) s += t;
