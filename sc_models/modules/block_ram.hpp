@@ -41,6 +41,11 @@ class BlockRam : public sc_core::sc_module {
   // A unit takes one port for the duration of its work; waits if both are taken. Returns the
   // time it waited (a stall of cause "bram_port" for the caller).
   sc_core::sc_time acquire() {
+    if (m_in_use < p_ports) {  // a free port: no wait (the usual case)
+      ++m_in_use;
+      if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);
+      return sc_core::SC_ZERO_TIME;
+    }
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
     while (m_in_use >= p_ports) {
       ++m_waiters;

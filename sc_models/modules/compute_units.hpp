@@ -38,10 +38,12 @@ class ColumnUnit : public FpgaUnit {
 
  protected:
   ColumnUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {}
+  // The serving thread's static sensitivity (each unit's constructor registers it).
+  sc_core::sc_event& start_event() { return m_start; }
   // Thread body: wait for a job, run it, signal done.
   void serve_loop(const std::function<void(int)>& job) {
     for (;;) {
-      while (m_idle) sc_core::wait(m_start);
+      while (m_idle) sc_core::wait();  // m_start: the thread's static sensitivity
       for (BlockRam* r : m_rams) stalls().add("bram_port", r->acquire());
       job(m_job_column);
       for (BlockRam* r : m_rams) r->release();
@@ -125,6 +127,7 @@ class ForceUpdateUnit : public ColumnUnit {
         m_engine(engine),
         m_wb(wb) {
     SC_THREAD(serve);
+    sensitive << start_event();
   }
   uint64_t contacts() const { return m_contacts; }
 
@@ -158,6 +161,7 @@ class MovementUpdateUnit : public ColumnUnit {
         m_engine(engine),
         m_wb(wb) {
     SC_THREAD(serve);
+    sensitive << start_event();
   }
   uint64_t particles() const { return m_particles; }
 
@@ -196,6 +200,7 @@ class InterfaceUnit : public ColumnUnit {
         m_banks(std::move(banks)),
         m_bank_of(std::move(bank_of)) {
     SC_THREAD(serve);
+    sensitive << start_event();
   }
   // The next job is a store (write-back to SRAM) rather than a load.
   void set_direction(bool store) { m_store = store; }

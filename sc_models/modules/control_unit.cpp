@@ -238,7 +238,8 @@ void ControlUnit::cc_controller() {
     RamSet r = rams({k, k + 1});
     for (BlockRam* b : r) {
       const sc_core::sc_time w = b->acquire();
-      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
+      if (w > sc_core::SC_ZERO_TIME)
+        for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
     }
     const hw::CcWork w = m_engine.contact_check(m_first + k);
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
@@ -248,9 +249,12 @@ void ControlUnit::cc_controller() {
       slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0)));
     m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
     while (!m_u.ccus[0]->idle()) sc_core::wait(m_ccus_done);
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
-    for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", sc_core::sc_time_stamp() - t0);
+    if (!m_u.wb->done(job)) {
+      const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+      while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
+      const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
+      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", waited);
+    }
     for (BlockRam* b : r) b->release();
     m_cc_idle = true;
     m_cc_done.notify(sc_core::SC_ZERO_TIME);
