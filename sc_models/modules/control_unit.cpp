@@ -98,6 +98,7 @@ void ControlUnit::run_step() {
   for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
   m_slot.assign(C, -1);
   m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
+  for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
   for (;;) {
@@ -205,8 +206,6 @@ bool ControlUnit::dispatch() {
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
 void ControlUnit::account_waits() {
-  static const std::string names[kUnits] = {"contact_check", "force_update", "movement_update",
-                                            "interface"};
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
   if (m_run[kCc] < 0)
@@ -224,11 +223,32 @@ void ControlUnit::account_waits() {
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   for (int u = 0; u < kUnits; ++u) {
     if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
-    if (m_wait_cause[u]) m_starve[names[u]].add(m_wait_cause[u], now - m_wait_since[u]);
+    if (m_wait_cause[u]) book_starve(u, m_wait_cause[u], now - m_wait_since[u]);
     if (cause[u] && std::strcmp(cause[u], "slot") == 0) ++m_slot_waits;
     m_wait_cause[u] = cause[u];
     m_wait_since[u] = now;
   }
+}
+
+// m_starve[unit].add(cause, t), through pointers to the map's nodes (stable while no entry is
+// erased) instead of two string-keyed lookups per change of cause.
+void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_time& t) {
+  static const std::string names[kUnits] = {"contact_check", "force_update", "movement_update",
+                                            "interface"};
+  StarveCache& c = m_starve_cache[unit];
+  if (!c.ledger) c.ledger = &m_starve[names[unit]];  // the unit's entry exists from its first wait
+  if (t <= sc_core::SC_ZERO_TIME) return;
+  for (int i = 0; i < c.n; ++i)
+    if (c.cause[i] == cause) {
+      *c.slot[i] += t;
+      return;
+    }
+  sc_core::sc_time& slot = c.ledger->by_cause[cause];
+  if (c.n < StarveCache::kCauses) {
+    c.cause[c.n] = cause;
+    c.slot[c.n++] = &slot;
+  }
+  slot += t;
 }
 
 void ControlUnit::cc_controller() {

@@ -81,6 +81,7 @@ class ControlUnit : public FpgaUnit {
   bool dispatch();
   void collect();
   void account_waits();
+  void book_starve(int unit, const char* cause, const sc_core::sc_time& t);
   void set_state(State s);
   void drive_irq();  // SC_METHOD: the only writer of irq_o
   void set_irq(bool level);
@@ -119,6 +120,15 @@ class ControlUnit : public FpgaUnit {
   const char* m_wait_cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};  // string literals
   sc_core::sc_time m_wait_since[kUnits];
   std::map<std::string, StallLedger> m_starve;
+  // book_starve's pointers into m_starve, per unit; cleared at every step start.
+  struct StarveCache {
+    static constexpr int kCauses = 6;
+    StallLedger* ledger = nullptr;
+    const char* cause[kCauses] = {};
+    sc_core::sc_time* slot[kCauses] = {};
+    int n = 0;
+  };
+  StarveCache m_starve_cache[kUnits];
   std::vector<sc_core::sc_time> m_step_times;
   uint64_t m_slot_waits = 0;
 };
