@@ -271,7 +271,7 @@ void ControlUnit::cc_controller() {
     while (!m_u.ccus[0]->idle()) sc_core::wait(m_ccus_done);
     if (!m_u.wb->done(job)) {
       const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-      while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
+      m_u.wb->wait_for(job);
       const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
       for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", waited);
     }

@@ -84,7 +84,7 @@ class FpgaUnit : public sc_core::sc_module {
   void await(WriteBack& wb, Ticket t, const char* cause) {
     if (wb.done(t)) return;
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (!wb.done(t)) sc_core::wait(wb.finished_event());
+    wb.wait_for(t);
     m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
   }
 

@@ -37,7 +37,13 @@ class WriteBackUnit : public FpgaUnit {
     return ++m_posted;
   }
   bool done(Ticket t) const { return m_finished >= t; }
-  sc_core::sc_event& finished_event() { return m_finished_ev; }
+  // Blocks the calling thread until ticket `t` is written. A finished job is notified only
+  // while some thread waits here: an event nobody waits for would only cost a delta cycle.
+  void wait_for(Ticket t) {
+    ++m_waiters;
+    while (!done(t)) sc_core::wait(m_finished_ev);
+    --m_waiters;
+  }
 
  private:
   struct Job {
@@ -51,7 +57,7 @@ class WriteBackUnit : public FpgaUnit {
       m_active = false;
       end_work();
       ++m_finished;
-      m_finished_ev.notify(sc_core::SC_ZERO_TIME);
+      if (m_waiters > 0) m_finished_ev.notify(sc_core::SC_ZERO_TIME);
     }
     if (m_queue.empty()) return;  // back to waiting for m_arrival
     const Job j = m_queue.front();
@@ -66,6 +72,7 @@ class WriteBackUnit : public FpgaUnit {
   std::deque<Job> m_queue;
   sc_core::sc_event m_arrival, m_job_end, m_finished_ev;
   Ticket m_posted = 0, m_finished = 0;
+  int m_waiters = 0;
   bool m_active = false;
 };
 
