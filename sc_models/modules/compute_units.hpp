@@ -79,7 +79,8 @@ class ContactCheckUnit : public FpgaUnit {
   sc_core::sc_time start(int column, uint64_t pairs) {
     m_column = column;
     m_pairs = pairs;
-    m_service = pairs > 0 ? cycles(static_cast<double>(pairs + p_pipeline_depth)) : sc_core::SC_ZERO_TIME;
+    m_service = pairs > 0 ? cycles(static_cast<double>(pairs + p_pipeline_depth))
+                          : sc_core::SC_ZERO_TIME;
     m_idle = false;
     if (pairs > 0 && signals_enabled()) m_trace.notify(sc_core::SC_ZERO_TIME);
     return m_service;

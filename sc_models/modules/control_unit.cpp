@@ -265,8 +265,10 @@ void ControlUnit::cc_controller() {
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
     auto job = m_u.wb->post(w.inserts, m_first + k);
     sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;
-    for (uint64_t i = 0; i < n; ++i)
-      slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0)));
+    for (uint64_t i = 0; i < n; ++i) {
+      const uint64_t share = pairs / n + (i < pairs % n ? 1 : 0);
+      slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, share));
+    }
     m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
     while (!m_u.ccus[0]->idle()) sc_core::wait(m_ccus_done);
     if (!m_u.wb->done(job)) {
