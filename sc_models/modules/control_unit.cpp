@@ -32,8 +32,12 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Colu
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
-  SC_THREAD(fsm);
+  SC_THREAD(fsm);  // statically sensitive to every unit's completion: wait() in run_step
+  sensitive << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event() << m_u.ifu->done_event();
   SC_THREAD(cc_controller);
+  SC_METHOD(cc_group_end);
+  sensitive << m_ccus_end;
+  dont_initialize();
   SC_METHOD(drive_irq);
   sensitive << m_irq_change;
   dont_initialize();
@@ -108,19 +112,15 @@ void ControlUnit::run_step() {
   for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
   m_slot.assign(C, -1);
   m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
+  for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
-  sc_core::sc_event_or_list any;
-  any |= m_cc_done;
-  any |= m_u.fu->done_event();
-  any |= m_u.mu->done_event();
-  any |= m_u.ifu->done_event();
   for (;;) {
     collect();
     if (m_next_store >= m_cols && m_run[kIf] < 0) break;
     dispatch();
     account_waits();
-    sc_core::wait(any);
+    sc_core::wait();  // any unit done: the static sensitivity, cheaper than an or-list per wait
   }
   account_waits();
   set_state(State::step_end);
@@ -220,8 +220,6 @@ bool ControlUnit::dispatch() {
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
 void ControlUnit::account_waits() {
-  static const char* names[kUnits] = {"contact_check", "force_update", "movement_update",
-                                      "interface"};
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
   if (m_run[kCc] < 0)
@@ -239,11 +237,32 @@ void ControlUnit::account_waits() {
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   for (int u = 0; u < kUnits; ++u) {
     if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
-    if (m_wait_cause[u]) m_starve[names[u]].add(m_wait_cause[u], now - m_wait_since[u]);
+    if (m_wait_cause[u]) book_starve(u, m_wait_cause[u], now - m_wait_since[u]);
     if (cause[u] == kCauses[kSlot]) ++m_slot_waits;
     m_wait_cause[u] = cause[u];
     m_wait_since[u] = now;
   }
+}
+
+// m_starve[unit].add(cause, t), through pointers to the map's nodes (stable while no entry is
+// erased) instead of two string-keyed lookups per change of cause.
+void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_time& t) {
+  static const std::string names[kUnits] = {"contact_check", "force_update", "movement_update",
+                                            "interface"};
+  StarveCache& c = m_starve_cache[unit];
+  if (!c.ledger) c.ledger = &m_starve[names[unit]];  // the unit's entry exists from its first wait
+  if (t <= sc_core::SC_ZERO_TIME) return;
+  for (int i = 0; i < c.n; ++i)
+    if (c.cause[i] == cause) {
+      *c.slot[i] += t;
+      return;
+    }
+  sc_core::sc_time& slot = c.ledger->by_cause[cause];
+  if (c.n < StarveCache::kCauses) {
+    c.cause[c.n] = cause;
+    c.slot[c.n++] = &slot;
+  }
+  slot += t;
 }
 
 void ControlUnit::cc_controller() {
@@ -253,18 +272,25 @@ void ControlUnit::cc_controller() {
     RamSet r = rams({k, k + 1});
     for (BlockRam* b : r) {
       const sc_core::sc_time w = b->acquire();
-      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
+      if (w > sc_core::SC_ZERO_TIME)
+        for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
     }
     const hw::CcWork w = m_engine.contact_check(m_first + k);
     const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
     auto job = m_u.wb->post(w.inserts, m_first + k);
-    int remaining = static_cast<int>(n);
-    for (uint64_t i = 0; i < n; ++i)
-      m_u.ccus[i]->start(m_first + k, pairs / n + (i < pairs % n ? 1 : 0), &remaining, &m_ccus_done);
-    while (remaining > 0) sc_core::wait(m_ccus_done);
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (!m_u.wb->done(job)) sc_core::wait(m_u.wb->finished_event());
-    for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", sc_core::sc_time_stamp() - t0);
+    sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;
+    for (uint64_t i = 0; i < n; ++i) {
+      const uint64_t share = pairs / n + (i < pairs % n ? 1 : 0);
+      slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, share));
+    }
+    m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
+    while (!m_u.ccus[0]->idle()) sc_core::wait(m_ccus_done);
+    if (!m_u.wb->done(job)) {
+      const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+      m_u.wb->wait_for(job);
+      const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
+      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", waited);
+    }
     for (BlockRam* b : r) b->release();
     m_cc_idle = true;
     m_cc_done.notify(sc_core::SC_ZERO_TIME);
@@ -294,7 +320,17 @@ void ControlUnit::checkpoint(Archive& ar) {
     }
   }
   ar & m_steps_done & m_step_time_min & m_step_time_max & m_starve & m_slot_waits & m_store_step & m_done_time & m_done_flag;
-  if (ar.is_loading()) s_step.write(static_cast<int>(m_steps_done));
+  if (ar.is_loading()) {
+    s_step.write(static_cast<int>(m_steps_done));
+    for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve was replaced
+  }
+}
+
+// Every unit has checked its share (a method, as each unit's own end was: cc_controller resumes
+// one delta later, in the same order against the other units' completions).
+void ControlUnit::cc_group_end() {
+  for (ContactCheckUnit* u : m_u.ccus) u->finish();
+  m_ccus_done.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {

@@ -88,10 +88,12 @@ class ControlUnit : public FpgaUnit {
   enum Unit { kCc, kFu, kMu, kIf, kUnits };
   void fsm();
   void cc_controller();
+  void cc_group_end();  // SC_METHOD: the contact check units' column is checked
   void run_step();
   bool dispatch();
   void collect();
   void account_waits();
+  void book_starve(int unit, const char* cause, const sc_core::sc_time& t);
   void set_state(State s);
   void drive_irq();  // SC_METHOD: the only writer of irq_o
   void set_irq(bool level);
@@ -117,7 +119,7 @@ class ControlUnit : public FpgaUnit {
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;
-  sc_core::sc_event m_start, m_cc_start, m_cc_done, m_ccus_done;
+  sc_core::sc_event m_start, m_cc_start, m_cc_done, m_ccus_end, m_ccus_done;
   int m_cc_column = -1;
   bool m_cc_idle = true;
 
@@ -132,6 +134,15 @@ class ControlUnit : public FpgaUnit {
   sc_core::sc_time m_wait_since[kUnits];
   std::map<std::string, StallLedger> m_starve;
   sc_core::sc_time m_step_time_min, m_step_time_max;
+  // book_starve's pointers into m_starve, per unit; cleared at every step start.
+  struct StarveCache {
+    static constexpr int kCauses = 6;
+    StallLedger* ledger = nullptr;
+    const char* cause[kCauses] = {};
+    sc_core::sc_time* slot[kCauses] = {};
+    int n = 0;
+  };
+  StarveCache m_starve_cache[kUnits];
   uint64_t m_slot_waits = 0;
 };
 

@@ -16,6 +16,10 @@ struct StallLedger {
   void add(const std::string& cause, const sc_core::sc_time& t) {
     if (t > sc_core::SC_ZERO_TIME) by_cause[cause] += t;
   }
+  // The same for a literal: no string is built for the usual zero-length stall.
+  void add(const char* cause, const sc_core::sc_time& t) {
+    if (t > sc_core::SC_ZERO_TIME) by_cause[cause] += t;
+  }
   void checkpoint(Archive& ar) { ar & by_cause; }
   sc_core::sc_time total() const {
     sc_core::sc_time s;
@@ -74,12 +78,18 @@ class FpgaUnit : public sc_core::sc_module {
     if (m_signals) s_busy.write(false);
     ++m_jobs;
   }
+  // For units whose service time is known when they start (the contact check units): the same
+  // accounting as work(), booked when the work is done; the unit drives its own signals.
+  void book_work(const sc_core::sc_time& t) {
+    m_busy += t;
+    ++m_jobs;
+  }
   // Waits until the write back unit `wb` has written ticket `t`; books a stall of `cause`.
   template <class WriteBack, class Ticket>
   void await(WriteBack& wb, Ticket t, const char* cause) {
     if (wb.done(t)) return;
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (!wb.done(t)) sc_core::wait(wb.finished_event());
+    wb.wait_for(t);
     m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
   }
 
