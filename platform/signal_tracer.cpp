@@ -1,8 +1,29 @@
+#define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "signal_tracer.hpp"
 
 #include "top.hpp"
 
 namespace demvp {
+
+void SignalTracer::spawn_watchers(const std::vector<const sc_core::sc_event*>& changed,
+                                  const sc_core::sc_signal<int>* step, const char* prefix,
+                                  std::function<void(size_t)> on_change, std::function<void()> on_step) {
+  for (size_t i = 0; i < changed.size(); ++i) {
+    sc_core::sc_spawn_options o;
+    o.spawn_method();
+    o.set_sensitivity(changed[i]);
+    o.dont_initialize();
+    sc_core::sc_spawn([on_change, i] { on_change(i); },
+                      sc_core::sc_gen_unique_name((std::string(prefix) + "_watch").c_str()), &o);
+  }
+  if (step) {
+    sc_core::sc_spawn_options o;
+    o.spawn_method();
+    o.set_sensitivity(&step->value_changed_event());
+    o.dont_initialize();
+    sc_core::sc_spawn(on_step, (std::string(prefix) + "_step").c_str(), &o);
+  }
+}
 
 void trace_platform(PlatformTop& top, SignalTracer& t, int boards) {
   t.set_step_signal(top.board(0).control().s_step);

@@ -126,23 +126,9 @@ void TimelineTracer::start_of_simulation() {
     event("{\"ph\":\"M\"," + id + ",\"name\":\"thread_name\",\"args\":{\"name\":" + quoted(t.name) + "}}");
     event("{\"ph\":\"M\"," + id + ",\"name\":\"thread_sort_index\",\"args\":{\"sort_index\":" + std::to_string(t.tid) + "}}");
   }
-  for (size_t i = 0; i < m_vars.size(); ++i) {
-    const Var& v = m_vars[i];
-    const sc_core::sc_event* ev = v.b ? &v.b->value_changed_event()
-                                  : v.i ? &v.i->value_changed_event() : &v.u->value_changed_event();
-    sc_core::sc_spawn_options o;
-    o.spawn_method();
-    o.set_sensitivity(ev);
-    o.dont_initialize();
-    sc_core::sc_spawn([this, i] { on_change(i); }, sc_core::sc_gen_unique_name("timeline_watch"), &o);
-  }
-  if (m_step) {
-    sc_core::sc_spawn_options o;
-    o.spawn_method();
-    o.set_sensitivity(&m_step->value_changed_event());
-    o.dont_initialize();
-    sc_core::sc_spawn([this] { on_step(); }, "timeline_step", &o);
-  }
+  std::vector<const sc_core::sc_event*> changed;
+  for (const Var& v : m_vars) changed.push_back(changed_event(v));
+  spawn_watchers(changed, m_step, "timeline", [this](size_t i) { on_change(i); }, [this] { on_step(); });
   on_step();
 }
 

@@ -45,23 +45,9 @@ void VcdTracer::start_of_simulation() {
     m_error = "cannot write VCD '" + m_tmp + "': " + std::strerror(errno);
     return;
   }
-  for (size_t i = 0; i < m_vars.size(); ++i) {
-    const Var& v = m_vars[i];
-    const sc_core::sc_event* ev = v.b ? &v.b->value_changed_event()
-                                  : v.i ? &v.i->value_changed_event() : &v.u->value_changed_event();
-    sc_core::sc_spawn_options o;
-    o.spawn_method();
-    o.set_sensitivity(ev);
-    o.dont_initialize();
-    sc_core::sc_spawn([this, i] { on_change(i); }, sc_core::sc_gen_unique_name("vcd_watch"), &o);
-  }
-  if (m_step) {
-    sc_core::sc_spawn_options o;
-    o.spawn_method();
-    o.set_sensitivity(&m_step->value_changed_event());
-    o.dont_initialize();
-    sc_core::sc_spawn([this] { on_step(); }, "vcd_step", &o);
-  }
+  std::vector<const sc_core::sc_event*> changed;
+  for (const Var& v : m_vars) changed.push_back(changed_event(v));
+  spawn_watchers(changed, m_step, "vcd", [this](size_t i) { on_change(i); }, [this] { on_step(); });
   header();
   on_step();
 }
