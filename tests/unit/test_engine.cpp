@@ -6,24 +6,14 @@
 #include <random>
 
 #include "engine/column_engine.hpp"
+#include "engine_test_config.hpp"
 
 using namespace demvp;
 using namespace demvp::hw;
 
 namespace {
 
-Config base_config() {
-  Config c;
-  c.physics.kn_is_max = false;
-  c.physics.kn = 100;  // below the 16-bit limit for speed 1 (docs/fixed-point.md)
-  c.physics.local_damping = 0;
-  c.physics.gamma_n = 0;
-  c.physics.dt_fraction = 0.05;
-  c.physics.gravity_is_auto = false;
-  c.physics.gravity = 0;
-  c.scenario.speed = 1.0;
-  return c;
-}
+Config base_config() { return test::engine_config(); }
 
 // A jittered lattice cluster in the middle of a box, random velocities.
 Assembly cluster(int nx, int ny, double width, double height, uint64_t seed, double speed) {

@@ -6,24 +6,14 @@
 #include <cmath>
 
 #include "engine/column_engine.hpp"
+#include "engine_test_config.hpp"
 
 using namespace demvp;
 using namespace demvp::hw;
 
 namespace {
 
-Config base_config() {
-  Config c;
-  c.physics.kn_is_max = false;
-  c.physics.kn = 100;
-  c.physics.local_damping = 0;
-  c.physics.gamma_n = 0;
-  c.physics.dt_fraction = 0.05;
-  c.physics.gravity_is_auto = false;
-  c.physics.gravity = 0;
-  c.scenario.speed = 1.0;
-  return c;
-}
+Config base_config() { return test::engine_config(); }
 
 ParticleInit disc(uint32_t id, double x, double y, double vx = 0, double vy = 0) {
   ParticleInit p{};
