@@ -358,12 +358,8 @@ int run(const Options& opt) {
     const std::string tmp = dbg->path();
     const bool written = dbg->close();
     dbg.reset();
-    if (!written) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write the debugger CSV '" + tmp + "' (disk full?)");
-    }
-    if (std::rename(tmp.c_str(), opt.debugger.c_str()) != 0)
-      throw std::runtime_error("cannot rename '" + tmp + "' to '" + opt.debugger + "'");
+    const std::string failure = written ? "" : "cannot write the debugger CSV '" + tmp + "' (disk full?)";
+    if (!finish_atomic(tmp, opt.debugger, failure, err)) throw std::runtime_error(err);
   }
   if (vtk) vtk->finish();
   if (!opt.state_out.empty() && !write_file_atomic(opt.state_out, dump_state(top->engine()), err))

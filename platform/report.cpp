@@ -389,6 +389,16 @@ bool write_file_atomic(const std::string& path, const std::string& text, std::st
     std::remove(tmp.c_str());
     return false;
   }
+  return finish_atomic(tmp, path, "", error);
+}
+
+bool finish_atomic(const std::string& tmp, const std::string& path, const std::string& failure,
+                   std::string& error) {
+  if (!failure.empty()) {
+    std::remove(tmp.c_str());
+    error = failure;
+    return false;
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
     std::remove(tmp.c_str());

@@ -32,5 +32,10 @@ Json make_report(PlatformTop& top, const RunInfo& info);
 std::string summary_text(const Json& report);
 // Writes text to path atomically (path.tmp, then rename). False with `error` on failure.
 bool write_file_atomic(const std::string& path, const std::string& text, std::string& error);
+// The last step of every atomic output written to `tmp`: if `failure` is empty the file is
+// complete and is renamed to `path`, else (or if the rename fails) `tmp` is removed and `error`
+// says why. Returns whether `path` now holds the output.
+bool finish_atomic(const std::string& tmp, const std::string& path, const std::string& failure,
+                   std::string& error);
 
 }  // namespace demvp

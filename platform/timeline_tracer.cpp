@@ -1,5 +1,7 @@
 #include "timeline_tracer.hpp"
 
+#include "report.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -234,17 +236,7 @@ bool TimelineTracer::finish(std::string& error) {
     if (std::fclose(m_file) != 0 && !m_failed) fail("cannot write timeline '" + m_tmp + "': " + std::strerror(errno));
     m_file = nullptr;
   }
-  if (m_failed) {
-    std::remove(m_tmp.c_str());
-    error = m_error;
-    return false;
-  }
-  if (std::rename(m_tmp.c_str(), m_path.c_str()) != 0) {
-    error = "cannot rename '" + m_tmp + "' to '" + m_path + "': " + std::strerror(errno);
-    std::remove(m_tmp.c_str());
-    return false;
-  }
-  return true;
+  return finish_atomic(m_tmp, m_path, m_failed ? m_error : std::string(), error);
 }
 
 }  // namespace demvp

@@ -1,5 +1,7 @@
 #include "vcd_tracer.hpp"
 
+#include "report.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -160,17 +162,7 @@ bool VcdTracer::finish(std::string& error) {
     }
     m_file = nullptr;
   }
-  if (m_failed) {
-    std::remove(m_tmp.c_str());
-    error = m_error;
-    return false;
-  }
-  if (std::rename(m_tmp.c_str(), m_path.c_str()) != 0) {
-    error = "cannot rename '" + m_tmp + "' to '" + m_path + "': " + std::strerror(errno);
-    std::remove(m_tmp.c_str());
-    return false;
-  }
-  return true;
+  return finish_atomic(m_tmp, m_path, m_failed ? m_error : std::string(), error);
 }
 
 }  // namespace demvp
