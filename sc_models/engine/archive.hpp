@@ -107,6 +107,17 @@ class Archive {
     v.checkpoint(*this);
     return *this;
   }
+  // A vector of a type without checkpoint(): `each(ar, element)` lists an element's members.
+  template <class T, class F>
+  void sequence(std::vector<T>& v, F each) {
+    uint64_t n = v.size();
+    *this & n;
+    if (m_loading) {
+      check_count(n, 1);
+      v.assign(n, T{});
+    }
+    for (T& x : v) each(*this, x);
+  }
   // A value that must equal the one saved (a layout check: column count, slot count...).
   template <class T>
   void expect(T v, const char* what) {

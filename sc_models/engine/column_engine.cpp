@@ -734,42 +734,17 @@ void io(Archive& ar, Record& r) {
   }
 }
 
-void io(Archive& ar, std::vector<Record>& v) {
-  uint64_t n = v.size();
-  ar & n;
-  if (ar.is_loading()) {
-    if (n > (uint64_t{1} << 32)) throw ArchiveError("the checkpoint is corrupted (a column of " + std::to_string(n) + " records)");
-    v.assign(n, Record{});
-  }
-  for (Record& r : v) io(ar, r);
-}
+void io(Archive& ar, LostParticle& l) { ar & l.id & l.step & l.column & l.reason; }
 
 void io(Archive& ar, EngineStats& s) {
   ar & s.pair_checks & s.candidates & s.contacts_evaluated & s.touching & s.halo_pair_checks &
       s.wall_contacts & s.reboxed & s.boundary_moves & s.boundary_clamps & s.slot_overflows &
       s.slot_overflow_touching & s.ref_aliases & s.max_column_population & s.saturations.n;
-  uint64_t n = s.lost.size();
-  ar & n;
-  if (ar.is_loading()) {
-    if (n > (uint64_t{1} << 32)) throw ArchiveError("the checkpoint is corrupted (" + std::to_string(n) + " lost particles)");
-    s.lost.assign(n, LostParticle{});
-  }
-  for (LostParticle& l : s.lost) ar & l.id & l.step & l.column & l.reason;
+  ar.sequence(s.lost, [](Archive& a, LostParticle& l) { io(a, l); });
   ar & s.domain_exits & s.position_clamps & s.missed_contact_steps;
-  n = s.left_domain.size();
-  ar & n;
-  if (ar.is_loading()) {
-    if (n > EngineStats::kMaxListed) throw ArchiveError("the checkpoint is corrupted (" + std::to_string(n) + " domain exits listed)");
-    s.left_domain.assign(n, LostParticle{});
-  }
-  for (LostParticle& l : s.left_domain) ar & l.id & l.step & l.column & l.reason;
-  n = s.missed_contacts.size();
-  ar & n;
-  if (ar.is_loading()) {
-    if (n > EngineStats::kMaxMissedListed) throw ArchiveError("the checkpoint is corrupted (" + std::to_string(n) + " missed-contact steps listed)");
-    s.missed_contacts.assign(n, MissedContactStep{});
-  }
-  for (MissedContactStep& m : s.missed_contacts) ar & m.step & m.pairs & m.id_a & m.id_b;
+  ar.sequence(s.left_domain, [](Archive& a, LostParticle& l) { io(a, l); });
+  ar.sequence(s.missed_contacts,
+              [](Archive& a, MissedContactStep& m) { a & m.step & m.pairs & m.id_a & m.id_b; });
 }
 
 }  // namespace
@@ -782,7 +757,7 @@ void ColumnEngine::checkpoint(Archive& ar) {
   for (Column& c : m_cols) {
     if (!ar.is_loading() && (!c.from_left.empty() || !c.from_right.empty()))
       throw std::logic_error("ColumnEngine::checkpoint: movers are waiting (not at a step boundary)");
-    io(ar, c.p);
+    ar.sequence(c.p, [](Archive& a, Record& r) { io(a, r); });
   }
   io(ar, m_stats);
   ar & m_outside;
