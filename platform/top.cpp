@@ -73,7 +73,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
 namespace demvp {
 
 void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
-  if (m_boards.size() == 1 && !m_per_step && !m_host->software())
+  if (m_boards.size() == 1 && !m_per_step)
     m_boards[0]->control().set_step_hook(std::move(f));
   else
     m_host->on_boundary = std::move(f);
