@@ -97,17 +97,14 @@ set +e; wait $pid; rc=$?; set -e
 [ $rc -eq 130 ] || fail "SIGINT: exit $rc, want 130 ($(cat int.err))"
 steps=$(json_num int.json steps)
 [ "$(json_num int.json complete)" = false ] || fail "report not marked incomplete"
-if [ "$steps" -lt 3000 ]; then
-  last=c5/$(printf 'checkpoint-%09d.ckpt' "$steps")
-  [ -f "$last" ] || fail "no checkpoint at the stop step $steps: $(ls c5)"
-  grep -q "continue with --restart" int.err || fail "no checkpoint message: $(cat int.err)"
-  run --restart "$last" --report ri.json --state-out ri.state --no-software
-  run --config "$CFG" --set run.steps=3000 --no-software --report fi.json --state-out fi.state
-  same_run "SIGINT + restart" fi ri
-  pass "SIGINT after $steps steps: checkpoint, incomplete report, exit 130; the restart equals the uninterrupted run"
-else
-  echo "note: the run finished before the signal; SIGINT part not exercised"
-fi
+[ "$steps" -lt 3000 ] || fail "SIGINT: the run finished before the signal (steps $steps)"
+last=c5/$(printf 'checkpoint-%09d.ckpt' "$steps")
+[ -f "$last" ] || fail "no checkpoint at the stop step $steps: $(ls c5)"
+grep -q "continue with --restart" int.err || fail "no checkpoint message: $(cat int.err)"
+run --restart "$last" --report ri.json --state-out ri.state --no-software
+run --config "$CFG" --set run.steps=3000 --no-software --report fi.json --state-out fi.state
+same_run "SIGINT + restart" fi ri
+pass "SIGINT after $steps steps: checkpoint, incomplete report, exit 130; the restart equals the uninterrupted run"
 
 # A full disk while writing a checkpoint: clear error, no checkpoint or temporary file left.
 set +e
