@@ -42,26 +42,33 @@ class BlockRam : public sc_core::sc_module {
   }
 
   // A unit takes one port for the duration of its work; waits if both are taken. Returns the
-  // time it waited (a stall of cause "bram_port" for the caller).
+  // time it waited (a stall of cause "bram_port" for the caller). For SC_THREADs (tests); the
+  // FPGA's units are methods and use try_acquire / wait_begin / wait_end.
   sc_core::sc_time acquire() {
-    if (m_in_use < p_ports) {  // a free port: no wait (the usual case)
-      ++m_in_use;
-      if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);
-      return sc_core::SC_ZERO_TIME;
-    }
+    if (try_acquire()) return sc_core::SC_ZERO_TIME;  // a free port: no wait (the usual case)
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    while (m_in_use >= p_ports) {
-      ++m_waiters;
-      sc_core::wait(m_port_freed);
-      --m_waiters;
-    }
-    ++m_in_use;
-    if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);
+    wait_begin();
+    while (!try_acquire()) sc_core::wait(m_port_freed);
     const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
-    m_port_wait += waited;
-    if (waited > sc_core::SC_ZERO_TIME) ++m_conflicts;
+    wait_end(waited);
     return waited;
   }
+  // Takes a port if one is free.
+  bool try_acquire() {
+    if (m_in_use >= p_ports) return false;
+    ++m_in_use;
+    if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);
+    return true;
+  }
+  // A method that found both ports taken: wait_begin(), then try_acquire() at every
+  // port_freed_event() until it succeeds, then wait_end() with the time it waited.
+  void wait_begin() { ++m_waiters; }
+  void wait_end(const sc_core::sc_time& waited) {
+    --m_waiters;
+    m_port_wait += waited;
+    if (waited > sc_core::SC_ZERO_TIME) ++m_conflicts;
+  }
+  const sc_core::sc_event& port_freed_event() const { return m_port_freed; }
   void release() {
     --m_in_use;
     if (m_signals) m_ports_changed.notify(sc_core::SC_ZERO_TIME);

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/column_engine.hpp"
@@ -24,39 +26,65 @@ struct RamSet {
   BlockRam** end() { return ram + n; }
 };
 
-// Common start/done handshake with the control unit.
+// Common start/done handshake with the control unit. A unit is one SC_METHOD, not a thread:
+// start() runs in the caller's activation (the control unit's FSM, or a test's thread), takes the
+// block-RAM ports, computes the column and schedules the unit's end at its service time; the
+// method runs at that end, waits for the write back if the results are not all written yet, gives
+// the ports back and signals done one delta later. Only a port or bank that is taken makes the
+// unit wait in its own method (a delta after start(), from where it can wait on the resource's
+// event). So a job costs one process activation instead of three thread switches, and the
+// simulated times are those of the threads the units were before (docs/performance.md).
 class ColumnUnit : public FpgaUnit {
  public:
   void start(int column, const RamSet& rams) {
+    if (m_phase != Phase::idle)
+      throw std::logic_error(std::string(name()) + ": start while busy");
     m_job_column = column;
     m_rams = rams;
     m_idle = false;
-    m_start.notify(sc_core::SC_ZERO_TIME);
+    m_next_ram = 0;
+    m_phase = Phase::ports;
+    advance(false);
   }
   bool idle() const { return m_idle; }
   sc_core::sc_event& done_event() { return m_done; }
 
  protected:
-  ColumnUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {}
-  // The serving thread's static sensitivity (each unit's constructor registers it).
-  sc_core::sc_event& start_event() { return m_start; }
-  // Thread body: wait for a job, run it, signal done.
-  void serve_loop(const std::function<void(int)>& job) {
-    for (;;) {
-      while (m_idle) sc_core::wait();  // m_start: the thread's static sensitivity
-      for (BlockRam* r : m_rams) stalls().add("bram_port", r->acquire());
-      job(m_job_column);
-      for (BlockRam* r : m_rams) r->release();
-      m_idle = true;
-      m_done.notify(sc_core::SC_ZERO_TIME);
-    }
+  SC_HAS_PROCESS(ColumnUnit);
+  ColumnUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {
+    SC_METHOD(serve);
+    sensitive << m_resume << m_end;
+    dont_initialize();
   }
+  // What the unit needs besides its ports before it can work (the interface unit: its SRAM
+  // bank). True when it has it; else the unit waits: in_process, on the resource's event through
+  // next_trigger(); otherwise (called from start()) it calls resume_later() and tries again then.
+  virtual bool acquire_resources(int, bool) { return true; }
+  // The work on `column`: the engine's result, the write-back job (wait_for_write_back) and the
+  // service time.
+  virtual sc_core::sc_time begin_job(int column) = 0;
+  // The job's results are complete only when the write back has written `t` of `wb`.
+  void wait_for_write_back(WriteBackUnit& wb, WriteBackUnit::Ticket t) {
+    m_wb = &wb;
+    m_ticket = t;
+  }
+  void resume_later() { m_resume.notify(sc_core::SC_ZERO_TIME); }
 
  private:
+  enum class Phase { idle, ports, working, write_back };
+  void serve() { advance(true); }
+  void advance(bool in_process);
+  void finish();
   int m_job_column = -1;
   RamSet m_rams;
+  int m_next_ram = 0;
+  bool m_port_waiting = false;
   bool m_idle = true;
-  sc_core::sc_event m_start, m_done;
+  Phase m_phase = Phase::idle;
+  sc_core::sc_time m_wait_since;
+  WriteBackUnit* m_wb = nullptr;
+  WriteBackUnit::Ticket m_ticket = 0;
+  sc_core::sc_event m_resume, m_end, m_done;
 };
 
 // Contact check unit (section 4.3.2): one bounding-box pair test per fast-clock cycle; n of them
@@ -131,8 +159,6 @@ class ForceUpdateUnit : public ColumnUnit {
         p_wb_entries(wb_entries_per_particle),
         m_engine(engine),
         m_wb(wb) {
-    SC_THREAD(serve);
-    sensitive << start_event();
   }
   uint64_t contacts() const { return m_contacts; }
   void checkpoint(Archive& ar) override {
@@ -141,14 +167,11 @@ class ForceUpdateUnit : public ColumnUnit {
   }
 
  private:
-  void serve() {
-    serve_loop([this](int k) {
-      const hw::FuWork w = m_engine.force_update(k);
-      m_contacts += w.contacts + w.wall_contacts;
-      auto job = m_wb.post(w.particles * static_cast<uint64_t>(p_wb_entries), k);
-      work(k, cycles(static_cast<double>(w.cycles + (w.particles ? p_pipeline_depth : 0))));
-      await(m_wb, job, "write_back");
-    });
+  sc_core::sc_time begin_job(int k) override {
+    const hw::FuWork w = m_engine.force_update(k);
+    m_contacts += w.contacts + w.wall_contacts;
+    wait_for_write_back(m_wb, m_wb.post(w.particles * static_cast<uint64_t>(p_wb_entries), k));
+    return cycles(static_cast<double>(w.cycles + (w.particles ? p_pipeline_depth : 0)));
   }
   const int p_pipeline_depth;  // slow-clock cycles (Fig. 5 columns)
   const int p_wb_entries;      // 256-bit entries written back per particle
@@ -169,8 +192,6 @@ class MovementUpdateUnit : public ColumnUnit {
         p_pipeline_depth(pipeline_depth),
         m_engine(engine),
         m_wb(wb) {
-    SC_THREAD(serve);
-    sensitive << start_event();
   }
   uint64_t particles() const { return m_particles; }
   void checkpoint(Archive& ar) override {
@@ -179,15 +200,12 @@ class MovementUpdateUnit : public ColumnUnit {
   }
 
  private:
-  void serve() {
-    serve_loop([this](int k) {
-      const hw::MuWork w = m_engine.movement_update(k);
-      m_particles += w.particles;
-      auto job = m_wb.post(w.particles, k);
-      const double n = static_cast<double>(w.particles);
-      work(k, cycles(n * p_cycles_per_particle + (w.particles ? p_pipeline_depth : 0)));
-      await(m_wb, job, "write_back");
-    });
+  sc_core::sc_time begin_job(int k) override {
+    const hw::MuWork w = m_engine.movement_update(k);
+    m_particles += w.particles;
+    wait_for_write_back(m_wb, m_wb.post(w.particles, k));
+    const double n = static_cast<double>(w.particles);
+    return cycles(n * p_cycles_per_particle + (w.particles ? p_pipeline_depth : 0));
   }
   const double p_cycles_per_particle;
   const int p_pipeline_depth;
@@ -211,10 +229,7 @@ class InterfaceUnit : public ColumnUnit {
         p_record_bytes(record_bytes),
         m_engine(engine),
         m_banks(std::move(banks)),
-        m_bank_of(std::move(bank_of)) {
-    SC_THREAD(serve);
-    sensitive << start_event();
-  }
+        m_bank_of(std::move(bank_of)) {}
   // The next job is a store (write-back to SRAM) rather than a load.
   void set_direction(bool store) { m_store = store; }
   uint64_t bytes() const { return m_bytes; }
@@ -231,16 +246,16 @@ class InterfaceUnit : public ColumnUnit {
   void release_banks();
 
  private:
-  void serve() {
-    serve_loop([this](int k) { transfer(k); });
-  }
-  void transfer(int k);
+  bool acquire_resources(int k, bool in_process) override;
+  sc_core::sc_time begin_job(int k) override;
   const int p_record_bytes;  // SRAM record per particle (fpga.record_bytes)
   hw::ColumnEngine& m_engine;
   std::vector<SramBank*> m_banks;
   BankMap m_bank_of;
   bool m_store = false;
   int m_bank = -1;
+  int m_bank_wanted = -1;  // a bank asked for and not yet granted
+  sc_core::sc_time m_bank_asked;
   uint64_t m_bytes = 0;
 };
 

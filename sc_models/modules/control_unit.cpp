@@ -32,11 +32,12 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Colu
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
-  SC_THREAD(fsm);  // statically sensitive to every unit's completion: wait() in run_step
-  sensitive << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event() << m_u.ifu->done_event();
-  SC_THREAD(cc_controller);
-  SC_METHOD(cc_group_end);
-  sensitive << m_ccus_end;
+  SC_METHOD(fsm);  // every unit's completion and the host's start
+  sensitive << m_start << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event()
+            << m_u.ifu->done_event();
+  dont_initialize();
+  SC_METHOD(cc_process);
+  sensitive << m_ccus_end << m_cc_resume;
   dont_initialize();
   SC_METHOD(drive_irq);
   sensitive << m_irq_change;
@@ -79,34 +80,59 @@ RamSet ControlUnit::rams(std::initializer_list<int> columns) const {
   return r;
 }
 
+// The FSM's step loop, as a method: each activation collects the units that are done, starts
+// what can start, books what the idle units wait for, and ends the step (and starts the next, in
+// the same activation) once the last column is stored.
 void ControlUnit::fsm() {
-  for (;;) {
-    set_state(m_steps_done == 0 && !m_done_flag ? State::idle : State::done);
-    while (!m_start_pending) sc_core::wait(m_start);
+  if (!m_running) {
+    if (!m_start_pending) return;
     m_start_pending = false;
     m_done_flag = false;
-    const uint32_t steps = m_reg_steps;
-    for (uint32_t s = 0; s < steps; ++s) {
-      const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-      run_step();
-      const sc_core::sc_time t = sc_core::sc_time_stamp() - t0;
-      if (m_steps_done == 0 || t < m_step_time_min) m_step_time_min = t;
-      if (t > m_step_time_max) m_step_time_max = t;
-      ++m_steps_done;
-      s_step.write(static_cast<int>(m_steps_done));
-      const bool stop = m_stop && m_stop();
-      if (m_step_hook) m_step_hook(m_steps_done, stop);
-      if (stop) break;
+    m_run_steps = m_reg_steps;
+    m_run_done = 0;
+    if (m_run_steps == 0) {
+      end_run();
+      return;
     }
-    m_u.ifu->release_banks();  // the host may take every bank back
-    m_done_time = sc_core::sc_time_stamp();
-    m_done_flag = true;
-    set_state(State::done);
-    set_irq(true);
+    m_running = true;
+    begin_step();
+  }
+  for (;;) {
+    collect();
+    if (!(m_next_store >= m_cols && m_run[kIf] < 0)) {
+      dispatch();
+      account_waits();
+      return;
+    }
+    account_waits();  // the step is over
+    set_state(State::step_end);
+    if (m_owns_step_end) m_engine.end_step();
+    const sc_core::sc_time t = sc_core::sc_time_stamp() - m_step_start;
+    if (m_steps_done == 0 || t < m_step_time_min) m_step_time_min = t;
+    if (t > m_step_time_max) m_step_time_max = t;
+    ++m_steps_done;
+    s_step.write(static_cast<int>(m_steps_done));
+    const bool stop = m_stop && m_stop();
+    if (m_step_hook) m_step_hook(m_steps_done, stop);
+    if (stop || ++m_run_done >= m_run_steps) {
+      end_run();
+      return;
+    }
+    begin_step();
   }
 }
 
-void ControlUnit::run_step() {
+void ControlUnit::end_run() {
+  m_running = false;
+  m_u.ifu->release_banks();  // the host may take every bank back
+  m_done_time = sc_core::sc_time_stamp();
+  m_done_flag = true;
+  set_state(State::done);
+  set_irq(true);
+}
+
+void ControlUnit::begin_step() {
+  m_step_start = sc_core::sc_time_stamp();
   m_cols = m_ncols;  // local indices 0..m_cols-1; global = m_first + local
   const size_t C = static_cast<size_t>(m_cols);
   for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
@@ -115,16 +141,6 @@ void ControlUnit::run_step() {
   for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
-  for (;;) {
-    collect();
-    if (m_next_store >= m_cols && m_run[kIf] < 0) break;
-    dispatch();
-    account_waits();
-    sc_core::wait();  // any unit done: the static sensitivity, cheaper than an or-list per wait
-  }
-  account_waits();
-  set_state(State::step_end);
-  if (m_owns_step_end) m_engine.end_step();
 }
 
 void ControlUnit::collect() {
@@ -152,9 +168,14 @@ void ControlUnit::collect() {
   }
 }
 
+// Decides which units start which column now, then starts them in the order movement, force,
+// contact check, interface: the order in which the units' threads used to take their block-RAM
+// ports and post to the write back when they were woken in one delta (the kernel triggers a
+// delta's notifications last to first), so the simulated times stay as they were. The decisions
+// do not depend on each other's starts.
 bool ControlUnit::dispatch() {
-  bool started = false;
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
+  int if_col = -1, cc_col = -1, fu_col = -1, mu_col = -1;
   // Interface unit: a store that frees a slot first, else the next load into a free slot.
   if (m_run[kIf] < 0) {
     const int s = m_next_store;
@@ -164,42 +185,33 @@ bool ControlUnit::dispatch() {
       if (m_u.slots[i]->free()) free_slot = static_cast<int>(i);
     if (store_ready) {
       m_if_store = true;
-      m_u.ifu->set_direction(true);
-      m_u.ifu->start(m_first + s, rams({s}));
-      m_run[kIf] = s;
+      if_col = s;
       ++m_next_store;
-      started = true;
     } else if (m_next_load < m_cols && free_slot >= 0) {
       const int l = m_next_load++;
       m_slot[static_cast<size_t>(l)] = free_slot;
       m_u.slots[static_cast<size_t>(free_slot)]->assign(m_first + l);
       m_if_store = false;
-      m_u.ifu->set_direction(false);
-      m_u.ifu->start(m_first + l, rams({l}));
-      m_run[kIf] = l;
-      started = true;
+      if_col = l;
     }
+    m_run[kIf] = if_col;
   }
   // Contact check controller: column c once c and c+1 are resident and c-1 is checked.
   if (m_run[kCc] < 0 && m_cc_idle) {
     const int c = m_next_cc;
     if (c < m_cols && loaded(c) && loaded(c + 1)) {
-      m_cc_column = c;
-      m_cc_idle = false;
+      cc_col = c;
       m_run[kCc] = c;
       ++m_next_cc;
-      m_cc_start.notify(sc_core::SC_ZERO_TIME);
-      started = true;
     }
   }
   // Force update: column f once its neighbour lists are complete.
   if (m_run[kFu] < 0) {
     const int f = m_next_fu;
     if (f < m_cols && m_cc[static_cast<size_t>(f)]) {
-      m_u.fu->start(m_first + f, rams({f - 1, f, f + 1}));
+      fu_col = f;
       m_run[kFu] = f;
       ++m_next_fu;
-      started = true;
     }
   }
   // Movement update: column m once its forces are summed and column m+1 no longer reads it.
@@ -207,15 +219,21 @@ bool ControlUnit::dispatch() {
     const int m = m_next_mu;
     if (m < m_cols && m_fu[static_cast<size_t>(m)] &&
         (m + 1 >= m_cols || m_fu[static_cast<size_t>(m + 1)])) {
-      m_u.mu->start(m_first + m, rams({m}));
+      mu_col = m;
       m_run[kMu] = m;
       ++m_next_mu;
-      started = true;
     }
   }
   if (m_next_cc > 0 && m_state == State::prime) set_state(State::stream);
   if (m_next_cc >= m_cols && m_state == State::stream) set_state(State::drain);
-  return started;
+  if (mu_col >= 0) m_u.mu->start(m_first + mu_col, rams({mu_col}));
+  if (fu_col >= 0) m_u.fu->start(m_first + fu_col, rams({fu_col - 1, fu_col, fu_col + 1}));
+  if (cc_col >= 0) cc_start(cc_col);
+  if (if_col >= 0) {
+    m_u.ifu->set_direction(m_if_store);
+    m_u.ifu->start(m_first + if_col, rams({if_col}));
+  }
+  return if_col >= 0 || cc_col >= 0 || fu_col >= 0 || mu_col >= 0;
 }
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
@@ -265,36 +283,81 @@ void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_tim
   slot += t;
 }
 
-void ControlUnit::cc_controller() {
-  for (;;) {
-    while (m_cc_idle) sc_core::wait(m_cc_start);
-    const int k = m_cc_column;
-    RamSet r = rams({k, k + 1});
-    for (BlockRam* b : r) {
-      const sc_core::sc_time w = b->acquire();
-      if (w > sc_core::SC_ZERO_TIME)
-        for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", w);
+void ControlUnit::cc_start(int column) {
+  m_cc_column = column;
+  m_cc_idle = false;
+  m_cc_rams = rams({column, column + 1});
+  m_cc_next_ram = 0;
+  m_cc_phase = CcPhase::ports;
+  cc_advance(false);
+}
+
+// The contact check controller's job on one column, in phases as ColumnUnit::advance: the two
+// block RAMs' ports, the check (the group's units share the column's pairs; one timed event at
+// the slowest unit's end), the write back of the neighbour lists. A port wait or a write-back
+// wait is booked on every unit of the group.
+void ControlUnit::cc_advance(bool in_process) {
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  switch (m_cc_phase) {
+    case CcPhase::idle:
+      return;
+    case CcPhase::ports: {
+      while (m_cc_next_ram < m_cc_rams.n) {
+        BlockRam* b = m_cc_rams.ram[m_cc_next_ram];
+        if (b->try_acquire()) {
+          if (m_cc_port_waiting) {
+            m_cc_port_waiting = false;
+            b->wait_end(now - m_cc_wait_since);
+            for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", now - m_cc_wait_since);
+          }
+          ++m_cc_next_ram;
+          continue;
+        }
+        if (!m_cc_port_waiting) {
+          m_cc_port_waiting = true;
+          m_cc_wait_since = now;
+          b->wait_begin();
+        }
+        if (in_process) next_trigger(b->port_freed_event());
+        else m_cc_resume.notify(sc_core::SC_ZERO_TIME);
+        return;
+      }
+      const int k = m_cc_column;
+      const hw::CcWork w = m_engine.contact_check(m_first + k);
+      const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
+      m_cc_job = m_u.wb->post(w.inserts, m_first + k);
+      sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;
+      for (uint64_t i = 0; i < n; ++i) {
+        const uint64_t share = pairs / n + (i < pairs % n ? 1 : 0);
+        slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, share));
+      }
+      m_cc_phase = CcPhase::checking;
+      m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
+      return;
     }
-    const hw::CcWork w = m_engine.contact_check(m_first + k);
-    const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
-    auto job = m_u.wb->post(w.inserts, m_first + k);
-    sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;
-    for (uint64_t i = 0; i < n; ++i) {
-      const uint64_t share = pairs / n + (i < pairs % n ? 1 : 0);
-      slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, share));
-    }
-    m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
-    while (!m_u.ccus[0]->idle()) sc_core::wait(m_ccus_done);
-    if (!m_u.wb->done(job)) {
-      const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-      m_u.wb->wait_for(job);
-      const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
-      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", waited);
-    }
-    for (BlockRam* b : r) b->release();
-    m_cc_idle = true;
-    m_cc_done.notify(sc_core::SC_ZERO_TIME);
+    case CcPhase::checking:
+      for (ContactCheckUnit* u : m_u.ccus) u->finish();
+      if (!m_u.wb->done(m_cc_job)) {
+        m_cc_phase = CcPhase::write_back;
+        m_cc_wait_since = now;
+        m_u.wb->add_waiter();
+        next_trigger(m_u.wb->finished_event());
+        return;
+      }
+      break;
+    case CcPhase::write_back:
+      if (!m_u.wb->done(m_cc_job)) {
+        next_trigger(m_u.wb->finished_event());
+        return;
+      }
+      m_u.wb->remove_waiter();
+      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", now - m_cc_wait_since);
+      break;
   }
+  for (BlockRam* b : m_cc_rams) b->release();
+  m_cc_phase = CcPhase::idle;
+  m_cc_idle = true;
+  m_cc_done.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ControlUnit::resume(uint32_t steps) {
@@ -324,13 +387,6 @@ void ControlUnit::checkpoint(Archive& ar) {
     s_step.write(static_cast<int>(m_steps_done));
     for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve was replaced
   }
-}
-
-// Every unit has checked its share (a method, as each unit's own end was: cc_controller resumes
-// one delta later, in the same order against the other units' completions).
-void ControlUnit::cc_group_end() {
-  for (ContactCheckUnit* u : m_u.ccus) u->finish();
-  m_ccus_done.notify(sc_core::SC_ZERO_TIME);
 }
 
 void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {

@@ -86,10 +86,14 @@ class ControlUnit : public FpgaUnit {
 
  private:
   enum Unit { kCc, kFu, kMu, kIf, kUnits };
-  void fsm();
-  void cc_controller();
-  void cc_group_end();  // SC_METHOD: the contact check units' column is checked
-  void run_step();
+  void fsm();  // SC_METHOD: runs whenever a unit is done or the host starts the FPGA
+  void begin_step();
+  void end_run();
+  // The contact check controller: cc_start() in the FSM's activation, cc_advance() then in the
+  // method cc_process() at the group's end (or when a taken port is freed).
+  void cc_start(int column);
+  void cc_process() { cc_advance(true); }
+  void cc_advance(bool in_process);
   bool dispatch();
   void collect();
   void account_waits();
@@ -119,9 +123,21 @@ class ControlUnit : public FpgaUnit {
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;
-  sc_core::sc_event m_start, m_cc_start, m_cc_done, m_ccus_end, m_ccus_done;
+  sc_core::sc_event m_start, m_cc_done, m_ccus_end, m_cc_resume;
   int m_cc_column = -1;
   bool m_cc_idle = true;
+  enum class CcPhase { idle, ports, checking, write_back };
+  CcPhase m_cc_phase = CcPhase::idle;
+  RamSet m_cc_rams;
+  int m_cc_next_ram = 0;
+  bool m_cc_port_waiting = false;
+  sc_core::sc_time m_cc_wait_since;
+  WriteBackUnit::Ticket m_cc_job = 0;
+
+  // The run in progress (the steps the host's start asked for).
+  bool m_running = false;
+  uint32_t m_run_steps = 0, m_run_done = 0;
+  sc_core::sc_time m_step_start;
 
   // Per-step schedule state.
   int m_cols = 0;

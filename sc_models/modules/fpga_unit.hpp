@@ -52,30 +52,31 @@ class FpgaUnit : public sc_core::sc_module {
   FpgaUnit(sc_core::sc_module_name name, double clock_hz)
       : sc_core::sc_module(name),
         m_clock_hz(clock_hz),
-        m_period(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {}
-
-  // Busy for `t` on `column`: the unit's own service time.
-  void work(int column, const sc_core::sc_time& t) {
-    if (m_signals) {
-      s_busy.write(true);
-      s_column.write(column);
-    }
-    sc_core::wait(t);
-    m_busy += t;
-    if (m_signals) s_busy.write(false);
-    ++m_jobs;
+        m_period(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {
+    SC_METHOD(drive_signals);
+    sensitive << m_sig_changed;
+    dont_initialize();
   }
-  // For units that are SC_METHODs: the same accounting as work(), in two halves.
+  SC_HAS_PROCESS(FpgaUnit);
+
+  // The accounting of a job in two halves: begin_work() when the unit starts, end_work() when
+  // it is done. They may be called from different processes (a unit's job is started in the
+  // control unit's activation), so the busy/column signals are driven by the unit's own method
+  // drive_signals(), one delta later, as the only writer.
   void begin_work(int column) {
     if (m_signals) {
-      s_busy.write(true);
-      s_column.write(column);
+      m_sig_busy = true;
+      m_sig_column = column;
+      m_sig_changed.notify(sc_core::SC_ZERO_TIME);
     }
     m_work_start = sc_core::sc_time_stamp();
   }
   void end_work() {
     m_busy += sc_core::sc_time_stamp() - m_work_start;
-    if (m_signals) s_busy.write(false);
+    if (m_signals) {
+      m_sig_busy = false;
+      m_sig_changed.notify(sc_core::SC_ZERO_TIME);
+    }
     ++m_jobs;
   }
   // For units whose service time is known when they start (the contact check units): the same
@@ -84,16 +85,11 @@ class FpgaUnit : public sc_core::sc_module {
     m_busy += t;
     ++m_jobs;
   }
-  // Waits until the write back unit `wb` has written ticket `t`; books a stall of `cause`.
-  template <class WriteBack, class Ticket>
-  void await(WriteBack& wb, Ticket t, const char* cause) {
-    if (wb.done(t)) return;
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    wb.wait_for(t);
-    m_stalls.add(cause, sc_core::sc_time_stamp() - t0);
-  }
-
  private:
+  void drive_signals() {
+    s_busy.write(m_sig_busy);
+    s_column.write(m_sig_column);
+  }
   double m_clock_hz;
   sc_core::sc_time m_period;
   sc_core::sc_time m_busy;
@@ -101,6 +97,9 @@ class FpgaUnit : public sc_core::sc_module {
   uint64_t m_jobs = 0;
   bool m_signals = false;
   sc_core::sc_time m_work_start;
+  bool m_sig_busy = false;
+  int m_sig_column = -1;
+  sc_core::sc_event m_sig_changed;
 };
 
 }  // namespace demvp::sc

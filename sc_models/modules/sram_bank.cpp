@@ -55,25 +55,31 @@ void SramBank::grant(Owner who) {
 
 void SramBank::request(Owner who) {
   if (!valid_side(who, "request")) return;
-  SideStats& st = m_stats[side_index(who)];
-  ++st.requests;
-  if (m_owner == who) return;
-  if (m_owner == Owner::none && m_waiting.empty()) {
-    grant(who);
+  const auto kind = sc_core::sc_get_current_process_handle().proc_kind();
+  if (m_owner != who && !(m_owner == Owner::none && m_waiting.empty()) &&
+      kind != sc_core::SC_THREAD_PROC_ && kind != sc_core::SC_CTHREAD_PROC_) {
+    ++m_stats[side_index(who)].requests;
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": request(" + to_string(who) +
+                               ") would block outside an SC_THREAD; use request_or_queue()").c_str());
     return;
   }
-  const auto kind = sc_core::sc_get_current_process_handle().proc_kind();
-  if (kind != sc_core::SC_THREAD_PROC_ && kind != sc_core::SC_CTHREAD_PROC_) {
-    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": request(" + to_string(who) +
-                               ") would block outside an SC_THREAD; use try_request()").c_str());
-    return;
+  if (request_or_queue(who)) return;
+  while (m_owner != who) sc_core::wait(m_granted);
+}
+
+bool SramBank::request_or_queue(Owner who) {
+  if (!valid_side(who, "request")) return false;
+  ++m_stats[side_index(who)].requests;
+  if (m_owner == who) return true;
+  if (m_owner == Owner::none && m_waiting.empty()) {
+    grant(who);
+    return true;
   }
   if (std::find(m_waiting.begin(), m_waiting.end(), who) == m_waiting.end()) {
     m_waiting.push_back(who);
+    m_waiting_since[side_index(who)] = sc_core::sc_time_stamp();
   }
-  const sc_time t0 = sc_core::sc_time_stamp();
-  while (m_owner != who) sc_core::wait(m_granted);
-  st.wait_time += sc_core::sc_time_stamp() - t0;
+  return false;
 }
 
 bool SramBank::try_request(Owner who) {
@@ -100,6 +106,7 @@ void SramBank::release(Owner who) {
   }
   const Owner next = m_waiting.front();
   m_waiting.pop_front();
+  m_stats[side_index(next)].wait_time += sc_core::sc_time_stamp() - m_waiting_since[side_index(next)];
   grant(next);
 }
 

@@ -53,6 +53,11 @@ class SramBank : public sc_core::sc_module {
   // Non-blocking variant for SC_METHODs: true if `who` owns the bank on return. Never jumps the
   // queue: a free bank with a waiting requester is not granted to `who`.
   bool try_request(Owner who);
+  // As request() for an SC_METHOD: true if `who` owns the bank on return; else `who` is queued
+  // (as request() queues it) and the caller waits for granted_event() until owner() == who.
+  // The wait is booked in the side's wait_time when the grant comes, as for request().
+  bool request_or_queue(Owner who);
+  const sc_core::sc_event& granted_event() const { return m_granted; }
   // Hands the bank to the longest-waiting requester (or leaves it free). Error if `who` is not
   // the owner.
   void release(Owner who);
@@ -107,6 +112,7 @@ class SramBank : public sc_core::sc_module {
   SparseMemory m_mem;
   Owner m_owner = Owner::host;        // start-up owner: the host loads the particles
   std::deque<Owner> m_waiting;        // sides waiting for a grant, in request order
+  std::array<sc_core::sc_time, 2> m_waiting_since;  // when each queued side asked
   sc_core::sc_event m_granted;        // ownership changed hands
   sc_core::sc_event m_owner_changed;  // wakes trace_owner()
   std::array<SideStats, 2> m_stats;   // [0] host, [1] fpga

@@ -40,12 +40,17 @@ class WriteBackUnit : public FpgaUnit {
   }
   bool done(Ticket t) const { return m_finished >= t; }
   // Blocks the calling thread until ticket `t` is written. A finished job is notified only
-  // while some thread waits here: an event nobody waits for would only cost a delta cycle.
+  // while someone waits: an event nobody waits for would only cost a delta cycle.
   void wait_for(Ticket t) {
-    ++m_waiters;
+    add_waiter();
     while (!done(t)) sc_core::wait(m_finished_ev);
-    --m_waiters;
+    remove_waiter();
   }
+  // The same for a method: add_waiter(), then check done() at every finished_event() until the
+  // ticket is written, then remove_waiter().
+  void add_waiter() { ++m_waiters; }
+  void remove_waiter() { --m_waiters; }
+  const sc_core::sc_event& finished_event() const { return m_finished_ev; }
   void checkpoint(Archive& ar) override {
     if (!ar.is_loading() && (m_active || !m_queue.empty()))
       throw std::logic_error(std::string(name()) + ": checkpoint with write-back jobs in flight");
