@@ -66,7 +66,7 @@ void ColumnUnit::finish() {
   for (BlockRam* r : m_rams) r->release();
   m_phase = Phase::idle;
   m_idle = true;
-  m_done.notify(sc_core::SC_ZERO_TIME);
+  m_done.notify();
 }
 
 // The FPGA uses one SRAM bank at a time and gives the previous one back when it moves on.

@@ -357,7 +357,7 @@ void ControlUnit::cc_advance(bool in_process) {
   for (BlockRam* b : m_cc_rams) b->release();
   m_cc_phase = CcPhase::idle;
   m_cc_idle = true;
-  m_cc_done.notify(sc_core::SC_ZERO_TIME);
+  m_cc_done.notify();
 }
 
 void ControlUnit::resume(uint32_t steps) {

@@ -22,19 +22,21 @@ class WriteBackUnit : public FpgaUnit {
   SC_HAS_PROCESS(WriteBackUnit);
   WriteBackUnit(sc_core::sc_module_name name, double clock_hz) : FpgaUnit(name, clock_hz) {
     SC_METHOD(serve);  // a method, not a thread: no context switch per job
-    sensitive << m_arrival << m_job_end;
+    sensitive << m_job_end;
     dont_initialize();
   }
 
   Ticket post(uint64_t entries, int column) {
-    if (!m_active && m_queue.empty() && entries > 0 && !signals_enabled()) {
-      // Idle: the job starts now, at the time the arrival trigger would start it one delta
-      // later (a job of no entries keeps that delta; traced runs keep serve() the only writer
-      // of the signals).
-      start({entries, column});
+    if (!m_active && m_queue.empty()) {
+      if (entries == 0) {  // idle and nothing to write: the job is complete at once
+        begin_work(column);
+        end_work();
+        ++m_finished;
+      } else {
+        start({entries, column});  // idle: the job starts now
+      }
     } else {
       m_queue.push_back({entries, column});
-      if (!m_active) m_arrival.notify(sc_core::SC_ZERO_TIME);
     }
     return ++m_posted;
   }
@@ -63,16 +65,15 @@ class WriteBackUnit : public FpgaUnit {
     uint64_t entries;
     int column;
   };
-  // Runs when a job arrives at an idle unit or when the job in progress is written
-  // (m_job_end); starts the next queued job if any.
+  // Runs when the job in progress is written (m_job_end); starts the next queued job if any.
   void serve() {
     if (m_active) {
       m_active = false;
       end_work();
       ++m_finished;
-      if (m_waiters > 0) m_finished_ev.notify(sc_core::SC_ZERO_TIME);
+      if (m_waiters > 0) m_finished_ev.notify();
     }
-    if (m_queue.empty()) return;  // back to waiting for m_arrival
+    if (m_queue.empty()) return;  // idle: the next post() starts its job itself
     const Job j = m_queue.front();
     m_queue.pop_front();
     start(j);
@@ -83,7 +84,7 @@ class WriteBackUnit : public FpgaUnit {
     m_job_end.notify(cycles(static_cast<double>(j.entries)));
   }
   std::deque<Job> m_queue;
-  sc_core::sc_event m_arrival, m_job_end, m_finished_ev;
+  sc_core::sc_event m_job_end, m_finished_ev;
   Ticket m_posted = 0, m_finished = 0;
   int m_waiters = 0;
   bool m_active = false;
