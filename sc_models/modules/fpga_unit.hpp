@@ -62,12 +62,12 @@ class FpgaUnit : public sc_core::sc_module {
   // The accounting of a job in two halves: begin_work() when the unit starts, end_work() when
   // it is done. They may be called from different processes (a unit's job is started in the
   // control unit's activation), so the busy/column signals are driven by the unit's own method
-  // drive_signals(), one delta later, as the only writer.
+  // drive_signals(), as the only writer, in the same delta (an immediate notification).
   void begin_work(int column) {
     if (m_signals) {
       m_sig_busy = true;
       m_sig_column = column;
-      m_sig_changed.notify(sc_core::SC_ZERO_TIME);
+      m_sig_changed.notify();
     }
     m_work_start = sc_core::sc_time_stamp();
   }
@@ -75,7 +75,7 @@ class FpgaUnit : public sc_core::sc_module {
     m_busy += sc_core::sc_time_stamp() - m_work_start;
     if (m_signals) {
       m_sig_busy = false;
-      m_sig_changed.notify(sc_core::SC_ZERO_TIME);
+      m_sig_changed.notify();
     }
     ++m_jobs;
   }
