@@ -35,8 +35,15 @@ class FpgaUnit : public sc_core::sc_module {
 
   double clock_hz() const { return m_clock_hz; }
   sc_core::sc_time period() const { return m_period; }
-  // n cycles, rounded once to the time resolution (not n times the rounded period).
-  sc_core::sc_time cycles(double n) const { return sc_core::sc_time(n / m_clock_hz, sc_core::SC_SEC); }
+  // n cycles, rounded once to the time resolution (not n times the rounded period): the value
+  // sc_time(n / clock_hz, SC_SEC) has, computed as its constructor computes it but without the
+  // library call (a few per column and step; tests/sc/test_eq8_timing.cpp checks the equality).
+  sc_core::sc_time cycles(double n) const {
+    const double v = n / m_clock_hz;
+    if (v == 0) return sc_core::SC_ZERO_TIME;
+    volatile double ticks = v * m_ticks_per_s + 0.5;  // as sc_time's constructor rounds
+    return sc_core::sc_time::from_value(static_cast<sc_core::sc_time::value_type>(static_cast<int64_t>(ticks)));
+  }
   const sc_core::sc_time& busy_time() const { return m_busy; }
   const StallLedger& stalls() const { return m_stalls; }
   StallLedger& stalls() { return m_stalls; }
@@ -52,7 +59,8 @@ class FpgaUnit : public sc_core::sc_module {
   FpgaUnit(sc_core::sc_module_name name, double clock_hz)
       : sc_core::sc_module(name),
         m_clock_hz(clock_hz),
-        m_period(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)) {
+        m_period(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)),
+        m_ticks_per_s(static_cast<double>(sc_core::sc_time(1.0, sc_core::SC_SEC).value())) {
     SC_METHOD(drive_signals);
     sensitive << m_sig_changed;
     dont_initialize();
@@ -92,6 +100,7 @@ class FpgaUnit : public sc_core::sc_module {
   }
   double m_clock_hz;
   sc_core::sc_time m_period;
+  double m_ticks_per_s;  // time-resolution steps per second (an integer, exact in a double)
   sc_core::sc_time m_busy;
   StallLedger m_stalls;
   uint64_t m_jobs = 0;

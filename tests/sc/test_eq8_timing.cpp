@@ -75,6 +75,22 @@ int sc_main(int, char*[]) {
   demvp::test::check(e.columns() == 1 && e.population(0) == M, "one column of M particles", __FILE__, __LINE__);
   Bench b("bench", cfg, e);
   b.engine = &e;
+  // FpgaUnit::cycles() rounds as sc_time's own constructor does, for any clock and count.
+  struct Probe : FpgaUnit {
+    Probe(const char* n, double hz) : FpgaUnit(n, hz) {}
+    sc_core::sc_time at(double c) const { return cycles(c); }
+  };
+  int mismatches = 0;
+  const double clocks[] = {30e6, 7.5e6, 33.333e6, 1e9 / 3, 66e6, 300e6, 12345.678};
+  for (size_t i = 0; i < std::size(clocks); ++i) {
+    const Probe p(("probe" + std::to_string(i)).c_str(), clocks[i]);
+    for (int c = 0; c < 300000; c += (c < 2000 ? 1 : 7)) {
+      for (const double n : {static_cast<double>(c), c * 6.0 + 0.5, c * 1.25})
+        if (p.at(n) != sc_core::sc_time(n / clocks[i], sc_core::SC_SEC)) ++mismatches;
+    }
+  }
+  demvp::test::check(mismatches == 0, "cycles() equals sc_time(n / f, SC_SEC)", __FILE__, __LINE__,
+                     std::to_string(mismatches));
   sc_core::sc_start();
   const double eq8 = 6.0 * M / cfg.fpga.slow_clock_hz + (17.0 * M / 2) / cfg.fpga.fast_clock_hz;
   const double got = b.elapsed.to_seconds();
