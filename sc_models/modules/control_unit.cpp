@@ -105,6 +105,7 @@ void ControlUnit::fsm() {
       return;
     }
     account_waits();  // the step is over
+    m_u.wb->settle();  // its last job has ended: book it
     set_state(State::step_end);
     if (m_owns_step_end) m_engine.end_step();
     const sc_core::sc_time t = sc_core::sc_time_stamp() - m_step_start;

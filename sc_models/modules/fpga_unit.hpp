@@ -79,8 +79,10 @@ class FpgaUnit : public sc_core::sc_module {
     }
     m_work_start = sc_core::sc_time_stamp();
   }
-  void end_work() {
-    m_busy += sc_core::sc_time_stamp() - m_work_start;
+  void end_work() { end_work_at(sc_core::sc_time_stamp()); }
+  // The same for a job that ended at `t` (at or before now), booked later.
+  void end_work_at(const sc_core::sc_time& t) {
+    m_busy += t - m_work_start;
     if (m_signals) {
       m_sig_busy = false;
       m_sig_changed.notify();

@@ -26,7 +26,13 @@ class WriteBackUnit : public FpgaUnit {
     dont_initialize();
   }
 
+  // A job's end is an event only when something depends on it: a job queued behind it, a unit
+  // waiting for it, or a trace watching the busy signal. Otherwise the job is retired when the
+  // unit is next used (or at the step's end, settle()), with the same end time the event would
+  // have had: the job's start plus its entries. Most jobs find the unit idle and nobody waits for
+  // them (docs/performance.md), so most cost no process activation.
   Ticket post(uint64_t entries, int column) {
+    retire_if_ended();
     if (!m_active && m_queue.empty()) {
       if (entries == 0) {  // idle and nothing to write: the job is complete at once
         begin_work(column);
@@ -37,10 +43,15 @@ class WriteBackUnit : public FpgaUnit {
       }
     } else {
       m_queue.push_back({entries, column});
+      arm();  // the job in progress must end as an event: it starts this one
     }
     return ++m_posted;
   }
-  bool done(Ticket t) const { return m_finished >= t; }
+  // Jobs are written in order, so ticket m_finished + 1 is the job in progress.
+  bool done(Ticket t) const {
+    return m_finished >= t ||
+           (m_active && t == m_finished + 1 && sc_core::sc_time_stamp() >= m_active_end);
+  }
   // Blocks the calling thread until ticket `t` is written. A finished job is notified only
   // while someone waits: an event nobody waits for would only cost a delta cycle.
   void wait_for(Ticket t) {
@@ -50,10 +61,17 @@ class WriteBackUnit : public FpgaUnit {
   }
   // The same for a method: add_waiter(), then check done() at every finished_event() until the
   // ticket is written, then remove_waiter().
-  void add_waiter() { ++m_waiters; }
+  void add_waiter() {
+    ++m_waiters;
+    arm();
+  }
   void remove_waiter() { --m_waiters; }
   const sc_core::sc_event& finished_event() const { return m_finished_ev; }
+  // Retires a job that has ended (the control unit calls it at every step's end, so that the
+  // statistics are complete and a checkpoint finds the unit idle).
+  void settle() { retire_if_ended(); }
   void checkpoint(Archive& ar) override {
+    retire_if_ended();
     if (!ar.is_loading() && (m_active || !m_queue.empty()))
       throw std::logic_error(std::string(name()) + ": checkpoint with write-back jobs in flight");
     FpgaUnit::checkpoint(ar);
@@ -65,8 +83,9 @@ class WriteBackUnit : public FpgaUnit {
     uint64_t entries;
     int column;
   };
-  // Runs when the job in progress is written (m_job_end); starts the next queued job if any.
+  // Runs at the end of an armed job (m_job_end); starts the next queued job if any.
   void serve() {
+    m_armed = false;
     if (m_active) {
       m_active = false;
       end_work();
@@ -81,13 +100,28 @@ class WriteBackUnit : public FpgaUnit {
   void start(const Job& j) {
     m_active = true;
     begin_work(j.column);
-    m_job_end.notify(cycles(static_cast<double>(j.entries)));
+    m_active_end = sc_core::sc_time_stamp() + cycles(static_cast<double>(j.entries));
+    if (!m_queue.empty() || m_waiters > 0 || signals_enabled()) arm();
+  }
+  // The job in progress ends as an event (once).
+  void arm() {
+    if (!m_active || m_armed) return;
+    m_armed = true;
+    m_job_end.notify(m_active_end - sc_core::sc_time_stamp());
+  }
+  // An unarmed job whose end has come is complete, at its end time.
+  void retire_if_ended() {
+    if (!m_active || m_armed || sc_core::sc_time_stamp() < m_active_end) return;
+    m_active = false;
+    end_work_at(m_active_end);
+    ++m_finished;
   }
   std::deque<Job> m_queue;
   sc_core::sc_event m_job_end, m_finished_ev;
+  sc_core::sc_time m_active_end;
   Ticket m_posted = 0, m_finished = 0;
   int m_waiters = 0;
-  bool m_active = false;
+  bool m_active = false, m_armed = false;
 };
 
 }  // namespace demvp::sc

@@ -1,0 +1,112 @@
+// The platform against the untimed functional engine, in one process and interleaved step by
+// step (issue 3, section 7; docs/performance.md). The platform (SystemC, the whole board and
+// host) runs the configuration; at each of its step boundaries the functional engine, on its own
+// copy of the same assembly, runs one step. Each side's time is read around its own work, with
+// the wall clock and the process CPU clock, so both see the same machine at the same moment:
+// on a shared machine whose speed changes by 20 % from minute to minute, the ratio of two
+// separate runs says little, this one does.
+//
+// Usage: bench_platform [config.ini] [--set section.key=value]...
+//   e.g. bench_platform configs/benchmark.ini --set scenario.particles=200000
+//
+// Prints, per side, the time of steps 2..N (the steady state; step 1 of the platform also holds
+// the host's download) and of the whole run (the platform: elaboration, download, all steps,
+// read-back; the functional engine: its construction and all steps), and the two ratios. Exits 1
+// if the final particle states differ in any bit (the platform's physics must be the engine's).
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "config/config.hpp"
+#include "engine/column_engine.hpp"
+#include "scenario/scenario.hpp"
+#include "state_dump.hpp"
+#include "top.hpp"
+
+namespace {
+
+struct Clock {
+  double wall = 0, cpu = 0;
+  static Clock now() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    Clock c;
+    c.wall = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    c.cpu = static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    return c;
+  }
+  Clock operator-(const Clock& o) const { return {wall - o.wall, cpu - o.cpu}; }
+  Clock& operator+=(const Clock& o) {
+    wall += o.wall;
+    cpu += o.cpu;
+    return *this;
+  }
+};
+
+}  // namespace
+
+int sc_main(int argc, char* argv[]) {
+  using namespace demvp;
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  try {
+    std::string config;
+    std::vector<std::string> sets;
+    for (int i = 1; i < argc; ++i) {
+      if (!std::strcmp(argv[i], "--set") && i + 1 < argc) sets.push_back(argv[++i]);
+      else if (argv[i][0] != '-' && config.empty()) config = argv[i];
+      else throw std::runtime_error(std::string("unknown argument '") + argv[i] + "'");
+    }
+    Config cfg = config.empty() ? Config{} : load_config_file(config);
+    for (const auto& s : sets) apply_override(cfg, s);
+    validate(cfg);
+    if (cfg.platform.boards != 1)
+      throw std::runtime_error("bench_platform compares one board (platform.boards = 1) with the engine");
+    const Assembly a = generate(cfg);
+
+    const Clock f0 = Clock::now();
+    hw::ColumnEngine functional(cfg, a);
+    Clock f_build = Clock::now() - f0, f_steps, f_first, p_steps;
+
+    const Clock p0 = Clock::now();
+    PlatformTop top("top", cfg, a, false);
+    Clock last_exit = p0;
+    int64_t hooks = 0;
+    top.set_boundary_hook([&](int64_t, bool) {
+      const Clock enter = Clock::now();
+      if (hooks > 0) p_steps += enter - last_exit;  // the platform's step since the last hook
+      functional.run_step();
+      const Clock exit = Clock::now();
+      (hooks == 0 ? f_first : f_steps) += exit - enter;
+      ++hooks;
+      last_exit = Clock::now();
+    });
+    sc_core::sc_start();
+    const Clock p_all = Clock::now() - p0 - f_first - f_steps;
+    const Clock f_all{f_build.wall + f_first.wall + f_steps.wall, f_build.cpu + f_first.cpu + f_steps.cpu};
+    if (hooks != cfg.run.steps)
+      throw std::runtime_error("the platform ran " + std::to_string(hooks) + " of " +
+                               std::to_string(cfg.run.steps) + " steps");
+
+    std::printf("bench_platform: %lld particles, %lld steps, %d columns, one process, interleaved by step\n",
+                static_cast<long long>(functional.particles()), static_cast<long long>(cfg.run.steps),
+                functional.columns());
+    std::printf("steps 2..%lld    functional %8.3f s wall %8.3f s cpu | platform %8.3f s wall %8.3f s cpu | ratio %.3f wall %.3f cpu\n",
+                static_cast<long long>(cfg.run.steps), f_steps.wall, f_steps.cpu, p_steps.wall, p_steps.cpu,
+                p_steps.wall / f_steps.wall, p_steps.cpu / f_steps.cpu);
+    std::printf("whole run      functional %8.3f s wall %8.3f s cpu | platform %8.3f s wall %8.3f s cpu | ratio %.3f wall %.3f cpu\n",
+                f_all.wall, f_all.cpu, p_all.wall, p_all.cpu, p_all.wall / f_all.wall, p_all.cpu / f_all.cpu);
+    const bool same = dump_state(top.engine()) == dump_state(functional);
+    std::printf("final states: %s\n", same ? "bit-identical" : "DIFFERENT");
+    return same ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_platform: " << e.what() << "\n";
+    return 2;
+  }
+}
