@@ -36,7 +36,8 @@ void ColumnUnit::advance(bool in_process) {
         const sc_core::sc_time t = begin_job(m_job_column);
         begin_work(m_job_column);
         m_phase = Phase::working;
-        m_end.notify(t);
+        m_end_time = now + t;
+        (m_observed ? m_end_observed : m_end).notify(t);
       }
       return;
     case Phase::working:
@@ -45,10 +46,11 @@ void ColumnUnit::advance(bool in_process) {
         m_phase = Phase::write_back;
         m_wait_since = now;
         m_wb->add_waiter();
-        next_trigger(m_wb->finished_event());
+        if (in_process) next_trigger(m_wb->finished_event());
+        else m_resume.notify();  // the unit's method waits, later in this delta
         return;
       }
-      finish();
+      finish(in_process);
       return;
     case Phase::write_back:
       if (!m_wb->done(m_ticket)) {
@@ -57,16 +59,17 @@ void ColumnUnit::advance(bool in_process) {
       }
       m_wb->remove_waiter();
       stalls().add("write_back", now - m_wait_since);
-      finish();
+      finish(true);
       return;
   }
 }
 
-void ColumnUnit::finish() {
+// notify: the unit took its end itself (the caller of end_if_due() sees the completion at once).
+void ColumnUnit::finish(bool notify) {
   for (BlockRam* r : m_rams) r->release();
   m_phase = Phase::idle;
   m_idle = true;
-  m_done.notify();
+  if (notify) m_done.notify();
 }
 
 // The FPGA uses one SRAM bank at a time and gives the previous one back when it moves on.

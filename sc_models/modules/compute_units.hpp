@@ -28,12 +28,14 @@ struct RamSet {
 
 // Common start/done handshake with the control unit. A unit is one SC_METHOD, not a thread:
 // start() runs in the caller's activation (the control unit's FSM, or a test's thread), takes the
-// block-RAM ports, computes the column and schedules the unit's end at its service time; the
-// method runs at that end, waits for the write back if the results are not all written yet, gives
-// the ports back and signals done one delta later. Only a port or bank that is taken makes the
-// unit wait in its own method (a delta after start(), from where it can wait on the resource's
-// event). So a job costs one process activation instead of three thread switches, and the
-// simulated times are those of the threads the units were before (docs/performance.md).
+// block-RAM ports, computes the column and notifies the job's end at its service time. At that
+// end the unit books the work, waits for the write back if the results are not all written yet,
+// gives the ports back and signals done. A unit driven by a control unit (observe_end()) has its
+// end taken by the control unit's FSM, which is sensitive to end_event() and calls end_if_due():
+// one process activation per job end for all the units that end at that time. Only a port, a
+// bank or a write-back job that is not ready makes the unit wait in its own method, on the
+// resource's event. The simulated times are those of the threads the units used to be
+// (docs/architecture.md, "Processes and events").
 class ColumnUnit : public FpgaUnit {
  public:
   void start(int column, const RamSet& rams) {
@@ -48,6 +50,18 @@ class ColumnUnit : public FpgaUnit {
   }
   bool idle() const { return m_idle; }
   sc_core::sc_event& done_event() { return m_done; }
+  // From elaboration on, the job's end is notified on end_event() for the caller to take with
+  // end_if_due(), instead of on the unit's own method (done_event() is then notified only for
+  // an end the unit took itself, after a wait).
+  void observe_end() { m_observed = true; }
+  sc_core::sc_event& end_event() { return m_end_observed; }
+  // The job's end, if it has come: books it and, unless the unit must wait for the write back,
+  // completes the job (true: idle now). Does not notify done_event().
+  bool end_if_due() {
+    if (m_phase != Phase::working || sc_core::sc_time_stamp() < m_end_time) return false;
+    advance(false);
+    return m_idle;
+  }
 
  protected:
   SC_HAS_PROCESS(ColumnUnit);
@@ -74,7 +88,7 @@ class ColumnUnit : public FpgaUnit {
   enum class Phase { idle, ports, working, write_back };
   void serve() { advance(true); }
   void advance(bool in_process);
-  void finish();
+  void finish(bool notify);
   int m_job_column = -1;
   RamSet m_rams;
   int m_next_ram = 0;
@@ -84,7 +98,9 @@ class ColumnUnit : public FpgaUnit {
   sc_core::sc_time m_wait_since;
   WriteBackUnit* m_wb = nullptr;
   WriteBackUnit::Ticket m_ticket = 0;
-  sc_core::sc_event m_resume, m_end, m_done;
+  bool m_observed = false;
+  sc_core::sc_time m_end_time;
+  sc_core::sc_event m_resume, m_end, m_end_observed, m_done;
 };
 
 // Contact check unit (section 4.3.2): one bounding-box pair test per fast-clock cycle; n of them

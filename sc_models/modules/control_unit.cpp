@@ -32,12 +32,18 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Colu
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
-  SC_METHOD(fsm);  // every unit's completion and the host's start
-  sensitive << m_start << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event()
+  // The FSM takes the units' job ends itself (one activation for all the ends of a time); a
+  // unit that had to wait for its write back signals done when it has.
+  for (ColumnUnit* u : {static_cast<ColumnUnit*>(m_u.fu), static_cast<ColumnUnit*>(m_u.mu),
+                        static_cast<ColumnUnit*>(m_u.ifu)})
+    u->observe_end();
+  SC_METHOD(fsm);  // the host's start, every job's end, every completion after a wait
+  sensitive << m_start << m_ccus_end << m_u.fu->end_event() << m_u.mu->end_event()
+            << m_u.ifu->end_event() << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event()
             << m_u.ifu->done_event();
   dont_initialize();
-  SC_METHOD(cc_process);
-  sensitive << m_ccus_end << m_cc_resume;
+  SC_METHOD(cc_process);  // the contact check controller's waits
+  sensitive << m_cc_resume;
   dont_initialize();
   SC_METHOD(drive_irq);
   sensitive << m_irq_change;
@@ -97,6 +103,12 @@ void ControlUnit::fsm() {
     m_running = true;
     begin_step();
   }
+  // The jobs that end now (in the order of the starts: movement, force, contact check,
+  // interface).
+  m_u.mu->end_if_due();
+  m_u.fu->end_if_due();
+  if (m_cc_phase == CcPhase::checking && sc_core::sc_time_stamp() >= m_cc_end_time) cc_advance(false);
+  m_u.ifu->end_if_due();
   for (;;) {
     collect();
     if (!(m_next_store >= m_cols && m_run[kIf] < 0)) {
@@ -295,8 +307,8 @@ void ControlUnit::cc_start(int column) {
 
 // The contact check controller's job on one column, in phases as ColumnUnit::advance: the two
 // block RAMs' ports, the check (the group's units share the column's pairs; one timed event at
-// the slowest unit's end), the write back of the neighbour lists. A port wait or a write-back
-// wait is booked on every unit of the group.
+// the slowest unit's end, taken by the FSM), the write back of the neighbour lists. A port wait
+// or a write-back wait is booked on every unit of the group.
 void ControlUnit::cc_advance(bool in_process) {
   const sc_core::sc_time now = sc_core::sc_time_stamp();
   switch (m_cc_phase) {
@@ -333,7 +345,8 @@ void ControlUnit::cc_advance(bool in_process) {
         slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, share));
       }
       m_cc_phase = CcPhase::checking;
-      m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs
+      m_cc_end_time = now + slowest;
+      m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs; the FSM takes it
       return;
     }
     case CcPhase::checking:
@@ -342,7 +355,8 @@ void ControlUnit::cc_advance(bool in_process) {
         m_cc_phase = CcPhase::write_back;
         m_cc_wait_since = now;
         m_u.wb->add_waiter();
-        next_trigger(m_u.wb->finished_event());
+        if (in_process) next_trigger(m_u.wb->finished_event());
+        else m_cc_resume.notify();  // cc_process waits, later in this delta
         return;
       }
       break;
@@ -358,7 +372,7 @@ void ControlUnit::cc_advance(bool in_process) {
   for (BlockRam* b : m_cc_rams) b->release();
   m_cc_phase = CcPhase::idle;
   m_cc_idle = true;
-  m_cc_done.notify();
+  if (in_process) m_cc_done.notify();  // else the FSM took the end itself
 }
 
 void ControlUnit::resume(uint32_t steps) {

@@ -131,7 +131,7 @@ class ControlUnit : public FpgaUnit {
   RamSet m_cc_rams;
   int m_cc_next_ram = 0;
   bool m_cc_port_waiting = false;
-  sc_core::sc_time m_cc_wait_since;
+  sc_core::sc_time m_cc_wait_since, m_cc_end_time;
   WriteBackUnit::Ticket m_cc_job = 0;
 
   // The run in progress (the steps the host's start asked for).
