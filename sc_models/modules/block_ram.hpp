@@ -32,11 +32,11 @@ class BlockRam : public sc_core::sc_module {
   // The control unit assigns and frees the slot.
   void assign(int column) {
     m_column = column;
-    m_since = sc_core::sc_time_stamp();
+    m_since = sim_now();
     if (m_signals) s_column.write(column);
   }
   void clear() {
-    m_occupied += sc_core::sc_time_stamp() - m_since;
+    m_occupied += sim_now() - m_since;
     m_column = -1;
     if (m_signals) s_column.write(-1);
   }
@@ -46,10 +46,10 @@ class BlockRam : public sc_core::sc_module {
   // FPGA's units are methods and use try_acquire / wait_begin / wait_end.
   sc_core::sc_time acquire() {
     if (try_acquire()) return sc_core::SC_ZERO_TIME;  // a free port: no wait (the usual case)
-    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    const sc_core::sc_time t0 = sim_now();
     wait_begin();
     while (!try_acquire()) sc_core::wait(m_port_freed);
-    const sc_core::sc_time waited = sc_core::sc_time_stamp() - t0;
+    const sc_core::sc_time waited = sim_now() - t0;
     wait_end(waited);
     return waited;
   }
@@ -83,7 +83,7 @@ class BlockRam : public sc_core::sc_module {
   }
 
   sc_core::sc_time occupied_time() const {
-    return m_occupied + (m_column >= 0 ? sc_core::sc_time_stamp() - m_since : sc_core::SC_ZERO_TIME);
+    return m_occupied + (m_column >= 0 ? sim_now() - m_since : sc_core::SC_ZERO_TIME);
   }
   const sc_core::sc_time& port_wait() const { return m_port_wait; }
   uint64_t conflicts() const { return m_conflicts; }

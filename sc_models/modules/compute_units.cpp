@@ -5,7 +5,7 @@ namespace demvp::sc {
 // The thread each unit was, unrolled into phases: ports (one block RAM after the other, in slot
 // order), the unit's other resources, the work, the write back.
 void ColumnUnit::advance(bool in_process) {
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const sc_core::sc_time now = sim_now();
   switch (m_phase) {
     case Phase::idle:
       return;  // a stray resume: nothing to do
@@ -74,7 +74,7 @@ void ColumnUnit::finish(bool notify) {
 
 // The FPGA uses one SRAM bank at a time and gives the previous one back when it moves on.
 bool InterfaceUnit::acquire_resources(int k, bool in_process) {
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const sc_core::sc_time now = sim_now();
   if (m_bank_wanted >= 0) {  // asked before; granted yet?
     SramBank* b = m_banks[static_cast<size_t>(m_bank_wanted)];
     if (b->owner() != Owner::fpga) {

@@ -58,7 +58,7 @@ class ColumnUnit : public FpgaUnit {
   // The job's end, if it has come: books it and, unless the unit must wait for the write back,
   // completes the job (true: idle now). Does not notify done_event().
   bool end_if_due() {
-    if (m_phase != Phase::working || sc_core::sc_time_stamp() < m_end_time) return false;
+    if (m_phase != Phase::working || sim_now() < m_end_time) return false;
     advance(false);
     return m_idle;
   }

@@ -107,7 +107,7 @@ void ControlUnit::fsm() {
   // interface).
   m_u.mu->end_if_due();
   m_u.fu->end_if_due();
-  if (m_cc_phase == CcPhase::checking && sc_core::sc_time_stamp() >= m_cc_end_time) cc_advance(false);
+  if (m_cc_phase == CcPhase::checking && sim_now() >= m_cc_end_time) cc_advance(false);
   m_u.ifu->end_if_due();
   for (;;) {
     collect();
@@ -120,7 +120,7 @@ void ControlUnit::fsm() {
     m_u.wb->settle();  // its last job has ended: book it
     set_state(State::step_end);
     if (m_owns_step_end) m_engine.end_step();
-    const sc_core::sc_time t = sc_core::sc_time_stamp() - m_step_start;
+    const sc_core::sc_time t = sim_now() - m_step_start;
     if (m_steps_done == 0 || t < m_step_time_min) m_step_time_min = t;
     if (t > m_step_time_max) m_step_time_max = t;
     ++m_steps_done;
@@ -138,14 +138,14 @@ void ControlUnit::fsm() {
 void ControlUnit::end_run() {
   m_running = false;
   m_u.ifu->release_banks();  // the host may take every bank back
-  m_done_time = sc_core::sc_time_stamp();
+  m_done_time = sim_now();
   m_done_flag = true;
   set_state(State::done);
   set_irq(true);
 }
 
 void ControlUnit::begin_step() {
-  m_step_start = sc_core::sc_time_stamp();
+  m_step_start = sim_now();
   m_cols = m_ncols;  // local indices 0..m_cols-1; global = m_first + local
   const size_t C = static_cast<size_t>(m_cols);
   for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
@@ -194,13 +194,14 @@ bool ControlUnit::dispatch() {
     const int s = m_next_store;
     const bool store_ready = s < m_cols && m_mu[static_cast<size_t>(s)] && loaded(s + 1);
     int free_slot = -1;
-    for (size_t i = 0; i < m_u.slots.size() && free_slot < 0; ++i)
-      if (m_u.slots[i]->free()) free_slot = static_cast<int>(i);
+    if (!store_ready && m_next_load < m_cols)
+      for (size_t i = 0; i < m_u.slots.size() && free_slot < 0; ++i)
+        if (m_u.slots[i]->free()) free_slot = static_cast<int>(i);
     if (store_ready) {
       m_if_store = true;
       if_col = s;
       ++m_next_store;
-    } else if (m_next_load < m_cols && free_slot >= 0) {
+    } else if (free_slot >= 0) {
       const int l = m_next_load++;
       m_slot[static_cast<size_t>(l)] = free_slot;
       m_u.slots[static_cast<size_t>(free_slot)]->assign(m_first + l);
@@ -265,7 +266,7 @@ void ControlUnit::account_waits() {
     else cause[kIf] = kCauses[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
                                   ? kInterface : kMovementUpdate];
   }
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const sc_core::sc_time now = sim_now();
   for (int u = 0; u < kUnits; ++u) {
     if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
     if (m_wait_cause[u]) book_starve(u, m_wait_cause[u], now - m_wait_since[u]);
@@ -310,7 +311,7 @@ void ControlUnit::cc_start(int column) {
 // the slowest unit's end, taken by the FSM), the write back of the neighbour lists. A port wait
 // or a write-back wait is booked on every unit of the group.
 void ControlUnit::cc_advance(bool in_process) {
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const sc_core::sc_time now = sim_now();
   switch (m_cc_phase) {
     case CcPhase::idle:
       return;

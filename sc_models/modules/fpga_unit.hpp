@@ -11,6 +11,10 @@
 
 namespace demvp::sc {
 
+// The kernel's current time, as sc_time_stamp() gives it, without the library call (the FPGA's
+// modules read it several times per column). Copy it: the reference follows the kernel's time.
+inline const sc_core::sc_time& sim_now() { return sc_core::sc_get_curr_simcontext()->time_stamp(); }
+
 struct StallLedger {
   std::map<std::string, sc_core::sc_time> by_cause;
   void add(const std::string& cause, const sc_core::sc_time& t) {
@@ -36,13 +40,14 @@ class FpgaUnit : public sc_core::sc_module {
   double clock_hz() const { return m_clock_hz; }
   sc_core::sc_time period() const { return m_period; }
   // n cycles, rounded once to the time resolution (not n times the rounded period): the value
-  // sc_time(n / clock_hz, SC_SEC) has, computed as its constructor computes it but without the
-  // library call (a few per column and step; tests/sc/test_eq8_timing.cpp checks the equality).
+  // sc_time(n / clock_hz, SC_SEC) has, without the library call (a few per column and step).
+  // sc_time's constructor rounds v seconds to int64(v * steps_per_second + 0.5); so does the
+  // inline operator*= on one step, since 1.0 * x == x (tests/sc/test_eq8_timing.cpp checks the
+  // equality).
   sc_core::sc_time cycles(double n) const {
-    const double v = n / m_clock_hz;
-    if (v == 0) return sc_core::SC_ZERO_TIME;
-    volatile double ticks = v * m_ticks_per_s + 0.5;  // as sc_time's constructor rounds
-    return sc_core::sc_time::from_value(static_cast<sc_core::sc_time::value_type>(static_cast<int64_t>(ticks)));
+    sc_core::sc_time t = m_one_step;
+    t *= n / m_clock_hz * m_steps_per_s;
+    return t;
   }
   const sc_core::sc_time& busy_time() const { return m_busy; }
   const StallLedger& stalls() const { return m_stalls; }
@@ -60,7 +65,8 @@ class FpgaUnit : public sc_core::sc_module {
       : sc_core::sc_module(name),
         m_clock_hz(clock_hz),
         m_period(sc_core::sc_time(1.0 / clock_hz, sc_core::SC_SEC)),
-        m_ticks_per_s(static_cast<double>(sc_core::sc_time(1.0, sc_core::SC_SEC).value())) {
+        m_steps_per_s(static_cast<double>(sc_core::sc_time(1.0, sc_core::SC_SEC).value())),
+        m_one_step(sc_core::sc_time::from_value(1)) {
     SC_METHOD(drive_signals);
     sensitive << m_sig_changed;
     dont_initialize();
@@ -77,9 +83,9 @@ class FpgaUnit : public sc_core::sc_module {
       m_sig_column = column;
       m_sig_changed.notify();
     }
-    m_work_start = sc_core::sc_time_stamp();
+    m_work_start = sim_now();
   }
-  void end_work() { end_work_at(sc_core::sc_time_stamp()); }
+  void end_work() { end_work_at(sim_now()); }
   // The same for a job that ended at `t` (at or before now), booked later.
   void end_work_at(const sc_core::sc_time& t) {
     m_busy += t - m_work_start;
@@ -102,7 +108,8 @@ class FpgaUnit : public sc_core::sc_module {
   }
   double m_clock_hz;
   sc_core::sc_time m_period;
-  double m_ticks_per_s;  // time-resolution steps per second (an integer, exact in a double)
+  double m_steps_per_s;  // time-resolution steps per second (an integer, exact in a double)
+  sc_core::sc_time m_one_step;
   sc_core::sc_time m_busy;
   StallLedger m_stalls;
   uint64_t m_jobs = 0;

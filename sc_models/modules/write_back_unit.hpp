@@ -50,7 +50,7 @@ class WriteBackUnit : public FpgaUnit {
   // Jobs are written in order, so ticket m_finished + 1 is the job in progress.
   bool done(Ticket t) const {
     return m_finished >= t ||
-           (m_active && t == m_finished + 1 && sc_core::sc_time_stamp() >= m_active_end);
+           (m_active && t == m_finished + 1 && sim_now() >= m_active_end);
   }
   // Blocks the calling thread until ticket `t` is written. A finished job is notified only
   // while someone waits: an event nobody waits for would only cost a delta cycle.
@@ -100,18 +100,18 @@ class WriteBackUnit : public FpgaUnit {
   void start(const Job& j) {
     m_active = true;
     begin_work(j.column);
-    m_active_end = sc_core::sc_time_stamp() + cycles(static_cast<double>(j.entries));
+    m_active_end = sim_now() + cycles(static_cast<double>(j.entries));
     if (!m_queue.empty() || m_waiters > 0 || signals_enabled()) arm();
   }
   // The job in progress ends as an event (once).
   void arm() {
     if (!m_active || m_armed) return;
     m_armed = true;
-    m_job_end.notify(m_active_end - sc_core::sc_time_stamp());
+    m_job_end.notify(m_active_end - sim_now());
   }
   // An unarmed job whose end has come is complete, at its end time.
   void retire_if_ended() {
-    if (!m_active || m_armed || sc_core::sc_time_stamp() < m_active_end) return;
+    if (!m_active || m_armed || sim_now() < m_active_end) return;
     m_active = false;
     end_work_at(m_active_end);
     ++m_finished;
