@@ -9,5 +9,8 @@ echo "== functional engine (issue 2, section 8)"
 echo "== float reference (issue 2, section 8)"
 "$b/bench/bench_reference"
 echo "== platform vs functional engine, 200,000 particles x 1000 steps (issue 3, section 7)"
+echo "-- one process, interleaved step by step (both sides see the same load: the ratio to quote)"
+"$b/bench/bench_platform" configs/benchmark.ini --set scenario.particles=200000
+echo "-- two processes, back to back (the 20 s goal; the ratio varies with the load)"
 /usr/bin/time -f "functional engine: %e s wall, %M KB peak" "$b/platform/dem_functional" --config configs/benchmark.ini --set scenario.particles=200000
 /usr/bin/time -f "platform: %e s wall, %M KB peak" "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=200000 --no-software -q

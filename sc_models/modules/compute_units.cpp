@@ -10,23 +10,8 @@ void ColumnUnit::advance(bool in_process) {
     case Phase::idle:
       return;  // a stray resume: nothing to do
     case Phase::ports:
-      while (m_next_ram < m_rams.n) {
-        BlockRam* r = m_rams.ram[m_next_ram];
-        if (r->try_acquire()) {
-          if (m_port_waiting) {
-            m_port_waiting = false;
-            r->wait_end(now - m_wait_since);
-            stalls().add("bram_port", now - m_wait_since);
-          }
-          ++m_next_ram;
-          continue;
-        }
-        if (!m_port_waiting) {
-          m_port_waiting = true;
-          m_wait_since = now;
-          r->wait_begin();
-        }
-        if (in_process) next_trigger(r->port_freed_event());
+      if (!m_ports.take(now, [this](const sc_core::sc_time& w) { stalls().add("bram_port", w); })) {
+        if (in_process) next_trigger(m_ports.blocked_on());
         else resume_later();
         return;
       }
@@ -66,7 +51,7 @@ void ColumnUnit::advance(bool in_process) {
 
 // notify: the unit took its end itself (the caller of end_if_due() sees the completion at once).
 void ColumnUnit::finish(bool notify) {
-  for (BlockRam* r : m_rams) r->release();
+  m_ports.release();
   m_phase = Phase::idle;
   m_idle = true;
   if (notify) m_done.notify();

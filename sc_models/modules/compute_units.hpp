@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,8 +23,57 @@ namespace demvp::sc {
 struct RamSet {
   BlockRam* ram[3] = {nullptr, nullptr, nullptr};
   int n = 0;
+  RamSet() = default;
+  // The given block RAMs, in slot order (a test's {&bram}; an aggregate would leave n at 0).
+  RamSet(std::initializer_list<BlockRam*> rams) {
+    if (rams.size() > 3) throw std::logic_error("RamSet: a job touches at most three block RAMs");
+    for (BlockRam* b : rams) ram[n++] = b;
+  }
   BlockRam** begin() { return ram; }
   BlockRam** end() { return ram + n; }
+};
+
+// A method's claim on the ports of a RamSet: one block RAM after the other, in slot order
+// (ordered acquisition cannot deadlock). take() is true once every port is held; otherwise the
+// caller waits for blocked_on() and calls take() again. Each wait that ends is passed to
+// on_wait (the time waited, a "bram_port" stall for the caller).
+class PortClaim {
+ public:
+  void reset(const RamSet& r) {
+    m_rams = r;
+    m_next = 0;
+    m_waiting = false;
+  }
+  template <class OnWait>
+  bool take(const sc_core::sc_time& now, OnWait&& on_wait) {
+    for (; m_next < m_rams.n; ++m_next) {
+      BlockRam* r = m_rams.ram[m_next];
+      if (!r->try_acquire()) {
+        if (!m_waiting) {
+          m_waiting = true;
+          m_since = now;
+          r->wait_begin();
+        }
+        return false;
+      }
+      if (m_waiting) {
+        m_waiting = false;
+        r->wait_end(now - m_since);
+        on_wait(now - m_since);
+      }
+    }
+    return true;
+  }
+  const sc_core::sc_event& blocked_on() const { return m_rams.ram[m_next]->port_freed_event(); }
+  void release() {
+    for (BlockRam* r : m_rams) r->release();
+  }
+
+ private:
+  RamSet m_rams;
+  int m_next = 0;
+  bool m_waiting = false;
+  sc_core::sc_time m_since;
 };
 
 // Common start/done handshake with the control unit. A unit is one SC_METHOD, not a thread:
@@ -42,9 +92,8 @@ class ColumnUnit : public FpgaUnit {
     if (m_phase != Phase::idle)
       throw std::logic_error(std::string(name()) + ": start while busy");
     m_job_column = column;
-    m_rams = rams;
+    m_ports.reset(rams);
     m_idle = false;
-    m_next_ram = 0;
     m_phase = Phase::ports;
     advance(false);
   }
@@ -90,9 +139,7 @@ class ColumnUnit : public FpgaUnit {
   void advance(bool in_process);
   void finish(bool notify);
   int m_job_column = -1;
-  RamSet m_rams;
-  int m_next_ram = 0;
-  bool m_port_waiting = false;
+  PortClaim m_ports;
   bool m_idle = true;
   Phase m_phase = Phase::idle;
   sc_core::sc_time m_wait_since;

@@ -300,8 +300,7 @@ void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_tim
 void ControlUnit::cc_start(int column) {
   m_cc_column = column;
   m_cc_idle = false;
-  m_cc_rams = rams({column, column + 1});
-  m_cc_next_ram = 0;
+  m_cc_ports.reset(rams({column, column + 1}));
   m_cc_phase = CcPhase::ports;
   cc_advance(false);
 }
@@ -316,23 +315,11 @@ void ControlUnit::cc_advance(bool in_process) {
     case CcPhase::idle:
       return;
     case CcPhase::ports: {
-      while (m_cc_next_ram < m_cc_rams.n) {
-        BlockRam* b = m_cc_rams.ram[m_cc_next_ram];
-        if (b->try_acquire()) {
-          if (m_cc_port_waiting) {
-            m_cc_port_waiting = false;
-            b->wait_end(now - m_cc_wait_since);
-            for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", now - m_cc_wait_since);
-          }
-          ++m_cc_next_ram;
-          continue;
-        }
-        if (!m_cc_port_waiting) {
-          m_cc_port_waiting = true;
-          m_cc_wait_since = now;
-          b->wait_begin();
-        }
-        if (in_process) next_trigger(b->port_freed_event());
+      const auto book = [this](const sc_core::sc_time& t) {
+        for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", t);
+      };
+      if (!m_cc_ports.take(now, book)) {
+        if (in_process) next_trigger(m_cc_ports.blocked_on());
         else m_cc_resume.notify(sc_core::SC_ZERO_TIME);
         return;
       }
@@ -370,7 +357,7 @@ void ControlUnit::cc_advance(bool in_process) {
       for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", now - m_cc_wait_since);
       break;
   }
-  for (BlockRam* b : m_cc_rams) b->release();
+  m_cc_ports.release();
   m_cc_phase = CcPhase::idle;
   m_cc_idle = true;
   if (in_process) m_cc_done.notify();  // else the FSM took the end itself

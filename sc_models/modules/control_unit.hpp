@@ -128,9 +128,7 @@ class ControlUnit : public FpgaUnit {
   bool m_cc_idle = true;
   enum class CcPhase { idle, ports, checking, write_back };
   CcPhase m_cc_phase = CcPhase::idle;
-  RamSet m_cc_rams;
-  int m_cc_next_ram = 0;
-  bool m_cc_port_waiting = false;
+  PortClaim m_cc_ports;
   sc_core::sc_time m_cc_wait_since, m_cc_end_time;
   WriteBackUnit::Ticket m_cc_job = 0;
 

@@ -67,14 +67,18 @@ void SramBank::request(Owner who) {
   while (m_owner != who) sc_core::wait(m_granted);
 }
 
-bool SramBank::request_or_queue(Owner who) {
-  if (!valid_side(who, "request")) return false;
+// Counts the request; true if `who` holds the bank now (it did, or it was free and nobody queued).
+bool SramBank::take_if_free(Owner who) {
   ++m_stats[side_index(who)].requests;
   if (m_owner == who) return true;
-  if (m_owner == Owner::none && m_waiting.empty()) {
-    grant(who);
-    return true;
-  }
+  if (m_owner != Owner::none || !m_waiting.empty()) return false;
+  grant(who);
+  return true;
+}
+
+bool SramBank::request_or_queue(Owner who) {
+  if (!valid_side(who, "request")) return false;
+  if (take_if_free(who)) return true;
   if (std::find(m_waiting.begin(), m_waiting.end(), who) == m_waiting.end()) {
     m_waiting.push_back(who);
     m_waiting_since[side_index(who)] = sc_core::sc_time_stamp();
@@ -82,16 +86,7 @@ bool SramBank::request_or_queue(Owner who) {
   return false;
 }
 
-bool SramBank::try_request(Owner who) {
-  if (!valid_side(who, "try_request")) return false;
-  ++m_stats[side_index(who)].requests;
-  if (m_owner == who) return true;
-  if (m_owner == Owner::none && m_waiting.empty()) {
-    grant(who);
-    return true;
-  }
-  return false;
-}
+bool SramBank::try_request(Owner who) { return valid_side(who, "try_request") && take_if_free(who); }
 
 void SramBank::release(Owner who) {
   if (m_owner != who) {

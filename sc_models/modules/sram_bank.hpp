@@ -3,9 +3,10 @@
 // DMA engine acting for the host) or by the FPGA, one owner at a time.
 //
 // Ownership is the shared resource and is waited for for real: request() blocks the calling
-// SC_THREAD until the other side has released, and waiting requests are granted in request order
-// (FIFO) so that neither side starves. Inside the bank nothing else is shared, so accesses only
-// add words x access_time to the annotated delay (style.md habit 4).
+// SC_THREAD until the other side has released (an SC_METHOD uses request_or_queue() and waits on
+// granted_event()), and waiting requests are granted in request order (FIFO) so that neither
+// side starves. Inside the bank nothing else is shared, so accesses only add words x access_time
+// to the annotated delay (style.md habit 4).
 #pragma once
 
 #include <array>
@@ -32,7 +33,8 @@ class SramBank : public sc_core::sc_module {
   struct SideStats {
     uint64_t bytes_read = 0;
     uint64_t bytes_written = 0;
-    uint64_t requests = 0;            // request() calls, including ones for a bank already held
+    uint64_t requests = 0;            // request(), request_or_queue() and try_request() calls,
+                                      // including ones for a bank already held
     uint64_t grants = 0;              // times ownership passed to this side (start-up not counted)
     sc_core::sc_time wait_time;       // total time this side's requests waited for a grant
     void checkpoint(Archive& ar) { ar & bytes_read & bytes_written & requests & grants & wait_time; }
@@ -104,6 +106,7 @@ class SramBank : public sc_core::sc_module {
   unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
   void trace_owner();  // SC_METHOD: the only writer of s_owner
   void grant(Owner who);
+  bool take_if_free(Owner who);
   bool valid_side(Owner who, const char* what) const;
   uint64_t words_spanned(uint64_t offset, uint64_t bytes) const;
 
