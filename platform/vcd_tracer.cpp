@@ -136,7 +136,12 @@ void VcdTracer::emit_value(const Var& v) {
 }
 
 void VcdTracer::on_change(size_t var) {
-  if (!active()) return;
+  // The window's last instant shows every value as it is after all that happened at that time:
+  // a change in the same delta as the step counter's, or later at the same time, is kept
+  // (the units end their last jobs in the delta in which the step ends).
+  const bool closing = m_file && !m_failed &&
+                       (m_was_active || (m_closed && sc_core::sc_time_stamp() == m_closed_time));
+  if (!active() && !closing) return;
   emit_time();
   emit_value(m_vars[var]);
 }
@@ -149,7 +154,11 @@ void VcdTracer::on_step() {
     for (const Var& v : m_vars) emit_value(v);
     put("$end\n");
   }
-  if (!now_active && m_was_active) emit_time();  // the window's end time
+  if (!now_active && m_was_active) {  // the window's end time
+    emit_time();
+    m_closed = true;
+    m_closed_time = sc_core::sc_time_stamp();
+  }
   m_was_active = now_active;
 }
 

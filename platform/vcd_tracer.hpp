@@ -58,6 +58,8 @@ class VcdTracer : public sc_core::sc_module, public SignalTracer {
   std::string m_error;
   sc_core::sc_time m_last_time;
   bool m_time_written = false;
+  bool m_closed = false;  // the window has closed, at m_closed_time
+  sc_core::sc_time m_closed_time;
 };
 
 }  // namespace demvp

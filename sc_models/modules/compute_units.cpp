@@ -22,7 +22,11 @@ void ColumnUnit::advance(bool in_process) {
         begin_work(m_job_column);
         m_phase = Phase::working;
         m_end_time = now + t;
-        (m_observed ? m_end_observed : m_end).notify(t);
+        // A zero-length job's end that the FSM took before its delta notification fired leaves
+        // that notification pending, and a pending delta notification would swallow this one.
+        sc_core::sc_event& end = m_observed ? m_end_observed : m_end;
+        end.cancel();
+        end.notify(t);
       }
       return;
     case Phase::working:

@@ -334,6 +334,7 @@ void ControlUnit::cc_advance(bool in_process) {
       }
       m_cc_phase = CcPhase::checking;
       m_cc_end_time = now + slowest;
+      m_ccus_end.cancel();         // as in ColumnUnit::advance: no stale notification may remain
       m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs; the FSM takes it
       return;
     }

@@ -49,6 +49,18 @@ awk -v id="$stid" '/^\$dumpvars/ {d=1} d && $2 == id {print $1; exit}' "$WORK/t1
   || fail "the 1:1 window does not open with control_unit.step = 1"
 pass "window 1:1 opens at $t11 ps, after 0:0 at $t00 ps"
 
+# A window that ends with the run (0:2 of 3 steps): at its last instant every unit is idle and
+# the FSM is DONE (5); the last value of each signal is its value after everything at that time.
+"$PLATFORM" "${CFG[@]}" --vcd "$WORK/t02.vcd" --trace-steps 0:2 > "$WORK/t02.log" 2>&1 || fail "run with --trace-steps 0:2 failed"
+last_value() { awk -v id="$2" '/^\$enddefinitions/ {d=1} d && ($2 == id || substr($0, 2) == id) && /^[01b]/ {v = $1 ~ /^b/ ? $1 : substr($0, 1, 1)} END {print v}' "$1"; }
+for u in contact_check_unit0 force_update_unit movement_update_unit interface_unit write_back_unit; do
+  id=$(var_id "$WORK/t02.vcd" "$u" busy)
+  [ "$(last_value "$WORK/t02.vcd" "$id")" = 0 ] || fail "$u.busy does not end at 0 in a window that ends with the run"
+done
+[ "$(last_value "$WORK/t02.vcd" "$(var_id "$WORK/t02.vcd" control_unit state)")" = b101 ] \
+  || fail "control_unit.state does not end in DONE in a window that ends with the run"
+pass "a window that ends with the run ends with every unit idle and the FSM in DONE"
+
 # A cap smaller than the header: the run fails, says why, and leaves neither the VCD nor the .tmp.
 set +e
 out=$("$PLATFORM" "${CFG[@]}" --vcd "$WORK/cap.vcd" --vcd-max-bytes 1000 2>&1); rc=$?
