@@ -1,25 +1,34 @@
-# Whole-platform regression: a small benchmark's report against traces/golden/small.report
+# Whole-platform regression: reports against traces/golden/<case>.report
 # (counts exact, times within a relative 1e-9: the simulation is deterministic, the tolerance only
 # absorbs printing). Any difference is listed. Regenerate after an intended change with
 #   UPDATE_GOLDEN=1 bash tests/cli/test_golden_report.sh build/release .
 source "$(dirname "$0")/lib.sh"
-golden="$SRC/traces/golden/small.report"
-"$PLATFORM" --config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3 -q --report "$WORK/r.json" >/dev/null
-awk -f "$SRC/tests/cli/flatten_report.awk" "$WORK/r.json" > "$WORK/flat"
-[ "$(wc -l < "$WORK/flat")" -gt 50 ] || fail "report has too few figures"
-if [ "${UPDATE_GOLDEN:-0}" = 1 ]; then cp "$WORK/flat" "$golden"; pass "golden updated"; exit 0; fi
-[ -f "$golden" ] || fail "no golden file $golden"
-awk 'NR == FNR { g[$1] = $2; next }
-     { seen[$1] = 1
-       if (!($1 in g)) { print "new figure: " $1 " = " $2; bad = 1; next }
-       a = g[$1]; b = $2
-       if (a ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/ && b ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) {
-         if (a ~ /[.eE]/ || b ~ /[.eE]/) {  # a measurement: relative tolerance
-           d = a - b; if (d < 0) d = -d; s = (a < 0 ? -a : a)
-           if (d > 1e-9 * s + 1e-15) { print $1 ": golden " a ", now " b; bad = 1 }
-         } else if (a != b) { print $1 ": golden " a ", now " b " (a count: exact)"; bad = 1 }
-       } else if (a != b) { print $1 ": golden " a ", now " b; bad = 1 }
-     }
-     END { for (k in g) if (!(k in seen)) { print "missing figure: " k; bad = 1 }; exit bad }' \
-  "$golden" "$WORK/flat" || fail "report differs from $golden"
-pass "report matches the golden file ($(wc -l < "$golden") figures)"
+# Two cases: small.ini, and the 300 MHz / DDR what-if, whose force update and contact check units
+# wait for the write back (the stall path of the units' methods).
+check_golden() {
+  local name=$1; shift
+  local golden="$SRC/traces/golden/$name.report"
+  "$PLATFORM" "$@" -q --report "$WORK/$name.json" >/dev/null
+  awk -f "$SRC/tests/cli/flatten_report.awk" "$WORK/$name.json" > "$WORK/$name.flat"
+  [ "$(wc -l < "$WORK/$name.flat")" -gt 50 ] || fail "$name: report has too few figures"
+  if [ "${UPDATE_GOLDEN:-0}" = 1 ]; then cp "$WORK/$name.flat" "$golden"; pass "$name: golden updated"; return; fi
+  [ -f "$golden" ] || fail "no golden file $golden"
+  awk 'NR == FNR { g[$1] = $2; next }
+       { seen[$1] = 1
+         if (!($1 in g)) { print "new figure: " $1 " = " $2; bad = 1; next }
+         a = g[$1]; b = $2
+         if (a ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/ && b ~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) {
+           if (a ~ /[.eE]/ || b ~ /[.eE]/) {  # a measurement: relative tolerance
+             d = a - b; if (d < 0) d = -d; s = (a < 0 ? -a : a)
+             if (d > 1e-9 * s + 1e-15) { print $1 ": golden " a ", now " b; bad = 1 }
+           } else if (a != b) { print $1 ": golden " a ", now " b " (a count: exact)"; bad = 1 }
+         } else if (a != b) { print $1 ": golden " a ", now " b; bad = 1 }
+       }
+       END { for (k in g) if (!(k in seen)) { print "missing figure: " k; bad = 1 }; exit bad }' \
+    "$golden" "$WORK/$name.flat" || fail "report differs from $golden"
+  pass "$name: report matches the golden file ($(wc -l < "$golden") figures)"
+}
+check_golden small --config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3
+check_golden clocks-ddr --config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20
+grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/clocks-ddr.report" \
+  || fail "the clocks-ddr case no longer makes the force update unit wait for the write back"
