@@ -57,7 +57,6 @@ void ColumnUnit::advance(bool in_process) {
 void ColumnUnit::finish(bool notify) {
   m_ports.release();
   m_phase = Phase::idle;
-  m_idle = true;
   if (notify) m_done.notify();
 }
 

@@ -93,11 +93,10 @@ class ColumnUnit : public FpgaUnit {
       throw std::logic_error(std::string(name()) + ": start while busy");
     m_job_column = column;
     m_ports.reset(rams);
-    m_idle = false;
     m_phase = Phase::ports;
     advance(false);
   }
-  bool idle() const { return m_idle; }
+  bool idle() const { return m_phase == Phase::idle; }
   sc_core::sc_event& done_event() { return m_done; }
   // From elaboration on, the job's end is notified on end_event() for the caller to take with
   // end_if_due(), instead of on the unit's own method (done_event() is then notified only for
@@ -105,11 +104,9 @@ class ColumnUnit : public FpgaUnit {
   void observe_end() { m_observed = true; }
   sc_core::sc_event& end_event() { return m_end_observed; }
   // The job's end, if it has come: books it and, unless the unit must wait for the write back,
-  // completes the job (true: idle now). Does not notify done_event().
-  bool end_if_due() {
-    if (m_phase != Phase::working || sim_now() < m_end_time) return false;
-    advance(false);
-    return m_idle;
+  // completes the job (idle() then). Does not notify done_event().
+  void end_if_due() {
+    if (m_phase == Phase::working && sim_now() >= m_end_time) advance(false);
   }
 
  protected:
@@ -140,7 +137,6 @@ class ColumnUnit : public FpgaUnit {
   void finish(bool notify);
   int m_job_column = -1;
   PortClaim m_ports;
-  bool m_idle = true;
   Phase m_phase = Phase::idle;
   sc_core::sc_time m_wait_since;
   WriteBackUnit* m_wb = nullptr;

@@ -164,7 +164,7 @@ void ControlUnit::collect() {
     return k;
   };
   int k;
-  if ((k = finished(kCc, m_cc_idle)) >= 0) m_cc[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kCc, cc_idle())) >= 0) m_cc[static_cast<size_t>(k)] = 1;
   if ((k = finished(kFu, m_u.fu->idle())) >= 0) m_fu[static_cast<size_t>(k)] = 1;
   if ((k = finished(kMu, m_u.mu->idle())) >= 0) m_mu[static_cast<size_t>(k)] = 1;
   if ((k = finished(kIf, m_u.ifu->idle())) >= 0) {
@@ -186,7 +186,7 @@ void ControlUnit::collect() {
 // ports and post to the write back when they were woken in one delta (the kernel triggers a
 // delta's notifications last to first), so the simulated times stay as they were. The decisions
 // do not depend on each other's starts.
-bool ControlUnit::dispatch() {
+void ControlUnit::dispatch() {
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   int if_col = -1, cc_col = -1, fu_col = -1, mu_col = -1;
   // Interface unit: a store that frees a slot first, else the next load into a free slot.
@@ -211,7 +211,7 @@ bool ControlUnit::dispatch() {
     m_run[kIf] = if_col;
   }
   // Contact check controller: column c once c and c+1 are resident and c-1 is checked.
-  if (m_run[kCc] < 0 && m_cc_idle) {
+  if (m_run[kCc] < 0 && cc_idle()) {
     const int c = m_next_cc;
     if (c < m_cols && loaded(c) && loaded(c + 1)) {
       cc_col = c;
@@ -247,7 +247,6 @@ bool ControlUnit::dispatch() {
     m_u.ifu->set_direction(m_if_store);
     m_u.ifu->start(m_first + if_col, rams({if_col}));
   }
-  return if_col >= 0 || cc_col >= 0 || fu_col >= 0 || mu_col >= 0;
 }
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
@@ -299,7 +298,6 @@ void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_tim
 
 void ControlUnit::cc_start(int column) {
   m_cc_column = column;
-  m_cc_idle = false;
   m_cc_ports.reset(rams({column, column + 1}));
   m_cc_phase = CcPhase::ports;
   cc_advance(false);
@@ -360,7 +358,6 @@ void ControlUnit::cc_advance(bool in_process) {
   }
   m_cc_ports.release();
   m_cc_phase = CcPhase::idle;
-  m_cc_idle = true;
   if (in_process) m_cc_done.notify();  // else the FSM took the end itself
 }
 

@@ -94,7 +94,7 @@ class ControlUnit : public FpgaUnit {
   void cc_start(int column);
   void cc_process() { cc_advance(true); }
   void cc_advance(bool in_process);
-  bool dispatch();
+  void dispatch();
   void collect();
   void account_waits();
   void book_starve(int unit, const char* cause, const sc_core::sc_time& t);
@@ -125,9 +125,9 @@ class ControlUnit : public FpgaUnit {
   int64_t m_steps_done = 0;
   sc_core::sc_event m_start, m_cc_done, m_ccus_end, m_cc_resume;
   int m_cc_column = -1;
-  bool m_cc_idle = true;
   enum class CcPhase { idle, ports, checking, write_back };
   CcPhase m_cc_phase = CcPhase::idle;
+  bool cc_idle() const { return m_cc_phase == CcPhase::idle; }
   PortClaim m_cc_ports;
   sc_core::sc_time m_cc_wait_since, m_cc_end_time;
   WriteBackUnit::Ticket m_cc_job = 0;

@@ -56,8 +56,7 @@ void SramBank::grant(Owner who) {
 void SramBank::request(Owner who) {
   if (!valid_side(who, "request")) return;
   const auto kind = sc_core::sc_get_current_process_handle().proc_kind();
-  if (m_owner != who && !(m_owner == Owner::none && m_waiting.empty()) &&
-      kind != sc_core::SC_THREAD_PROC_ && kind != sc_core::SC_CTHREAD_PROC_) {
+  if (must_wait(who) && kind != sc_core::SC_THREAD_PROC_ && kind != sc_core::SC_CTHREAD_PROC_) {
     ++m_stats[side_index(who)].requests;
     SC_REPORT_ERROR(msg_type, (std::string(name()) + ": request(" + to_string(who) +
                                ") would block outside an SC_THREAD; use request_or_queue()").c_str());
@@ -67,12 +66,16 @@ void SramBank::request(Owner who) {
   while (m_owner != who) sc_core::wait(m_granted);
 }
 
+// `who` neither holds the bank nor may take it now (the other side holds it, or someone queued).
+bool SramBank::must_wait(Owner who) const {
+  return m_owner != who && (m_owner != Owner::none || !m_waiting.empty());
+}
+
 // Counts the request; true if `who` holds the bank now (it did, or it was free and nobody queued).
 bool SramBank::take_if_free(Owner who) {
   ++m_stats[side_index(who)].requests;
-  if (m_owner == who) return true;
-  if (m_owner != Owner::none || !m_waiting.empty()) return false;
-  grant(who);
+  if (must_wait(who)) return false;
+  if (m_owner != who) grant(who);
   return true;
 }
 

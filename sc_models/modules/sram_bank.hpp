@@ -106,6 +106,7 @@ class SramBank : public sc_core::sc_module {
   unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
   void trace_owner();  // SC_METHOD: the only writer of s_owner
   void grant(Owner who);
+  bool must_wait(Owner who) const;
   bool take_if_free(Owner who);
   bool valid_side(Owner who, const char* what) const;
   uint64_t words_spanned(uint64_t offset, uint64_t bytes) const;

@@ -32,7 +32,7 @@ class WriteBackUnit : public FpgaUnit {
   // have had: the job's start plus its entries. Most jobs find the unit idle and nobody waits for
   // them (docs/performance.md), so most cost no process activation.
   Ticket post(uint64_t entries, int column) {
-    retire_if_ended();
+    settle();
     if (!m_active && m_queue.empty()) {
       if (entries == 0) {  // idle and nothing to write: the job is complete at once
         begin_work(column);
@@ -67,11 +67,17 @@ class WriteBackUnit : public FpgaUnit {
   }
   void remove_waiter() { --m_waiters; }
   const sc_core::sc_event& finished_event() const { return m_finished_ev; }
-  // Retires a job that has ended (the control unit calls it at every step's end, so that the
-  // statistics are complete and a checkpoint finds the unit idle).
-  void settle() { retire_if_ended(); }
+  // Retires an unarmed job whose end has come, at its end time (post() does it first; the control
+  // unit calls it at every step's end, so that the statistics are complete and a checkpoint
+  // finds the unit idle).
+  void settle() {
+    if (!m_active || m_armed || sim_now() < m_active_end) return;
+    m_active = false;
+    end_work_at(m_active_end);
+    ++m_finished;
+  }
   void checkpoint(Archive& ar) override {
-    retire_if_ended();
+    settle();
     if (!ar.is_loading() && (m_active || !m_queue.empty()))
       throw std::logic_error(std::string(name()) + ": checkpoint with write-back jobs in flight");
     FpgaUnit::checkpoint(ar);
@@ -108,13 +114,6 @@ class WriteBackUnit : public FpgaUnit {
     if (!m_active || m_armed) return;
     m_armed = true;
     m_job_end.notify(m_active_end - sim_now());
-  }
-  // An unarmed job whose end has come is complete, at its end time.
-  void retire_if_ended() {
-    if (!m_active || m_armed || sim_now() < m_active_end) return;
-    m_active = false;
-    end_work_at(m_active_end);
-    ++m_finished;
   }
   std::deque<Job> m_queue;
   sc_core::sc_event m_job_end, m_finished_ev;
