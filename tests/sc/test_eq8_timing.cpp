@@ -5,26 +5,15 @@
 // clock. Tolerance: the two pipeline fills (mu_pipeline_depth slow cycles) and the write-back
 // unit's tail (one entry per particle at 30 MHz, overlapped with the movement unit) stay inside
 // 3 % for M = 125.
-#include "sc_test_main.hpp"
-
-#include "engine/column_engine.hpp"
-#include "modules/compute_units.hpp"
+#include "column_path.hpp"
 
 using namespace demvp;
 using namespace demvp::sc;
 
-struct Bench : sc_core::sc_module {
+struct Bench : sc_core::sc_module, demvp::test::ColumnPath {
   SC_HAS_PROCESS(Bench);
   Bench(sc_core::sc_module_name n, const Config& cfg, hw::ColumnEngine& e)
-      : sc_core::sc_module(n),
-        bank("bank0"),
-        bram("bram0", cfg.fpga.bram_capacity),
-        wb("write_back_unit", cfg.fpga.fast_clock_hz),
-        mu("movement_update_unit", cfg.fpga.slow_clock_hz, cfg.fpga.mu_cycles_per_particle,
-           cfg.fpga.mu_pipeline_depth, e, wb),
-        ifu("interface_unit", cfg.fpga.fast_clock_hz, cfg.fpga.record_bytes, e, {&bank},
-            [](int) { return std::pair<int, uint64_t>{0, 0}; }) {
-    i_host.bind(bank.t_host);  // the host side is unused here
+      : sc_core::sc_module(n), ColumnPath(cfg, e) {
     SC_THREAD(run);
   }
   void run() {
@@ -43,12 +32,6 @@ struct Bench : sc_core::sc_module {
     mu_busy = mu.busy_time();
   }
   void engine_cc_fu();
-  tlm_utils::simple_initiator_socket<Bench> i_host{"i_host"};
-  SramBank bank;
-  BlockRam bram;
-  WriteBackUnit wb;
-  MovementUpdateUnit mu;
-  InterfaceUnit ifu;
   hw::ColumnEngine* engine = nullptr;
   sc_core::sc_time elapsed, mu_busy;
 };
@@ -59,18 +42,9 @@ void Bench::engine_cc_fu() {
 }
 
 int sc_main(int, char*[]) {
-  Config cfg;
-  cfg.physics.kn_is_max = false;
-  cfg.physics.kn = 100;
+  Config cfg = demvp::test::one_column_config();
   const int M = 125;
-  Assembly a;
-  a.domain = {3.0, 60.0};
-  for (int i = 0; i < M; ++i)
-    a.particles.push_back({static_cast<uint32_t>(i), 0.75 + 1.5 * (i % 2), 0.6 + 0.45 * i, 0.01, 0, 0, false});
-  cfg.fpga.col_target = 200;
-  cfg.fpga.bram_capacity = 128;
-  cfg.fpga.col_high = 127;
-  cfg.fpga.col_low = 1;
+  const Assembly a = demvp::test::one_column(M, 0.45);
   hw::ColumnEngine e(cfg, a);
   demvp::test::check(e.columns() == 1 && e.population(0) == M, "one column of M particles", __FILE__, __LINE__);
   Bench b("bench", cfg, e);

@@ -4,10 +4,7 @@
 // for the write back. Each wait delays the unit by exactly the time the resource was held, is
 // booked as a stall of the right cause, and is counted by the resource. The control unit's rules
 // never let three units share a block RAM, so only this test makes a unit wait for a port.
-#include "sc_test_main.hpp"
-
-#include "engine/column_engine.hpp"
-#include "modules/compute_units.hpp"
+#include "column_path.hpp"
 
 using namespace demvp;
 using namespace demvp::sc;
@@ -23,20 +20,10 @@ sc_time stall(const FpgaUnit& u, const char* cause) {
 }
 }  // namespace
 
-struct Bench : sc_core::sc_module {
+struct Bench : sc_core::sc_module, demvp::test::ColumnPath {
   SC_HAS_PROCESS(Bench);
   Bench(sc_core::sc_module_name n, const Config& cfg, hw::ColumnEngine& e)
-      : sc_core::sc_module(n),
-        cfg(cfg),
-        engine(e),
-        bank("bank0"),
-        bram("bram0", cfg.fpga.bram_capacity),
-        wb("write_back_unit", cfg.fpga.fast_clock_hz),
-        mu("movement_update_unit", cfg.fpga.slow_clock_hz, cfg.fpga.mu_cycles_per_particle,
-           cfg.fpga.mu_pipeline_depth, e, wb),
-        ifu("interface_unit", cfg.fpga.fast_clock_hz, cfg.fpga.record_bytes, e, {&bank},
-            [](int) { return std::pair<int, uint64_t>{0, 0}; }) {
-    i_host.bind(bank.t_host);
+      : sc_core::sc_module(n), ColumnPath(cfg, e), cfg(cfg), engine(e) {
     SC_THREAD(run);
   }
   void wait_idle(ColumnUnit& u) {
@@ -104,30 +91,15 @@ struct Bench : sc_core::sc_module {
     SC_CHECK(wb.done(2) && wb.done(3));
     done = true;
   }
-  tlm_utils::simple_initiator_socket<Bench> i_host{"i_host"};
   const Config& cfg;
   hw::ColumnEngine& engine;
-  SramBank bank;
-  BlockRam bram;
-  WriteBackUnit wb;
-  MovementUpdateUnit mu;
-  InterfaceUnit ifu;
   bool done = false;
 };
 
 int sc_main(int, char*[]) {
-  Config cfg;
-  cfg.physics.kn_is_max = false;
-  cfg.physics.kn = 100;
+  Config cfg = demvp::test::one_column_config();
   const int M = 100;
-  Assembly a;
-  a.domain = {3.0, 60.0};
-  for (int i = 0; i < M; ++i)
-    a.particles.push_back({static_cast<uint32_t>(i), 0.75 + 1.5 * (i % 2), 0.6 + 0.55 * i, 0.01, 0, 0, false});
-  cfg.fpga.col_target = 200;
-  cfg.fpga.bram_capacity = 128;
-  cfg.fpga.col_high = 127;
-  cfg.fpga.col_low = 1;
+  const Assembly a = demvp::test::one_column(M, 0.55);
   hw::ColumnEngine e(cfg, a);
   SC_CHECK(e.columns() == 1 && e.population(0) == M);
   Bench b("bench", cfg, e);
