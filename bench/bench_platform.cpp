@@ -11,7 +11,8 @@
 //
 // Prints, per side, the time of steps 2..N (the steady state; step 1 of the platform also holds
 // the host's download) and of the whole run (the platform: elaboration, download, all steps,
-// read-back; the functional engine: its construction and all steps), and the two ratios. Exits 1
+// read-back; the functional engine: its construction and all steps), the two ratios, and the
+// SystemC kernel's delta cycles (a measure of the scheduling work). Exits 1
 // if the final particle states differ in any bit (the platform's physics must be the engine's).
 #include <chrono>
 #include <cstdio>
@@ -102,6 +103,7 @@ int sc_main(int argc, char* argv[]) {
                 p_steps.wall / f_steps.wall, p_steps.cpu / f_steps.cpu);
     std::printf("whole run      functional %8.3f s wall %8.3f s cpu | platform %8.3f s wall %8.3f s cpu | ratio %.3f wall %.3f cpu\n",
                 f_all.wall, f_all.cpu, p_all.wall, p_all.cpu, p_all.wall / f_all.wall, p_all.cpu / f_all.cpu);
+    std::printf("SystemC delta cycles: %llu\n", static_cast<unsigned long long>(sc_core::sc_delta_count()));
     const bool same = dump_state(top.engine()) == dump_state(functional);
     std::printf("final states: %s\n", same ? "bit-identical" : "DIFFERENT");
     return same ? 0 : 1;
