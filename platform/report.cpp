@@ -114,6 +114,20 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   consider("movement_update_unit", b.movement_update());
   consider("interface_unit", b.interface_unit());
   consider("write_back_unit", b.write_back());
+  if (cu.schedule() == Schedule::paper) {
+    // Fixed-cycle periods: the unit (or the movement + interface path) that ended the most
+    // column periods sets the pace.
+    Json pe = Json::object();
+    uint64_t ends = 0;
+    for (const auto& [who, n] : cu.period_ends()) {
+      pe[who] = n;
+      if (n > ends) {
+        ends = n;
+        binding = who == "movement_update+interface" ? "movement_update_unit+interface_unit" : who + "_unit";
+      }
+    }
+    r["column_periods"] = pe;
+  }
   r["binding_unit"] = binding;
   Json bram = Json::array();
   for (int i = 0; i < sc::Board::kBramSlots; ++i) {

@@ -28,6 +28,10 @@ foreach(src ${DEMVP_SC_TESTS})
   add_test(NAME sc.${name} COMMAND sc_${name})
   set_tests_properties(sc.${name} PROPERTIES TIMEOUT 600)
 endforeach()
+# Variants of SystemC tests: the same executable with an argument, each its own process.
+add_test(NAME sc.test_eq8_timing.swap-two-banks COMMAND sc_test_eq8_timing swap-two-banks)
+add_test(NAME sc.test_eq8_timing.swap-one-bank COMMAND sc_test_eq8_timing swap-one-bank)
+add_test(NAME sc.test_fsm_exclusive.dataflow COMMAND sc_test_fsm_exclusive dataflow)
 
 # Command-line and whole-platform tests: scripts driving the executables (tests/cli/*.sh).
 file(GLOB DEMVP_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)

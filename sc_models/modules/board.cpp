@@ -11,6 +11,8 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   const FpgaConfig& f = cfg.fpga;
   m_column_bytes = static_cast<uint64_t>(f.bram_capacity) * static_cast<uint64_t>(f.record_bytes);
   m_cols_per_bank = static_cast<int>(static_cast<uint64_t>(cfg.sram.bank_bytes) / m_column_bytes);
+  m_nbanks = cfg.sram.banks;
+  m_paired = f.schedule == Schedule::paper && m_nbanks >= 2;
   // The first two column areas of bank 0 hold the neighbours' edge columns.
   if (m_cols_per_bank < 1 || columns + 2 > m_cols_per_bank * cfg.sram.banks)
     throw std::runtime_error(
@@ -55,7 +57,7 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   u.ifu = m_ifu.get();
   u.wb = m_wb.get();
   m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u, first_column,
-                                            columns, owns_step_end);
+                                            columns, owns_step_end, f.schedule);
   m_bridge->i_regs.bind(m_control->t_regs);
   m_control->irq_o(irq_o);
 }
@@ -70,12 +72,21 @@ void Board::enable_signals() {
 }
 
 std::pair<int, uint64_t> Board::column_location(int k) const {
-  const int area = k - m_first + 2;  // areas 0 and 1: the neighbours' edge columns
-  return {area / m_cols_per_bank, static_cast<uint64_t>(area % m_cols_per_bank) * m_column_bytes};
+  return area_location(k - m_first + 2);  // areas 0 and 1: the neighbours' edge columns
 }
 
-uint64_t Board::halo_offset(int which) const {
-  return static_cast<uint64_t>(which) * m_column_bytes;  // bank 0, area 0 (left) or 1 (right)
+std::pair<int, uint64_t> Board::halo_location(int which) const { return area_location(which); }
+
+// Column areas in bank order. Paired: the banks form pairs (0, 1), (2, 3), ... and a pair's areas
+// alternate between its two banks, so that the column the interface unit writes back and the
+// one it reads next (five areas on, in the paper schedule) are always in different banks; a last
+// bank without a partner holds its areas in order.
+std::pair<int, uint64_t> Board::area_location(int area) const {
+  const int per_bank = m_cols_per_bank;
+  if (!m_paired) return {area / per_bank, static_cast<uint64_t>(area % per_bank) * m_column_bytes};
+  const int pair = area / (2 * per_bank), in = area % (2 * per_bank);
+  if (2 * pair + 1 >= m_nbanks) return {2 * pair, static_cast<uint64_t>(in) * m_column_bytes};
+  return {2 * pair + in % 2, static_cast<uint64_t>(in / 2) * m_column_bytes};
 }
 
 }  // namespace demvp::sc

@@ -29,14 +29,18 @@ class Board : public sc_core::sc_module {
   Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine, int first_column,
         int columns, bool owns_step_end);
 
-  // Where column k lives in SRAM (Eq. 9: columns per bank = bank bytes / (capacity x record)).
+  // Where column k lives in SRAM (Eq. 9: columns per bank = bank bytes / (capacity x record)):
+  // bank and byte offset. With the paper schedule consecutive columns alternate between the two
+  // banks of a pair (docs/architecture.md, "SRAM layout"); with the dataflow schedule each bank
+  // holds consecutive columns.
   std::pair<int, uint64_t> column_location(int k) const;
   int columns_per_bank() const { return m_cols_per_bank; }
   int first_column() const { return m_first; }
   int columns() const { return m_ncols; }
-  // Where a neighbour's edge column lands: bank 0, which the FPGA releases once it has moved on
-  // to bank 1 and re-acquires first in the next step (Fig. 12). which: 0 left, 1 right.
-  uint64_t halo_offset(int which) const;
+  // Where a neighbour's edge column lands (which: 0 left, 1 right): the first two column areas,
+  // in the banks the FPGA releases once it has moved on and re-acquires first in the next step
+  // (Fig. 12).
+  std::pair<int, uint64_t> halo_location(int which) const;
 
   PciBridge& bridge() { return *m_bridge; }
   DmaEngine& dma() { return *m_dma; }
@@ -60,6 +64,9 @@ class Board : public sc_core::sc_module {
   hw::ColumnEngine& m_engine;
   int m_first = 0, m_ncols = 0;
   int m_cols_per_bank = 1;
+  int m_nbanks = 1;
+  bool m_paired = false;  // banks in pairs, areas alternating (column_location)
+  std::pair<int, uint64_t> area_location(int area) const;
   uint64_t m_column_bytes = 0;
   std::vector<std::unique_ptr<SramBank>> m_banks;
   std::unique_ptr<PciBridge> m_bridge;

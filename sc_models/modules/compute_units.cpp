@@ -60,50 +60,78 @@ void ColumnUnit::finish(bool notify) {
   if (notify) m_done.notify();
 }
 
-// The FPGA uses one SRAM bank at a time and gives the previous one back when it moves on.
+// The banks of the job (its store's and its load's), taken in ascending order (the host takes
+// banks in ascending order too: no deadlock). Banks the job does not need are given back first.
 bool InterfaceUnit::acquire_resources(int k, bool in_process) {
   const sc_core::sc_time now = sim_now();
-  if (m_bank_wanted >= 0) {  // asked before; granted yet?
-    SramBank* b = m_banks[static_cast<size_t>(m_bank_wanted)];
-    if (b->owner() != Owner::fpga) {
-      if (in_process) next_trigger(b->granted_event());
+  if (!m_acquiring) {
+    int a = m_bank_of(k).first, b = m_load_column >= 0 ? m_bank_of(m_load_column).first : -1;
+    if (b == a) b = -1;
+    if (b >= 0 && b < a) std::swap(a, b);
+    m_need[0] = a;
+    m_need[1] = b;
+    if (holds(a) && (b < 0 || holds(b))) return true;
+    for (int& h : m_held)
+      if (h >= 0 && h != a && h != b) {
+        m_banks[static_cast<size_t>(h)]->release(Owner::fpga);
+        h = -1;
+      }
+    m_acquiring = true;
+    m_asked[0] = m_asked[1] = false;
+    m_bank_asked = now;
+  }
+  bool waited = false;
+  for (int i = 0; i < 2; ++i) {
+    const int bank = m_need[i];
+    if (bank < 0 || holds(bank)) continue;
+    SramBank* s = m_banks[static_cast<size_t>(bank)];
+    if (m_asked[i] ? s->owner() != Owner::fpga : !s->request_or_queue(Owner::fpga)) {
+      m_asked[i] = true;
+      if (in_process) next_trigger(s->granted_event());
       else resume_later();
       return false;
     }
-    stalls().add("sram_bank", now - m_bank_asked);
-    m_bank = m_bank_wanted;
-    m_bank_wanted = -1;
-    return true;
+    waited = waited || m_asked[i];
+    (m_held[0] < 0 ? m_held[0] : m_held[1]) = bank;
   }
-  const int bank = m_bank_of(k).first;
-  if (bank == m_bank) return true;
-  if (m_bank >= 0) m_banks[static_cast<size_t>(m_bank)]->release(Owner::fpga);
-  m_bank = -1;
-  SramBank* b = m_banks[static_cast<size_t>(bank)];
-  if (b->request_or_queue(Owner::fpga)) {
-    m_bank = bank;
-    return true;
-  }
-  m_bank_wanted = bank;
-  m_bank_asked = now;
-  if (in_process) next_trigger(b->granted_event());
-  else resume_later();
-  return false;
+  if (waited) stalls().add("sram_bank", now - m_bank_asked);
+  m_acquiring = false;
+  return true;
 }
 
 sc_core::sc_time InterfaceUnit::begin_job(int k) {
+  const auto rb = static_cast<uint64_t>(p_record_bytes);
+  const int load = m_load_column;
   const hw::IfWork w = m_store ? m_engine.store(k) : m_engine.load(k);
-  const uint64_t bytes = w.records * static_cast<uint64_t>(p_record_bytes);
+  const uint64_t bytes = w.records * rb;
   m_bytes += bytes;
-  const sc_core::sc_time sram = m_banks[static_cast<size_t>(m_bank)]->fpga_access(bytes, m_store);
-  const uint64_t words = (bytes + 3) / 4;
+  SramBank& bank = *m_banks[static_cast<size_t>(m_bank_of(k).first)];
+  sc_core::sc_time sram = bank.fpga_access(bytes, m_store);
+  uint64_t words = (bytes + 3) / 4;
+  if (load >= 0) {  // the swap's second stream
+    const uint64_t lbytes = m_engine.load(load).records * rb;
+    m_bytes += lbytes;
+    SramBank& lbank = *m_banks[static_cast<size_t>(m_bank_of(load).first)];
+    const sc_core::sc_time lsram = lbank.fpga_access(lbytes, false);
+    const uint64_t lwords = (lbytes + 3) / 4;
+    if (&lbank == &bank) {
+      sram += lsram;
+      words += lwords;
+    } else {
+      sram = std::max(sram, lsram);
+      words = std::max(words, lwords);
+    }
+  }
   const sc_core::sc_time clk = cycles(static_cast<double>(words));
   return sram > clk ? sram : clk;
 }
 
 void InterfaceUnit::release_banks() {
-  if (m_bank >= 0) m_banks[static_cast<size_t>(m_bank)]->release(Owner::fpga);
-  m_bank = -1;
+  for (int& h : m_held)
+    if (h >= 0) {
+      m_banks[static_cast<size_t>(h)]->release(Owner::fpga);
+      h = -1;
+    }
 }
 
 }  // namespace demvp::sc

@@ -274,9 +274,13 @@ class MovementUpdateUnit : public ColumnUnit {
 };
 
 // Interface unit (section 4.3.6): moves a column between external SRAM and block RAM, one
-// 32-bit word per fast-clock cycle (or the SRAM's access time if slower). It must own the
-// column's SRAM bank; the FPGA uses one bank at a time, releasing the previous one when it
-// moves on (section 6.1, Fig. 12), so that the host can transfer the released bank.
+// 32-bit word per fast-clock cycle (or the SRAM's access time if slower). A job is a load, a
+// store, or a swap: the column just moved is written back while the next column is read into
+// the same slot, through the slot's two ports, each stream on its own SRAM bank (the paper
+// schedule's "write back ... and read the next column", sections 4.3.6 and 4.3.9; Eq. 8's 17M/2
+// term is that whole job). Two streams on one bank share its port and take the sum of their
+// times. The unit must own the banks of its job; it holds them until a job needs others, so that
+// the host can transfer a released bank (section 6.1, Fig. 12).
 class InterfaceUnit : public ColumnUnit {
  public:
   SC_HAS_PROCESS(InterfaceUnit);
@@ -289,17 +293,25 @@ class InterfaceUnit : public ColumnUnit {
         m_engine(engine),
         m_banks(std::move(banks)),
         m_bank_of(std::move(bank_of)) {}
-  // The next job is a store (write-back to SRAM) rather than a load.
-  void set_direction(bool store) { m_store = store; }
+  // The next job is a store (write-back to SRAM) rather than a load of the started column.
+  void set_direction(bool store) {
+    m_store = store;
+    m_load_column = -1;
+  }
+  // The next job stores the started column and loads `load_column` into its slot.
+  void set_swap(int load_column) {
+    m_store = true;
+    m_load_column = load_column;
+  }
   uint64_t bytes() const { return m_bytes; }
-  int current_bank() const { return m_bank; }
-  // The bank the unit holds between steps is part of the state (SramBank::checkpoint restores
-  // its owner).
+  // The banks the unit holds between steps are part of the state (SramBank::checkpoint restores
+  // their owner).
   void checkpoint(Archive& ar) override {
     FpgaUnit::checkpoint(ar);
-    ar & m_bytes & m_bank;
-    if (ar.is_loading() && (m_bank < -1 || m_bank >= static_cast<int>(m_banks.size())))
-      throw ArchiveError("the checkpoint is corrupted (interface unit bank " + std::to_string(m_bank) + ")");
+    ar & m_bytes & m_held[0] & m_held[1];
+    for (int b : m_held)
+      if (ar.is_loading() && (b < -1 || b >= static_cast<int>(m_banks.size())))
+        throw ArchiveError("the checkpoint is corrupted (interface unit bank " + std::to_string(b) + ")");
   }
   // Gives every bank back to the host side (end of run).
   void release_banks();
@@ -307,13 +319,17 @@ class InterfaceUnit : public ColumnUnit {
  private:
   bool acquire_resources(int k, bool in_process) override;
   sc_core::sc_time begin_job(int k) override;
+  bool holds(int bank) const { return bank >= 0 && (m_held[0] == bank || m_held[1] == bank); }
   const int p_record_bytes;  // SRAM record per particle (fpga.record_bytes)
   hw::ColumnEngine& m_engine;
   std::vector<SramBank*> m_banks;
   BankMap m_bank_of;
   bool m_store = false;
-  int m_bank = -1;
-  int m_bank_wanted = -1;  // a bank asked for and not yet granted
+  int m_load_column = -1;      // a swap's load (-1: a single load or store)
+  int m_held[2] = {-1, -1};    // banks owned by the FPGA side
+  int m_need[2] = {-1, -1};    // the banks of the job being started, ascending
+  bool m_asked[2] = {false, false};  // m_need[i] requested and not yet granted
+  bool m_acquiring = false;
   sc_core::sc_time m_bank_asked;
   uint64_t m_bytes = 0;
 };

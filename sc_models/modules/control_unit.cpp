@@ -9,9 +9,11 @@ namespace demvp::sc {
 namespace {
 // What an idle unit waits for (account_waits). One table, so that a cause restored from a
 // checkpoint is the same literal the FSM compares by pointer.
+// "period": the paper schedule's unit has finished its column and waits for the period's end.
 const char* const kCauses[] = {"interface", "step_end", "contact_check", "force_update",
-                               "movement_update", "slot"};
-enum CauseIndex { kInterface, kStepEnd, kContactCheck, kForceUpdate, kMovementUpdate, kSlot };
+                               "movement_update", "slot", "period"};
+enum CauseIndex { kInterface, kStepEnd, kContactCheck, kForceUpdate, kMovementUpdate, kSlot, kPeriod };
+const char* const kUnitNames[] = {"contact_check", "force_update", "movement_update", "interface"};
 }  // namespace
 
 const char* ControlUnit::state_name(State s) {
@@ -27,9 +29,10 @@ const char* ControlUnit::state_name(State s) {
 }
 
 ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
-                         Units units, int first_column, int columns, bool owns_step_end)
+                         Units units, int first_column, int columns, bool owns_step_end,
+                         Schedule schedule)
     : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_engine(engine), m_u(std::move(units)),
-      m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end) {
+      m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end), m_schedule(schedule) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
   // The FSM takes the units' job ends itself (one activation for all the ends of a time); a
@@ -109,10 +112,12 @@ void ControlUnit::fsm() {
   m_u.fu->end_if_due();
   if (m_cc_phase == CcPhase::checking && sim_now() >= m_cc_end_time) cc_advance(false);
   m_u.ifu->end_if_due();
+  const bool periods = m_schedule == Schedule::paper;
   for (;;) {
     collect();
+    if (periods) dispatch_period();
     if (!(m_next_store >= m_cols && m_run[kIf] < 0)) {
-      dispatch();
+      if (!periods) dispatch();
       account_waits();
       return;
     }
@@ -151,6 +156,8 @@ void ControlUnit::begin_step() {
   for (auto* v : {&m_loaded, &m_cc, &m_fu, &m_mu, &m_stored}) v->assign(C, 0);
   m_slot.assign(C, -1);
   m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
+  m_period = false;
+  m_if_after_mu = m_if_after_mu_load = -1;
   for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
@@ -161,6 +168,7 @@ void ControlUnit::collect() {
     const int k = m_run[u];
     if (k < 0 || !idle) return -1;
     m_run[u] = -1;
+    m_last_end = u;
     return k;
   };
   int k;
@@ -174,6 +182,12 @@ void ControlUnit::collect() {
       m_store_step[static_cast<size_t>(k)] = m_steps_done;
       m_stored_event.notify(sc_core::SC_ZERO_TIME);
       slot_of(k)->clear();
+      if (m_if_load >= 0) {  // the swap's load now holds the slot
+        const size_t l = static_cast<size_t>(m_if_load);
+        m_if_load = -1;
+        m_loaded[l] = 1;
+        m_u.slots[static_cast<size_t>(m_slot[l])]->assign(m_first + static_cast<int>(l));
+      }
       m_slot[static_cast<size_t>(k)] = -1;
     } else {
       m_loaded[static_cast<size_t>(k)] = 1;
@@ -249,6 +263,81 @@ void ControlUnit::dispatch() {
   }
 }
 
+// The paper schedule (section 5.2, Fig. 8): one column period after the other. At a period's
+// start the contact check, force update and movement update units take their next column under
+// the same ordering rules as dispatch(); the interface unit's job of the period is the swap that
+// follows the movement update (store its column, load the next one into that slot), or, while
+// the pipeline fills, a load into a free slot. The period ends when every unit is done.
+void ControlUnit::dispatch_period() {
+  if (m_period) {
+    if (m_if_after_mu >= 0 && m_run[kMu] < 0) {
+      const int k = m_if_after_mu;
+      m_if_after_mu = -1;
+      m_if_followed_mu = true;
+      start_interface(k, true, m_if_after_mu_load);
+    }
+    if (m_if_after_mu >= 0) return;
+    for (int u = 0; u < kUnits; ++u)
+      if (m_run[u] >= 0) return;
+    m_period = false;  // every unit has finished its column
+    if (m_last_end >= 0)
+      ++m_period_ends[m_last_end == kIf && m_if_followed_mu ? "movement_update+interface"
+                                                            : kUnitNames[m_last_end]];
+  }
+  auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
+  int cc_col = -1, fu_col = -1, mu_col = -1, if_col = -1;
+  if (m_next_cc < m_cols && loaded(m_next_cc) && loaded(m_next_cc + 1)) cc_col = m_next_cc++;
+  if (m_next_fu < m_cols && m_cc[static_cast<size_t>(m_next_fu)]) fu_col = m_next_fu++;
+  if (m_next_mu < m_cols && m_fu[static_cast<size_t>(m_next_mu)] &&
+      (m_next_mu + 1 >= m_cols || m_fu[static_cast<size_t>(m_next_mu + 1)]))
+    mu_col = m_next_mu++;
+  m_if_after_mu_load = -1;
+  if (mu_col >= 0) {
+    m_if_after_mu = mu_col;  // columns are stored in order: mu_col is m_next_store
+    if (m_next_load < m_cols) {
+      m_if_after_mu_load = m_next_load++;
+      m_slot[static_cast<size_t>(m_if_after_mu_load)] = m_slot[static_cast<size_t>(mu_col)];
+    }
+  } else if (m_next_load < m_cols) {
+    for (size_t i = 0; i < m_u.slots.size() && if_col < 0; ++i)
+      if (m_u.slots[i]->free()) {
+        if_col = m_next_load++;
+        m_slot[static_cast<size_t>(if_col)] = static_cast<int>(i);
+        m_u.slots[i]->assign(m_first + if_col);
+      }
+  }
+  if (cc_col < 0 && fu_col < 0 && mu_col < 0 && if_col < 0) return;  // the step is over
+  m_period = true;
+  m_if_followed_mu = false;
+  m_last_end = -1;
+  m_period_col[kCc] = cc_col;
+  m_period_col[kFu] = fu_col;
+  m_period_col[kMu] = mu_col;
+  m_period_col[kIf] = mu_col >= 0 ? mu_col : if_col;
+  m_run[kCc] = cc_col;
+  m_run[kFu] = fu_col;
+  m_run[kMu] = mu_col;
+  if (m_next_cc > 0 && m_state == State::prime) set_state(State::stream);
+  if (m_next_cc >= m_cols && m_state == State::stream) set_state(State::drain);
+  if (mu_col >= 0) m_u.mu->start(m_first + mu_col, rams({mu_col}));
+  if (fu_col >= 0) m_u.fu->start(m_first + fu_col, rams({fu_col - 1, fu_col, fu_col + 1}));
+  if (cc_col >= 0) cc_start(cc_col);
+  if (if_col >= 0) start_interface(if_col, false, -1);
+}
+
+// The interface unit's job in the paper schedule: a load, or a store with the load of `load`
+// (-1: none) into the same slot, through both of its ports.
+void ControlUnit::start_interface(int column, bool store, int load) {
+  m_if_store = store;
+  m_if_load = load;
+  m_run[kIf] = column;
+  if (store) ++m_next_store;
+  if (load >= 0) m_u.ifu->set_swap(m_first + load);
+  else m_u.ifu->set_direction(store);
+  BlockRam* slot = slot_of(column);
+  m_u.ifu->start(m_first + column, load >= 0 ? RamSet{slot, slot} : RamSet{slot});
+}
+
 // What each idle unit is waiting for, booked from the moment it started waiting.
 void ControlUnit::account_waits() {
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
@@ -265,6 +354,14 @@ void ControlUnit::account_waits() {
     else cause[kIf] = kCauses[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
                                   ? kInterface : kMovementUpdate];
   }
+  if (m_schedule == Schedule::paper) {
+    // A unit that has finished its column waits for the period's end; the interface unit's
+    // next job always follows a movement update.
+    for (int u = 0; u < kUnits; ++u)
+      if (m_run[u] < 0 && m_period && m_period_col[u] >= 0) cause[u] = kCauses[kPeriod];
+    if (m_run[kIf] < 0 && (m_if_after_mu >= 0 || !m_period || m_period_col[kIf] < 0))
+      cause[kIf] = kCauses[m_next_store >= m_cols ? kStepEnd : kMovementUpdate];
+  }
   const sc_core::sc_time now = sim_now();
   for (int u = 0; u < kUnits; ++u) {
     if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
@@ -278,10 +375,8 @@ void ControlUnit::account_waits() {
 // m_starve[unit].add(cause, t), through pointers to the map's nodes (stable while no entry is
 // erased) instead of two string-keyed lookups per change of cause.
 void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_time& t) {
-  static const std::string names[kUnits] = {"contact_check", "force_update", "movement_update",
-                                            "interface"};
   StarveCache& c = m_starve_cache[unit];
-  if (!c.ledger) c.ledger = &m_starve[names[unit]];  // the unit's entry exists from its first wait
+  if (!c.ledger) c.ledger = &m_starve[kUnitNames[unit]];  // the unit's entry exists from its first wait
   if (t <= sc_core::SC_ZERO_TIME) return;
   for (int i = 0; i < c.n; ++i)
     if (c.cause[i] == cause) {
@@ -374,16 +469,17 @@ void ControlUnit::checkpoint(Archive& ar) {
       throw std::logic_error(std::string(name()) + ": checkpoint while a unit is running");
     int cause = -1;
     if (!ar.is_loading() && m_wait_cause[u])
-      for (int i = 0; i <= kSlot; ++i)
+      for (int i = 0; i <= kPeriod; ++i)
         if (m_wait_cause[u] == kCauses[i]) cause = i;
     ar & cause & m_wait_since[u];
     if (ar.is_loading()) {
-      if (cause < -1 || cause > kSlot)
+      if (cause < -1 || cause > kPeriod)
         throw ArchiveError("the checkpoint is corrupted (wait cause " + std::to_string(cause) + ")");
       m_wait_cause[u] = cause < 0 ? nullptr : kCauses[cause];
     }
   }
   ar & m_steps_done & m_step_time_min & m_step_time_max & m_starve & m_slot_waits & m_store_step & m_done_time & m_done_flag;
+  ar & m_period_ends;
   if (ar.is_loading()) {
     s_step.write(static_cast<int>(m_steps_done));
     for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve was replaced

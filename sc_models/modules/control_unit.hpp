@@ -1,10 +1,16 @@
 // Control unit (section 4.3.1, Fig. 8): an explicit FSM that sequences the columns of a step
 // through the interface, contact check, force update and movement update units, owns the six
-// block-RAM slots, and decides at run time which unit works on which column: every unit starts
-// a column as soon as the data it needs is resident and the units it depends on have finished
-// (docs/architecture.md lists the rules, which are the functional engine's ordering rules).
-// So the interface, contact check, force update and movement update units work on different
-// columns at the same time, as in Fig. 8, and the schedule emerges from their service times.
+// block-RAM slots, and decides at run time which unit works on which column, under the
+// functional engine's ordering rules (docs/architecture.md, "The column schedule"). Two
+// schedules (fpga.schedule):
+// - paper: fixed-cycle column periods ("it works as fixed-cycles state machines", section 5.2).
+//   At a period's start the contact check, force update and movement update units each take
+//   their next column; when the movement update unit has finished, the interface unit writes
+//   that column back and reads the next column into its slot (sections 4.3.6, 4.3.9); the
+//   period ends when every unit is done. The period's length comes out of the units' done
+//   signals: max(t(cc), t(force), t(position) + t(interface)) for the service times they charge.
+// - dataflow: every unit starts a column as soon as the data it needs is resident and the units
+//   it depends on have finished; the interface unit streams beside the others.
 // Also holds the contact check controller that splits a column's pairs over the n units.
 #pragma once
 
@@ -53,7 +59,8 @@ class ControlUnit : public FpgaUnit {
   // The board's columns are [first_column, first_column + columns); with owns_step_end the
   // control unit ends the engine's step itself (one board), else the host does at its barrier.
   ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
-              Units units, int first_column, int columns, bool owns_step_end);
+              Units units, int first_column, int columns, bool owns_step_end,
+              Schedule schedule = Schedule::paper);
 
   State state() const { return m_state; }
   // Asked after every step; true ends the run early (an abort from the host: SIGINT/SIGTERM).
@@ -83,6 +90,11 @@ class ControlUnit : public FpgaUnit {
   // Time each unit spent waiting for work, by what it waited for (the FSM's view).
   const std::map<std::string, StallLedger>& starvation() const { return m_starve; }
   uint64_t slot_waits() const { return m_slot_waits; }
+  Schedule schedule() const { return m_schedule; }
+  // Paper schedule: the column periods run, by the unit that finished last in each
+  // ("movement_update+interface" when that was the interface unit's job after the movement
+  // update): the unit or path that sets the pace.
+  const std::map<std::string, uint64_t>& period_ends() const { return m_period_ends; }
 
  private:
   enum Unit { kCc, kFu, kMu, kIf, kUnits };
@@ -95,6 +107,8 @@ class ControlUnit : public FpgaUnit {
   void cc_process() { cc_advance(true); }
   void cc_advance(bool in_process);
   void dispatch();
+  void dispatch_period();
+  void start_interface(int column, bool store, int load);
   void collect();
   void account_waits();
   void book_starve(int unit, const char* cause, const sc_core::sc_time& t);
@@ -111,6 +125,7 @@ class ControlUnit : public FpgaUnit {
   const int m_first;        // global index of the board's first column
   const int m_ncols;        // the board's columns
   const bool m_owns_step_end;
+  const Schedule m_schedule;
   State m_state = State::idle;
   uint32_t m_reg_steps = 1;
   bool m_done_flag = false;
@@ -144,13 +159,22 @@ class ControlUnit : public FpgaUnit {
   int m_next_load = 0, m_next_cc = 0, m_next_fu = 0, m_next_mu = 0, m_next_store = 0;
   int m_run[kUnits] = {-1, -1, -1, -1};
   bool m_if_store = false;
+  int m_if_load = -1;       // the load column of the interface unit's swap (-1: none)
+  // Paper schedule: a period is open; the column each unit took at its start; the interface
+  // unit's store (and load) waiting for the movement update unit's end.
+  bool m_period = false;
+  int m_period_col[kUnits] = {-1, -1, -1, -1};
+  int m_if_after_mu = -1, m_if_after_mu_load = -1;
+  bool m_if_followed_mu = false;  // this period's interface job started at the movement unit's end
+  int m_last_end = -1;            // the unit whose end was collected last in this period
+  std::map<std::string, uint64_t> m_period_ends;
   const char* m_wait_cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};  // string literals
   sc_core::sc_time m_wait_since[kUnits];
   std::map<std::string, StallLedger> m_starve;
   sc_core::sc_time m_step_time_min, m_step_time_max;
   // book_starve's pointers into m_starve, per unit; cleared at every step start.
   struct StarveCache {
-    static constexpr int kCauses = 6;
+    static constexpr int kCauses = 7;
     StallLedger* ledger = nullptr;
     const char* cause[kCauses] = {};
     sc_core::sc_time* slot[kCauses] = {};

@@ -174,25 +174,26 @@ void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int w
   const int local = column - s.first_column();
   while (s.control().stored_in_step(local) < step) sc_core::wait(s.control().stored_event());
   const auto [sbank, soff] = s.column_location(column);
-  std::pair<size_t, int> a{src, sbank}, b{dst, 0};
+  const auto [dbank, doff] = d.halo_location(which);
+  std::pair<size_t, int> a{src, sbank}, b{dst, dbank};
   if (b < a) std::swap(a, b);
   host_bank_lock(a.first, a.second).lock();
   host_bank_lock(b.first, b.second).lock();
   const sc_core::sc_time t0 = sc_core::sc_time_stamp();
   s.bank(sbank).request(Owner::host);
-  d.bank(0).request(Owner::host);
+  d.bank(dbank).request(Owner::host);
   m_exchange.bank_wait += sc_core::sc_time_stamp() - t0;
   if (bytes > 0) {
     DmaJob j;
     j.dir = DmaJob::from_board;
-    j.bus_addr = m_p.board_base[dst] + d.bridge().bank_base(0) + d.halo_offset(which);
+    j.bus_addr = m_p.board_base[dst] + d.bridge().bank_base(static_cast<unsigned>(dbank)) + doff;
     j.bank = static_cast<unsigned>(sbank);
     j.bank_offset = soff;
     j.bytes = bytes;
     dma_and_wait(src, j);
   }
   s.bank(sbank).release(Owner::host);
-  if (&s.bank(sbank) != &d.bank(0)) d.bank(0).release(Owner::host);
+  if (&s.bank(sbank) != &d.bank(dbank)) d.bank(dbank).release(Owner::host);
   host_bank_lock(b.first, b.second).unlock();
   host_bank_lock(a.first, a.second).unlock();
   m_exchange.bytes += bytes;

@@ -168,6 +168,13 @@ const std::vector<Key>& keys() {
               "SRAM record per particle (34, section 6.1)."),
       KEY_INT(fpga, wb_cycles_per_particle, i32, "fast cycles", 1, 1024,
               "Write-back cycles per particle (two 256-bit block-RAM entries)."),
+      KEY_WORD(fpga, schedule, Schedule, "paper dataflow",
+               "Column schedule of the control unit: paper = fixed-cycle column periods "
+               "(sections 4.3.9, 5.2, Fig. 8): contact check, force update and movement update "
+               "on different columns, then the interface unit writes the moved column back and "
+               "reads the next one into its slot; a period ends when every unit is done. "
+               "dataflow = every unit starts a column as soon as its inputs allow, the interface "
+               "streaming beside the others."),
       // [sram]
       KEY_INT(sram, banks, i32, "banks", 1, 16, "SRAM banks per board (4)."),
       KEY_INT(sram, bank_bytes, i64, "bytes", 1024, int64_t{1} << 34,

@@ -20,6 +20,8 @@ enum class ScenarioKind { implosion, random, deposit };
 enum class WallKind { spring, reflect };
 enum class OverflowPolicy { drop, abort };
 enum class Rounding { zero, nearest, floor };  // movement-update position rounding
+// The control unit's column schedule (docs/architecture.md, "The column schedule").
+enum class Schedule { paper, dataflow };
 
 struct ScenarioConfig {
   ScenarioKind kind = ScenarioKind::implosion;
@@ -70,6 +72,7 @@ struct FpgaConfig {
   double mu_cycles_per_particle = 6; // slow-clock cycles per particle, Eq. 8's 6M term
   int record_bytes = 34;             // SRAM record per particle (section 6.1)
   int wb_cycles_per_particle = 2;    // fast-clock cycles: two 256-bit BRAM entries per particle
+  Schedule schedule = Schedule::paper;  // fixed-cycle column periods (section 5.2, Fig. 8)
 };
 
 struct SramConfig {

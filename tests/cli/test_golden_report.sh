@@ -4,7 +4,9 @@
 #   UPDATE_GOLDEN=1 bash tests/cli/test_golden_report.sh build/release .
 source "$(dirname "$0")/lib.sh"
 # Two cases: small.ini, and the 300 MHz / DDR what-if, whose force update and contact check units
-# wait for the write back (the stall path of the units' methods).
+# wait for the write back (the stall path of the units' methods). Each with the defaults and with
+# the earlier machine one key away (LEGACY: the dataflow schedule), whose golden files
+# <case>.dataflow.report hold the figures the platform gave before the paper schedule.
 check_golden() {
   local name=$1; shift
   local golden="$SRC/traces/golden/$name.report"
@@ -28,7 +30,14 @@ check_golden() {
     "$golden" "$WORK/$name.flat" || fail "report differs from $golden"
   pass "$name: report matches the golden file ($(wc -l < "$golden") figures)"
 }
-check_golden small --config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3
-check_golden clocks-ddr --config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20
-grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/clocks-ddr.report" \
-  || fail "the clocks-ddr case no longer makes the force update unit wait for the write back"
+LEGACY=(--set fpga.schedule=dataflow)
+small=(--config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3)
+ddr=(--config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20)
+check_golden small "${small[@]}"
+check_golden clocks-ddr "${ddr[@]}"
+check_golden small.dataflow "${small[@]}" "${LEGACY[@]}"
+check_golden clocks-ddr.dataflow "${ddr[@]}" "${LEGACY[@]}"
+for g in clocks-ddr clocks-ddr.dataflow; do
+  grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/$g.report" \
+    || fail "the $g case no longer makes the force update unit wait for the write back"
+done

@@ -32,6 +32,18 @@ inline Assembly one_column(int M, double pitch) {
   return a;
 }
 
+// n columns of M discs each (as one_column, the columns 3 wide side by side); with
+// fpga.col_target = M the host lays out one column per group.
+inline Assembly columns(int n, int M, double pitch) {
+  Assembly a;
+  a.domain = {3.0 * n, 60.0};
+  for (int c = 0; c < n; ++c)
+    for (int i = 0; i < M; ++i)
+      a.particles.push_back({static_cast<uint32_t>(c * M + i), 3.0 * c + 0.75 + 1.5 * (i % 2),
+                             0.6 + pitch * i, 0.01, 0, 0, false});
+  return a;
+}
+
 struct ColumnPath {
   ColumnPath(const Config& cfg, hw::ColumnEngine& e)
       : bank("bank0"),

@@ -1,10 +1,15 @@
-// Timing check of the movement + interface path (paper Eq. 8, brief section 2): a column of M
-// particles through the movement update unit (fpga.mu_cycles_per_particle = 6 cycles per
-// particle at 7.5 MHz) and the interface unit's write-back to SRAM (34-byte records, one 32-bit
-// word per 30 MHz cycle) takes 6M / 7.5 MHz + (17M / 2) / 30 MHz, each term at its own unit's
-// clock. Tolerance: the two pipeline fills (mu_pipeline_depth slow cycles) and the write-back
-// unit's tail (one entry per particle at 30 MHz, overlapped with the movement unit) stay inside
-// 3 % for M = 125.
+// Timing check of the movement + interface path (paper Eq. 8): a column of M particles through
+// the movement update unit (fpga.mu_cycles_per_particle = 6 cycles per particle at 7.5 MHz) and
+// the interface unit (34-byte records, one 32-bit word per 30 MHz cycle) takes
+// 6M / 7.5 MHz + (17M / 2) / 30 MHz, each term at its own unit's clock. Two paths:
+// - the write-back of the column alone (the dataflow schedule's store);
+// - the paper schedule's swap: the column written back while the next column is read into the
+//   same slot through its second port, each stream on its own SRAM bank: Eq. 8's 17M/2 term is
+//   the whole job. With both columns in one bank the two streams share its port and the
+//   interface part takes 17M cycles instead (checked too).
+// Tolerance: the two pipeline fills (mu_pipeline_depth slow cycles) and the write-back unit's
+// tail (one entry per particle at 30 MHz, overlapped with the movement unit) stay inside 3 % for
+// M = 125.
 #include "column_path.hpp"
 
 using namespace demvp;
@@ -41,7 +46,91 @@ void Bench::engine_cc_fu() {
   engine->force_update(0);
 }
 
-int sc_main(int, char*[]) {
+// Four columns of M; the interface unit sees two banks: column `far` in bank 1, the rest in bank 0.
+struct SwapBench : sc_core::sc_module {
+  SC_HAS_PROCESS(SwapBench);
+  SwapBench(sc_core::sc_module_name n, const Config& cfg, hw::ColumnEngine& e, int far)
+      : sc_core::sc_module(n),
+        bank0("bank0"),
+        bank1("bank1"),
+        wb("write_back_unit", cfg.fpga.fast_clock_hz),
+        mu("movement_update_unit", cfg.fpga.slow_clock_hz, cfg.fpga.mu_cycles_per_particle,
+           cfg.fpga.mu_pipeline_depth, e, wb),
+        ifu("interface_unit", cfg.fpga.fast_clock_hz, cfg.fpga.record_bytes, e, {&bank0, &bank1},
+            [far](int k) { return std::pair<int, uint64_t>{k == far ? 1 : 0, 0}; }),
+        m_e(e) {
+    for (int i = 0; i < 4; ++i)
+      bram.push_back(std::make_unique<sc::BlockRam>(("bram" + std::to_string(i)).c_str(), cfg.fpga.bram_capacity));
+    i_host0.bind(bank0.t_host);
+    i_host1.bind(bank1.t_host);
+    SC_THREAD(run);
+  }
+  void job(int column, const RamSet& r) {
+    ifu.start(column, r);
+    while (!ifu.idle()) wait(ifu.done_event());
+  }
+  void run() {
+    bank0.release(Owner::host);
+    bank1.release(Owner::host);
+    for (int c = 0; c < 3; ++c) {
+      ifu.set_direction(false);
+      job(c, {bram[static_cast<size_t>(c)].get()});
+    }
+    m_e.contact_check(0);
+    m_e.contact_check(1);
+    m_e.force_update(0);
+    m_e.force_update(1);
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    mu.start(0, {bram[0].get()});
+    while (!mu.idle()) wait(mu.done_event());
+    ifu.set_swap(3);  // store column 0, load column 3 into its slot
+    job(0, {bram[0].get(), bram[0].get()});
+    elapsed = sc_core::sc_time_stamp() - t0;
+    if_busy = ifu.busy_time();
+  }
+  tlm_utils::simple_initiator_socket<SwapBench> i_host0{"i_host0"}, i_host1{"i_host1"};
+  sc::SramBank bank0, bank1;
+  sc::WriteBackUnit wb;
+  sc::MovementUpdateUnit mu;
+  sc::InterfaceUnit ifu;
+  std::vector<std::unique_ptr<sc::BlockRam>> bram;
+  hw::ColumnEngine& m_e;
+  sc_core::sc_time elapsed, if_busy;
+};
+
+int sc_main(int argc, char* argv[]) {
+  // "swap-two-banks" / "swap-one-bank": the paper schedule's swap; else the store alone.
+  const std::string mode = argc > 1 ? argv[1] : "store";
+  if (mode != "store") {
+    Config cfg = demvp::test::one_column_config();
+    const int M = 125;
+    cfg.fpga.col_target = M;
+    const Assembly a = demvp::test::columns(4, M, 0.45);
+    hw::ColumnEngine e(cfg, a);
+    demvp::test::check(e.columns() == 4 && e.population(0) == M && e.population(3) == M,
+                       "four columns of M particles", __FILE__, __LINE__);
+    const bool two_banks = mode == "swap-two-banks";
+    SwapBench b("bench", cfg, e, two_banks ? 3 : -1);
+    sc_core::sc_start();
+    const double mu_s = 6.0 * M / cfg.fpga.slow_clock_hz;
+    const double if_s = (two_banks ? 17.0 * M / 2 : 17.0 * M) / cfg.fpga.fast_clock_hz;
+    const double got = b.elapsed.to_seconds();
+    std::printf("%s: expected %.3f us (Eq. 8%s); simulated movement + swap: %.3f us (interface busy %.3f us)\n",
+                mode.c_str(), (mu_s + if_s) * 1e6, two_banks ? "" : " with the interface term doubled",
+                got * 1e6, b.if_busy.to_seconds() * 1e6);
+    demvp::test::check(got >= mu_s + if_s, "never faster than expected", __FILE__, __LINE__);
+    demvp::test::check(got <= (mu_s + if_s) * 1.03, "within 3 % of expected", __FILE__, __LINE__,
+                       std::to_string(got / (mu_s + if_s)));
+    // The swap alone: one 32-bit word per fast cycle on each bank, ceil(34 M / 4) words a column
+    // (17M/2 rounded up): that once on two banks, twice on one. The first three columns' loads
+    // came before it, one column's words each.
+    const double words = static_cast<double>((static_cast<uint64_t>(M) * cfg.fpga.record_bytes + 3) / 4);
+    const double f = cfg.fpga.fast_clock_hz;
+    const double swap = b.if_busy.to_seconds() - 3 * words / f;
+    demvp::test::check(std::abs(swap - (two_banks ? words : 2 * words) / f) < 1e-10, "the swap's interface time",
+                       __FILE__, __LINE__, std::to_string(swap * 1e6) + " us");
+    return demvp::test::finish(("eq8_timing " + mode).c_str());
+  }
   Config cfg = demvp::test::one_column_config();
   const int M = 125;
   const Assembly a = demvp::test::one_column(M, 0.45);
