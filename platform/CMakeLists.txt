@@ -17,7 +17,7 @@ target_link_libraries(dem_functional PRIVATE demvp_engine demvp_software Boost::
 # Architecture exploration (issue 5): sweeps, the CCU study, resource fit. No SystemC: it runs
 # dem_platform as subprocesses.
 add_executable(dem_explore dem_explore.cpp explore_sweep.cpp explore_json.cpp explore_study.cpp json.cpp)
-target_link_libraries(dem_explore PRIVATE demvp_resources Boost::program_options)
+target_link_libraries(dem_explore PRIVATE demvp_resources demvp_software Boost::program_options)
 target_compile_definitions(dem_explore PRIVATE DEMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The section-5 reproduction (dem_explore --reproduce section5, docs/results.md).
 target_sources(dem_explore PRIVATE explore_reproduce.cpp)

@@ -17,7 +17,7 @@
 
 namespace demvp {
 
-constexpr uint32_t kCheckpointVersion = 1;
+constexpr uint32_t kCheckpointVersion = 2;  // 2: the exchange counts bus bytes and columns
 
 struct Checkpoint {
   std::string config_text;  // print_config() of the run's configuration

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "config/config.hpp"
 #include "explore_reproduce.hpp"
 #include "explore_study.hpp"
 #include "explore_sweep.hpp"
@@ -202,11 +203,23 @@ int cmd_study(const Options& o) {
   Plan p = base_plan(o);
   const int nccu = 8, rows_per_lattice_column = 5, columns = 16;
   const std::string steps = o.steps > 0 ? std::to_string(o.steps) : "3";
-  p.keys = {"M", "fpga.ccus"};
+  // Both pair counts of the contact check (section 4.3.2) are run; the configured one (the
+  // configuration's fpga.cc_pairs after --set) gives the ccN_us curves and the balanced count.
+  demvp::Config base;
+  try {
+    if (!p.config.empty()) base = demvp::load_config_file(p.config);
+    for (const auto& [k, v] : p.sets) demvp::apply_override(base, k + "=" + v);
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(e.what());
+  }
+  const char* const modes[2] = {"ordered", "unordered"};
+  const size_t configured = base.fpga.cc_pairs == demvp::CcPairs::ordered ? 0 : 1;
+  p.keys = {"M", "fpga.cc_pairs", "fpga.ccus"};
   for (int m = 25; m <= 250; m += 25)
+    for (const char* mode : modes)
     for (int n = 1; n <= nccu; ++n) {
       Point pt;
-      pt.shown = {{"M", std::to_string(m)}, {"fpga.ccus", std::to_string(n)}};
+      pt.shown = {{"M", std::to_string(m)}, {"fpga.cc_pairs", mode}, {"fpga.ccus", std::to_string(n)}};
       // Implosion lattice of M/5 rows (spacing 1.01 d, height M/5 x 1.01 + 0.5 d): the host's layout
       // puts whole lattice columns into a column up to fpga.col_target = M, so every column is five
       // lattice columns wide and holds exactly M; 16 columns; thresholds at M and 0 (no boundary
@@ -222,6 +235,7 @@ int cmd_study(const Options& o) {
                  {"fpga.col_target", std::to_string(m)},
                  {"fpga.col_high", std::to_string(m)},
                  {"fpga.ccus", std::to_string(n)},
+                 {"fpga.cc_pairs", mode},
                  {"run.steps", steps}};
       pt.id = point_id(pt.shown);
       p.points.push_back(pt);
@@ -233,17 +247,20 @@ int cmd_study(const Options& o) {
   int rc = finish(p, res, c, o.quiet);
   if (rc != 0) return rc;
   std::vector<Fig9Row> rows;
-  for (size_t i = 0; i < p.points.size(); i += nccu) {
+  for (size_t i = 0; i < p.points.size(); i += 2 * nccu) {
     Fig9Row r;
     r.m = std::atoi(p.points[i].shown[0].second.c_str());
     double mi = 0;
-    for (int n = 0; n < nccu; ++n) {
-      const Json& rep = res[i + static_cast<size_t>(n)].report;
-      const double k = per_column(rep);
-      r.cc_s.push_back(ccu_busy(rep) / k);
-      mi += (busy(rep, "movement_update_unit") + busy(rep, "interface_unit") / 2) / k;
-      r.population = rep.at("particles").num() / rep.at("columns").num();
-    }
+    for (size_t mode = 0; mode < 2; ++mode)
+      for (int n = 0; n < nccu; ++n) {
+        const Json& rep = res[i + mode * nccu + static_cast<size_t>(n)].report;
+        const double k = per_column(rep);
+        (mode == 0 ? r.cc_ordered_s : r.cc_unordered_s).push_back(ccu_busy(rep) / k);
+        if (mode != configured) continue;
+        mi += (busy(rep, "movement_update_unit") + busy(rep, "interface_unit") / 2) / k;
+        r.population = rep.at("particles").num() / rep.at("columns").num();
+      }
+    r.cc_s = configured == 0 ? r.cc_ordered_s : r.cc_unordered_s;
     r.mi_s = mi / nccu;
     r.balanced = balanced_ccus(r.cc_s, r.mi_s);
     rows.push_back(r);

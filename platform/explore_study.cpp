@@ -30,7 +30,13 @@ std::string fig9_csv(const std::vector<Fig9Row>& rows) {
   const size_t n = rows.empty() ? 0 : rows[0].cc_s.size();
   o << "M,population,mi_us,eq8_us";
   for (size_t i = 0; i < n; ++i) o << ",cc" << i + 1 << "_us";
-  o << ",balanced\n";
+  o << ",balanced";
+  const bool both = !rows.empty() && rows[0].cc_ordered_s.size() == n && rows[0].cc_unordered_s.size() == n;
+  if (both) {
+    for (size_t i = 0; i < n; ++i) o << ",ordered_cc" << i + 1 << "_us";
+    for (size_t i = 0; i < n; ++i) o << ",unordered_cc" << i + 1 << "_us";
+  }
+  o << "\n";
   char buf[64];
   auto us = [&](double s) {
     std::snprintf(buf, sizeof buf, "%.4f", s * 1e6);
@@ -40,7 +46,12 @@ std::string fig9_csv(const std::vector<Fig9Row>& rows) {
     std::snprintf(buf, sizeof buf, "%.2f", r.population);
     o << r.m << "," << buf << "," << us(r.mi_s) << "," << us(eq8_seconds(r.m));
     for (const double c : r.cc_s) o << "," << us(c);
-    o << "," << r.balanced << "\n";
+    o << "," << r.balanced;
+    if (both) {
+      for (const double c : r.cc_ordered_s) o << "," << us(c);
+      for (const double c : r.cc_unordered_s) o << "," << us(c);
+    }
+    o << "\n";
   }
   return o.str();
 }
@@ -84,6 +95,8 @@ bool read_fig9_csv(const std::string& path, std::vector<Fig9Row>& rows, std::str
       else if (h == "population") r.population = v;
       else if (h == "mi_us") r.mi_s = v * 1e-6;
       else if (h.rfind("cc", 0) == 0) r.cc_s.push_back(v * 1e-6);
+      else if (h.rfind("ordered_cc", 0) == 0) r.cc_ordered_s.push_back(v * 1e-6);
+      else if (h.rfind("unordered_cc", 0) == 0) r.cc_unordered_s.push_back(v * 1e-6);
     }
     if (r.cc_s.empty()) {
       error = path + ":" + std::to_string(ln) + ": no ccN_us columns";

@@ -19,14 +19,19 @@ struct Fig9Row {
   int m = 0;                // particles per column (target)
   double population = 0;    // measured mean particles per column
   double mi_s = 0;          // movement + interface (store half) per column, measured
-  std::vector<double> cc_s; // contact check per column with 1..n CCUs, measured
+  std::vector<double> cc_s; // contact check per column with 1..n CCUs, measured, with the
+                            // configured fpga.cc_pairs
   int balanced = 0;
+  // The same with fpga.cc_pairs = ordered and = unordered (section 4.3.2), both measured; empty
+  // when not run (a table read back from a CSV without them).
+  std::vector<double> cc_ordered_s, cc_unordered_s;
 };
 
 // Eq. 8: 6M slow cycles + 17M/2 fast cycles.
 double eq8_seconds(double m, double slow_hz = 7.5e6, double fast_hz = 30e6);
 
-// fig9.csv (wide: M, population, mi_us, eq8_us, cc1_us..ccN_us, balanced) and back.
+// fig9.csv (wide: M, population, mi_us, eq8_us, cc1_us..ccN_us, balanced, then
+// ordered_cc1_us..ordered_ccN_us and unordered_cc1_us..unordered_ccN_us when measured) and back.
 std::string fig9_csv(const std::vector<Fig9Row>& rows);
 bool read_fig9_csv(const std::string& path, std::vector<Fig9Row>& rows, std::string& error);
 

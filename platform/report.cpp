@@ -173,6 +173,18 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     ex["hidden_share"] = x.bytes > 0 ? static_cast<double>(x.hidden_bytes) / static_cast<double>(x.bytes) : 1.0;
     ex["exposed_s"] = secs(x.exposed);
     ex["bank_wait_s"] = secs(x.bank_wait);
+    // Through host memory every column crosses the bus twice (read from its board, written into
+    // the neighbour: Eq. 6's four column transfers per board): `bytes` counts each column once,
+    // `bus_bytes` what the bus carried, `transfers` the DMA jobs. Board to board (peer) the two
+    // byte counts are equal and the report keeps its earlier members only.
+    const Config& cx = top.config();
+    if (cx.platform.exchange == ExchangePath::host) {
+      ex["path"] = "host";
+      ex["columns"] = x.columns;
+      ex["bus_bytes"] = x.bus_bytes;
+      ex["bus_bytes_per_step"] =
+          steps > 0 ? static_cast<double>(x.bus_bytes) / static_cast<double>(steps) : 0.0;
+    }
     // Eq. 6 for the same column capacity, as an independent bound on what was moved.
     const Config& c = top.config();
     ex["eq6_bytes_per_step"] = static_cast<double>(c.fpga.record_bytes) * c.fpga.bram_capacity * 4.0 * top.boards();
@@ -193,7 +205,7 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     // The share of the compute phase the bus spent moving edge columns (its bandwidth and
     // per-transaction overhead applied to what was moved): above 10 % the bus binds, through
     // exposed transfers and through SRAM banks the FPGAs wait for while the host holds them.
-    const double bus_s = static_cast<double>(x.bytes) / c.pci.bus_bandwidth +
+    const double bus_s = static_cast<double>(x.bus_bytes) / c.pci.bus_bandwidth +
                          static_cast<double>(x.transfers) * c.pci.transaction_overhead;
     ex["bus_share_of_compute"] = compute > 0 ? bus_s / compute : 0.0;
     r["binding_resource"] = compute > 0 && bus_s > 0.1 * compute ? "pci_bus" : "board_compute";
@@ -328,9 +340,15 @@ std::string summary_text(const Json& r) {
        r.at("binding_resource").str().c_str());
   if (!r.at("exchange").is_null()) {
     const Json& x = r.at("exchange");
-    line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, "
-         "%.6g s exposed\n", x.at("bytes_per_step").num(), x.at("eq6_bytes_per_step").num(),
-         100 * x.at("hidden_share").num(), x.at("exposed_s").num());
+    if (x.at("path").is_null())
+      line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, "
+           "%.6g s exposed\n", x.at("bytes_per_step").num(), x.at("eq6_bytes_per_step").num(),
+           100 * x.at("hidden_share").num(), x.at("exposed_s").num());
+    else
+      line("edge exchange through host memory: %.6g column bytes/step, %.6g bus bytes/step (Eq. 6 bound "
+           "%.6g), %.1f %% hidden behind computation, %.6g s exposed\n", x.at("bytes_per_step").num(),
+           x.at("bus_bytes_per_step").num(), x.at("eq6_bytes_per_step").num(),
+           100 * x.at("hidden_share").num(), x.at("exposed_s").num());
     for (const Json& b : r.at("boards_detail").items())
       line("  board: columns %lld from %lld, compute %.6g s, barrier wait %.6g s, SRAM bank wait %.3g s, "
            "movement unit starved %.3g s\n",

@@ -27,8 +27,14 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   }
   if (B > 1) m_engine->set_partition(first);
   first.push_back(C);
-  const uint64_t host_bytes =
+  const uint64_t particle_bytes =
       static_cast<uint64_t>(assembly.particles.size()) * static_cast<uint64_t>(cfg.fpga.record_bytes) + 4096;
+  // Several boards exchanging through host memory: one buffer per edge lane (two per board),
+  // each a full column slot, after the particle buffer.
+  const uint64_t slot_bytes =
+      static_cast<uint64_t>(cfg.fpga.bram_capacity) * static_cast<uint64_t>(cfg.fpga.record_bytes);
+  const bool via_host = B > 1 && cfg.platform.exchange == ExchangePath::host;
+  const uint64_t host_bytes = particle_bytes + (via_host ? 2 * static_cast<uint64_t>(B) * slot_bytes : 0);
   m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
   m_bus = std::make_unique<sc::PciBus>("pci_bus", cfg.pci.bus_bandwidth,
                                        sc_core::sc_time(cfg.pci.transaction_overhead, sc_core::SC_SEC),
@@ -40,6 +46,9 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.per_step = per_step;
   hp.interrupt_latency = sc_core::sc_time(cfg.host.interrupt_latency, sc_core::SC_SEC);
   hp.record_bytes = cfg.fpga.record_bytes;
+  hp.exchange_via_host = via_host;
+  hp.exchange_buffer_base = particle_bytes;
+  hp.exchange_slot_bytes = slot_bytes;
   hp.stop_requested = stop_requested;
   if (software_on_host) {
     hp.software_config = &m_cfg;

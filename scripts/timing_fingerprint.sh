@@ -5,15 +5,20 @@
 #   scripts/timing_fingerprint.sh build/release out/fp-new   (new tree)
 #   diff -r out/fp-old out/fp-new     # no output: same simulated times, same physics
 # A speed-only change of the scheduling code must leave the reports identical to the last digit.
+# FP_SET adds arguments to every run, e.g. to compare with a tree whose defaults differ:
+#   FP_SET="--set fpga.cc_pairs=unordered --set platform.exchange=peer" scripts/timing_fingerprint.sh ...
+# The reports are kept without the configuration text (the input, which names every key of the
+# build that printed it) and without the wall time.
 set -euo pipefail
 b=${1:?usage: timing_fingerprint.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: timing_fingerprint.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out"
 p="$b/platform/dem_platform"
+read -r -a extra <<< "${FP_SET:-}"
 run() {
   local name=$1; shift
-  "$p" -q --report "$out/$name.json.tmp" "$@"
-  grep -v '"wall_time_s"' "$out/$name.json.tmp" > "$out/$name.json"
+  "$p" -q --report "$out/$name.json.tmp" "$@" "${extra[@]}"
+  grep -v -e '"wall_time_s"' -e '^  "config": ' "$out/$name.json.tmp" > "$out/$name.json"
   rm -f "$out/$name.json.tmp"
 }
 bm=(--config configs/benchmark.ini --set scenario.particles=20000 --set run.steps=20)

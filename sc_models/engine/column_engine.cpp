@@ -151,16 +151,22 @@ void ColumnEngine::insert_contact(Record& a, uint32_t b_id, bool touching) {
     if (sl.tag() != tag) continue;
     if (sl.id != b_id) {
       ++m_stats.ref_aliases;
-      if (sl.state == SlotState::current) return;  // the hardware sees a duplicate
-      sl.id = b_id;                                 // and inherits the other's history
+      if (sl.state == SlotState::current) {  // the hardware sees a duplicate
+        if (m_insert_log) m_insert_log->push_back({a.id, b_id, kDuplicate});
+        return;
+      }
+      sl.id = b_id;  // and inherits the other's history
     }
     sl.state = SlotState::current;
+    if (m_insert_log) m_insert_log->push_back({a.id, b_id, s});
     return;
   }
   if (empty >= 0) {
     a.slots[static_cast<size_t>(empty)] = Slot{b_id, SlotState::current, 0, 0};
+    if (m_insert_log) m_insert_log->push_back({a.id, b_id, empty});
     return;
   }
+  if (m_insert_log) m_insert_log->push_back({a.id, b_id, kRefused});
   ++m_stats.slot_overflows;
   if (touching) ++m_stats.slot_overflow_touching;
 }
@@ -234,7 +240,10 @@ CcWork ColumnEngine::contact_check(int k) {
   const int64_t D = m_k.diameter;
   const size_t M = p.size();
   w.particles = M;
-  w.pairs_within = M * (M - (M > 0 ? 1 : 0)) / 2;
+  // The pairs the unit steps through (section 4.3.2: "N^2" checks; docs/hardware-rules.md).
+  // Either way each particle's slots receive the same neighbours in the same order (ascending
+  // index), so only the time differs: the enumeration below is the unordered one.
+  w.pairs_within = m_cfg.fpga.cc_pairs == CcPairs::ordered ? M * M : M * (M - (M > 0 ? 1 : 0)) / 2;
   // The first column of a board checks the pairs with the left neighbour board's edge copy
   // first: on one board those pairs are written by the previous column's check, before this one.
   if (k > 0 && board_of(k - 1) != board_of(k))

@@ -33,9 +33,11 @@ namespace demvp::hw {
 // Work of one unit on one column: what its cycle model charges time for.
 struct CcWork {
   uint64_t particles = 0;       // in the column when the check starts
-  uint64_t pairs_within = 0;    // M (M - 1) / 2: the hardware checks every pair of the column
+  uint64_t pairs_within = 0;    // fpga.cc_pairs = ordered: M^2 (every particle against every
+                                // particle of the column, itself included: a cycle that writes
+                                // nothing); unordered: M (M - 1) / 2 (docs/hardware-rules.md)
   uint64_t pairs_cross = 0;     // boundary-strip pairs with the next column
-  uint64_t candidates = 0;      // pairs that passed the bounding-box filter
+  uint64_t candidates = 0;      // distinct pairs that passed the bounding-box filter (either order)
   uint64_t pairs_halo = 0;      // pairs with a neighbour board's edge column (several boards)
   uint64_t inserts = 0;         // neighbour-slot writes (two per candidate, one for halo pairs)
   uint64_t pairs() const { return pairs_within + pairs_cross + pairs_halo; }
@@ -122,6 +124,16 @@ class ColumnEngine {
   void set_partition(const std::vector<int>& first);
   int board_of(int k) const { return m_board_of.empty() ? 0 : m_board_of[static_cast<size_t>(k)]; }
 
+  // A test hook, off by default: every neighbour-slot write the contact check makes is
+  // appended, in order, as (receiving id, neighbour id, outcome): the slot index taken or
+  // confirmed, kRefused when all slots were in use, kDuplicate when an alias was already current.
+  struct Insert {
+    uint32_t to, from;
+    int outcome;
+  };
+  static constexpr int kRefused = -1, kDuplicate = -2;
+  void set_insert_log(std::vector<Insert>* log) { m_insert_log = log; }
+
   void run_step();  // the sequential schedule
   void run(int64_t steps);
 
@@ -183,6 +195,7 @@ class ColumnEngine {
   int64_t m_min_width = 0;       // pos raw
   int m_slots = 6;
   EngineStats m_stats;
+  std::vector<Insert>* m_insert_log = nullptr;
   // Scratch for the contact check (kept across calls: no allocation in the step loop). The
   // members of one column (or boundary strip) counting-sorted into y-bins of height 2R.
   struct Binned {

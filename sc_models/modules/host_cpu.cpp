@@ -195,9 +195,59 @@ void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int w
   if (&s.bank(sbank) != &d.bank(0)) d.bank(0).release(Owner::host);
   host_bank_lock(b.first, b.second).unlock();
   host_bank_lock(a.first, a.second).unlock();
-  m_exchange.bytes += bytes;
-  m_board_times[src].bytes_sent += bytes;
   ++m_exchange.transfers;
+  m_exchange.bus_bytes += bytes;
+  exchanged(src, bytes);
+}
+
+// The same edge column through host memory (section 6.1, Eq. 6: "two columns ... read from each
+// FPGA and two ... written in the FPGA"): the source board's DMA reads it from SRAM into the
+// host buffer at `host_addr` once the FPGA has released its bank, then the destination board's
+// DMA writes it from there into its bank 0 once that FPGA has released bank 0 (Fig. 12). The
+// host holds one bank at a time; both legs cross the shared bus.
+void HostCpu::transfer_via_host(size_t src, int column, uint64_t bytes, size_t dst, int which,
+                                int64_t step, uint64_t host_addr) {
+  Board& s = *m_boards[src];
+  Board& d = *m_boards[dst];
+  const int local = column - s.first_column();
+  while (s.control().stored_in_step(local) < step) sc_core::wait(s.control().stored_event());
+  const auto [sbank, soff] = s.column_location(column);
+  auto leg = [&](size_t board, int bank, const DmaJob& j) {
+    sc_core::sc_mutex& lock = host_bank_lock(board, bank);
+    lock.lock();
+    const sc_core::sc_time t0 = sc_core::sc_time_stamp();
+    m_boards[board]->bank(bank).request(Owner::host);
+    m_exchange.bank_wait += sc_core::sc_time_stamp() - t0;
+    if (j.bytes > 0) {
+      dma_and_wait(board, j);
+      ++m_exchange.transfers;
+      m_exchange.bus_bytes += j.bytes;
+    }
+    m_boards[board]->bank(bank).release(Owner::host);
+    lock.unlock();
+  };
+  DmaJob up;
+  up.dir = DmaJob::from_board;
+  up.bus_addr = host_addr;
+  up.bank = static_cast<unsigned>(sbank);
+  up.bank_offset = soff;
+  up.bytes = bytes;
+  leg(src, sbank, up);
+  DmaJob down;
+  down.dir = DmaJob::to_board;
+  down.bus_addr = host_addr;
+  down.bank = 0;
+  down.bank_offset = d.halo_offset(which);
+  down.bytes = bytes;
+  leg(dst, 0, down);
+  exchanged(src, bytes);
+}
+
+// An edge column delivered: counted, and the barrier told.
+void HostCpu::exchanged(size_t src, uint64_t bytes) {
+  m_exchange.bytes += bytes;
+  ++m_exchange.columns;
+  m_board_times[src].bytes_sent += bytes;
   if (m_all_done == sc_core::SC_ZERO_TIME) m_exchange.hidden_bytes += bytes;
   --m_pending;
   m_transfer_done.notify(sc_core::SC_ZERO_TIME);
@@ -211,8 +261,13 @@ void HostCpu::lane(size_t b, int side) {
     while (!m_lane_work[2 * b + static_cast<size_t>(side)].pending) sc_core::wait(m_step_start);
     Lane w = m_lane_work[2 * b + static_cast<size_t>(side)];
     m_lane_work[2 * b + static_cast<size_t>(side)].pending = false;
-    if (side == 0) transfer(b, w.column, w.bytes, b - 1, 1, w.step);
-    else transfer(b, w.column, w.bytes, b + 1, 0, w.step);
+    const size_t dst = side == 0 ? b - 1 : b + 1;
+    const int which = side == 0 ? 1 : 0;  // the left edge lands in the left neighbour's right halo
+    if (m_p.exchange_via_host)
+      transfer_via_host(b, w.column, w.bytes, dst, which, w.step,
+                        m_p.exchange_buffer_base + (2 * b + static_cast<size_t>(side)) * m_p.exchange_slot_bytes);
+    else
+      transfer(b, w.column, w.bytes, dst, which, w.step);
   }
 }
 

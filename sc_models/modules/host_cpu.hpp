@@ -30,6 +30,14 @@ class HostCpu : public sc_core::sc_module {
     uint64_t host_buffer_base = 0;        // PCI address of the particle buffer in host memory
     std::vector<uint64_t> board_base;     // PCI address of each board's window
     int record_bytes = 34;
+    // The edge-column exchange between boards (section 6.1, platform.exchange): through host
+    // memory (each column read by its board's DMA into a host buffer, then written by the
+    // neighbour's DMA into its SRAM), or board to board (the source's DMA writes into the
+    // neighbour's window). The host path's buffers: one per edge lane, `exchange_slot_bytes`
+    // apart from `exchange_buffer_base` (PCI address in host memory).
+    bool exchange_via_host = true;
+    uint64_t exchange_buffer_base = 0;
+    uint64_t exchange_slot_bytes = 0;
     // Run the float reference on the host instead of the boards (section 4.2: "the user can
     // decide to run the simulation in software"), each step taking the cost model's time.
     const Config* software_config = nullptr;
@@ -56,12 +64,19 @@ class HostCpu : public sc_core::sc_module {
     uint64_t hidden_bytes = 0;         // of those, finished before the last board was done
     void checkpoint(Archive& ar) { ar & time & slowest_compute & barrier_wait_max & bytes & hidden_bytes; }
   };
+  // `bytes`: edge-column bytes delivered to neighbours (each column once, either path);
+  // `bus_bytes`: what the exchange put on the PCI bus (the host path moves each column twice,
+  // board to host and host to board, as Eq. 6 counts it; the peer path once); `transfers`: DMA
+  // jobs (host path: two per column); `columns`: edge columns delivered.
   struct Exchange {
     uint64_t bytes = 0, transfers = 0;
-    uint64_t hidden_bytes = 0;          // transfers finished before the last board was done
+    uint64_t hidden_bytes = 0;          // columns delivered before the last board was done
     sc_core::sc_time exposed;           // barrier time after the last board was done
     sc_core::sc_time bank_wait;         // transfers waiting for a bank the FPGA held
-    void checkpoint(Archive& ar) { ar & bytes & transfers & hidden_bytes & exposed & bank_wait; }
+    uint64_t bus_bytes = 0, columns = 0;
+    void checkpoint(Archive& ar) {
+      ar & bytes & transfers & hidden_bytes & exposed & bank_wait & bus_bytes & columns;
+    }
   };
 
   tlm_utils::simple_initiator_socket<HostCpu> i_pci;
@@ -102,6 +117,9 @@ class HostCpu : public sc_core::sc_module {
   bool stop_here(int64_t steps_done);
   void run_software();
   void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step);
+  void transfer_via_host(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step,
+                         uint64_t host_addr);
+  void exchanged(size_t src, uint64_t bytes);
   void lane(size_t board, int side);
   struct Lane {
     bool pending = false;

@@ -142,6 +142,11 @@ const std::vector<Key>& keys() {
       KEY_WORD(fpga, overflow, OverflowPolicy, "drop abort",
                "Column overflow: drop = lose the excess particles like the hardware (each "
                "counted and reported), abort = stop the run."),
+      KEY_WORD(fpga, cc_pairs, CcPairs, "ordered unordered",
+               "Pairs a contact check unit steps through in a column of M particles (section "
+               "4.3.2: N^2 checks): ordered = every particle against every other one, M(M-1) "
+               "pairs; unordered = each pair once, M(M-1)/2. Both add the boundary-strip pairs "
+               "with the next column; the physics is the same (docs/hardware-rules.md)."),
       KEY_INT(fpga, word_bits, i32, "bits", 8, 24, "Datapath word length (16)."),
       KEY_INT(fpga, pos_frac_bits, i32, "bits", 0, 23,
               "Fraction bits of positions, in diameters (< word_bits; y is stored relative to "
@@ -188,6 +193,12 @@ const std::vector<Key>& keys() {
       // [platform]
       KEY_INT(platform, boards, i32, "boards", 1, 1024,
               "RC1000-PP boards on the PCI bus (section 6)."),
+      KEY_WORD(platform, exchange, ExchangePath, "host peer",
+               "Edge-column exchange between boards (section 6.1, Eq. 6): host = each board's "
+               "edge columns are read into host memory by its DMA and written into the "
+               "neighbours' SRAM by theirs (four column transfers per board and step); peer = "
+               "the source board's DMA writes into the neighbour's SRAM window directly "
+               "(docs/multiboard.md)."),
       // [host]
       KEY_NUM(host, cpu_hz, "Hz", false, 1e3, 1e10, false, "Host CPU clock (Pentium III, 1 GHz)."),
       KEY_NUM(host, cycles_add, "cycles", false, 0, 1e6, false,

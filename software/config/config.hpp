@@ -20,6 +20,11 @@ enum class ScenarioKind { implosion, random, deposit };
 enum class WallKind { spring, reflect };
 enum class OverflowPolicy { drop, abort };
 enum class Rounding { zero, nearest, floor };  // movement-update position rounding
+// Pairs the contact check unit steps through in a column (section 4.3.2, docs/hardware-rules.md).
+enum class CcPairs { ordered, unordered };
+// Path of the edge columns between boards (section 6.1, Eq. 6): through host memory, or
+// board to board.
+enum class ExchangePath { host, peer };
 
 struct ScenarioConfig {
   ScenarioKind kind = ScenarioKind::implosion;
@@ -58,6 +63,7 @@ struct FpgaConfig {
   double col_min_width = 2.0;        // diameters; narrower columns would miss contacts
   int slots = 6;                     // neighbour slots per particle (section 4.3.2)
   OverflowPolicy overflow = OverflowPolicy::drop;
+  CcPairs cc_pairs = CcPairs::ordered;  // ordered: M^2 - M pairs per column; unordered: M(M-1)/2
   int word_bits = 16;                // datapath word length
   int pos_frac_bits = 10;            // fraction bits of positions, in diameters (y: +-32 d)
   int vel_frac_bits = 18;            // fraction bits of velocities/forces, in diameters per step
@@ -88,6 +94,7 @@ struct PciConfig {
 
 struct PlatformConfig {
   int boards = 1;
+  ExchangePath exchange = ExchangePath::host;  // edge columns through host memory (Eq. 6)
 };
 
 struct HostConfig {

@@ -28,7 +28,12 @@ check_golden() {
     "$golden" "$WORK/$name.flat" || fail "report differs from $golden"
   pass "$name: report matches the golden file ($(wc -l < "$golden") figures)"
 }
-check_golden small --config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3
-check_golden clocks-ddr --config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20
+# These cases run with the contact check's unordered pair count and the board-to-board exchange
+# (fpga.cc_pairs = unordered, platform.exchange = peer): the golden files were made before the
+# defaults followed the paper's N^2 checks (section 4.3.2) and its exchange through the host
+# (section 6.1), and must still come out exactly, one key away.
+old=(--set fpga.cc_pairs=unordered --set platform.exchange=peer)
+check_golden small --config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3 "${old[@]}"
+check_golden clocks-ddr --config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20 "${old[@]}"
 grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/clocks-ddr.report" \
   || fail "the clocks-ddr case no longer makes the force update unit wait for the write back"
