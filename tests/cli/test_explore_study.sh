@@ -21,7 +21,8 @@ f="$WORK/study/fig9.csv"
 [ "$(wc -l < "$f")" -eq 11 ] || fail "fig9.csv should have ten rows"
 awk -F, 'NR > 1 && ($1 != $2 + 0) {exit 1}' "$f" || fail "columns do not hold M particles: $(cut -d, -f1,2 "$f")"
 awk -F, 'NR > 1 {b = 0; for (n = 1; n <= 8; n++) if ($(4 + n) <= $3) {b = n; break}
-          if (b != $13) exit 1; if (b < prev) exit 2; prev = b}' "$f" || fail "balanced column inconsistent: $(cat "$f")"
+          if (b != $13) exit 1; if (b == 0) b = 9; if (b < prev) exit 2; prev = b}' "$f" ||
+  fail "balanced column inconsistent (0: more than eight CCUs): $(cat "$f")"
 [ -s "$WORK/study/fig9.png" ] && [ -s "$WORK/study/fig9.svg" ] || fail "no plot"
 # --binding: the knee is the smallest n such that no larger count is 1 % faster.
 "$EXPLORE" --config "$SRC/tests/configs/dense.ini" --binding --max-ccus 8 --steps 4 --out "$WORK/bind" > "$WORK/bind.txt" ||

@@ -5,8 +5,10 @@
 source "$(dirname "$0")/lib.sh"
 # Two cases: small.ini, and the 300 MHz / DDR what-if, whose force update and contact check units
 # wait for the write back (the stall path of the units' methods). Each with the defaults and with
-# the earlier machine one key away (LEGACY: the dataflow schedule), whose golden files
-# <case>.dataflow.report hold the figures the platform gave before the paper schedule.
+# the earlier machine (LEGACY: the dataflow schedule, each unordered pair checked once, the
+# board-to-board exchange), whose golden files <case>.dataflow.report hold the figures the
+# platform gave before its defaults followed the paper's schedule (section 5.2, Fig. 8), its N^2
+# contact checks (section 4.3.2) and its exchange through the host (section 6.1).
 check_golden() {
   local name=$1; shift
   local golden="$SRC/traces/golden/$name.report"
@@ -30,7 +32,7 @@ check_golden() {
     "$golden" "$WORK/$name.flat" || fail "report differs from $golden"
   pass "$name: report matches the golden file ($(wc -l < "$golden") figures)"
 }
-LEGACY=(--set fpga.schedule=dataflow)
+LEGACY=(--set fpga.schedule=dataflow --set fpga.cc_pairs=unordered --set platform.exchange=peer)
 small=(--config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3)
 ddr=(--config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20)
 check_golden small "${small[@]}"
