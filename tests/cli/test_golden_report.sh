@@ -4,7 +4,9 @@
 #   UPDATE_GOLDEN=1 bash tests/cli/test_golden_report.sh build/release .
 source "$(dirname "$0")/lib.sh"
 # Two cases: small.ini, and the 300 MHz / DDR what-if, whose force update and contact check units
-# wait for the write back (the stall path of the units' methods).
+# wait for the write back (the stall path of the units' methods). Each with the defaults and with
+# the earlier machine one key away (LEGACY: the dataflow schedule), whose golden files
+# <case>.dataflow.report hold the figures the platform gave before the paper schedule.
 check_golden() {
   local name=$1; shift
   local golden="$SRC/traces/golden/$name.report"
@@ -28,12 +30,19 @@ check_golden() {
     "$golden" "$WORK/$name.flat" || fail "report differs from $golden"
   pass "$name: report matches the golden file ($(wc -l < "$golden") figures)"
 }
-# These cases run with the contact check's unordered pair count and the board-to-board exchange
-# (fpga.cc_pairs = unordered, platform.exchange = peer): the golden files were made before the
-# defaults followed the paper's N^2 checks (section 4.3.2) and its exchange through the host
+# Every case runs with the contact check's unordered pair count and the board-to-board exchange
+# (OLD: fpga.cc_pairs = unordered, platform.exchange = peer): these golden files were made before
+# the defaults followed the paper's N^2 checks (section 4.3.2) and its exchange through the host
 # (section 6.1), and must still come out exactly, one key away.
-old=(--set fpga.cc_pairs=unordered --set platform.exchange=peer)
-check_golden small --config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3 "${old[@]}"
-check_golden clocks-ddr --config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20 "${old[@]}"
-grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/clocks-ddr.report" \
-  || fail "the clocks-ddr case no longer makes the force update unit wait for the write back"
+OLD=(--set fpga.cc_pairs=unordered --set platform.exchange=peer)
+LEGACY=(--set fpga.schedule=dataflow)
+small=(--config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3)
+ddr=(--config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20)
+check_golden small "${small[@]}" "${OLD[@]}"
+check_golden clocks-ddr "${ddr[@]}" "${OLD[@]}"
+check_golden small.dataflow "${small[@]}" "${LEGACY[@]}" "${OLD[@]}"
+check_golden clocks-ddr.dataflow "${ddr[@]}" "${LEGACY[@]}" "${OLD[@]}"
+for g in clocks-ddr clocks-ddr.dataflow; do
+  grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/$g.report" \
+    || fail "the $g case no longer makes the force update unit wait for the write back"
+done

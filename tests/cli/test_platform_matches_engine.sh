@@ -1,18 +1,30 @@
-# Timing changes with the number of contact check units and with the pairs each unit steps
-# through (fpga.cc_pairs, section 4.3.2); the physics must not: the platform's final state after K
-# steps is bit-identical to the untimed engine's for either pair count, and the two pair counts
-# give the same state and the same slot overflows, with more pairs checked by the ordered one.
+# Timing changes with the number of contact check units, the column schedule and the pairs each
+# unit steps through (fpga.cc_pairs, section 4.3.2); the physics must not: the platform's final
+# state after K steps is bit-identical to the untimed engine's, for either schedule
+# (docs/architecture.md, "The column schedule"), either pair count and 1 to 4 boards; and the two
+# pair counts give the same state and the same slot overflows, with more pairs checked by the
+# ordered one.
 source "$(dirname "$0")/lib.sh"
 cfg="$SRC/tests/configs/dense.ini"
 for pairs in ordered unordered; do
   "$FUNCTIONAL" --config "$cfg" --set fpga.cc_pairs=$pairs --state-out "$WORK/engine-$pairs.txt" >/dev/null
   [ -s "$WORK/engine-$pairs.txt" ] || fail "engine wrote no state"
-  for n in 1 2 3 8; do
-    "$PLATFORM" --config "$cfg" --set fpga.ccus=$n --set fpga.cc_pairs=$pairs --no-software -q \
-      --state-out "$WORK/p-$pairs-$n.txt" --report "$WORK/p-$pairs-$n.json" >/dev/null
-    cmp -s "$WORK/engine-$pairs.txt" "$WORK/p-$pairs-$n.txt" ||
-      fail "cc_pairs=$pairs ccus=$n: platform state differs from the engine's"
-    pass "cc_pairs=$pairs ccus=$n bit-identical to the functional engine"
+done
+for sched in paper dataflow; do
+  for pairs in ordered unordered; do
+    for n in 1 2 3 8; do
+      "$PLATFORM" --config "$cfg" --set fpga.ccus=$n --set fpga.schedule=$sched --set fpga.cc_pairs=$pairs \
+        --no-software -q --state-out "$WORK/p.txt" >/dev/null
+      cmp -s "$WORK/engine-$pairs.txt" "$WORK/p.txt" ||
+        fail "$sched, cc_pairs=$pairs, ccus=$n: platform state differs from the engine's"
+      pass "$sched schedule, cc_pairs=$pairs, ccus=$n: bit-identical to the functional engine"
+    done
+  done
+  for b in 2 4; do
+    "$PLATFORM" --config "$cfg" --set platform.boards=$b --set fpga.schedule=$sched --no-software -q \
+      --state-out "$WORK/b$b.txt" >/dev/null
+    cmp -s "$WORK/engine-ordered.txt" "$WORK/b$b.txt" || fail "$sched, $b boards: platform state differs from the engine's"
+    pass "$sched schedule, $b boards: bit-identical to the functional engine"
   done
 done
 grep -q '^stats ' "$WORK/engine-ordered.txt" || fail "state dump lacks stats"
