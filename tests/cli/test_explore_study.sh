@@ -1,4 +1,4 @@
-# The balanced-CCU and knee searches (issue 5, sections 2 and 6): on a synthetic table where the
+# The balanced-CCU and knee searches: on a synthetic table where the
 # answer is known by construction, on the CCU study's own measured table, and --binding's knee
 # checked against its per-point results.
 source "$(dirname "$0")/lib.sh"
@@ -15,14 +15,26 @@ got=$("$EXPLORE" --balance-table "$WORK/t.csv" | tr '\n' ' ')
 [ "$got" = "M=10 balanced_ccus=1 M=20 balanced_ccus=4 M=30 balanced_ccus=7 M=40 balanced_ccus=0 " ] ||
   fail "balanced counts on the synthetic table: $got"
 # The study on a shortened run: ten column populations, measured populations equal M, balanced
-# counts agree with the table's own columns and never fall as M grows.
+# counts agree with the table's own columns and never fall as M grows (0, none of the eight
+# counts balances, ranks above 8: with the N^2 checks of section 4.3.2, M = 250 needs nine units).
 "$EXPLORE" --study ccu --out "$WORK/study" --steps 1 -q || fail "study failed"
 f="$WORK/study/fig9.csv"
 [ "$(wc -l < "$f")" -eq 11 ] || fail "fig9.csv should have ten rows"
 awk -F, 'NR > 1 && ($1 != $2 + 0) {exit 1}' "$f" || fail "columns do not hold M particles: $(cut -d, -f1,2 "$f")"
 awk -F, 'NR > 1 {b = 0; for (n = 1; n <= 8; n++) if ($(4 + n) <= $3) {b = n; break}
-          if (b != $13) exit 1; if (b < prev) exit 2; prev = b}' "$f" || fail "balanced column inconsistent: $(cat "$f")"
+          if (b != $13) exit 1; if (b == 0) b = 9; if (b < prev) exit 2; prev = b}' "$f" || fail "balanced column inconsistent: $(cat "$f")"
 [ -s "$WORK/study/fig9.png" ] && [ -s "$WORK/study/fig9.svg" ] || fail "no plot"
+# Both pair counts of the contact check (fpga.cc_pairs, section 4.3.2) are measured: the
+# configured one (the default, ordered) gives ccN_us; the ordered count takes longer everywhere.
+head -1 "$f" | grep -q ',balanced,ordered_cc1_us,.*,ordered_cc8_us,unordered_cc1_us,.*,unordered_cc8_us$' ||
+  fail "fig9.csv lacks the ordered and unordered columns: $(head -1 "$f")"
+awk -F, 'NR > 1 {for (n = 1; n <= 8; n++) {if ($(4 + n) != $(13 + n)) exit 1; if (!($(13 + n) > $(21 + n))) exit 2}}' "$f" ||
+  fail "ccN_us should be the ordered count's and exceed the unordered one's: $(cat "$f")"
+"$EXPLORE" --study ccu --out "$WORK/study-u" --steps 1 -q --set fpga.cc_pairs=unordered || fail "study (unordered) failed"
+awk -F, 'NR > 1 {for (n = 1; n <= 8; n++) if ($(4 + n) != $(21 + n)) exit 1}' "$WORK/study-u/fig9.csv" ||
+  fail "with fpga.cc_pairs = unordered, ccN_us should be the unordered count's"
+cmp -s <(cut -d, -f14- "$f") <(cut -d, -f14- "$WORK/study-u/fig9.csv") ||
+  fail "the ordered and unordered columns should not depend on the configured count"
 # --binding: the knee is the smallest n such that no larger count is 1 % faster.
 "$EXPLORE" --config "$SRC/tests/configs/dense.ini" --binding --max-ccus 8 --steps 4 --out "$WORK/bind" > "$WORK/bind.txt" ||
   fail "--binding failed"
