@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Weak-scaling board sweep (issue 4): a fixed load per board (default 20,000 particles of the
+# Weak-scaling board sweep (section 6): a fixed load per board (default 20,000 particles of the
 # section-5 benchmark), boards = 1, 2, 4, ... on one PCI bus; prints boards, time per step,
 # efficiency against one board (t1 / tN at N times the load on N boards), PCI utilisation, the
 # binding resource and the exposed exchange per step. Usage:
 #   scripts/board_sweep.sh BUILD_DIR [per_board] [steps] [boards...]
+# SWEEP_SET adds arguments to every run, e.g. SWEEP_SET="--set platform.exchange=peer".
 set -euo pipefail
+read -r -a extra <<< "${SWEEP_SET:-}"
 b=${1:-build/release}; per=${2:-20000}; steps=${3:-3}; shift $(( $# > 3 ? 3 : $# )) || true
 boards=${*:-1 2 4 8 16 32 64 128}
 out=$(mktemp -d)
@@ -13,7 +15,7 @@ t1=""
 knee=""
 for n in $boards; do
   "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=$((per * n)) \
-    --set platform.boards=$n --set run.steps=$steps --no-software -q --report "$out/r$n.json" 2>/dev/null >/dev/null
+    --set platform.boards=$n --set run.steps=$steps --no-software -q --report "$out/r$n.json" "${extra[@]}" 2>/dev/null >/dev/null
   t=$(grep -m1 '"time_per_step_s"' "$out/r$n.json" | sed 's/.*: //; s/,$//')
   u=$(awk '/"pci": {/ {f=1} f && /"utilisation"/ {sub(/,$/, "", $2); print $2; exit}' "$out/r$n.json")
   bind=$(grep -m1 '"binding_resource"' "$out/r$n.json" | sed 's/.*: "//; s/".*//')
