@@ -14,6 +14,10 @@ target_link_libraries(dem_fit_host PRIVATE demvp_software Boost::program_options
 add_executable(dem_functional dem_functional.cpp state_dump.cpp)
 target_link_libraries(dem_functional PRIVATE demvp_engine demvp_software Boost::program_options)
 
+# The float reference alone, and the same run as a LAMMPS deck (docs/reference.md).
+add_executable(dem_reference dem_reference.cpp)
+target_link_libraries(dem_reference PRIVATE demvp_software Boost::program_options)
+
 # Architecture exploration (issue 5): sweeps, the CCU study, resource fit. No SystemC: it runs
 # dem_platform as subprocesses.
 add_executable(dem_explore dem_explore.cpp explore_sweep.cpp explore_json.cpp explore_study.cpp json.cpp)

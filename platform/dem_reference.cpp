@@ -1,0 +1,204 @@
+// dem_reference: the 32-bit float reference (software/reference) alone, with per-step measures,
+// and the same run written as a LAMMPS input deck (docs/reference.md, "Against LAMMPS").
+//
+// Usage: dem_reference --config FILE [--set k=v ...] [--steps N] [--every K]
+//                      [--measures FILE] [--lammps-data FILE --lammps-in FILE
+//                       --lammps-out FILE [--lammps-kn-factor F]]
+//
+// --measures: CSV "step,mean_speed,kinetic,contacts" every K steps from step 0, where
+//   mean_speed = mean over the discs of |v(T - dt/2)| (the leapfrog's stored velocity),
+//   kinetic    = Energy::kinetic, (m/2) sum v(T - dt/2) . v(T + dt/2) (docs/reference.md, "Energy"),
+//   contacts   = touching pairs (overlap > 0) at x(T).
+// --lammps-data / --lammps-in: the reference's initial state (its float values, read back as
+//   doubles, so both codes start from the same numbers) as a LAMMPS data file, and an input
+//   deck that runs gran/hooke/history with the same kn, kt, normal damping, mu, dt and
+//   reflecting walls, printing the same three measures every K steps into --lammps-out.
+//   --lammps-kn-factor scales kn in the deck only (a deliberately wrong stiffness, to show
+//   that the comparison can fail).
+// Only what LAMMPS represents identically is accepted (no local damping, reflecting walls,
+// no tangential dashpot, no gravity, no fixed particles); anything else is an error before
+// the run that names the key.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "reference/reference.hpp"
+
+namespace po = boost::program_options;
+using namespace demvp;
+
+namespace {
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// The configurations the LAMMPS deck reproduces term by term (docs/reference.md).
+void check_lammps_representable(const Config& cfg, const Physics& p, const Assembly& a) {
+  const std::string at = cfg.source + ": ";
+  if (p.local_damping != 0)
+    throw ConfigError(at + "physics.local_damping = " + num(p.local_damping) +
+                      ": LAMMPS's gran/hooke/history has no Cundall local damping; allowed for "
+                      "--lammps-in: 0");
+  if (p.walls != WallKind::reflect)
+    throw ConfigError(at + "physics.walls = spring: the LAMMPS deck uses fix wall/reflect; "
+                      "allowed for --lammps-in: reflect");
+  if (p.gamma_t != 0)
+    throw ConfigError(at + "physics.gamma_t_ratio = " + num(cfg.physics.gamma_t_ratio) +
+                      " with physics.gamma_n > 0: LAMMPS limits spring plus dashpot together and "
+                      "rescales the stored shear displacement, this project clamps the spring "
+                      "first (docs/physics.md); allowed for --lammps-in: 0");
+  if (p.gravity != 0)
+    throw ConfigError(at + "physics.gravity = " + num(p.gravity) +
+                      ": the LAMMPS deck has no gravity; allowed for --lammps-in: 0 (or auto "
+                      "with a scenario other than deposit)");
+  for (const auto& q : a.particles)
+    if (q.fixed)
+      throw ConfigError(at + "scenario.kind: the assembly has fixed particles, which the "
+                        "LAMMPS deck does not model; allowed for --lammps-in: implosion or random");
+}
+
+void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const Assembly& a,
+                  const std::string& data_path, const std::string& in_path,
+                  const std::string& out_path, int64_t steps, int64_t every, double kn_factor) {
+  const double W = a.domain.width, H = a.domain.height, R = p.radius;
+  {
+    std::ofstream f(data_path);
+    f << "LAMMPS data file: the initial assembly of " << cfg.source
+      << " as the float reference holds it (dem_reference)\n\n"
+      << s.size() << " atoms\n1 atom types\n\n"
+      << "0 " << num(W) << " xlo xhi\n0 " << num(H) << " ylo yhi\n"
+      << num(-R) << " " << num(R) << " zlo zhi\n\n"
+      // atom_style sphere: id type diameter density x y z. The mass is set by the deck.
+      << "Atoms # sphere\n\n";
+    for (size_t k = 0; k < s.size(); ++k)
+      f << s.id[k] + 1 << " 1 " << num(p.diameter) << " 1 " << num(s.x[k]) << " " << num(s.y[k])
+        << " 0\n";
+    f << "\nVelocities\n\n";
+    for (size_t k = 0; k < s.size(); ++k)
+      f << s.id[k] + 1 << " " << num(s.vx[k]) << " " << num(s.vy[k]) << " 0 0 0 "
+        << num(s.omega[k]) << "\n";
+    if (!f) throw std::runtime_error("cannot write '" + data_path + "'");
+  }
+  // gran/hooke/history: Fn = kn delta - meff gamma_n vn with meff = m_i m_j / (m_i + m_j) =
+  // m / 2, so LAMMPS's gamma_n (1/time) is the project's (N s/m) divided by m / 2.
+  const double meff = p.mass / 2;
+  const double kn = p.kn * kn_factor, kt = p.kt * kn_factor;
+  std::ofstream f(in_path);
+  f << "# The float reference's run of " << cfg.source << " in LAMMPS (written by dem_reference;\n"
+    << "# docs/reference.md, \"Against LAMMPS\"). kn = " << num(p.kn) << " N/m";
+  if (kn_factor != 1) f << " scaled by " << num(kn_factor) << " (deliberately wrong)";
+  f << "\nunits si\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n"
+    << "read_data " << data_path << "\n"
+    << "set group all mass " << num(p.mass) << "\n"
+    << "pair_style gran/hooke/history " << num(kn) << " " << num(kt) << " "
+    << num(p.gamma_n / meff) << " 0 " << num(p.friction) << " 0 limit_damping\n"
+    << "pair_coeff * *\n"
+    << "neighbor " << num(0.2 * p.diameter) << " bin\n"
+    << "neigh_modify delay 0 every 1 check yes\n"
+    << "timestep " << num(p.dt) << "\n"
+    // Velocity Verlet with forces from v(t - dt/2): the leapfrog of docs/physics.md, step for
+    // step; disc: I = m R^2 / 2.
+    << "fix integrate all nve/sphere disc\n"
+    << "fix plane all enforce2d\n"
+    // Reflection of the centre about the plane at R from each wall, as physics.walls = reflect.
+    << "fix walls all wall/reflect xlo " << num(R) << " xhi " << num(W - R) << " ylo " << num(R)
+    << " yhi " << num(H - R) << "\n"
+    // The reference's measures: at the end of step T LAMMPS holds v(T) = v(T - dt/2) + a with
+    // a = F(T) dt / (2 m); so v(T - dt/2) = v - a and v(T - dt/2) . v(T + dt/2) = |v|^2 - |a|^2.
+    << "variable ha atom 0.5*dt/mass\n"
+    << "variable sp atom sqrt((vx-fx*v_ha)^2+(vy-fy*v_ha)^2)\n"
+    << "variable ek atom 0.5*mass*(vx*vx+vy*vy-(fx*v_ha)^2-(fy*v_ha)^2)\n"
+    << "compute msp all reduce ave v_sp\n"
+    << "compute eks all reduce sum v_ek\n"
+    << "compute cn all contact/atom\n"
+    << "compute cns all reduce sum c_cn\n"
+    << "variable st equal step\n"
+    << "variable ms equal c_msp\n"
+    << "variable ke equal c_eks\n"
+    << "variable nc equal c_cns/2\n"
+    << "fix measures all print " << every << " \"${st} ${ms} ${ke} ${nc}\" file " << out_path
+    << " screen no title \"step mean_speed kinetic contacts\"\n"
+    << "thermo " << std::max<int64_t>(every, steps / 10) << "\n"
+    << "run " << steps << "\n";
+  if (!f) throw std::runtime_error("cannot write '" + in_path + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config, measures, lmp_data, lmp_in, lmp_out = "lammps_measures.txt";
+  std::vector<std::string> sets;
+  int64_t steps = -1, every = 50;
+  double kn_factor = 1;
+  po::options_description desc("dem_reference");
+  desc.add_options()("config", po::value(&config), "initialisation file")(
+      "set", po::value(&sets)->composing(), "override section.key=value")(
+      "steps", po::value(&steps), "steps (default run.steps)")(
+      "every", po::value(&every), "measure every this many steps (default 50)")(
+      "measures", po::value(&measures), "CSV of step,mean_speed,kinetic,contacts")(
+      "lammps-data", po::value(&lmp_data), "the initial state as a LAMMPS data file")(
+      "lammps-in", po::value(&lmp_in), "the run as a LAMMPS input deck")(
+      "lammps-out", po::value(&lmp_out), "where the deck makes LAMMPS print its measures")(
+      "lammps-kn-factor", po::value(&kn_factor), "scale kn and kt in the deck only");
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    po::notify(vm);
+    if (config.empty()) throw ConfigError("--config FILE is required");
+    Config cfg = load_config_file(config);
+    for (const auto& s : sets) apply_override(cfg, s);
+    validate(cfg);
+    if (steps < 0) steps = cfg.run.steps;
+    if (every < 1 || every > 1000000000)
+      throw ConfigError("--every = " + std::to_string(every) + " is out of range; allowed: 1..1e9");
+    if (!(kn_factor > 0) || !std::isfinite(kn_factor))
+      throw ConfigError("--lammps-kn-factor must be a positive number");
+    if (lmp_data.empty() != lmp_in.empty())
+      throw ConfigError("--lammps-data and --lammps-in go together");
+    const Assembly a = generate(cfg);
+    ReferenceSim sim(cfg, a);
+    const Physics& p = sim.physics();
+    if (!lmp_in.empty()) {
+      check_lammps_representable(cfg, p, a);
+      write_lammps(cfg, p, sim.snapshot(), a, lmp_data, lmp_in, lmp_out, steps, every, kn_factor);
+    }
+    std::ofstream m;
+    if (!measures.empty()) {
+      m.open(measures);
+      m << "step,mean_speed,kinetic,contacts\n";
+    }
+    auto measure = [&] {
+      const Snapshot s = sim.snapshot();
+      double sum = 0;
+      for (size_t k = 0; k < s.size(); ++k) sum += std::hypot(s.vx[k], s.vy[k]);
+      char line[160];
+      std::snprintf(line, sizeof line, "%lld,%.12g,%.12g,%zu\n",
+                    static_cast<long long>(sim.steps_done()), sum / static_cast<double>(s.size()),
+                    sim.energy().kinetic, sim.contacts().size());
+      m << line;
+    };
+    for (int64_t t = 0; t <= steps; ++t) {
+      if (m.is_open() && t % every == 0) measure();
+      if (t < steps) sim.step();
+    }
+    if (m.is_open() && !m) throw std::runtime_error("cannot write '" + measures + "'");
+    std::printf("float reference: %zu particles, %lld steps, kn = %.9g N/m, dt = %.9g s\n",
+                a.particles.size(), static_cast<long long>(steps), p.kn, p.dt);
+    return 0;
+  } catch (const ConfigError& e) {
+    std::cerr << "dem_reference: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dem_reference: error: " << e.what() << "\n";
+    return 1;
+  }
+}
