@@ -3,7 +3,7 @@
 //
 // Usage: dem_reference --config FILE [--set k=v ...] [--steps N] [--every K]
 //                      [--measures FILE] [--lammps-data FILE --lammps-in FILE
-//                       --lammps-out FILE [--lammps-kn-factor F]]
+//                       --lammps-out FILE [--lammps-kn-factor F]] [--jitter A --jitter-seed S]
 //
 // --measures: CSV "step,mean_speed,kinetic,contacts" every K steps from step 0, where
 //   mean_speed = mean over the discs of |v(T - dt/2)| (the leapfrog's stored velocity),
@@ -15,6 +15,9 @@
 //   reflecting walls, printing the same three measures every K steps into --lammps-out.
 //   --lammps-kn-factor scales kn in the deck only (a deliberately wrong stiffness, to show
 //   that the comparison can fail).
+// --jitter A --jitter-seed S: moves every initial position by a uniform random amount in [-A, A]
+//   per axis before the run (and before the deck is written, so both codes start from the same
+//   jittered state): an ensemble of starts one round-off apart (scripts/lammps_compare.sh).
 // Only what LAMMPS represents identically is accepted (no local damping, reflecting walls,
 // no tangential dashpot, no gravity, no fixed particles); anything else is an error before
 // the run that names the key.
@@ -22,6 +25,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -138,7 +142,8 @@ int main(int argc, char** argv) {
   std::string config, measures, lmp_data, lmp_in, lmp_out = "lammps_measures.txt";
   std::vector<std::string> sets;
   int64_t steps = -1, every = 50;
-  double kn_factor = 1;
+  double kn_factor = 1, jitter = 0;
+  uint64_t jitter_seed = 1;
   po::options_description desc("dem_reference");
   desc.add_options()("config", po::value(&config), "initialisation file")(
       "set", po::value(&sets)->composing(), "override section.key=value")(
@@ -148,7 +153,9 @@ int main(int argc, char** argv) {
       "lammps-data", po::value(&lmp_data), "the initial state as a LAMMPS data file")(
       "lammps-in", po::value(&lmp_in), "the run as a LAMMPS input deck")(
       "lammps-out", po::value(&lmp_out), "where the deck makes LAMMPS print its measures")(
-      "lammps-kn-factor", po::value(&kn_factor), "scale kn and kt in the deck only");
+      "lammps-kn-factor", po::value(&kn_factor), "scale kn and kt in the deck only")(
+      "jitter", po::value(&jitter), "move each initial position by up to this many m per axis")(
+      "jitter-seed", po::value(&jitter_seed), "seed of --jitter (std::mt19937_64)");
   try {
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, desc), vm);
@@ -164,7 +171,17 @@ int main(int argc, char** argv) {
       throw ConfigError("--lammps-kn-factor must be a positive number");
     if (lmp_data.empty() != lmp_in.empty())
       throw ConfigError("--lammps-data and --lammps-in go together");
-    const Assembly a = generate(cfg);
+    if (!(jitter >= 0) || !(jitter <= 0.01 * 2 * cfg.physics.radius))
+      throw ConfigError("--jitter must be in [0, 0.01 diameters]");
+    Assembly a = generate(cfg);
+    if (jitter > 0) {
+      std::mt19937_64 rng(jitter_seed);
+      auto u = [&] { return static_cast<double>(rng() >> 11) * 0x1p-53 * 2 - 1; };  // [-1, 1)
+      for (auto& q : a.particles) {
+        q.x += jitter * u();
+        q.y += jitter * u();
+      }
+    }
     ReferenceSim sim(cfg, a);
     const Physics& p = sim.physics();
     if (!lmp_in.empty()) {
