@@ -32,9 +32,13 @@ cleanup() {
     kill -9 "$p" 2>/dev/null || true
   done
   # Job steps our slurmd left behind (slurmstepd and the tasks) carry our SLURM_CONF.
+  local left=()
   for e in $(grep -lzxF "SLURM_CONF=$conf" /proc/[0-9]*/environ 2>/dev/null); do
     p=${e#/proc/}; p=${p%/environ}
-    [ "$p" != $$ ] && kill -9 "$p" 2>/dev/null || true
+    [ "$p" != $$ ] && kill -9 "$p" 2>/dev/null && left+=("$p")
+  done
+  for p in "${left[@]}"; do
+    for _ in $(seq 50); do alive "$p" || break; sleep 0.1; done
   done
   rm -rf "$C" "$WORK"
   exit "$rc"
@@ -128,12 +132,15 @@ wait_up "slurmd (node $node idle)" 60 "${pids[2]}" node_idle
 args=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --sweep fpga.ccus=1,2 --sweep run.steps=2,3)
 "$EXPLORE" "${args[@]}" --out "$WORK/builtin" --jobs 2 -q || fail "built-in run failed"
 
-run_array() {  # $1 = jobs file; every line one array task, one CPU each
+submit() {  # $1 = jobs file; every line one array task, one CPU each; returns sbatch's exit code
   local n
   n=$(wc -l <"$1")
   timeout 300 sbatch --wait --quiet --array=1-"$n" --cpus-per-task=1 --job-name=demvp-sweep \
     --output="$C/out/%A_%a.out" --chdir=/ \
-    --wrap "sed -n \"\${SLURM_ARRAY_TASK_ID}p\" '$1' | sh" ||
+    --wrap "sed -n \"\${SLURM_ARRAY_TASK_ID}p\" '$1' | sh"
+}
+run_array() {
+  submit "$1" ||
     { squeue >&2 || true; cat "$C"/out/*.out >&2 2>/dev/null || true; die "the Slurm array of $1 failed or timed out"; }
 }
 strip() {  # results.csv without the wall_time_s column
@@ -146,6 +153,7 @@ strip "$WORK/builtin/results.csv" >"$WORK/a.csv"
 [ "$(wc -l <"$WORK/slurm/jobs.txt")" -eq 4 ] || fail "jobs.txt should have four lines"
 run_array "$WORK/slurm/jobs.txt"
 [ "$(ls "$C"/out/*.out | wc -l)" -eq 4 ] || die "expected four array task logs"
+for f in "$C"/out/*.out; do [ ! -s "$f" ] || { cat "$f" >&2; fail "array task log $f is not empty"; }; done
 for d in "$WORK"/slurm/points/*/; do
   [ "$(cat "$d/exit_code")" = 0 ] || fail "point $(basename "$d") exited $(cat "$d/exit_code")"
 done
@@ -166,3 +174,22 @@ run_array "$WORK/slurm/jobs2.txt"
 strip "$WORK/slurm/results.csv" >"$WORK/c.csv"
 diff "$WORK/a.csv" "$WORK/c.csv" || fail "results after the resumed point differ from the built-in runner's"
 pass "a lost point is re-emitted alone, rerun through Slurm, and the results are equal again"
+
+# A point that fails (fpga.ccus = 0 is out of range): sbatch --wait returns the highest exit code
+# of the array's tasks, the point records it, and --collect reports it as the built-in runner does.
+bad=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --steps 2 --sweep fpga.ccus=0,1)
+if "$EXPLORE" "${bad[@]}" --out "$WORK/bad-builtin" --jobs 2 -q 2>/dev/null; then fail "the built-in runner accepted fpga.ccus=0"; fi
+"$EXPLORE" "${bad[@]}" --out "$WORK/bad" --emit-jobs "$WORK/bad/jobs.txt" -q || fail "--emit-jobs of the failing sweep failed"
+set +e
+submit "$WORK/bad/jobs.txt" 2>/dev/null
+rc=$?
+set -e
+[ "$rc" -ne 0 ] || fail "sbatch --wait returned 0 for an array with a failing task"
+[ "$(cat "$WORK/bad/points/fpga.ccus-0/exit_code")" = "$rc" ] ||
+  fail "sbatch --wait returned $rc, the failing point recorded $(cat "$WORK/bad/points/fpga.ccus-0/exit_code")"
+if "$EXPLORE" --collect "$WORK/bad" -q 2>/dev/null; then fail "--collect of a failed sweep returned 0"; fi
+strip "$WORK/bad-builtin/results.csv" >"$WORK/d.csv"
+strip "$WORK/bad/results.csv" >"$WORK/e.csv"
+grep -q ',failed,' "$WORK/e.csv" || fail "the failed point is not marked failed"
+diff "$WORK/d.csv" "$WORK/e.csv" || fail "the failed sweep's results differ from the built-in runner's"
+pass "a failing point fails sbatch --wait (exit $rc) and is collected as failed, as built in"
