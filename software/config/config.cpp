@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -371,7 +372,7 @@ bool in_range(const Key& k, double v) {
 
 void set_value(const Key& k, Config& cfg, std::string_view raw, const std::string& where) {
   const std::string v(trim(raw));
-  const std::string head = "key '" + k.full() + "' = " + v;
+  const std::string head = "key '" + k.full() + "' = " + echo_value(v);
   const std::string tail = "; allowed: " + allowed(k);
   if (v.empty()) fail(where, "key '" + k.full() + "' has no value" + tail);
   switch (k.kind) {
@@ -494,7 +495,8 @@ std::string section_list() {
 
 const Key& lookup(const std::string& section, const std::string& name, const std::string& where) {
   if (!is_section(section))
-    fail(where, "unknown section '" + section + "' in key '" + section + "." + name + "'" +
+    fail(where, "unknown section '" + echo_value(section) + "' in key '" +
+                    echo_value(section + "." + name) + "'" +
                     suggest_key(section, name) + "; sections: " + section_list());
   const Key* k = find_key(section, name);
   if (!k) {
@@ -504,7 +506,7 @@ const Key& lookup(const std::string& section, const std::string& name, const std
       for (const Key& other : keys())
         if (section == other.section) hint += std::string(" ") + other.name;
     }
-    fail(where, "unknown key '" + section + "." + name + "'" + hint);
+    fail(where, "unknown key '" + echo_value(section + "." + name) + "'" + hint);
   }
   return *k;
 }
@@ -534,30 +536,31 @@ Config parse_into(const std::string& text, const std::string& name) {
     if (line.empty()) continue;
     if (line.front() == '[') {
       if (line.back() != ']')
-        fail(where, "section header '" + line + "' is missing its closing ']'");
+        fail(where, "section header '" + echo_value(line) + "' is missing its closing ']'");
       std::string sec(trim(std::string_view(line).substr(1, line.size() - 2)));
       if (!is_section(sec))
-        fail(where, "unknown section '[" + sec + "]'" + suggest_section(sec) +
+        fail(where, "unknown section '[" + echo_value(sec) + "]'" + suggest_section(sec) +
                         "; sections: " + section_list());
       section = sec;
       continue;
     }
     size_t eq = line.find('=');
     if (eq == std::string::npos)
-      fail(where, "line '" + line + "' is not 'key = value' or '[section]'");
+      fail(where, "line '" + echo_value(line) + "' is not 'key = value' or '[section]'");
     std::string key(trim(std::string_view(line).substr(0, eq)));
     std::string value(trim(std::string_view(line).substr(eq + 1)));
-    if (key.empty()) fail(where, "line '" + line + "' has no key before '='");
+    if (key.empty()) fail(where, "line '" + echo_value(line) + "' has no key before '='");
     if (key.find_first_of(" \t") != std::string::npos)
-      fail(where, "line '" + line + "' is not 'key = value' (key contains a space)");
+      fail(where, "line '" + echo_value(line) + "' is not 'key = value' (key contains a space)");
     if (section.empty())
-      fail(where, "key '" + key + "' appears before any [section]" + suggest_key("", key));
+      fail(where, "key '" + echo_value(key) + "' appears before any [section]" + suggest_key("", key));
     const Key& k = lookup(section, key, where);
     auto [it, fresh] = seen.emplace(k.full(), line_no);
     if (!fresh)
       fail(where, "duplicate key '" + k.full() + "' (already set on line " +
                       std::to_string(it->second) + ")");
     set_value(k, cfg, value, where);
+    cfg.origin[k.full()] = where;
   }
   return cfg;
 }
@@ -598,18 +601,39 @@ Config parse_config_text(const std::string& text, const std::string& name) {
 }
 
 void apply_override(Config& cfg, const std::string& assignment) {
-  const std::string where = "--set '" + assignment + "'";
+  const std::string where = "--set '" + echo_value(assignment) + "'";
   size_t eq = assignment.find('=');
   if (eq == std::string::npos) fail(where, "expected 'section.key=value'");
   std::string lhs(trim(std::string_view(assignment).substr(0, eq)));
   size_t dot = lhs.find('.');
   if (dot == std::string::npos)
-    fail(where, "key '" + lhs + "' has no section; expected 'section.key=value'" +
+    fail(where, "key '" + echo_value(lhs) + "' has no section; expected 'section.key=value'" +
                     suggest_key("", lhs));
   const Key& k = lookup(lhs.substr(0, dot), lhs.substr(dot + 1), where);
   Config tmp = cfg;  // strong guarantee: cfg unchanged on error
   set_value(k, tmp, std::string_view(assignment).substr(eq + 1), where);
+  tmp.origin[k.full()] = where;
   cfg = tmp;
+}
+
+std::string echo_value(const std::string& text) {
+  constexpr size_t kMax = 80;
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= kMax) {
+      out += "...";
+      break;
+    }
+    const unsigned char ch = static_cast<unsigned char>(text[i]);
+    if (ch < 0x20 || ch == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", ch);
+      out += buf;
+    } else {
+      out += static_cast<char>(ch);
+    }
+  }
+  return out;
 }
 
 void validate(const Config& c) {
@@ -740,6 +764,108 @@ void validate(const Config& c) {
   if (!(0.5 * ph.mass * ph.radius * ph.radius > 0))
     bad("the moment of inertia physics.mass * physics.radius^2 / 2 = " + fmt(ph.mass) + " * " +
         fmt(ph.radius) + "^2 / 2 underflows to 0");
+  // Formats and constants that cannot hold the scenario's values: each key is in range on its
+  // own, but together they give a run whose physics means nothing although it completes. The
+  // value's origin (file:line, --set, checkpoint) is named for every key involved.
+  auto from = [&](const char* key) {
+    auto it = c.origin.find(key);
+    return std::string(key) + (it == c.origin.end() ? " (default)" : " (" + it->second + ")");
+  };
+  auto from_list = [&](std::initializer_list<const char*> ks) {
+    std::string out;
+    for (const char* k : ks) out += (out.empty() ? "" : ", ") + from(k);
+    return out;
+  };
+  const double d = 2 * ph.radius;
+  // The float reference (software/reference/reference.cpp) holds its constants in 32-bit float:
+  // one outside float's normal range becomes 0 or infinity there, and the reference's positions
+  // NaN or frozen (a mass of 1e-100 gives kn = 1.6e-98 N/m, 0 in float: no contact force).
+  {
+    const double gravity = ph.gravity_is_auto
+                               ? (c.scenario.kind == ScenarioKind::deposit ? 9.81 : 0.0)
+                               : ph.gravity;
+    const double inertia = 0.5 * ph.mass * ph.radius * ph.radius;
+    const struct { const char* what; double v; } consts[] = {
+        {"the normal stiffness physics.kn", kn},
+        {"the shear stiffness physics.kt_ratio * physics.kn", ph.kt_ratio * kn},
+        {"the normal force at one radius of overlap physics.kn * physics.radius", kn * ph.radius},
+        {"the time step", dt},
+        {"dt / physics.mass", dt / ph.mass},
+        {"dt / (physics.mass * physics.radius^2 / 2)", dt / inertia},
+        {"the weight physics.mass * physics.gravity", ph.mass * gravity},
+        {"physics.gamma_n", ph.gamma_n},
+        {"physics.gamma_t_ratio * physics.gamma_n", ph.gamma_t_ratio * ph.gamma_n},
+        {"physics.kt_ratio * physics.kn * dt", ph.kt_ratio * kn * dt},
+    };
+    for (const auto& k : consts) {
+      const double a = std::fabs(k.v);
+      if (a != 0 && !(a >= std::numeric_limits<float>::min() && a <= std::numeric_limits<float>::max()))
+        bad(std::string(k.what) + " = " + fmt(k.v) + " is outside the 32-bit float range of the "
+            "software reference (" + fmt(std::numeric_limits<float>::min()) + " .. " +
+            fmt(std::numeric_limits<float>::max()) + "), which would hold it as 0 or infinity; "
+            "from " + from_list({"physics.mass", "physics.radius", "physics.kn", "scenario.speed",
+                                 "physics.dt_fraction"}));
+    }
+  }
+  // Position format: the radius is half a diameter, 2^(pos_frac_bits-1) position LSB.
+  if (f.pos_frac_bits < 1)
+    bad(from("fpga.pos_frac_bits") + " = 0: the disc radius, 2^(fpga.pos_frac_bits-1) = 0.5 "
+        "position LSB, rounds to 0; allowed: fpga.pos_frac_bits >= 1");
+  // Velocity format: the initial speed in diameters per step, speed dt / d, must be at least one
+  // velocity LSB (2^-fpga.vel_frac_bits) or every initial velocity is loaded as 0, and below the
+  // format's largest value 2^(word_bits-1-vel_frac_bits) or every one saturates.
+  if (c.scenario.kind != ScenarioKind::deposit && c.scenario.speed > 0) {
+    const double v_step = c.scenario.speed * dt / d;
+    const double lsb = std::ldexp(1.0, -f.vel_frac_bits);
+    const double vmax = std::ldexp(1.0, f.word_bits - 1 - f.vel_frac_bits);
+    if (v_step < lsb)
+      bad("the initial speed, scenario.speed * dt / (2 physics.radius) = " + fmt(v_step) +
+          " diameters per step, is below one velocity LSB 2^-fpga.vel_frac_bits = " + fmt(lsb) +
+          ": every initial velocity would be loaded as 0; allowed: fpga.vel_frac_bits >= " +
+          std::to_string(static_cast<int>(std::ceil(-std::log2(v_step)))) + "; from " +
+          from_list({"fpga.vel_frac_bits", "scenario.speed", "physics.kn", "physics.dt_fraction"}));
+    if (!(v_step < vmax))
+      bad("the initial speed, scenario.speed * dt / (2 physics.radius) = " + fmt(v_step) +
+          " diameters per step, does not fit the velocity format (largest value "
+          "2^(fpga.word_bits-1-fpga.vel_frac_bits) = " + fmt(vmax) +
+          "): every initial velocity would saturate; from " +
+          from_list({"fpga.vel_frac_bits", "fpga.word_bits", "scenario.speed", "physics.kn"}));
+  }
+  {
+    const double gravity = ph.gravity_is_auto
+                               ? (c.scenario.kind == ScenarioKind::deposit ? 9.81 : 0.0)
+                               : ph.gravity;
+    const double g_step = gravity * dt * dt / d;  // velocity increment per step, d/step
+    if (gravity > 0 && g_step * std::ldexp(1.0, f.vel_frac_bits) < 0.5)
+      bad("gravity's velocity increment per step, physics.gravity * dt^2 / (2 physics.radius) = " +
+          fmt(g_step) + " diameters per step, rounds to 0 in the velocity format (LSB 2^-" +
+          std::to_string(f.vel_frac_bits) + "): the discs would not fall; from " +
+          from_list({"physics.gravity", "fpga.vel_frac_bits", "physics.kn", "physics.mass"}));
+  }
+  // Dashpots (docs/physics.md): per step the normal dashpot changes two discs' relative normal
+  // velocity by 2 gamma_n dt / m of itself, the tangential one the relative tangential velocity
+  // (translation and spin, I = m R^2 / 2) by 6 gamma_t dt / m. Past 1 the explicit update
+  // reverses the relative motion instead of stopping it, and past 2 it grows: damping then adds
+  // energy (configs/small.ini with physics.gamma_n = 110 ends with 17 % more than it started
+  // with, and no saturation). Allowed: at most stopping it within one step.
+  {
+    const double cn = 2 * ph.gamma_n * dt / ph.mass;
+    const double ct = 6 * ph.gamma_t_ratio * ph.gamma_n * dt / ph.mass;
+    if (cn > 1)
+      bad("the normal dashpot's share per step, 2 physics.gamma_n dt / physics.mass = 2 * " +
+          fmt(ph.gamma_n) + " * " + fmt(dt) + " / " + fmt(ph.mass) + " = " + fmt(cn) +
+          ", is above 1: the explicit update would reverse two discs' relative velocity and "
+          "damping would add energy; allowed: physics.gamma_n <= " + fmt(ph.mass / (2 * dt)) +
+          " N s/m here; from " + from_list({"physics.gamma_n", "physics.mass", "physics.kn",
+                                            "physics.dt_fraction"}));
+    if (ct > 1)
+      bad("the tangential dashpot's share per step, 6 physics.gamma_t_ratio physics.gamma_n dt / "
+          "physics.mass = " + fmt(ct) + ", is above 1: the explicit update would reverse the "
+          "relative tangential velocity and damping would add energy; allowed: "
+          "physics.gamma_t_ratio * physics.gamma_n <= " + fmt(ph.mass / (6 * dt)) +
+          " N s/m here; from " + from_list({"physics.gamma_n", "physics.gamma_t_ratio",
+                                            "physics.mass", "physics.kn"}));
+  }
   // Stiffness past what the datapath can integrate: a disc at scenario.speed must advance by at
   // least one position LSB per step (q = 1, the hard limit of docs/fixed-point.md), or the
   // movement update's rounding leaves it standing still. Only where the speed is the initial

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -113,7 +114,13 @@ struct Config {
   HostConfig host;
   RunConfig run;
   std::string source = "<defaults>";  // file the config came from, for messages
+  // Where each key that is not a default was set: "FILE:LINE" or "--set '...'" (a checkpoint's
+  // configuration reads as FILE:LINE of the checkpoint). Cross-key errors name it.
+  std::map<std::string, std::string> origin;
 };
+
+// A user's value as it goes into a message: control bytes escaped (\xNN), at most 80 characters.
+std::string echo_value(const std::string& text);
 
 // Parses an INI-style file ("[section]", "key = value", '#' comments). Throws ConfigError.
 Config load_config_file(const std::string& path);
