@@ -51,6 +51,16 @@ struct Options {
   uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
 };
 
+// Particles of a snapshot with a non-finite position, velocity or spin.
+int64_t count_nonfinite(const Snapshot& s) {
+  int64_t n = 0;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) ||
+        !std::isfinite(s.vy[i]) || !std::isfinite(s.omega[i]))
+      ++n;
+  return n;
+}
+
 // Progress on a terminal: steps done, simulated time, wall time, estimated time left.
 class Progress : public sc_core::sc_module {
  public:
@@ -373,6 +383,7 @@ int run(const Options& opt) {
   } else if (!opt.no_software && g_signal == 0) {
     ReferenceSim ref(cfg, assembly);
     ref.run(cfg.run.steps);
+    info.reference_nonfinite = count_nonfinite(ref.snapshot());
     info.software_run = true;
     info.software_counts = ref.counts();
     info.software_time_s = HostCostModel(cfg.host).seconds(ref.counts());
@@ -391,15 +402,13 @@ int run(const Options& opt) {
     return 128 + g_signal;
   }
   if (opt.strict) {
-    const hw::EngineStats& s = top->engine().stats();
-    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases ||
-        s.domain_exits || s.position_clamps || s.missed_contact_steps) {
-      std::cerr << "dem_platform: --strict: the hardware would have hidden " << s.lost.size()
-                << " lost particles, " << s.slot_overflows << " contact-slot overflows, "
-                << s.saturations.total() << " saturations, " << s.ref_aliases
-                << " reference aliases, " << s.domain_exits << " domain exits, "
-                << s.position_clamps << " position clamps, " << s.missed_contact_steps
-                << " steps with overlaps but no contacts found\n";
+    // Only what changes the physics: candidates refused beyond the slots that do not touch are
+    // routine in a packed assembly and change nothing (docs/robustness.md).
+    const std::vector<std::string> failures = physics_failures(report);
+    if (!failures.empty()) {
+      std::cerr << "dem_platform: --strict: the hardware would have hidden ";
+      for (size_t i = 0; i < failures.size(); ++i) std::cerr << (i ? ", " : "") << failures[i];
+      std::cerr << "\n";
       return 3;
     }
   }
@@ -444,8 +453,9 @@ int sc_main(int argc, char* argv[]) {
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
       ("strict", po::bool_switch(&opt.strict),
-       "exit 3 if the hardware would hide a failure: lost particles, slot overflows, saturations, "
-       "reference aliases, domain exits, position clamps, steps with overlaps but no contacts")
+       "exit 3 if the hardware would hide a failure that changes the physics: lost particles, true "
+       "contacts refused for want of a slot, saturations, reference aliases, domain exits, position "
+       "clamps, steps with overlaps but no contacts, a non-finite reference, energy gained with damping")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -288,8 +289,45 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   energy["start"] = energy_json(info.energy_at_start);
   energy["end"] = energy_json(mechanical_energy(e));
   r["energy"] = energy;
+  // A closed system (walls and gravity conserve energy) with damping can only lose mechanical
+  // energy; the end figure leaves the contact springs out, so it is at most the true end energy.
+  // More than 1 % above the start means the integration added energy (an unstable dashpot, a
+  // datapath rounding bias): counted, since nothing in the hardware would show it.
+  {
+    const Config& c = top.config();
+    const double e0 = info.energy_at_start.total(), e1 = mechanical_energy(e).total();
+    const bool damped = c.physics.local_damping > 0 || c.physics.gamma_n > 0;
+    r["energy_finite"] = std::isfinite(e0) && std::isfinite(e1);
+    r["energy_gain"] = damped && std::isfinite(e0) && std::isfinite(e1) && e1 > e0 * 1.01 + 1e-300;
+  }
+  if (info.reference_nonfinite >= 0) r["reference_nonfinite"] = info.reference_nonfinite;
+  else r["reference_nonfinite"] = Json();
   r["wall_time_s"] = info.wall_time_s;
   return r;
+}
+
+std::vector<std::string> physics_failures(const Json& r) {
+  std::vector<std::string> out;
+  auto count = [&](const char* key, const char* what) {
+    const int64_t n = r.at(key).integer();
+    if (n > 0) out.push_back(std::to_string(n) + " " + what);
+  };
+  count("lost_particles", "lost particles");
+  count("slot_overflows_touching", "true contacts refused for want of a contact slot");
+  const int64_t sat = r.at("saturations").at("total").integer();
+  if (sat > 0) out.push_back(std::to_string(sat) + " fixed-point saturations");
+  count("reference_aliases", "reference aliases");
+  count("domain_exits", "domain exits");
+  count("position_clamps", "position clamps");
+  count("missed_contact_steps", "steps with overlaps but no contacts found");
+  if (!r.at("reference_nonfinite").is_null())
+    count("reference_nonfinite", "particles with a non-finite float-reference state (its speedup is meaningless)");
+  if (!r.at("energy_finite").num()) out.push_back("a non-finite mechanical energy");
+  if (r.at("energy_gain").num())
+    out.push_back("mechanical energy grew in a damped closed system (start " +
+                  std::to_string(r.at("energy").at("start").at("total_j").num()) + " J, end " +
+                  std::to_string(r.at("energy").at("end").at("total_j").num()) + " J)");
+  return out;
 }
 
 std::string summary_text(const Json& r) {
@@ -299,11 +337,14 @@ std::string summary_text(const Json& r) {
     std::snprintf(buf, sizeof buf, fmt, v...);
     o << buf;
   };
-  line("demvp platform: %lld particles, %lld steps, %lld board(s), %lld columns%s\n",
-       static_cast<long long>(r.at("particles").integer()), static_cast<long long>(r.at("steps").integer()),
+  const int64_t n = r.at("particles").integer(), n0 = r.at("particles_at_start").integer();
+  const std::string of_start = n == n0 ? "" : " (of " + std::to_string(n0) + " at start)";
+  line("demvp platform: %lld particles%s, %lld steps, %lld board(s), %lld columns%s\n",
+       static_cast<long long>(n), of_start.c_str(), static_cast<long long>(r.at("steps").integer()),
        static_cast<long long>(r.at("boards").integer()), static_cast<long long>(r.at("columns").integer()),
        r.at("complete").num() ? "" : "  [INCOMPLETE]");
-  for (const Json& w : r.at("warnings").items()) o << "  warning: " << w.str() << "\n";
+  for (const Json& w : r.at("warnings").items()) o << "warning: " << w.str() << "\n";
+  for (const std::string& f : physics_failures(r)) o << "warning: " << f << "\n";
   const Json& ph = r.at("phases");
   line("simulated hardware time: %.6g s (download %.6g s, compute %.6g s, read-back %.6g s)\n",
        r.at("simulated_time_s").num(), ph.at("download_s").num(), ph.at("compute_s").num(),

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "json.hpp"
 #include "reference/reference.hpp"
@@ -26,7 +27,18 @@ struct RunInfo {
   double wall_time_s = 0;
   bool complete = true;
   MechanicalEnergy energy_at_start;  // the engine's state before the first step
+  // Particles whose float-reference state (position, velocity, spin) is not finite at the end;
+  // -1 when the reference did not run.
+  int64_t reference_nonfinite = -1;
 };
+
+// Failures that change the physics (docs/robustness.md): lost particles, true contacts refused
+// for want of a slot, saturations, reference aliases, domain exits, position clamps, steps with
+// overlaps but no contacts found, a non-finite float reference, energy gained by a damped closed
+// system. One phrase each ("3 lost particles"), empty when there are none. Candidates refused
+// beyond the slots that do not touch change nothing and are not among them. --strict fails on
+// exactly these; the summary prints each as a warning.
+std::vector<std::string> physics_failures(const Json& report);
 
 Json make_report(PlatformTop& top, const RunInfo& info);
 std::string summary_text(const Json& report);

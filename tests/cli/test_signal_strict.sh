@@ -22,7 +22,7 @@ set +e
   --no-software -q --report "$WORK/s.json" >/dev/null 2>"$WORK/s.err"; rc=$?
 set -e
 [ $rc -eq 3 ] || fail "--strict with slot overflows: exit $rc, want 3"
-grep -q "contact-slot overflows" "$WORK/s.err" || fail "no --strict message"
+grep -q "true contacts refused" "$WORK/s.err" || fail "no --strict message"
 [ -f "$WORK/s.json" ] || fail "--strict should still write the report"
 "$PLATFORM" --config "$SRC/configs/small.ini" --set run.steps=3 --strict --no-software -q >/dev/null ||
   fail "--strict failed a clean run"
