@@ -1,5 +1,6 @@
 // dem_platform: one platform simulation. Parses the options, builds the top, sets the global
 // quantum once, runs, and writes the report (docs/user-guide.md).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -9,6 +10,7 @@
 #include <functional>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -118,17 +120,23 @@ class StepWatcher : public sc_core::sc_module {
 class Debugger {
  public:
   Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
-      : m_ref(cfg, a), m_out(csv), m_path(csv) {
-    m_out << "step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
-             "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n";
+      : m_ref(cfg, a), m_out(open_tmp_for_writing(csv)), m_path(csv) {
+    write("step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
+          "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n");
   }
-  bool ok() const { return static_cast<bool>(m_out); }
+  ~Debugger() {
+    if (m_out) std::fclose(m_out);
+  }
+  Debugger(const Debugger&) = delete;
+  Debugger& operator=(const Debugger&) = delete;
+  bool ok() const { return m_out != nullptr; }
   // Flushes and closes the CSV; false if any write failed (a full disk).
   bool close() {
-    m_out.flush();
-    const bool good = static_cast<bool>(m_out);
-    m_out.close();
-    return good && !m_out.fail();
+    if (!m_out) return false;
+    const bool good = std::fflush(m_out) == 0 && !std::ferror(m_out) && m_good;
+    const bool closed = std::fclose(m_out) == 0;
+    m_out = nullptr;
+    return good && closed;
   }
   const std::string& path() const { return m_path; }
   void step(int64_t steps_done, const hw::ColumnEngine& e) {
@@ -154,15 +162,105 @@ class Debugger {
                   static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
                   std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), hs / dn, ss / dn, h.size(),
                   s.size());
-    m_out << buf;
+    write(buf);
   }
   const ReferenceSim& reference() const { return m_ref; }
 
  private:
+  void write(const std::string& text) {
+    if (m_out && std::fwrite(text.data(), 1, text.size(), m_out) != text.size()) m_good = false;
+  }
   ReferenceSim m_ref;
-  std::ofstream m_out;
+  std::FILE* m_out;
+  bool m_good = true;
   std::string m_path;
 };
+
+// Every output path, checked before the simulation starts (docs/robustness.md): a file output
+// must be a regular file or a new name (never a symlink, FIFO, device or directory: the output is
+// written to NAME.tmp and renamed over it) in an existing, writable directory; a directory
+// output (--png-dir, --vtk-dir, --checkpoint-dir) is created with its parents and must be
+// writable; no two outputs, and no output and an input, share a path.
+void check_outputs(const Options& opt) {
+  namespace fs = std::filesystem;
+  struct Out { const char* option; std::string path; bool dir; };
+  std::vector<Out> outs;
+  auto add = [&](const char* o, const std::string& p, bool dir) {
+    if (!p.empty()) outs.push_back({o, p, dir});
+  };
+  add("--report", opt.report, false);
+  add("--state-out", opt.state_out, false);
+  add("--vcd", opt.vcd, false);
+  add("--timeline", opt.timeline, false);
+  add("--debugger", opt.debugger, false);
+  add("--vtk-dir", opt.vtk_dir, true);
+  add("--png-dir", opt.png_dir, true);
+  add("--checkpoint-dir", opt.checkpoint_dir, true);
+  auto kind_of = [](const struct stat& st) -> std::string {
+    if (S_ISLNK(st.st_mode)) return "a symbolic link";
+    if (S_ISFIFO(st.st_mode)) return "a FIFO";
+    if (S_ISCHR(st.st_mode)) return "a character device";
+    if (S_ISBLK(st.st_mode)) return "a block device";
+    if (S_ISSOCK(st.st_mode)) return "a socket";
+    if (S_ISDIR(st.st_mode)) return "a directory";
+    if (S_ISREG(st.st_mode)) return "a regular file";
+    return "not a regular file";
+  };
+  auto refuse = [](const Out& o, const std::string& why) {
+    throw ConfigError(std::string(o.option) + " '" + echo_value(o.path) + "': " + why);
+  };
+  auto writable_dir = [&](const Out& o, const fs::path& dir) {
+    const std::string d = dir.empty() ? "." : dir.string();
+    const std::string what = o.dir ? std::string("it") : "its directory '" + echo_value(d) + "'";
+    std::error_code ec;
+    if (o.dir) fs::create_directories(dir, ec);  // a file's directory is not made up
+    if (ec) refuse(o, "cannot create " + what + ": " + ec.message());
+    struct stat st {};
+    if (::stat(d.c_str(), &st) != 0)
+      refuse(o, "cannot write into " + what + ": " + std::strerror(errno) +
+                    (o.dir ? std::string() : " (create it first: mkdir -p '" + echo_value(d) + "')"));
+    if (!S_ISDIR(st.st_mode)) refuse(o, what + " is not a directory");
+    if (::access(d.c_str(), W_OK | X_OK) != 0)
+      refuse(o, "cannot write into " + what + ": " + std::strerror(errno));
+  };
+  for (const Out& o : outs) {
+    struct stat st {};
+    if (o.dir) {
+      // A directory (or a symlink to one: the files are written inside it, through the link).
+      if (::stat(o.path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+        refuse(o, "is " + kind_of(st) + "; allowed: a directory or a new name (created)");
+      writable_dir(o, o.path);
+      continue;
+    }
+    if (::lstat(o.path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      refuse(o, "is " + kind_of(st) +
+                    "; allowed: a regular file (replaced) or a new name: the output is written "
+                    "beside it and renamed over it when complete");
+    const std::string tmp = o.path + ".tmp";
+    if (::lstat(tmp.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      refuse(o, "its temporary file '" + echo_value(tmp) + "' exists and is " + kind_of(st) +
+                    "; remove it or choose another name");
+    writable_dir(o, fs::path(o.path).parent_path());
+  }
+  // The same path twice: the later output would overwrite the earlier, or an input.
+  auto canon = [](const std::string& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal().string() : c.string();
+  };
+  const std::pair<const char*, std::string> inputs[] = {{"--config", opt.config}, {"--restart", opt.restart}};
+  for (size_t i = 0; i < outs.size(); ++i) {
+    const std::string a = canon(outs[i].path);
+    for (size_t j = i + 1; j < outs.size(); ++j)
+      if (a == canon(outs[j].path) && !(outs[i].dir && outs[j].dir))
+        throw ConfigError(std::string(outs[i].option) + " and " + outs[j].option + " name the same path '" +
+                          echo_value(outs[i].path) + "'; allowed: a different path for each output");
+    for (const auto& in : inputs)
+      if (!in.second.empty() && a == canon(in.second))
+        throw ConfigError(std::string(outs[i].option) + " '" + echo_value(outs[i].path) + "' is the " +
+                          in.first + " input; allowed: a path that is not an input");
+  }
+}
 
 int run(const Options& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -238,6 +336,10 @@ int run(const Options& opt) {
     if (!(opt.png_speed_max >= 0) || !std::isfinite(opt.png_speed_max))
       throw ConfigError("--png-speed-max: allowed: a finite speed > 0 in m/s (0 or absent: automatic)");
   }
+
+  if (opt.software_on_host && !opt.debugger.empty())
+    throw ConfigError("--software-on-host and --debugger exclude each other");
+  check_outputs(opt);
 
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
@@ -317,7 +419,8 @@ int run(const Options& opt) {
   std::unique_ptr<Debugger> dbg;
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
-    if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
+    if (!dbg->ok())
+      throw ConfigError("--debugger '" + opt.debugger + "': cannot write it: " + std::strerror(errno));
     // The reference's particles and contacts go beside the platform's (--vtk-dir).
     if (vtk && start_step == 0) vtk->maybe_write_reference(dbg->reference(), 0);
     auto previous = top->host().on_step;  // keep --vtk-every's hook (several boards)
@@ -368,7 +471,7 @@ int run(const Options& opt) {
     const std::string tmp = dbg->path();
     const bool written = dbg->close();
     dbg.reset();
-    const std::string failure = written ? "" : "cannot write the debugger CSV '" + tmp + "' (disk full?)";
+    const std::string failure = written ? "" : "cannot write the debugger CSV '" + opt.debugger + "' (disk full?)";
     if (!finish_atomic(tmp, opt.debugger, failure, err)) throw std::runtime_error(err);
   }
   if (vtk) vtk->finish();

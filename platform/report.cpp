@@ -1,5 +1,9 @@
 #include "report.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -416,17 +420,33 @@ std::string summary_text(const Json& r) {
   return o.str();
 }
 
+std::FILE* open_tmp_for_writing(const std::string& tmp) {
+  // Never through a symlink, never blocking on a FIFO, only into a regular file.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd < 0) return nullptr;
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    errno = EINVAL;
+    return nullptr;
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::FILE* f = ::fdopen(fd, "w");
+  if (!f) ::close(fd);
+  return f;
+}
+
 bool write_file_atomic(const std::string& path, const std::string& text, std::string& error) {
   const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  std::FILE* f = open_tmp_for_writing(tmp);
   if (!f) {
-    error = "cannot write '" + tmp + "': " + std::strerror(errno);
+    error = "cannot write '" + path + "': " + std::strerror(errno);
     return false;
   }
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   const int err = errno;
   if (std::fclose(f) != 0 || !ok) {
-    error = "cannot write '" + tmp + "': " + std::strerror(ok ? errno : err);
+    error = "cannot write '" + path + "': " + std::strerror(ok ? errno : err);
     std::remove(tmp.c_str());
     return false;
   }
@@ -441,7 +461,7 @@ bool finish_atomic(const std::string& tmp, const std::string& path, const std::s
     return false;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    error = "cannot write '" + path + "': " + std::strerror(errno);
     std::remove(tmp.c_str());
     return false;
   }

@@ -1,6 +1,7 @@
 // The run's report: the same figures as JSON (--report) and as the printed summary.
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ std::vector<std::string> physics_failures(const Json& report);
 
 Json make_report(PlatformTop& top, const RunInfo& info);
 std::string summary_text(const Json& report);
+// Opens `tmp` for writing as a new or truncated regular file: never through a symlink, never a
+// FIFO or device (nullptr with errno set).
+std::FILE* open_tmp_for_writing(const std::string& tmp);
 // Writes text to path atomically (path.tmp, then rename). False with `error` on failure.
 bool write_file_atomic(const std::string& path, const std::string& text, std::string& error);
 // The last step of every atomic output written to `tmp`: if `failure` is empty the file is

@@ -41,8 +41,8 @@ TimelineTracer::TimelineTracer(sc_core::sc_module_name name, std::string path, i
                                int64_t last_step, uint64_t max_bytes)
     : sc_core::sc_module(name), m_path(std::move(path)), m_tmp(m_path + ".tmp"),
       m_first(first_step), m_last(last_step), m_max_bytes(max_bytes) {
-  m_file = std::fopen(m_tmp.c_str(), "w");
-  if (!m_file) throw std::runtime_error("--timeline: cannot write '" + m_tmp + "': " + std::strerror(errno));
+  m_file = open_tmp_for_writing(m_tmp);
+  if (!m_file) throw std::runtime_error("--timeline: cannot write '" + m_path + "': " + std::strerror(errno));
 }
 
 TimelineTracer::~TimelineTracer() {
@@ -149,7 +149,7 @@ void TimelineTracer::put(const std::string& s, bool last) {
     return;
   }
   if (std::fwrite(s.data(), 1, s.size(), m_file) != s.size())
-    fail("cannot write timeline '" + m_tmp + "': " + std::strerror(errno));
+    fail("cannot write timeline '" + m_path + "': " + std::strerror(errno));
 }
 
 void TimelineTracer::fail(const std::string& why) {
@@ -233,7 +233,7 @@ bool TimelineTracer::finish(std::string& error) {
   m_window = false;
   put("\n]}\n", true);
   if (m_file) {
-    if (std::fclose(m_file) != 0 && !m_failed) fail("cannot write timeline '" + m_tmp + "': " + std::strerror(errno));
+    if (std::fclose(m_file) != 0 && !m_failed) fail("cannot write timeline '" + m_path + "': " + std::strerror(errno));
     m_file = nullptr;
   }
   return finish_atomic(m_tmp, m_path, m_failed ? m_error : std::string(), error);

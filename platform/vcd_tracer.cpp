@@ -41,10 +41,10 @@ void VcdTracer::watch(const sc_core::sc_signal_in_if<unsigned>& s, const std::st
 }
 
 void VcdTracer::start_of_simulation() {
-  m_file = std::fopen(m_tmp.c_str(), "w");
+  m_file = open_tmp_for_writing(m_tmp);
   if (!m_file) {
     m_failed = true;
-    m_error = "cannot write VCD '" + m_tmp + "': " + std::strerror(errno);
+    m_error = "cannot write VCD '" + m_path + "': " + std::strerror(errno);
     return;
   }
   std::vector<const sc_core::sc_event*> changed;
@@ -71,7 +71,7 @@ void VcdTracer::put(const std::string& s) {
   }
   if (std::fwrite(s.data(), 1, s.size(), m_file) != s.size()) {
     m_failed = true;
-    m_error = "cannot write VCD '" + m_tmp + "': " + std::strerror(errno);
+    m_error = "cannot write VCD '" + m_path + "': " + std::strerror(errno);
   }
 }
 
@@ -167,7 +167,7 @@ bool VcdTracer::finish(std::string& error) {
     if (!m_failed && m_was_active) emit_time();
     if (std::fclose(m_file) != 0 && !m_failed) {
       m_failed = true;
-      m_error = "cannot write VCD '" + m_tmp + "': " + std::strerror(errno);
+      m_error = "cannot write VCD '" + m_path + "': " + std::strerror(errno);
     }
     m_file = nullptr;
   }

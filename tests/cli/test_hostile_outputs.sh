@@ -1,4 +1,5 @@
-# Unwritable output paths and a full disk (issue 6.1): a clear error, a non-zero exit, and no
+# Unwritable output paths and a full disk: a clear error, a non-zero exit (2 before the run when
+# the path is wrong), and no
 # report presented as complete: neither FILE nor FILE.tmp remains after a failure.
 source "$(dirname "$0")/lib.sh"
 run=(-q --no-software --set scenario.particles=200 --set run.steps=2)
@@ -17,9 +18,9 @@ expect_fail "--report into a missing directory" "No such file or directory" \
   /nonexistent/x.json --report /nonexistent/x.json
 expect_fail "--state-out into a missing directory" "No such file or directory" \
   /nonexistent/s.txt --state-out /nonexistent/s.txt
-expect_fail "--vcd into a missing directory" "cannot write VCD" \
+expect_fail "--vcd into a missing directory" "No such file or directory" \
   /nonexistent/t.vcd --vcd /nonexistent/t.vcd
-expect_fail "--debugger into a missing directory" "cannot write" \
+expect_fail "--debugger into a missing directory" "No such file or directory" \
   /nonexistent/d.csv --debugger /nonexistent/d.csv
 mkdir "$WORK/ro"
 if [ "$(id -u)" -ne 0 ]; then  # root writes through directory permissions
@@ -27,7 +28,7 @@ if [ "$(id -u)" -ne 0 ]; then  # root writes through directory permissions
   expect_fail "--report into a read-only directory" "Permission denied" \
     "$WORK/ro/r.json" --report "$WORK/ro/r.json"
 fi
-expect_fail "--report onto a directory" "cannot rename" "$WORK/ro/none" --report "$WORK/ro"
+expect_fail "--report onto a directory" "is a directory" "$WORK/ro/none" --report "$WORK/ro"
 [ -d "$WORK/ro" ] && [ ! -e "$WORK/ro.tmp" ] || fail "--report onto a directory: left $WORK/ro.tmp"
 
 # A full disk: a file size limit of 1 block (1 KiB in bash) with SIGXFSZ ignored, so that writes fail

@@ -76,6 +76,6 @@ set +e
 out=$("$PLATFORM" "${CFG[@]}" --vcd /nonexistent/dir/x.vcd 2>&1); rc=$?
 set -e
 [ $rc -ne 0 ] || fail "an unwritable --vcd path did not fail the run"
-echo "$out" | grep -q "cannot write VCD '/nonexistent/dir/x.vcd" || fail "unclear message: $(echo "$out" | grep -i vcd)"
+echo "$out" | grep -q -- "--vcd '/nonexistent/dir/x.vcd': cannot write into its directory" || fail "unclear message: $(echo "$out" | grep -i vcd)"
 echo "$out" | grep -qi "no such file or directory" || fail "message lacks the reason: $(echo "$out" | grep -i vcd)"
 pass "unwritable path fails (rc $rc) with the reason"
