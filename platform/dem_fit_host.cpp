@@ -16,18 +16,39 @@ using namespace demvp;
 int main(int argc, char** argv) {
   std::string config;
   std::vector<std::string> sets;
-  po::options_description desc("dem_fit_host");
-  desc.add_options()("config", po::value(&config), "benchmark configuration")(
-      "set", po::value(&sets)->composing(), "override section.key=value");
+  po::options_description desc(
+      "dem_fit_host: fits host.software_scale to the paper's software figure (3120 s for 100,000\n"
+      "particles and 1000 steps, section 5) by running the float reference and counting its work");
+  desc.add_options()("help,h", "this help")(
+      "config", po::value(&config), "benchmark configuration (defaults if omitted)")(
+      "set", po::value(&sets)->composing(), "override section.key=value (repeatable)");
   try {
     po::variables_map vm;
     po::store(po::parse_command_line(argc, argv, desc), vm);
+    if (vm.count("help")) {
+      std::cout << desc << "\n";
+      return 0;
+    }
     po::notify(vm);
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
-    cfg.scenario.particles = kCalibrationParticles;
-    cfg.run.steps = kCalibrationSteps;
+    // The figure is for the benchmark's size: a different size given explicitly is refused, not
+    // silently replaced; left unset, it is the benchmark's.
+    auto size_key = [&](const char* key, int64_t& v, int64_t want) {
+      auto it = cfg.origin.find(key);
+      if (it != cfg.origin.end() && v != want)
+        throw ConfigError(it->second + ": " + key + " = " + std::to_string(v) +
+                          ": the fit is to the paper's 3120 s for 100,000 particles and 1000 steps; allowed: " +
+                          std::to_string(want));
+      v = want;
+    };
+    size_key("scenario.particles", cfg.scenario.particles, kCalibrationParticles);
+    size_key("run.steps", cfg.run.steps, kCalibrationSteps);
     validate(cfg);
+    std::printf("running the float reference on %s%s: %lld particles, %lld steps\n", cfg.source.c_str(),
+                sets.empty() ? "" : (" with " + std::to_string(sets.size()) + " --set").c_str(),
+                static_cast<long long>(cfg.scenario.particles), static_cast<long long>(cfg.run.steps));
+    std::fflush(stdout);
     const Assembly a = generate(cfg);
     ReferenceSim ref(cfg, a);
     ref.run(cfg.run.steps);
@@ -41,8 +62,14 @@ int main(int argc, char** argv) {
     std::printf("fitted host.software_scale = %.9g (for %.0f s)\n", model.fit(c, kCalibrationSeconds),
                 kCalibrationSeconds);
     return 0;
-  } catch (const std::exception& e) {
+  } catch (const po::error& e) {
+    std::cerr << "dem_fit_host: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const ConfigError& e) {
     std::cerr << "dem_fit_host: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dem_fit_host: error: " << e.what() << "\n";
+    return 1;
   }
 }

@@ -5,7 +5,10 @@
 
 #include <csignal>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <cmath>
@@ -312,16 +315,20 @@ int run(const Options& opt) {
   }
   int64_t first = 0, last = 0;
   if (!opt.vcd.empty() || !opt.timeline.empty()) {
+    // "A:B" (steps A to B) or "A" (step A alone): plain digits, nothing else.
+    const std::string allowed = "': allowed: A:B (steps A to B) or A (step A alone), plain digits, "
+                                "0 <= A <= B < run.steps = " + std::to_string(cfg.run.steps);
     const size_t colon = opt.trace_steps.find(':');
-    try {
-      first = std::stoll(opt.trace_steps.substr(0, colon));
-      last = colon == std::string::npos ? first : std::stoll(opt.trace_steps.substr(colon + 1));
-    } catch (const std::exception&) {
-      throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps");
-    }
-    if (first < 0 || last < first || last >= std::max<int64_t>(cfg.run.steps, 1))
-      throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps = " +
-                        std::to_string(cfg.run.steps));
+    auto number = [&](const std::string& t, int64_t& v) {
+      if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string::npos)
+        throw ConfigError("--trace-steps '" + echo_value(opt.trace_steps) + allowed);
+      v = std::stoll(t);
+    };
+    number(opt.trace_steps.substr(0, colon), first);
+    if (colon == std::string::npos) last = first;
+    else number(opt.trace_steps.substr(colon + 1), last);
+    if (last < first || last >= std::max<int64_t>(cfg.run.steps, 1))
+      throw ConfigError("--trace-steps '" + echo_value(opt.trace_steps) + allowed);
   }
 
   const bool png_on = opt.png_every != Options::kUnset || !opt.png_dir.empty();
@@ -518,7 +525,44 @@ int run(const Options& opt) {
   return 0;
 }
 
+// One line for a command-line error: an unknown option with the nearest known one, else the
+// parser's reason; never the whole help.
+std::string option_error(const po::error& e, const po::options_description& desc) {
+  const auto* unknown = dynamic_cast<const po::unknown_option*>(&e);
+  if (!unknown) return std::string(e.what()) + " (see --help)";
+  std::string name = unknown->get_option_name();
+  std::string bare = name;
+  bare.erase(0, bare.find_first_not_of('-'));
+  bare = bare.substr(0, bare.find('='));
+  std::string best;
+  size_t best_d = SIZE_MAX;
+  for (const auto& o : desc.options()) {
+    const std::string& cand = o->long_name();
+    std::vector<size_t> prev(cand.size() + 1), cur(cand.size() + 1);
+    for (size_t j = 0; j <= cand.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= bare.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= cand.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (bare[i - 1] != cand[j - 1])});
+      std::swap(prev, cur);
+    }
+    const bool prefix = !bare.empty() && cand.compare(0, bare.size(), bare) == 0;
+    const size_t d = prefix ? 0 : prev[cand.size()];
+    if (d < best_d) best_d = d, best = cand;
+  }
+  std::string msg = "unknown option '" + echo_value(name) + "'";
+  if (!best.empty() && best_d <= std::max<size_t>(2, bare.size() / 3)) msg += " (did you mean '--" + best + "'?)";
+  return msg + "; see --help";
+}
+
 }  // namespace
+
+// The program's own main: the SystemC library's main would let the kernel print its copyright
+// banner before sc_main runs; with this variable set it stays silent.
+int main(int argc, char* argv[]) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
 
 int sc_main(int argc, char* argv[]) {
   Options opt;
@@ -529,7 +573,7 @@ int sc_main(int argc, char* argv[]) {
       ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
       ("report", po::value(&opt.report), "write the JSON report to this file")
       ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
-      ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps to trace (default 0:0, the first)")
+      ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps A to B to trace, or A, step A alone (default 0:0, the first)")
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
       ("timeline", po::value(&opt.timeline),
        "write a Chrome trace-event JSON (Perfetto UI) of the --trace-steps window, every board")
@@ -570,7 +614,7 @@ int sc_main(int argc, char* argv[]) {
     po::notify(vm);
     return run(opt);
   } catch (const po::error& e) {
-    std::cerr << "dem_platform: " << e.what() << "\n" << desc << "\n";
+    std::cerr << "dem_platform: " << option_error(e, desc) << "\n";
     return 2;
   } catch (const ConfigError& e) {
     std::cerr << "dem_platform: " << e.what() << "\n";

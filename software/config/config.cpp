@@ -5,6 +5,7 @@
 #include "common/physics.hpp"  // max_stiffness: validate checks the resolved kn and dt
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -638,7 +639,23 @@ std::string echo_value(const std::string& text) {
 
 void validate(const Config& c) {
   const std::string where = c.source;
-  auto bad = [&](const std::string& what) { fail(where, what); };
+  // A cross-key error names where each key it mentions was set (file:line, --set, checkpoint),
+  // unless the message already says so ("key (origin)").
+  auto bad = [&](const std::string& what) {
+    std::string set_at;
+    for (const auto& [key, at] : c.origin)
+      for (size_t p = what.find(key); p != std::string::npos; p = what.find(key, p + 1)) {
+        const size_t end = p + key.size();
+        const bool whole = (p == 0 || !(std::isalnum(static_cast<unsigned char>(what[p - 1])) ||
+                                        what[p - 1] == '_' || what[p - 1] == '.')) &&
+                           (end == what.size() || !(std::isalnum(static_cast<unsigned char>(what[end])) ||
+                                                    what[end] == '_'));
+        if (!whole) continue;
+        if (what.compare(end, 2, " (") != 0) set_at += (set_at.empty() ? "" : ", ") + key + " at " + at;
+        break;
+      }
+    fail(where, what + (set_at.empty() ? "" : " [" + set_at + "]"));
+  };
   const FpgaConfig& f = c.fpga;
   // Column thresholds.
   if (!(f.col_low < f.col_high))

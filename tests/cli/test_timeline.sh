@@ -115,9 +115,9 @@ refuse() {  # refuse "what" "expected text" FILE cmd...
 }
 refuse "--timeline-max-bytes 1000" "cap of 1000 bytes (--timeline-max-bytes)" "$WORK/cap.json" \
   "$PLATFORM" "${CFG[@]}" --timeline "$WORK/cap.json" --timeline-max-bytes 1000
-refuse "--timeline into a missing directory" "--timeline: cannot write '/nonexistent/t.json.tmp': No such file or directory" \
+refuse "--timeline into a missing directory" "--timeline '/nonexistent/t.json': cannot write into its directory '/nonexistent': No such file or directory" \
   /nonexistent/t.json "$PLATFORM" "${CFG[@]}" --timeline /nonexistent/t.json
 refuse "--timeline on a full disk" "File too large" "$WORK/full.json" \
   bash -c 'trap "" XFSZ; ulimit -f 1; exec "$0" "$@"' "$PLATFORM" "${CFG[@]}" --timeline "$WORK/full.json"
-refuse "--trace-steps past the run" "--trace-steps '0:3': allowed: A:B with 0 <= A <= B < run.steps = 3" \
+refuse "--trace-steps past the run" "--trace-steps '0:3': allowed: A:B (steps A to B) or A (step A alone), plain digits, 0 <= A <= B < run.steps = 3" \
   "$WORK/late.json" "$PLATFORM" "${CFG[@]}" --timeline "$WORK/late.json" --trace-steps 0:3
