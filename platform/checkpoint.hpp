@@ -18,6 +18,17 @@
 namespace demvp {
 
 constexpr uint32_t kCheckpointVersion = 1;
+// The largest payload read_checkpoint accepts, from the checkpoint's own configuration (the
+// payload's first field): 1 MiB for the modules' fixed state, the configuration text, and per
+// particle (a record with its contact history and the engine's per-particle flags: 148 bytes
+// measured with configs/small.ini, 2,000 and 8,000 particles), per step (a several-board host's
+// per-step rows: 41 bytes measured, 4 boards, 2 and 202 steps) and per board (1.6 KB measured),
+// each with a margin. An endless or huge file is refused after reading at most that much.
+constexpr uint64_t kMaxCheckpointConfigText = 1ull << 20;
+constexpr uint64_t kCheckpointBytesPerParticle = 1024;
+constexpr uint64_t kCheckpointBytesPerStep = 256;
+constexpr uint64_t kCheckpointBytesPerBoard = 1ull << 16;
+uint64_t max_checkpoint_payload(const Config& cfg);
 
 struct Checkpoint {
   std::string config_text;  // print_config() of the run's configuration

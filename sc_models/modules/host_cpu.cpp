@@ -111,6 +111,15 @@ void HostCpu::driver() {
     run_steps_together(first_step);
   } else {
     const int64_t per_start = m_p.per_step ? 1 : m_p.steps;
+    if (m_resume && !m_p.per_step && first_step >= m_p.steps) {
+      // A checkpoint of the run's last step boundary (taken in the control unit's step hook,
+      // before it ended its run): the control unit ends the run as it would have, with no step
+      // left, and the host takes the done interrupt and reads back.
+      m_boards[0]->control().resume(0);
+      wait_irqs();
+      write_reg(0, ControlUnit::kRegCtrl, 2u);
+      m_qk.sync();
+    }
     for (int64_t done = first_step; done < m_p.steps; done += per_start) {
       const int64_t n = std::min(per_start, m_p.steps - done);
       if (m_resume && !m_p.per_step && done == first_step) {
