@@ -102,9 +102,15 @@ int finish(const Plan& p, const std::vector<PointResult>& res, const RunCounts& 
     std::printf("dem_explore: %zu points: %d run, %d skipped, %d failed; results in %s\n", p.points.size(), c.run,
                 c.skipped, bad, (p.out / "results.csv").c_str());
   for (size_t i = 0; i < res.size(); ++i)
-    if (res[i].status != "ok")
+    if (res[i].status != "ok" && !(c.signal && res[i].status == "missing"))
       std::fprintf(stderr, "dem_explore: point %s %s (exit code %d): %s\n", p.points[i].id.c_str(),
                    res[i].status.c_str(), res[i].exit_code, res[i].error.c_str());
+  if (c.signal) {
+    std::fprintf(stderr, "dem_explore: stopped by signal %d: the running points were stopped (their checkpoints "
+                 "are in their point directories), %s lists the points done; run the same command again to "
+                 "resume\n", c.signal, (p.out / "results.csv").c_str());
+    return 128 + c.signal;
+  }
   return bad ? 1 : 0;
 }
 

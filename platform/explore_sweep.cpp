@@ -1,11 +1,16 @@
 #include "explore_sweep.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -22,6 +27,25 @@ extern char** environ;
 namespace demvp::explore {
 
 namespace {
+
+// POSIX cksum (IEEE 802.3 CRC-32, most significant bit first, over the data and its length),
+// the same figure as the cksum utility prints.
+uint32_t posix_cksum(const std::string& data) {
+  static const auto table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i << 24;
+      for (int k = 0; k < 8; ++k) c = (c & 0x80000000u) ? (c << 1) ^ 0x04C11DB7u : c << 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  uint32_t crc = 0;
+  auto add = [&](unsigned char b) { crc = (crc << 8) ^ table[((crc >> 24) ^ b) & 0xff]; };
+  for (const char ch : data) add(static_cast<unsigned char>(ch));
+  for (uint64_t n = data.size(); n; n >>= 8) add(static_cast<unsigned char>(n & 0xff));
+  return ~crc;
+}
 
 std::string trim(const std::string& s) {
   const size_t b = s.find_first_not_of(" \t\r\n");
@@ -92,11 +116,19 @@ std::vector<std::string> parse_spec(const std::string& spec) {
     }
     long long lo = 0, hi = 0, step = 0;
     if (!parse_int(trim(a), lo) || !parse_int(trim(rest), hi) || !parse_int(trim(st), step))
-      throw std::invalid_argument("range '" + s + "' must be a..b or a..b:step with integers");
+      throw std::invalid_argument("range '" + s + "' must be a..b or a..b:step with 64-bit integers");
     if (step <= 0) throw std::invalid_argument("range '" + s + "': step must be positive");
     if (hi < lo) throw std::invalid_argument("range '" + s + "': end below start");
-    if ((hi - lo) / step >= 100000) throw std::invalid_argument("range '" + s + "' has too many values");
-    for (long long v = lo; v <= hi; v += step) out.push_back(std::to_string(v));
+    // In unsigned arithmetic: hi - lo and lo + i * step cannot overflow at the int64 edges.
+    const unsigned long long span = static_cast<unsigned long long>(hi) - static_cast<unsigned long long>(lo);
+    const unsigned long long ustep = static_cast<unsigned long long>(step);
+    if (span / ustep >= kMaxSweepPoints)
+      throw std::invalid_argument("range '" + s + "' has " +
+                                  (span / ustep == ~0ull ? std::string("2^64") : std::to_string(span / ustep + 1)) +
+                                  " values; allowed: at most " + std::to_string(kMaxSweepPoints));
+    const unsigned long long count = span / ustep + 1;
+    for (unsigned long long i = 0; i < count; ++i)
+      out.push_back(std::to_string(static_cast<long long>(static_cast<unsigned long long>(lo) + i * ustep)));
     return out;
   }
   std::stringstream ss(s);
@@ -104,6 +136,8 @@ std::vector<std::string> parse_spec(const std::string& spec) {
   while (std::getline(ss, item, ',')) {
     item = trim(item);
     if (item.empty()) throw std::invalid_argument("list '" + s + "' has an empty value");
+    if (out.size() >= kMaxSweepPoints)
+      throw std::invalid_argument("list has more than " + std::to_string(kMaxSweepPoints) + " values");
     out.push_back(item);
   }
   if (!s.empty() && s.back() == ',') throw std::invalid_argument("list '" + s + "' has an empty value");
@@ -147,6 +181,19 @@ std::string point_id(const KeyValues& shown) {
 }
 
 std::vector<Point> cross_product(const std::vector<std::pair<std::string, std::vector<std::string>>>& sweeps) {
+  // The number of points, before anything is allocated for them.
+  long double total = 1;
+  std::string sizes;
+  for (const auto& [key, values] : sweeps) {
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(values.size());
+    total *= static_cast<long double>(values.size());
+  }
+  if (total > static_cast<long double>(kMaxSweepPoints)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0Lf", total);
+    throw std::invalid_argument("the sweeps give " + sizes + " = " + buf + " points; allowed: at most " +
+                                std::to_string(kMaxSweepPoints));
+  }
   std::vector<Point> pts(1);
   for (const auto& [key, values] : sweeps) {  // the first sweep varies slowest
     std::vector<Point> next;
@@ -188,19 +235,41 @@ std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
   return a;
 }
 
+std::string report_sum_text(const std::string& report) {
+  return std::to_string(posix_cksum(report)) + " " + std::to_string(report.size()) + " report.json\n";
+}
+
 bool point_done(const Plan& p, const Point& pt, Json* report) {
   const fs::path d = point_dir(p, pt);
   std::error_code ec;
   if (!fs::exists(d / "report.json", ec)) return false;
   if (read_text(d / "args.txt") != args_text(point_argv(p, pt))) return false;
+  // The checksum written when the point's run ended (run_plan, or the job line's cksum): a
+  // report changed, truncated or copied in since is not trusted.
+  const std::string text = read_text(d / "report.json");
+  if (read_text(d / "report.sum") != report_sum_text(text)) return false;
   Json r;
   std::string err;
-  if (!read_json_file((d / "report.json").string(), r, err)) return false;
+  if (!parse_json(text, r, err)) return false;
   for (const char* k : {"complete", "particles", "steps", "columns", "simulated_time_s", "time_per_step_s",
                         "binding_unit", "units", "pci", "lost_particles", "slot_overflows", "saturations", "config",
                         "wall_time_s"})
     if (r.at(k).is_null()) return false;
   if (r.at("units").members().empty() || r.at("complete").num() != 1.0) return false;
+  // The report must be of this point's run: every --set of its arguments in its configuration.
+  const std::vector<std::string> argv = point_argv(p, pt);
+  const std::string cfg = r.at("config").str();
+  for (size_t i = 0; i + 1 < argv.size(); ++i) {
+    if (argv[i] != "--set") continue;
+    const std::string& kv = argv[i + 1];
+    const size_t eq = kv.find('=');
+    const std::string want = kv.substr(eq + 1), got = config_value(cfg, kv.substr(0, eq));
+    if (got == want) continue;
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const double a = std::strtod(want.c_str(), &e1), b = std::strtod(got.c_str(), &e2);
+    if (want.empty() || got.empty() || *e1 != '\0' || *e2 != '\0' || a != b) return false;
+  }
   if (report) *report = std::move(r);
   return true;
 }
@@ -258,8 +327,25 @@ int run_command(const std::vector<std::string>& argv, const std::string& out_fil
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
 
+namespace {
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+}  // namespace
+
 RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResult>& results) {
   RunCounts c;
+  // SIGINT / SIGTERM: no new point starts, the running simulations get the same signal (each
+  // stops at its next step boundary, writes its report marked incomplete and a checkpoint into
+  // its point's directory, as a single run does), and run_plan returns once they have all
+  // ended, with the signal in RunCounts::signal; the caller writes the results of the points done.
+  g_stop_signal = 0;
+  struct sigaction sa {}, old_int {}, old_term {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns at once
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  bool forwarded = false;
   results.assign(p.points.size(), PointResult{});
   std::vector<size_t> todo;
   for (size_t i = 0; i < p.points.size(); ++i) {
@@ -283,6 +369,9 @@ RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResu
   show();
   auto finish = [&](size_t i, int code) {
     const fs::path d = point_dir(p, p.points[i]);
+    std::error_code ec;
+    if (code == 0 && fs::exists(d / "report.json", ec))
+      write_text(d / "report.sum", report_sum_text(read_text(d / "report.json")));
     write_text(d / "exit_code", std::to_string(code) + "\n");
     results[i] = load_point(p, p.points[i]);
     if (results[i].status != "ok") {
@@ -293,14 +382,19 @@ RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResu
     ++c.run;
     ++finished;
   };
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
+  while ((next < todo.size() && !g_stop_signal) || !running.empty()) {
+    if (g_stop_signal && !forwarded) {
+      for (const auto& [pid, i] : running) kill(pid, g_stop_signal);
+      forwarded = true;
+    }
+    while (next < todo.size() && static_cast<int>(running.size()) < jobs && !g_stop_signal) {
       const size_t i = todo[next++];
       const Point& pt = p.points[i];
       const fs::path d = point_dir(p, pt);
       fs::create_directories(d);
       std::error_code ec;
       fs::remove(d / "report.json", ec);
+      fs::remove(d / "report.sum", ec);
       fs::remove(d / "exit_code", ec);
       const std::vector<std::string> argv = point_argv(p, pt);
       write_text(d / "args.txt", args_text(argv));
@@ -310,6 +404,7 @@ RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResu
       posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
       posix_spawn_file_actions_addopen(&fa, 1, o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       posix_spawn_file_actions_addopen(&fa, 2, e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_addchdir_np(&fa, d.c_str());  // a signal's checkpoint goes here
       std::vector<char*> av;
       for (const std::string& s : argv) av.push_back(const_cast<char*>(s.c_str()));
       av.push_back(nullptr);
@@ -326,9 +421,15 @@ RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResu
     show();
     if (running.empty()) continue;
     int st = 0;
-    const pid_t pid = waitpid(-1, &st, 0);
+    const pid_t pid = waitpid(-1, &st, g_stop_signal ? 0 : WNOHANG);
+    if (pid == 0) {  // nothing ended: look again shortly (a signal may have come in between)
+      usleep(20000);
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
+      sigaction(SIGINT, &old_int, nullptr);
+      sigaction(SIGTERM, &old_term, nullptr);
       throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
     }
     auto it = running.find(pid);
@@ -339,6 +440,9 @@ RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResu
   }
   show();
   if (progress) std::fprintf(stderr, "\n");
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  c.signal = g_stop_signal;
   return c;
 }
 
@@ -434,8 +538,11 @@ void emit_jobs(const Plan& p, const fs::path& jobs_file) {
     const std::string qd = shell_quote(d.string());
     std::string cmd;
     for (const std::string& a : argv) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
-    text += "mkdir -p " + qd + " && rm -f " + qd + "/exit_code && " + cmd + " </dev/null >" + qd +
-            "/stdout.txt 2>" + qd + "/stderr.txt; rc=$?; echo $rc >" + qd + "/exit_code; exit $rc\n";
+    // Run inside the point's directory (a signal's checkpoint lands there); the report's POSIX
+    // cksum is written beside it when the run succeeded (point_done checks it).
+    text += "mkdir -p " + qd + " && cd " + qd + " && rm -f exit_code report.sum && " + cmd +
+            " </dev/null >stdout.txt 2>stderr.txt; rc=$?; if [ $rc -eq 0 ]; then cksum report.json >report.sum; fi; "
+            "echo $rc >exit_code; exit $rc\n";
   }
   if (jobs_file.has_parent_path()) fs::create_directories(jobs_file.parent_path());
   write_text(jobs_file, text);

@@ -15,6 +15,8 @@ namespace demvp::explore {
 namespace fs = std::filesystem;
 using KeyValues = std::vector<std::pair<std::string, std::string>>;
 
+// The most values of one sweep and the most points of a plan (the product of its sweeps).
+constexpr unsigned long long kMaxSweepPoints = 100000;
 // "a..b", "a..b:step" (integers) or "v1,v2,..."; throws std::invalid_argument.
 std::vector<std::string> parse_spec(const std::string& spec);
 // "key=SPEC"; throws std::invalid_argument.
@@ -51,14 +53,16 @@ struct PointResult {
   Json report;
 };
 
-// A point is done when its args.txt matches the plan and its report parses completely with the
-// required keys and "complete": true.
+// A point is done when its args.txt matches the plan, its report.sum is the POSIX cksum of its
+// report, and the report parses completely with the required keys, "complete": true and, in its
+// configuration, every --set value of the point's arguments.
 bool point_done(const Plan& p, const Point& pt, Json* report);
 // Reads a point's outcome from its directory (report, exit_code, stderr).
 PointResult load_point(const Plan& p, const Point& pt);
 
 struct RunCounts {
   int run = 0, skipped = 0, failed = 0;
+  int signal = 0;  // SIGINT or SIGTERM stopped the plan (the running points were stopped too)
 };
 RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResult>& results);
 
