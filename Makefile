@@ -16,8 +16,11 @@ configure: setup
 	  cmake --preset $(PRESET) > $(BUILD).configure.log 2>&1 || { cat $(BUILD).configure.log; exit 1; }; \
 	fi
 
+# Progress: on a terminal ninja's own one-line status; otherwise one "building (n/N)" line per
+# tenth of the build (and the first and last), so a fresh build is not minutes of silence.
 build: configure
-	@cmake --build $(BUILD) -j $(JOBS) 2>&1 | { grep -vE '^\[[0-9]+/[0-9]+\] |^ninja: no work to do' || true; }
+	@if [ -t 1 ]; then cmake --build $(BUILD) -j $(JOBS); \
+	else cmake --build $(BUILD) -j $(JOBS) 2>&1 | scripts/build_progress.awk; fi
 
 run: build
 	@$(BUILD)/platform/dem_platform --config $(RUN_CONFIG)

@@ -52,7 +52,7 @@ struct Options {
   double png_speed_max = 0;  // 0: default_speed_max
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
-  bool strict = false;
+  bool strict = false, verbose = false;
   uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
 };
 
@@ -310,7 +310,8 @@ int run(const Options& opt) {
   info.config_text = print_config(cfg);
   info.warnings = assembly.warnings;
   if (!opt.quiet) {
-    std::cout << "effective configuration:\n" << info.config_text;
+    // The configuration only when asked (it is always in the report's "config").
+    if (opt.verbose) std::cout << "effective configuration:\n" << info.config_text;
     for (const std::string& w : assembly.warnings) std::cerr << "warning: " << w << "\n";
   }
   int64_t first = 0, last = 0;
@@ -487,6 +488,8 @@ int run(const Options& opt) {
   // Stopped early by a signal: the report says so (steps done < run.steps).
   info.complete = top->board(0).control().steps_done() >= cfg.run.steps || opt.software_on_host;
   if (opt.software_on_host) {
+    info.software_on_host = true;
+    info.reference_nonfinite = count_nonfinite(top->host().software()->snapshot());
     info.software_run = true;
     info.software_counts = top->host().software()->counts();
     info.software_time_s = top->host().phases().total.to_seconds();
@@ -603,6 +606,7 @@ int sc_main(int argc, char* argv[]) {
        "exit 3 if the hardware would hide a failure that changes the physics: lost particles, true "
        "contacts refused for want of a slot, saturations, reference aliases, domain exits, position "
        "clamps, steps with overlaps but no contacts, a non-finite reference, energy gained with damping")
+      ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;

@@ -60,9 +60,12 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   sc::ControlUnit& cu = b.control();
   const auto& ph = top.host().phases();
   const double compute = secs(ph.compute);
-  const int64_t steps = cu.steps_done();
+  // --software-on-host: the steps are the host's (the boards did none).
+  const int64_t steps = info.software_on_host && top.host().software() ? top.host().software()->steps_done()
+                                                                       : cu.steps_done();
   Json r = Json::object();
   r["complete"] = info.complete;
+  r["software_on_host"] = info.software_on_host;
   r["particles"] = static_cast<int64_t>(e.particles());
   r["particles_at_start"] = static_cast<int64_t>(e.particles() + static_cast<int64_t>(e.stats().lost.size()));
   r["steps"] = steps;
@@ -334,15 +337,49 @@ std::vector<std::string> physics_failures(const Json& r) {
   return out;
 }
 
+namespace {
+// A duration in the unit that reads best: s from 1 s, ms from 1 ms, us below.
+std::string dur(double t) {
+  char b[48];
+  const double a = t < 0 ? -t : t;
+  if (a == 0) std::snprintf(b, sizeof b, "0 s");
+  else if (a >= 1) std::snprintf(b, sizeof b, "%.6g s", t);
+  else if (a >= 1e-3) std::snprintf(b, sizeof b, "%.6g ms", t * 1e3);
+  else std::snprintf(b, sizeof b, "%.4g us", t * 1e6);
+  return b;
+}
+}  // namespace
+
 std::string summary_text(const Json& r) {
   std::ostringstream o;
-  char buf[256];
+  char buf[512];
   auto line = [&](const char* fmt, auto... v) {
     std::snprintf(buf, sizeof buf, fmt, v...);
     o << buf;
   };
+  auto d = [](const Json& j) { return dur(j.num()); };
   const int64_t n = r.at("particles").integer(), n0 = r.at("particles_at_start").integer();
   const std::string of_start = n == n0 ? "" : " (of " + std::to_string(n0) + " at start)";
+  const bool host_mode = !r.at("software_on_host").is_null() && r.at("software_on_host").num();
+  if (host_mode) {
+    // --software-on-host: no board ran; the host's float reference, timed by its cost model.
+    line("demvp host software: %lld particles, %lld steps on the host CPU (float reference, host cost model; "
+         "no board)%s\n",
+         static_cast<long long>(n0), static_cast<long long>(r.at("steps").integer()),
+         r.at("complete").num() ? "" : "  [INCOMPLETE]");
+    for (const Json& w : r.at("warnings").items()) o << "warning: " << w.str() << "\n";
+    for (const std::string& f : physics_failures(r)) o << "warning: " << f << "\n";
+    const int64_t steps = r.at("steps").integer();
+    line("simulated host time: %s (%s per step)\n", d(r.at("software_time_s")).c_str(),
+         dur(steps > 0 ? r.at("software_time_s").num() / static_cast<double>(steps) : 0).c_str());
+    const Json& w = r.at("software_work");
+    line("host work: %lld pair checks, %lld contacts, %lld wall contacts, %lld position updates, %lld reboxes\n",
+         static_cast<long long>(w.at("pair_checks").integer()), static_cast<long long>(w.at("contacts").integer()),
+         static_cast<long long>(w.at("wall_contacts").integer()),
+         static_cast<long long>(w.at("position_updates").integer()), static_cast<long long>(w.at("reboxes").integer()));
+    line("wall time: %s\n", dur(r.at("wall_time_s").num()).c_str());
+    return o.str();
+  }
   line("demvp platform: %lld particles%s, %lld steps, %lld board(s), %lld columns%s\n",
        static_cast<long long>(n), of_start.c_str(), static_cast<long long>(r.at("steps").integer()),
        static_cast<long long>(r.at("boards").integer()), static_cast<long long>(r.at("columns").integer()),
@@ -350,38 +387,43 @@ std::string summary_text(const Json& r) {
   for (const Json& w : r.at("warnings").items()) o << "warning: " << w.str() << "\n";
   for (const std::string& f : physics_failures(r)) o << "warning: " << f << "\n";
   const Json& ph = r.at("phases");
-  line("simulated hardware time: %.6g s (download %.6g s, compute %.6g s, read-back %.6g s)\n",
-       r.at("simulated_time_s").num(), ph.at("download_s").num(), ph.at("compute_s").num(),
-       ph.at("readback_s").num());
-  line("time per step: %.6g s; binding unit: %s\n", r.at("time_per_step_s").num(),
+  line("simulated hardware time: %s (download %s, compute %s, read-back %s)\n", d(r.at("simulated_time_s")).c_str(),
+       d(ph.at("download_s")).c_str(), d(ph.at("compute_s")).c_str(), d(ph.at("readback_s")).c_str());
+  line("time per step: %s; binding unit: %s\n", d(r.at("time_per_step_s")).c_str(),
        r.at("binding_unit").str().c_str());
   o << "units (busy, utilisation, stalls):\n";
   for (const auto& [name, u] : r.at("units").members()) {
-    line("  %-24s %10.6g s %6.1f %%", name.c_str(), u.at("busy_s").num(), 100 * u.at("utilisation").num());
-    for (const auto& [cause, t] : u.at("stalls").members()) line("  %s %.3g s", cause.c_str(), t.num());
+    line("  %-24s %12s %6.1f %%", name.c_str(), d(u.at("busy_s")).c_str(), 100 * u.at("utilisation").num());
+    for (const auto& [cause, t] : u.at("stalls").members()) line("  %s %s", cause.c_str(), dur(t.num()).c_str());
     o << "\n";
   }
   o << "block RAM slots (occupancy, port waits):";
-  for (const Json& s : r.at("bram_slots").items()) line(" %.0f%%/%.3gs", 100 * s.at("occupancy").num(), s.at("port_wait_s").num());
+  for (const Json& s : r.at("bram_slots").items())
+    line(" %.0f%%/%s", 100 * s.at("occupancy").num(), d(s.at("port_wait_s")).c_str());
   line("; slot waits %lld\n", static_cast<long long>(r.at("bram_slot_waits").integer()));
   o << "SRAM bank waits (fpga/host):";
-  for (const Json& s : r.at("sram_banks").items()) line(" %.3g/%.3g s", s.at("fpga_wait_s").num(), s.at("host_wait_s").num());
+  for (const Json& s : r.at("sram_banks").items())
+    line(" %s/%s", d(s.at("fpga_wait_s")).c_str(), d(s.at("host_wait_s")).c_str());
   o << "\n";
   const Json& pci = r.at("pci");
   line("PCI: %lld bytes, utilisation %.2f %%; binding resource: %s\n",
        static_cast<long long>(pci.at("bytes").integer()), 100 * pci.at("utilisation").num(),
        r.at("binding_resource").str().c_str());
+  o << "(binding unit: the busiest unit of board 0's compute phase; binding resource: board_compute when\n"
+       " the boards' own work sets the step, pci_bus when edge exchanges take over 10 % of it)\n";
   if (!r.at("exchange").is_null()) {
     const Json& x = r.at("exchange");
-    line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, "
-         "%.6g s exposed\n", x.at("bytes_per_step").num(), x.at("eq6_bytes_per_step").num(),
-         100 * x.at("hidden_share").num(), x.at("exposed_s").num());
+    line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, %s exposed\n",
+         x.at("bytes_per_step").num(), x.at("eq6_bytes_per_step").num(), 100 * x.at("hidden_share").num(),
+         d(x.at("exposed_s")).c_str());
+    int board = 0;
     for (const Json& b : r.at("boards_detail").items())
-      line("  board: columns %lld from %lld, compute %.6g s, barrier wait %.6g s, SRAM bank wait %.3g s, "
-           "movement unit starved %.3g s\n",
-           static_cast<long long>(b.at("columns").integer()), static_cast<long long>(b.at("first_column").integer()),
-           b.at("compute_s").num(), b.at("barrier_wait_s").num(), b.at("fpga_sram_wait_s").num(),
-           b.at("movement_update_starved_s").num());
+      line("  board %d: columns %lld from %lld, compute %s, barrier wait %s, SRAM bank wait %s, "
+           "movement unit starved %s\n",
+           board++, static_cast<long long>(b.at("columns").integer()),
+           static_cast<long long>(b.at("first_column").integer()), d(b.at("compute_s")).c_str(),
+           d(b.at("barrier_wait_s")).c_str(), d(b.at("fpga_sram_wait_s")).c_str(),
+           d(b.at("movement_update_starved_s")).c_str());
   }
   line("lost particles: %lld; contact-slot overflows: %lld (%lld true contacts); fixed-point saturations: %lld\n",
        static_cast<long long>(r.at("lost_particles").integer()), static_cast<long long>(r.at("slot_overflows").integer()),
@@ -414,9 +456,9 @@ std::string summary_text(const Json& r) {
          static_cast<long long>(m.at("first_pair").items()[0].integer()),
          static_cast<long long>(m.at("first_pair").items()[1].integer()));
   if (!r.at("software_time_s").is_null())
-    line("software reference on the host cost model: %.6g s; speedup %.3g\n", r.at("software_time_s").num(),
+    line("software reference on the host cost model: %s; speedup %.3g\n", d(r.at("software_time_s")).c_str(),
          r.at("speedup").num());
-  line("wall time: %.3f s\n", r.at("wall_time_s").num());
+  line("wall time: %s\n", dur(r.at("wall_time_s").num()).c_str());
   return o.str();
 }
 

@@ -27,6 +27,7 @@ struct RunInfo {
   ReferenceCounts software_counts;
   double wall_time_s = 0;
   bool complete = true;
+  bool software_on_host = false;  // the host ran the float reference instead of the boards
   MechanicalEnergy energy_at_start;  // the engine's state before the first step
   // Particles whose float-reference state (position, velocity, spin) is not finite at the end;
   // -1 when the reference did not run.
