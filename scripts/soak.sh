@@ -3,12 +3,14 @@
 # conserved, its energy bounded and its memory flat. Runs the deposit for each step count given
 # (default 10,000 and 100,000), under /usr/bin/time -v for the peak RSS, and checks from each
 # report: particles = particles_at_start, no lost particle, no domain exit, position clamp or
-# missed-contact step, the mechanical energy at the end finite and at most that at the start
-# (a deposit only loses energy: it starts at rest; the contact springs, left out of the
-# report's figure, only add to the end), and the peak RSS of the last run within 5 % of the
-# first's. Not part of the test suite: about 55 s per 10,000 steps on the 2-core machine
-# (docs/robustness.md, "Soak").
-#   scripts/soak.sh [BUILD_DIR] [STEPS ...]      e.g. scripts/soak.sh build/release 10000 100000
+# missed-contact step, the mechanical energy at the end finite and not grown (the report's
+# energy_gain: more than 1 % above the start in a damped system; a deposit starts at rest and
+# only loses energy, but its per-step gravity increment is rounded to the velocity LSB, which
+# over the first hundred steps can put the end up to a few tenths of a percent above the
+# start), and the peak RSS of the last run within 5 % of the first's. Not part of the test
+# suite: about 55 s per 10,000 steps on the 2-core machine (docs/robustness.md, "Soak").
+#   scripts/soak.sh [BUILD_DIR] [STEPS ...]      defaults: build/release 10000 100000
+#   scripts/soak.sh build/release 200 400        scaled down: a few seconds
 # physics.kn = 10^4 N/m: configs/deposit.ini's kn = max (164 N/m at scenario.speed = 1)
 # cannot hold a 60-diameter pile, whose bottom discs sink through the spring floor and are lost
 # (1294 lost, 13358 domain exits in 2000 steps).
@@ -21,6 +23,7 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 PLATFORM="$BUILD/platform/dem_platform"
 [ -x "$PLATFORM" ] || { echo "soak.sh: no $PLATFORM (build first)" >&2; exit 2; }
 [ -x /usr/bin/time ] || { echo "soak.sh: needs /usr/bin/time (Debian package time)" >&2; exit 2; }
+echo "soak: $PLATFORM, configs/deposit.ini with physics.kn = 10000, steps ${STEPS[*]}"
 OUT=$(mktemp -d "${TMPDIR:-/tmp}/demvp-soak.XXXXXX")
 trap 'rm -rf "$OUT"' EXIT
 num() { grep -m1 "\"$2\":" "$1" | sed 's/.*: //; s/,$//'; }
@@ -42,8 +45,8 @@ for n in "${STEPS[@]}"; do
   [ "$p" = "$p0" ] && [ "$lost" = 0 ] || { echo "  FAIL: particles $p of $p0, $lost lost"; bad=1; }
   [ "$exits" = 0 ] && [ "$clamps" = 0 ] && [ "$missed" = 0 ] ||
     { echo "  FAIL: $exits domain exits, $clamps position clamps, $missed missed-contact steps"; bad=1; }
-  awk -v a="$e0" -v b="$e1" 'BEGIN { exit !(b == b + 0 && b <= a) }' ||
-    { echo "  FAIL: energy grew from $e0 J to $e1 J"; bad=1; }
+  [ "$(num "$r" energy_gain)" = false ] && [ "$(num "$r" energy_finite)" = true ] ||
+    { echo "  FAIL: energy grew from $e0 J to $e1 J (energy_gain), or is not finite"; bad=1; }
   [ -n "$first_rss" ] || first_rss=$rss
   last_rss=$rss
 done
