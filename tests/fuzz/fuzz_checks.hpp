@@ -38,6 +38,7 @@ inline void check_config(const Config& cfg) {
     violated("print_config output does not parse back", std::string(e.what()) + "\n" + p1);
   }
   back.source = cfg.source;
+  back.origin = cfg.origin;  // where each key was set: provenance, like the source name
   const std::string p2 = print_config(back);
   if (p1 != p2) violated("print_config round trip differs", p1 + "\n----\n" + p2);
 
