@@ -429,7 +429,7 @@ int main(int argc, char** argv) {
     if (o.binding) return cmd_binding(o);
     return cmd_sweep(o);
   } catch (const po::error& e) {
-    std::cerr << "dem_explore: " << e.what() << "\n" << desc << "\n";
+    std::cerr << "dem_explore: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const BadInput& e) {
     std::cerr << "dem_explore: " << e.what() << "\n";
