@@ -1,14 +1,19 @@
 // dem_platform: one platform simulation. Parses the options, builds the top, sets the global
 // quantum once, runs, and writes the report (docs/user-guide.md).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -47,9 +52,19 @@ struct Options {
   double png_speed_max = 0;  // 0: default_speed_max
   std::vector<std::string> sets;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
-  bool strict = false;
+  bool strict = false, verbose = false;
   uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
 };
+
+// Particles of a snapshot with a non-finite position, velocity or spin.
+int64_t count_nonfinite(const Snapshot& s) {
+  int64_t n = 0;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) ||
+        !std::isfinite(s.vy[i]) || !std::isfinite(s.omega[i]))
+      ++n;
+  return n;
+}
 
 // Progress on a terminal: steps done, simulated time, wall time, estimated time left.
 class Progress : public sc_core::sc_module {
@@ -108,17 +123,23 @@ class StepWatcher : public sc_core::sc_module {
 class Debugger {
  public:
   Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
-      : m_ref(cfg, a), m_out(csv), m_path(csv) {
-    m_out << "step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
-             "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n";
+      : m_ref(cfg, a), m_out(open_tmp_for_writing(csv)), m_path(csv) {
+    write("step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
+          "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n");
   }
-  bool ok() const { return static_cast<bool>(m_out); }
+  ~Debugger() {
+    if (m_out) std::fclose(m_out);
+  }
+  Debugger(const Debugger&) = delete;
+  Debugger& operator=(const Debugger&) = delete;
+  bool ok() const { return m_out != nullptr; }
   // Flushes and closes the CSV; false if any write failed (a full disk).
   bool close() {
-    m_out.flush();
-    const bool good = static_cast<bool>(m_out);
-    m_out.close();
-    return good && !m_out.fail();
+    if (!m_out) return false;
+    const bool good = std::fflush(m_out) == 0 && !std::ferror(m_out) && m_good;
+    const bool closed = std::fclose(m_out) == 0;
+    m_out = nullptr;
+    return good && closed;
   }
   const std::string& path() const { return m_path; }
   void step(int64_t steps_done, const hw::ColumnEngine& e) {
@@ -144,15 +165,105 @@ class Debugger {
                   static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
                   std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), hs / dn, ss / dn, h.size(),
                   s.size());
-    m_out << buf;
+    write(buf);
   }
   const ReferenceSim& reference() const { return m_ref; }
 
  private:
+  void write(const std::string& text) {
+    if (m_out && std::fwrite(text.data(), 1, text.size(), m_out) != text.size()) m_good = false;
+  }
   ReferenceSim m_ref;
-  std::ofstream m_out;
+  std::FILE* m_out;
+  bool m_good = true;
   std::string m_path;
 };
+
+// Every output path, checked before the simulation starts (docs/robustness.md): a file output
+// must be a regular file or a new name (never a symlink, FIFO, device or directory: the output is
+// written to NAME.tmp and renamed over it) in an existing, writable directory; a directory
+// output (--png-dir, --vtk-dir, --checkpoint-dir) is created with its parents and must be
+// writable; no two outputs, and no output and an input, share a path.
+void check_outputs(const Options& opt) {
+  namespace fs = std::filesystem;
+  struct Out { const char* option; std::string path; bool dir; };
+  std::vector<Out> outs;
+  auto add = [&](const char* o, const std::string& p, bool dir) {
+    if (!p.empty()) outs.push_back({o, p, dir});
+  };
+  add("--report", opt.report, false);
+  add("--state-out", opt.state_out, false);
+  add("--vcd", opt.vcd, false);
+  add("--timeline", opt.timeline, false);
+  add("--debugger", opt.debugger, false);
+  add("--vtk-dir", opt.vtk_dir, true);
+  add("--png-dir", opt.png_dir, true);
+  add("--checkpoint-dir", opt.checkpoint_dir, true);
+  auto kind_of = [](const struct stat& st) -> std::string {
+    if (S_ISLNK(st.st_mode)) return "a symbolic link";
+    if (S_ISFIFO(st.st_mode)) return "a FIFO";
+    if (S_ISCHR(st.st_mode)) return "a character device";
+    if (S_ISBLK(st.st_mode)) return "a block device";
+    if (S_ISSOCK(st.st_mode)) return "a socket";
+    if (S_ISDIR(st.st_mode)) return "a directory";
+    if (S_ISREG(st.st_mode)) return "a regular file";
+    return "not a regular file";
+  };
+  auto refuse = [](const Out& o, const std::string& why) {
+    throw ConfigError(std::string(o.option) + " '" + echo_value(o.path) + "': " + why);
+  };
+  auto writable_dir = [&](const Out& o, const fs::path& dir) {
+    const std::string d = dir.empty() ? "." : dir.string();
+    const std::string what = o.dir ? std::string("it") : "its directory '" + echo_value(d) + "'";
+    std::error_code ec;
+    if (o.dir) fs::create_directories(dir, ec);  // a file's directory is not made up
+    if (ec) refuse(o, "cannot create " + what + ": " + ec.message());
+    struct stat st {};
+    if (::stat(d.c_str(), &st) != 0)
+      refuse(o, "cannot write into " + what + ": " + std::strerror(errno) +
+                    (o.dir ? std::string() : " (create it first: mkdir -p '" + echo_value(d) + "')"));
+    if (!S_ISDIR(st.st_mode)) refuse(o, what + " is not a directory");
+    if (::access(d.c_str(), W_OK | X_OK) != 0)
+      refuse(o, "cannot write into " + what + ": " + std::strerror(errno));
+  };
+  for (const Out& o : outs) {
+    struct stat st {};
+    if (o.dir) {
+      // A directory (or a symlink to one: the files are written inside it, through the link).
+      if (::stat(o.path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+        refuse(o, "is " + kind_of(st) + "; allowed: a directory or a new name (created)");
+      writable_dir(o, o.path);
+      continue;
+    }
+    if (::lstat(o.path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      refuse(o, "is " + kind_of(st) +
+                    "; allowed: a regular file (replaced) or a new name: the output is written "
+                    "beside it and renamed over it when complete");
+    const std::string tmp = o.path + ".tmp";
+    if (::lstat(tmp.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      refuse(o, "its temporary file '" + echo_value(tmp) + "' exists and is " + kind_of(st) +
+                    "; remove it or choose another name");
+    writable_dir(o, fs::path(o.path).parent_path());
+  }
+  // The same path twice: the later output would overwrite the earlier, or an input.
+  auto canon = [](const std::string& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal().string() : c.string();
+  };
+  const std::pair<const char*, std::string> inputs[] = {{"--config", opt.config}, {"--restart", opt.restart}};
+  for (size_t i = 0; i < outs.size(); ++i) {
+    const std::string a = canon(outs[i].path);
+    for (size_t j = i + 1; j < outs.size(); ++j)
+      if (a == canon(outs[j].path) && !(outs[i].dir && outs[j].dir))
+        throw ConfigError(std::string(outs[i].option) + " and " + outs[j].option + " name the same path '" +
+                          echo_value(outs[i].path) + "'; allowed: a different path for each output");
+    for (const auto& in : inputs)
+      if (!in.second.empty() && a == canon(in.second))
+        throw ConfigError(std::string(outs[i].option) + " '" + echo_value(outs[i].path) + "' is the " +
+                          in.first + " input; allowed: a path that is not an input");
+  }
+}
 
 int run(const Options& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -199,21 +310,26 @@ int run(const Options& opt) {
   info.config_text = print_config(cfg);
   info.warnings = assembly.warnings;
   if (!opt.quiet) {
-    std::cout << "effective configuration:\n" << info.config_text;
+    // The configuration only when asked (it is always in the report's "config").
+    if (opt.verbose) std::cout << "effective configuration:\n" << info.config_text;
     for (const std::string& w : assembly.warnings) std::cerr << "warning: " << w << "\n";
   }
   int64_t first = 0, last = 0;
   if (!opt.vcd.empty() || !opt.timeline.empty()) {
+    // "A:B" (steps A to B) or "A" (step A alone): plain digits, nothing else.
+    const std::string allowed = "': allowed: A:B (steps A to B) or A (step A alone), plain digits, "
+                                "0 <= A <= B < run.steps = " + std::to_string(cfg.run.steps);
     const size_t colon = opt.trace_steps.find(':');
-    try {
-      first = std::stoll(opt.trace_steps.substr(0, colon));
-      last = colon == std::string::npos ? first : std::stoll(opt.trace_steps.substr(colon + 1));
-    } catch (const std::exception&) {
-      throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps");
-    }
-    if (first < 0 || last < first || last >= std::max<int64_t>(cfg.run.steps, 1))
-      throw ConfigError("--trace-steps '" + opt.trace_steps + "': allowed: A:B with 0 <= A <= B < run.steps = " +
-                        std::to_string(cfg.run.steps));
+    auto number = [&](const std::string& t, int64_t& v) {
+      if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string::npos)
+        throw ConfigError("--trace-steps '" + echo_value(opt.trace_steps) + allowed);
+      v = std::stoll(t);
+    };
+    number(opt.trace_steps.substr(0, colon), first);
+    if (colon == std::string::npos) last = first;
+    else number(opt.trace_steps.substr(colon + 1), last);
+    if (last < first || last >= std::max<int64_t>(cfg.run.steps, 1))
+      throw ConfigError("--trace-steps '" + echo_value(opt.trace_steps) + allowed);
   }
 
   const bool png_on = opt.png_every != Options::kUnset || !opt.png_dir.empty();
@@ -228,6 +344,10 @@ int run(const Options& opt) {
     if (!(opt.png_speed_max >= 0) || !std::isfinite(opt.png_speed_max))
       throw ConfigError("--png-speed-max: allowed: a finite speed > 0 in m/s (0 or absent: automatic)");
   }
+
+  if (opt.software_on_host && !opt.debugger.empty())
+    throw ConfigError("--software-on-host and --debugger exclude each other");
+  check_outputs(opt);
 
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
@@ -307,7 +427,8 @@ int run(const Options& opt) {
   std::unique_ptr<Debugger> dbg;
   if (!opt.debugger.empty()) {
     dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
-    if (!dbg->ok()) throw ConfigError("--debugger: cannot write '" + opt.debugger + ".tmp'");
+    if (!dbg->ok())
+      throw ConfigError("--debugger '" + opt.debugger + "': cannot write it: " + std::strerror(errno));
     // The reference's particles and contacts go beside the platform's (--vtk-dir).
     if (vtk && start_step == 0) vtk->maybe_write_reference(dbg->reference(), 0);
     auto previous = top->host().on_step;  // keep --vtk-every's hook (several boards)
@@ -358,7 +479,7 @@ int run(const Options& opt) {
     const std::string tmp = dbg->path();
     const bool written = dbg->close();
     dbg.reset();
-    const std::string failure = written ? "" : "cannot write the debugger CSV '" + tmp + "' (disk full?)";
+    const std::string failure = written ? "" : "cannot write the debugger CSV '" + opt.debugger + "' (disk full?)";
     if (!finish_atomic(tmp, opt.debugger, failure, err)) throw std::runtime_error(err);
   }
   if (vtk) vtk->finish();
@@ -367,12 +488,15 @@ int run(const Options& opt) {
   // Stopped early by a signal: the report says so (steps done < run.steps).
   info.complete = top->board(0).control().steps_done() >= cfg.run.steps || opt.software_on_host;
   if (opt.software_on_host) {
+    info.software_on_host = true;
+    info.reference_nonfinite = count_nonfinite(top->host().software()->snapshot());
     info.software_run = true;
     info.software_counts = top->host().software()->counts();
     info.software_time_s = top->host().phases().total.to_seconds();
   } else if (!opt.no_software && g_signal == 0) {
     ReferenceSim ref(cfg, assembly);
     ref.run(cfg.run.steps);
+    info.reference_nonfinite = count_nonfinite(ref.snapshot());
     info.software_run = true;
     info.software_counts = ref.counts();
     info.software_time_s = HostCostModel(cfg.host).seconds(ref.counts());
@@ -391,22 +515,57 @@ int run(const Options& opt) {
     return 128 + g_signal;
   }
   if (opt.strict) {
-    const hw::EngineStats& s = top->engine().stats();
-    if (!s.lost.empty() || s.slot_overflows || s.saturations.total() || s.ref_aliases ||
-        s.domain_exits || s.position_clamps || s.missed_contact_steps) {
-      std::cerr << "dem_platform: --strict: the hardware would have hidden " << s.lost.size()
-                << " lost particles, " << s.slot_overflows << " contact-slot overflows, "
-                << s.saturations.total() << " saturations, " << s.ref_aliases
-                << " reference aliases, " << s.domain_exits << " domain exits, "
-                << s.position_clamps << " position clamps, " << s.missed_contact_steps
-                << " steps with overlaps but no contacts found\n";
+    // Only what changes the physics: candidates refused beyond the slots that do not touch are
+    // routine in a packed assembly and change nothing (docs/robustness.md).
+    const std::vector<std::string> failures = physics_failures(report);
+    if (!failures.empty()) {
+      std::cerr << "dem_platform: --strict: the hardware would have hidden ";
+      for (size_t i = 0; i < failures.size(); ++i) std::cerr << (i ? ", " : "") << failures[i];
+      std::cerr << "\n";
       return 3;
     }
   }
   return 0;
 }
 
+// One line for a command-line error: an unknown option with the nearest known one, else the
+// parser's reason; never the whole help.
+std::string option_error(const po::error& e, const po::options_description& desc) {
+  const auto* unknown = dynamic_cast<const po::unknown_option*>(&e);
+  if (!unknown) return std::string(e.what()) + " (see --help)";
+  std::string name = unknown->get_option_name();
+  std::string bare = name;
+  bare.erase(0, bare.find_first_not_of('-'));
+  bare = bare.substr(0, bare.find('='));
+  std::string best;
+  size_t best_d = SIZE_MAX;
+  for (const auto& o : desc.options()) {
+    const std::string& cand = o->long_name();
+    std::vector<size_t> prev(cand.size() + 1), cur(cand.size() + 1);
+    for (size_t j = 0; j <= cand.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= bare.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= cand.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (bare[i - 1] != cand[j - 1])});
+      std::swap(prev, cur);
+    }
+    const bool prefix = !bare.empty() && cand.compare(0, bare.size(), bare) == 0;
+    const size_t d = prefix ? 0 : prev[cand.size()];
+    if (d < best_d) best_d = d, best = cand;
+  }
+  std::string msg = "unknown option '" + echo_value(name) + "'";
+  if (!best.empty() && best_d <= std::max<size_t>(2, bare.size() / 3)) msg += " (did you mean '--" + best + "'?)";
+  return msg + "; see --help";
+}
+
 }  // namespace
+
+// The program's own main: the SystemC library's main would let the kernel print its copyright
+// banner before sc_main runs; with this variable set it stays silent.
+int main(int argc, char* argv[]) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
 
 int sc_main(int argc, char* argv[]) {
   Options opt;
@@ -417,7 +576,7 @@ int sc_main(int argc, char* argv[]) {
       ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
       ("report", po::value(&opt.report), "write the JSON report to this file")
       ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
-      ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps to trace (default 0:0, the first)")
+      ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps A to B to trace, or A, step A alone (default 0:0, the first)")
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
       ("timeline", po::value(&opt.timeline),
        "write a Chrome trace-event JSON (Perfetto UI) of the --trace-steps window, every board")
@@ -444,8 +603,10 @@ int sc_main(int argc, char* argv[]) {
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
       ("strict", po::bool_switch(&opt.strict),
-       "exit 3 if the hardware would hide a failure: lost particles, slot overflows, saturations, "
-       "reference aliases, domain exits, position clamps, steps with overlaps but no contacts")
+       "exit 3 if the hardware would hide a failure that changes the physics: lost particles, true "
+       "contacts refused for want of a slot, saturations, reference aliases, domain exits, position "
+       "clamps, steps with overlaps but no contacts, a non-finite reference, energy gained with damping")
+      ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
     po::variables_map vm;
@@ -457,7 +618,7 @@ int sc_main(int argc, char* argv[]) {
     po::notify(vm);
     return run(opt);
   } catch (const po::error& e) {
-    std::cerr << "dem_platform: " << e.what() << "\n" << desc << "\n";
+    std::cerr << "dem_platform: " << option_error(e, desc) << "\n";
     return 2;
   } catch (const ConfigError& e) {
     std::cerr << "dem_platform: " << e.what() << "\n";
