@@ -1,8 +1,11 @@
-# Efficiency against board count from scripts/board_sweep.sh output files (docs/multiboard.md).
-# gnuplot -e "a='sweep100k.txt'; b='sweep20k.txt'; out='docs/img/board-sweep.png'" scripts/board_sweep.gnuplot
-# The dashed curves are the by-hand estimate of docs/multiboard.md: t1 / (t1 + e N t_edge) with
-# t_edge = 105 x 34 B / 12 MB/s + 2 us, e = 1 edge transfer per board that cannot overlap
-# (100,000 per board) or e = 2 (20,000 per board, one bank held all step); t1 from the 1-board run.
+# Efficiency against board count from scripts/board_sweep.sh output files (docs/multiboard.md):
+# a, b: the default exchange through host memory, 100,000 and 20,000 particles per board;
+# c, d (optional): the same with SWEEP_SET="--set platform.exchange=peer".
+# gnuplot -e "a='sweep100k.txt'; b='sweep20k.txt'; c='sweep100k-peer.txt'; d='sweep20k-peer.txt'; out='docs/img/board-sweep.png'" scripts/board_sweep.gnuplot
+# The dashed curves are the by-hand estimate of docs/multiboard.md: t1 / (t1 + e (N - 1) t_leg)
+# with t_leg = 105 x 34 B / 12 MB/s + 2 us (one column over the bus), e = 4 column legs per board
+# boundary through the host (two columns, each read and written), e = 2 board to board; t1 is
+# each file's 1-board time per step.
 set terminal pngcairo size 900,560 font ",11" noenhanced
 set output out
 set logscale x 2
@@ -12,7 +15,23 @@ set yrange [0:1.05]
 set grid
 set key bottom left
 te = 105*34/12e6 + 2e-6
-plot a every ::1 using 1:3 with points pt 7 ps 1.5 lc rgb "purple" title "simulated, 100,000 particles per board (2 SRAM banks)", \
-     b every ::1 using 1:3 with points pt 5 ps 1.5 lc rgb "dark-green" title "simulated, 20,000 particles per board (1 SRAM bank)", \
-     a every ::1 using 1:(0.0812098/(0.0812098 + 1*$1*te)) with lines dt 2 lw 2 lc rgb "purple" title "by hand, 100,000 per board", \
-     b every ::1 using 1:(0.0163992/(0.0163992 + 2*$1*te)) with lines dt 2 lw 2 lc rgb "dark-green" title "by hand, 20,000 per board"
+stats a every ::1::1 using 2 nooutput
+t1a = STATS_min
+stats b every ::1::1 using 2 nooutput
+t1b = STATS_min
+peer = exists("c") && exists("d")
+if (peer) {
+  plot a every ::1 using 1:3 with points pt 7 ps 1.5 lc rgb "purple" title "through the host, 100,000 per board", \
+       b every ::1 using 1:3 with points pt 5 ps 1.5 lc rgb "dark-green" title "through the host, 20,000 per board", \
+       c every ::1 using 1:3 with points pt 6 ps 1.5 lc rgb "purple" title "board to board, 100,000 per board", \
+       d every ::1 using 1:3 with points pt 4 ps 1.5 lc rgb "dark-green" title "board to board, 20,000 per board", \
+       a every ::1 using 1:(t1a/(t1a + 4*($1-1)*te)) with lines dt 2 lw 2 lc rgb "purple" title "by hand, 4 legs per boundary", \
+       b every ::1 using 1:(t1b/(t1b + 4*($1-1)*te)) with lines dt 2 lw 2 lc rgb "dark-green" notitle, \
+       c every ::1 using 1:(t1a/(t1a + 2*($1-1)*te)) with lines dt 3 lw 2 lc rgb "purple" title "by hand, 2 legs per boundary", \
+       d every ::1 using 1:(t1b/(t1b + 2*($1-1)*te)) with lines dt 3 lw 2 lc rgb "dark-green" notitle
+} else {
+  plot a every ::1 using 1:3 with points pt 7 ps 1.5 lc rgb "purple" title "simulated, 100,000 particles per board", \
+       b every ::1 using 1:3 with points pt 5 ps 1.5 lc rgb "dark-green" title "simulated, 20,000 particles per board", \
+       a every ::1 using 1:(t1a/(t1a + 4*($1-1)*te)) with lines dt 2 lw 2 lc rgb "purple" title "by hand, 100,000 per board", \
+       b every ::1 using 1:(t1b/(t1b + 4*($1-1)*te)) with lines dt 2 lw 2 lc rgb "dark-green" title "by hand, 20,000 per board"
+}
