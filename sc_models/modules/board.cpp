@@ -1,5 +1,6 @@
 #include "modules/board.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -79,13 +80,18 @@ std::pair<int, uint64_t> Board::halo_location(int which) const { return area_loc
 
 // Column areas in bank order. Paired: the banks form pairs (0, 1), (2, 3), ... and a pair's areas
 // alternate between its two banks, so that the column the interface unit writes back and the
-// one it reads next (five areas on, in the paper schedule) are always in different banks; a last
-// bank without a partner holds its areas in order.
+// one it reads next (five areas on, in the paper schedule) are always in different banks. The
+// board's areas are spread evenly over the pairs, so that the FPGA leaves the first pair, which
+// holds the neighbours' edge columns and the board's first column, part-way through the step
+// and the host can transfer them meanwhile (section 6.1, Fig. 12). A bank without a partner
+// takes the areas the pairs cannot hold, in order.
 std::pair<int, uint64_t> Board::area_location(int area) const {
   const int per_bank = m_cols_per_bank;
   if (!m_paired) return {area / per_bank, static_cast<uint64_t>(area % per_bank) * m_column_bytes};
-  const int pair = area / (2 * per_bank), in = area % (2 * per_bank);
-  if (2 * pair + 1 >= m_nbanks) return {2 * pair, static_cast<uint64_t>(in) * m_column_bytes};
+  const int pairs = m_nbanks / 2, areas = m_ncols + 2;
+  const int per_pair = std::min(2 * per_bank, (areas + pairs - 1) / pairs);
+  const int pair = area / per_pair, in = area % per_pair;
+  if (pair >= pairs) return {2 * pairs, static_cast<uint64_t>(area - pairs * per_pair) * m_column_bytes};
   return {2 * pair + in % 2, static_cast<uint64_t>(in / 2) * m_column_bytes};
 }
 
