@@ -2,7 +2,7 @@
 // paper's section-5 implosion, one core.
 //
 // Usage: bench_engine [particles] [steps] [config.ini] [--set section.key=value]... [--hash]
-//                     [--repeat N]
+//                     [--shuffle-ids] [--repeat N] [--reference]
 //   config.ini  an INI file (software/config); "-" or absent: the defaults. The scenario kind is
 //               the config's (default implosion); scenario.particles is always `particles`.
 //   --set       an override applied after the file (as the main program's --set).
@@ -14,6 +14,10 @@
 //               references alias (a test of the engine's aliasing rule; ids of the scenarios
 //               follow position, so neighbours rarely share their low 16 bits).
 //   --repeat N  run the whole case N times (fresh engine each time) and report best and median.
+//   --reference after each engine run, run the float reference (software/reference, the paper's
+//               "optimised software simulator" of section 5) on the same configuration, assembly
+//               and steps in this process, and print the engine / reference ratio of each pair of
+//               runs and their median: both sides see the machine at nearly the same moment.
 // ns/particle-step is wall time (the figure the goal refers to); the CPU time is printed too.
 #include <algorithm>
 #include <chrono>
@@ -27,6 +31,7 @@
 #include <vector>
 
 #include "engine/column_engine.hpp"
+#include "reference/reference.hpp"
 
 namespace {
 
@@ -108,11 +113,13 @@ uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
 int main(int argc, char** argv) {
   using namespace demvp;
   std::vector<std::string> pos, sets;
-  bool want_hash = false, shuffle_ids = false;
+  bool want_hash = false, shuffle_ids = false, with_reference = false;
   int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--hash")) {
       want_hash = true;
+    } else if (!std::strcmp(argv[i], "--reference")) {
+      with_reference = true;
     } else if (!std::strcmp(argv[i], "--shuffle-ids")) {
       shuffle_ids = true;
     } else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) {
@@ -139,7 +146,7 @@ int main(int argc, char** argv) {
         std::swap(perm[i - 1], perm[static_cast<size_t>(rng() % i)]);
       for (size_t i = 0; i < a.particles.size(); ++i) a.particles[i].id = perm[i];
     }
-    std::vector<double> times, cpus;
+    std::vector<double> times, cpus, ref_times, ref_cpus, ratios, cpu_ratios;
     for (int rep = 0; rep < repeat; ++rep) {
       hw::ColumnEngine e(cfg, a);
       const double c0 = cpu_seconds();
@@ -169,6 +176,26 @@ int main(int argc, char** argv) {
                     static_cast<unsigned long long>(e.stats().ref_aliases),
                     static_cast<unsigned long long>(e.stats().saturations.total()),
                     e.stats().lost.size());
+      if (with_reference) {
+        ReferenceSim ref(cfg, a);
+        const double rc0 = cpu_seconds();
+        const auto rt0 = std::chrono::steady_clock::now();
+        ref.run(steps);
+        const double rs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - rt0).count();
+        const double rcpu = cpu_seconds() - rc0;
+        ref_times.push_back(rs);
+        ref_cpus.push_back(rcpu);
+        ratios.push_back(s / rs);
+        cpu_ratios.push_back(cpu / rcpu);
+        std::printf("reference: %lld particles, %lld steps: %.1f ns/particle-step, %.2f "
+                    "contacts/particle-step, %.3f s (CPU time %.3f s: %.1f ns/particle-step); "
+                    "engine / reference: %.2f (CPU time %.2f)\n",
+                    static_cast<long long>(n), static_cast<long long>(steps), rs * 1e9 / ps,
+                    static_cast<double>(ref.counts().contacts) / ps, rs, rcpu, rcpu * 1e9 / ps,
+                    s / rs, cpu / rcpu);
+      }
+      std::fflush(stdout);
     }
     if (repeat > 1) {
       const double ps = static_cast<double>(n) * static_cast<double>(steps);
@@ -183,6 +210,17 @@ int main(int argc, char** argv) {
       best_median(cpus, cb, cm);
       std::printf("best %.1f ns/particle-step, median %.1f over %d runs (CPU time: best %.1f, "
                   "median %.1f)\n", wb, wm, repeat, cb, cm);
+    }
+    if (with_reference) {
+      auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        const size_t h = v.size() / 2;
+        return v.size() % 2 ? v[h] : (v[h - 1] + v[h]) / 2;
+      };
+      const auto [rlo, rhi] = std::minmax_element(ratios.begin(), ratios.end());
+      std::printf("engine / reference: median %.2f (range %.2f .. %.2f) over %d pairs of runs; "
+                  "CPU time: median %.2f\n",
+                  median(ratios), *rlo, *rhi, repeat, median(cpu_ratios));
     }
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "bench_engine: %s\n", ex.what());

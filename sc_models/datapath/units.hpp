@@ -13,15 +13,50 @@
 namespace demvp::hw {
 
 namespace detail {
-// The rounding modes, either as run-time values (RuntimeModes: any Constants) or as
-// compile-time constants (FixedModes: lets a caller with known modes, such as the engine's
-// column loop, have the switches folded away). Both run the same code, so the results agree.
-struct RuntimeModes {
+// The rounding modes and the number formats, either as run-time values (RuntimeModes: any
+// Constants) or as compile-time constants (FixedModes: the modes; FixedFormats: the modes and
+// the formats of one word length and pos/vel fraction bits). A caller that knows them, such as
+// the engine's column loops, has the mode switches and the format shifts folded away. Every
+// variant runs the same code, so the results agree bit for bit (tests/unit/test_datapath_paths.cpp).
+// The formats are read through pos(k), vel(k), nrm(k) and word(k): from k unless fixed.
+// The formats and the constants that follow from them, read from k.
+struct FormatsOf {
+  static const fx::Format& pos(const Constants& k) { return k.fmt.pos; }
+  static const fx::Format& vel(const Constants& k) { return k.fmt.vel; }
+  static const fx::Format& nrm(const Constants& k) { return k.fmt.nrm; }
+  static int word(const Constants& k) { return k.fmt.w; }
+  static int64_t diameter(const Constants& k) { return k.diameter; }  // 2R, pos raw
+  static int64_t radius(const Constants& k) { return k.radius; }
+  static int64_t d2_contact(const Constants& k) { return k.d2_contact; }
+};
+struct RuntimeModes : FormatsOf {
   fx::Round move, prod;
+  RuntimeModes(fx::Round move_, fx::Round prod_) : move(move_), prod(prod_) {}
 };
 template <fx::Round Move, fx::Round Prod>
-struct FixedModes {
+struct FixedModes : FormatsOf {
   static constexpr fx::Round move = Move, prod = Prod;
+};
+// W-bit words, PF fraction bits of positions, VF of velocities, W - 2 of the unit normal, and
+// 2R = 2^PF (make_constants). Only for a k whose formats are these: matches(k).
+template <fx::Round Move, fx::Round Prod, int W, int PF, int VF>
+struct FixedFormats {
+  static constexpr fx::Round move = Move, prod = Prod;
+  static constexpr fx::Format pos(const Constants&) { return {W, PF}; }
+  static constexpr fx::Format vel(const Constants&) { return {W, VF}; }
+  static constexpr fx::Format nrm(const Constants&) { return {W, W - 2}; }
+  static constexpr int word(const Constants&) { return W; }
+  static constexpr int64_t diameter(const Constants&) { return int64_t{1} << PF; }
+  static constexpr int64_t radius(const Constants&) { return int64_t{1} << (PF - 1); }
+  static constexpr int64_t d2_contact(const Constants&) { return int64_t{1} << (2 * PF); }
+  // k has these formats and product rounding (all the force unit uses), and this movement
+  // rounding too.
+  static bool matches_formats(const Constants& k) {
+    return k.fmt.w == W && k.fmt.pos.w == W && k.fmt.pos.f == PF && k.fmt.vel.w == W &&
+           k.fmt.vel.f == VF && k.fmt.nrm.w == W && k.fmt.nrm.f == W - 2 && k.fmt.prod == Prod &&
+           k.diameter == diameter(k) && k.radius == radius(k) && k.d2_contact == d2_contact(k);
+  }
+  static bool matches(const Constants& k) { return matches_formats(k) && k.fmt.move == Move; }
 };
 inline RuntimeModes modes_of(const Constants& k) { return {k.fmt.move, k.fmt.prod}; }
 
@@ -37,7 +72,11 @@ struct OpCounts {
 // dy from y (a subtractor; the second subtractor forms the column offset).
 constexpr OpCounts kContactCheckOps{2, 2, 0, 0, 0, 0, 4};
 inline bool bbox_candidate(int64_t dx, int64_t dy, int64_t diameter) {
-  return dx < diameter && dx > -diameter && dy < diameter && dy > -diameter;
+  // -D < dx < D as one unsigned comparison (dx + D - 1 wraps for dx <= -D), the three tests
+  // combined without branches (speed only: the outcome is badly predicted). |dx|, |dy| < 2^62.
+  const uint64_t span = 2 * static_cast<uint64_t>(diameter) - 2;
+  return (diameter > 0) & (static_cast<uint64_t>(dx + diameter - 1) <= span) &
+         (static_cast<uint64_t>(dy + diameter - 1) <= span);
 }
 
 // Force update unit (section 4.3.3, Fig. 5), one contact from particle i's side.
@@ -61,15 +100,15 @@ template <class Modes>
 inline ContactOut force_contact(const Constants& k, const Modes& md, const ContactIn& in,
                                 SatCounts& sat) {
   ContactOut out;
-  const fx::Format& P = k.fmt.pos;
-  const fx::Format& V = k.fmt.vel;
-  const fx::Format& N = k.fmt.nrm;
+  const fx::Format P = md.pos(k);
+  const fx::Format V = md.vel(k);
+  const fx::Format N = md.nrm(k);
   const fx::Round r = md.prod;
   const int64_t d2 = in.dx * in.dx + in.dy * in.dy;  // two multipliers, one adder
-  if (d2 >= k.d2_contact) return out;                 // not touching: history is dropped
+  if (d2 >= md.d2_contact(k)) return out;             // not touching: history is dropped
   out.touching = true;
   const int64_t dist = k.lut[static_cast<size_t>(d2 >> k.lut_shift)];  // LUT instead of sqrt
-  const int64_t delta = k.diameter - dist;                              // overlap, pos raw
+  const int64_t delta = md.diameter(k) - dist;                          // overlap, pos raw
   const int64_t nx = fx::div(in.dx, P.f, dist, P.f, N, r, sat[Sat::fu_normal]);
   const int64_t ny = fx::div(in.dy, P.f, dist, P.f, N, r, sat[Sat::fu_normal]);
   // Relative velocity in the contact frame.
@@ -116,14 +155,20 @@ inline ContactOut force_contact(const Constants& k, const ContactIn& in, SatCoun
 // (pos raw), v_in the velocity component towards the wall (vel raw). Returns the force
 // magnitude pushing away from the wall (0 when not touching).
 constexpr OpCounts kWallOps{0, 2, 0, 2, 0, 0, 1};
-inline int64_t wall_force(const Constants& k, int64_t h, int64_t v_in, SatCounts& sat) {
-  if (h >= k.radius) return 0;
-  const fx::Format& V = k.fmt.vel;
-  const fx::Round r = k.fmt.prod;
+template <class Modes>
+inline int64_t wall_force(const Constants& k, const Modes& md, int64_t h, int64_t v_in,
+                          SatCounts& sat) {
+  const int64_t radius = md.radius(k);
+  if (h >= radius) return 0;
+  const fx::Format V = md.vel(k);
+  const fx::Round r = md.prod;
   uint64_t& s = sat[Sat::fu_wall];
-  int64_t f = fx::add(k.kn.apply(k.radius - h, k.fmt.pos.f, V, r, s), V.f,
+  int64_t f = fx::add(k.kn.apply(radius - h, md.pos(k).f, V, r, s), V.f,
                       k.cn.apply(v_in, V.f, V, r, s), V.f, V, r, s);
   return f < 0 ? 0 : f;
+}
+inline int64_t wall_force(const Constants& k, int64_t h, int64_t v_in, SatCounts& sat) {
+  return wall_force(k, detail::modes_of(k), h, v_in, sat);
 }
 
 // Movement update unit (section 4.3.4, Fig. 6): three pipelines, (x, vx), (y, vy), (theta, w).
@@ -138,7 +183,7 @@ template <class Modes>
 inline int64_t damp(const Constants& k, const Modes& md, int64_t f, int64_t v, uint64_t& s) {
   // f == 0 short cut (speed only): alpha |0| quantises to 0 without saturating, so f stays 0.
   if (v == 0 || f == 0 || k.alpha.raw == 0) return f;
-  const fx::Format V = k.fmt.vel;
+  const fx::Format V = md.vel(k);
   const int64_t a = k.alpha.apply(f < 0 ? -f : f, V.f, V, md.prod, s);
   return fx::saturate(v > 0 ? f - a : f + a, V, s);
 }
@@ -160,8 +205,8 @@ inline void reflect_high(int64_t& pos, int64_t& v, int64_t hi) {
 template <class Modes>
 inline void move_particle(const Constants& k, const Modes& md, MoveState& s, int64_t fx_,
                           int64_t fy_, int64_t m, int64_t x_base, SatCounts& sat) {
-  const fx::Format P = k.fmt.pos;
-  const fx::Format V = k.fmt.vel;
+  const fx::Format P = md.pos(k);
+  const fx::Format V = md.vel(k);
   uint64_t& sv = sat[Sat::mu_v];
   const int64_t fxd = detail::damp(k, md, fx_, s.vx, sv);
   const int64_t fyd = detail::damp(k, md, fx::saturate(fy_ - k.gravity, V, sv), s.vy, sv);
@@ -175,14 +220,15 @@ inline void move_particle(const Constants& k, const Modes& md, MoveState& s, int
   s.w = fx::saturate(s.w + 4 * mdamp, V, sw);  // dw = M dt^2 / I = 4 Ft for R = d/2, I = m R^2/2
   s.theta = fx::wrap(s.theta + fx::requantise(s.w * k.omega_to_angle.raw, k.omega_to_angle.f,
                                                md.prod),
-                     k.fmt.w);
+                     md.word(k));
   if (k.walls == WallKind::reflect) {
+    const int64_t radius = md.radius(k);
     int64_t xg = x_base + s.x;
-    detail::reflect_low(xg, s.vx, k.radius);
-    detail::reflect_high(xg, s.vx, k.width - k.radius);
+    detail::reflect_low(xg, s.vx, radius);
+    detail::reflect_high(xg, s.vx, k.width - radius);
     s.x = xg - x_base;
-    detail::reflect_low(s.y, s.vy, -k.half_height + k.radius);
-    detail::reflect_high(s.y, s.vy, k.half_height - k.radius);
+    detail::reflect_low(s.y, s.vy, -k.half_height + radius);
+    detail::reflect_high(s.y, s.vy, k.half_height - radius);
   }
 }
 inline void move_particle(const Constants& k, MoveState& s, int64_t fx_, int64_t fy_, int64_t m,

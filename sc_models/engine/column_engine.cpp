@@ -3,9 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "datapath/units.hpp"
 
+#ifdef DEMVP_PROF
+#include <x86intrin.h>
+#include <cstdio>
+namespace demvp::hw {
+static uint64_t g_t[10];
+struct ProfDump { ~ProfDump() { std::fprintf(stderr, "PROF cc %llu fu %llu mu %llu st %llu end %llu | bin %llu scan %llu pairs %llu cross %llu\n", (unsigned long long)g_t[0], (unsigned long long)g_t[1], (unsigned long long)g_t[2], (unsigned long long)g_t[3], (unsigned long long)g_t[4], (unsigned long long)g_t[5], (unsigned long long)g_t[6], (unsigned long long)g_t[7], (unsigned long long)g_t[8]); } } g_pd;
+}
+#define T0 uint64_t _t = __rdtsc();
+#define TN(i) { uint64_t _n = __rdtsc(); g_t[i] += _n - _t; _t = _n; }
+#else
+#define T0
+#define TN(i)
+#endif
 namespace demvp::hw {
 
 std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const Assembly& a) {
@@ -182,6 +198,56 @@ T* grow(std::vector<T>& v, size_t n) {
   if (v.size() < n) v.resize(n);
   return v.data();
 }
+// The same, at least doubling, for a buffer that is filled in several rounds (the contents
+// are kept).
+template <class T>
+T* grow_keep(std::vector<T>& v, size_t n) {
+  if (v.size() < n) v.resize(std::max(n, 2 * v.size()));
+  return v.data();
+}
+// Calls hit(v), in ascending v, for each v in [v0, v1) that passes the bounding-box filter
+// (bbox_candidate) against (xu, yu): |x[v] - xu| < D and |y[v] - yu| < D. x and y must be
+// readable up to v1 + 3 (the binned arrays are padded). Four members at a time with SSE2 where
+// available (speed only: the same pairs, and no branch on each pair's outcome).
+template <class Hit>
+inline void scan_bbox(const int32_t* x, const int32_t* y, uint32_t v0, uint32_t v1, int64_t xu,
+                      int64_t yu, int64_t D, Hit&& hit) {
+#ifdef __SSE2__
+  // In 32 bits: positions and their differences stay within the datapath word (<= 24 bits), and
+  // D = 2^pos.f is below 2^30 (make_constants), so the comparisons are those of bbox_candidate.
+  if (D > 0 && D < (int64_t{1} << 30) && xu >= -(int64_t{1} << 29) && xu < (int64_t{1} << 29) &&
+      yu >= -(int64_t{1} << 29) && yu < (int64_t{1} << 29)) {
+    const __m128i xu4 = _mm_set1_epi32(static_cast<int32_t>(xu));
+    const __m128i yu4 = _mm_set1_epi32(static_cast<int32_t>(yu));
+    const __m128i d4 = _mm_set1_epi32(static_cast<int32_t>(D));
+    const __m128i nd4 = _mm_set1_epi32(static_cast<int32_t>(-D));
+    for (uint32_t v = v0; v < v1; v += 4) {
+      const __m128i dx = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(x + v)), xu4);
+      const __m128i dy = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + v)), yu4);
+      const __m128i in = _mm_and_si128(
+          _mm_and_si128(_mm_cmplt_epi32(dx, d4), _mm_cmpgt_epi32(dx, nd4)),
+          _mm_and_si128(_mm_cmplt_epi32(dy, d4), _mm_cmpgt_epi32(dy, nd4)));
+      unsigned mask = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(in)));
+      if (v1 - v < 4) mask &= (1u << (v1 - v)) - 1;
+      while (mask) {
+        hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
+        mask &= mask - 1;
+      }
+    }
+    return;
+  }
+#endif
+  for (uint32_t v = v0; v < v1; ++v)
+    if (bbox_candidate(x[v] - xu, y[v] - yu, D)) hit(v);
+}
+
+// The first n entries of a buffer, for a range-for.
+struct Span {
+  const uint64_t* p;
+  size_t n;
+  const uint64_t* begin() const { return p; }
+  const uint64_t* end() const { return p + n; }
+};
 }  // namespace
 
 size_t ColumnEngine::bin_of(int64_t y) const {
@@ -216,8 +282,8 @@ void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* mem
     start[b] = acc;  // for now: the end of bin b
   }
   uint32_t* const idx = grow(out.idx, n);
-  int32_t* const xs = grow(out.x, n);
-  int32_t* const ys = grow(out.y, n);
+  int32_t* const xs = grow(out.x, n + 4);  // padded for scan_bbox
+  int32_t* const ys = grow(out.y, n + 4);
   for (size_t t = n; t-- > 0;) {  // backwards from each bin's end: leaves start[b] at its start
     const uint32_t slot = --start[bin[t]];
     const uint32_t i = members ? members[t] : static_cast<uint32_t>(t);
@@ -245,22 +311,31 @@ CcWork ColumnEngine::contact_check(int k) {
   // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
   // hardware's order (i ascending, then j ascending) by sorting the candidate pairs.
   Binned& B = m_within;
+  T0
   bin_members(p, nullptr, M, B);
-  m_cand.clear();
+  TN(5)
+  // Every scanned pair is written to the next free entry, which only counts when the pair
+  // passes the filter (no branch on the filter's outcome).
+  size_t nc = 0;
+  const uint32_t* const bidx = B.idx.data();
+  const int32_t* const bx = B.x.data();
+  const int32_t* const by = B.y.data();
   for (size_t b = 1; b + 1 < nb; ++b) {
     const uint32_t s0 = B.start[b], s1 = B.start[b + 1], s2 = B.start[b + 2];
+    if (s1 == s0) continue;
+    uint64_t* const cand = grow_keep(m_cand, nc + size_t{s1 - s0} * (s2 - s0));
     for (uint32_t u = s0; u < s1; ++u) {
-      const int64_t xu = B.x[u], yu = B.y[u];
-      const uint64_t iu = B.idx[u];
-      for (uint32_t v = u + 1; v < s2; ++v)  // the rest of bin b, then bin b+1
-        if (bbox_candidate(B.x[v] - xu, B.y[v] - yu, D)) {
-          const uint64_t iv = B.idx[v];
-          m_cand.push_back(iu < iv ? (iu << 32) | iv : (iv << 32) | iu);
-        }
+      const uint64_t iu = bidx[u];
+      // The rest of bin b, then bin b+1.
+      scan_bbox(bx, by, u + 1, s2, bx[u], by[u], D, [&](uint32_t v) {
+        const uint64_t iv = bidx[v];
+        cand[nc++] = iu < iv ? (iu << 32) | iv : (iv << 32) | iu;
+      });
     }
   }
-  std::sort(m_cand.begin(), m_cand.end());
-  for (const uint64_t c : m_cand) {
+  TN(6)
+  std::sort(m_cand.begin(), m_cand.begin() + static_cast<std::ptrdiff_t>(nc));
+  for (const uint64_t c : Span{m_cand.data(), nc}) {
     Record& a = p[c >> 32];
     Record& b = p[c & 0xffffffffu];
     check_pair(&a, &b, a.id, b.id, b.x - a.x, b.y - a.y, w);
@@ -268,6 +343,7 @@ CcWork ColumnEngine::contact_check(int k) {
   // Boundary strips with the next column: particles within 2R of the shared boundary. When the
   // next column belongs to another board, it is that board's edge copy, and only this board's
   // records are written (the other board checks the same pairs for its own).
+  TN(7)
   if (k + 1 < columns()) {
     const bool foreign = board_of(k + 1) != board_of(k);
     std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec
@@ -275,6 +351,7 @@ CcWork ColumnEngine::contact_check(int k) {
     cross_check(p, m_bound[static_cast<size_t>(k)], q, m_bound[static_cast<size_t>(k + 1)], true,
                 !foreign, w, w.pairs_cross);
   }
+  TN(8)
   m_stats.pair_checks += w.pairs_within + w.pairs_cross;
   m_stats.halo_pair_checks += w.pairs_halo;
   m_stats.candidates += w.candidates;
@@ -304,16 +381,21 @@ void ColumnEngine::cross_check(std::vector<Record>& left, int64_t base_l, std::v
   if (nl == 0 || nr == 0) return;
   Binned& R = m_strip;
   bin_members(right, r, nr, R);
-  m_cand.clear();
+  size_t nc = 0;
+  const uint32_t* const ridx = R.idx.data();
+  const int32_t* const rx = R.x.data();
+  const int32_t* const ry = R.y.data();
   for (size_t t = 0; t < nl; ++t) {
     const uint32_t i = l[t];
     const size_t b = bin_of(left[i].y);
     const int64_t xi = base_l + left[i].x - edge, yi = left[i].y;
-    for (uint32_t v = R.start[b - 1]; v < R.start[b + 2]; ++v)  // bins b-1, b, b+1
-      if (bbox_candidate(R.x[v] - xi, R.y[v] - yi, D)) m_cand.push_back((uint64_t{i} << 32) | R.idx[v]);
+    const uint32_t v0 = R.start[b - 1], v1 = R.start[b + 2];  // bins b-1, b, b+1
+    uint64_t* const cand = grow_keep(m_cand, nc + (v1 - v0));
+    scan_bbox(rx, ry, v0, v1, xi, yi, D,
+              [&](uint32_t v) { cand[nc++] = (uint64_t{i} << 32) | ridx[v]; });
   }
-  std::sort(m_cand.begin(), m_cand.end());
-  for (const uint64_t c : m_cand) {
+  std::sort(m_cand.begin(), m_cand.begin() + static_cast<std::ptrdiff_t>(nc));
+  for (const uint64_t c : Span{m_cand.data(), nc}) {
     Record& a = left[c >> 32];
     Record& b = right[c & 0xffffffffu];
     check_pair(into_left ? &a : nullptr, into_right ? &b : nullptr, a.id, b.id,
@@ -453,7 +535,25 @@ IfWork ColumnEngine::store(int k) {
   return w;
 }
 
+namespace {
+// The default datapath (16-bit words, 10 and 18 fraction bits, symmetric rounding of products)
+// with its formats as compile-time constants; the movement rounding is the one named.
+template <fx::Round Move>
+using DefaultFormats = detail::FixedFormats<Move, fx::Round::rnd_inf, 16, 10, 18>;
+}  // namespace
+
 FuWork ColumnEngine::force_update(int k) {
+  using fx::Round;
+  // The force unit does not use the movement rounding: any Move names the same formats.
+  if (m_fixed_formats && DefaultFormats<Round::trn_zero>::matches_formats(m_k))
+    return force_column(k, DefaultFormats<Round::trn_zero>{});
+  if (m_fixed_formats && m_k.fmt.prod == Round::rnd_inf)
+    return force_column(k, detail::FixedModes<Round::trn_zero, Round::rnd_inf>{});
+  return force_column(k, detail::modes_of(m_k));
+}
+
+template <class Modes>
+FuWork ColumnEngine::force_column(int k, const Modes& md) {
   FuWork w;
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
   w.particles = p.size();
@@ -463,10 +563,9 @@ FuWork ColumnEngine::force_update(int k) {
   // Neighbours in another board's columns are read from that board's edge copy.
   const int halo_l = k > 0 && board_of(k - 1) != board_of(k) ? k - 1 : -1;
   const int halo_r = k + 1 < columns() && board_of(k + 1) != board_of(k) ? k + 1 : -1;
-  const int64_t radius = m_k.radius, width = m_k.width, half_height = m_k.half_height;
-  const fx::Format V = m_k.fmt.vel;
+  const int64_t radius = md.radius(m_k), width = m_k.width, half_height = m_k.half_height;
+  const fx::Format V = md.vel(m_k);
   const int slots = m_slots;
-  const bool prod_rnd_inf = m_k.fmt.prod == fx::Round::rnd_inf;  // the usual mode, inlined
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
   for (Record& r : p) {
@@ -504,11 +603,7 @@ FuWork ColumnEngine::force_update(int k) {
         in.fs_old = sl.fs;
         ++contacts;
         ++evaluated;
-        const ContactOut out =
-            prod_rnd_inf
-                ? force_contact(m_k, detail::FixedModes<fx::Round::trn_zero, fx::Round::rnd_inf>{},
-                                in, sat)
-                : force_contact(m_k, in, sat);  // the movement mode is not used here
+        const ContactOut out = force_contact(m_k, md, in, sat);
         if (!out.touching) {
           sl = Slot{};
           continue;
@@ -526,7 +621,7 @@ FuWork ColumnEngine::force_update(int k) {
       // wall_force is 0 at h >= R; the test here only saves the call.
       auto wall = [&](int64_t h, int64_t v_in) -> int64_t {
         if (h >= radius) return 0;
-        const int64_t f = wall_force(m_k, h, v_in, sat);
+        const int64_t f = wall_force(m_k, md, h, v_in, sat);
         if (f != 0) ++evaluated, ++wall_contacts;
         return f;
       };
@@ -585,11 +680,19 @@ MuWork ColumnEngine::movement_update(int k) {
   const Constants kl = m_k_move;
   using fx::Round;
   using detail::FixedModes;
-  if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::trn_zero)
+  const bool fixed = m_fixed_formats, rnd_inf = m_k.fmt.prod == Round::rnd_inf;
+  const Round mv = m_k.fmt.move;
+  if (fixed && DefaultFormats<Round::trn_zero>::matches(m_k))
+    move_column(kl, DefaultFormats<Round::trn_zero>{}, p, base, sat);
+  else if (fixed && DefaultFormats<Round::rnd_inf>::matches(m_k))
+    move_column(kl, DefaultFormats<Round::rnd_inf>{}, p, base, sat);
+  else if (fixed && DefaultFormats<Round::trn>::matches(m_k))
+    move_column(kl, DefaultFormats<Round::trn>{}, p, base, sat);
+  else if (fixed && rnd_inf && mv == Round::trn_zero)
     move_column(kl, FixedModes<Round::trn_zero, Round::rnd_inf>{}, p, base, sat);
-  else if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::rnd_inf)
+  else if (fixed && rnd_inf && mv == Round::rnd_inf)
     move_column(kl, FixedModes<Round::rnd_inf, Round::rnd_inf>{}, p, base, sat);
-  else if (m_k.fmt.prod == Round::rnd_inf && m_k.fmt.move == Round::trn)
+  else if (fixed && rnd_inf && mv == Round::trn)
     move_column(kl, FixedModes<Round::trn, Round::rnd_inf>{}, p, base, sat);
   else
     move_column(kl, detail::modes_of(m_k), p, base, sat);
@@ -701,20 +804,26 @@ void ColumnEngine::end_step() {
 
 void ColumnEngine::run_step() {
   const int C = columns();
+  T0
   load(0);
   if (C > 1) load(1);
   for (int k = 0; k < C; ++k) {
     contact_check(k);
+    TN(0)
     force_update(k);
+    TN(1)
     if (k >= 1) {
       movement_update(k - 1);
+      TN(2)
       store(k - 1);
+      TN(3)
     }
     if (k + 2 < C) load(k + 2);
   }
   movement_update(C - 1);
   store(C - 1);
   end_step();
+  TN(4)
 }
 
 namespace {

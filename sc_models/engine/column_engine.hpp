@@ -122,6 +122,12 @@ class ColumnEngine {
   void set_partition(const std::vector<int>& first);
   int board_of(int k) const { return m_board_of.empty() ? 0 : m_board_of[static_cast<size_t>(k)]; }
 
+  // The unit loops run with the datapath's formats and rounding modes as compile-time constants
+  // when the configuration has the default ones (datapath/units.hpp, detail::FixedFormats), and
+  // read them from the constants otherwise. Both give the same results, bit for bit; false makes
+  // every loop take the run-time path (for the tests that compare the two).
+  void set_fixed_formats(bool on) { m_fixed_formats = on; }
+
   void run_step();  // the sequential schedule
   void run(int64_t steps);
 
@@ -149,6 +155,8 @@ class ColumnEngine {
     int32_t col = -1, idx = -1;
   };
 
+  template <class Modes>
+  FuWork force_column(int k, const Modes& md);
   void insert_contact(Record& a, uint32_t b_id, bool touching);
   void check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx, int64_t dy,
                   CcWork& w);
@@ -182,6 +190,7 @@ class ColumnEngine {
   int64_t m_step = 0;
   int64_t m_min_width = 0;       // pos raw
   int m_slots = 6;
+  bool m_fixed_formats = true;
   EngineStats m_stats;
   // Scratch for the contact check (kept across calls: no allocation in the step loop). The
   // members of one column (or boundary strip) counting-sorted into y-bins of height 2R.
