@@ -149,8 +149,10 @@ DEMVP_FX_INLINE int64_t div(int64_t a, int fa, int64_t b, int fb, const Format& 
   // Fast path (speed only, same result): b != 0, s >= 0 and the scaled operands below 2^61 in
   // magnitude, so that n, den, -n, -den and 2 rem all fit an int64.
   constexpr uint64_t kLim = uint64_t{1} << 61;
-  const uint64_t ua = a < 0 ? 0 - static_cast<uint64_t>(a) : static_cast<uint64_t>(a);
-  const uint64_t ub = b < 0 ? 0 - static_cast<uint64_t>(b) : static_cast<uint64_t>(b);
+  // |a| and |b| without a branch: (u ^ m) - m with m all ones for a negative value.
+  const uint64_t ma = static_cast<uint64_t>(a >> 63), mb = static_cast<uint64_t>(b >> 63);
+  const uint64_t ua = (static_cast<uint64_t>(a) ^ ma) - ma;
+  const uint64_t ub = (static_cast<uint64_t>(b) ^ mb) - mb;
   if (b != 0 && s >= 0 && s <= 60 && ua < (kLim >> s) && ub < kLim)
     return detail::div_exact<int64_t>(a * (int64_t{1} << s), b, to, mode, sat);
   return detail::div_general(a, fa, b, fb, to, mode, sat);

@@ -28,6 +28,7 @@ struct FormatsOf {
   static int64_t diameter(const Constants& k) { return k.diameter; }  // 2R, pos raw
   static int64_t radius(const Constants& k) { return k.radius; }
   static int64_t d2_contact(const Constants& k) { return k.d2_contact; }
+  static const fx::Kcm& omega_to_angle(const Constants& k) { return k.omega_to_angle; }
 };
 struct RuntimeModes : FormatsOf {
   fx::Round move, prod;
@@ -49,12 +50,20 @@ struct FixedFormats {
   static constexpr int64_t diameter(const Constants&) { return int64_t{1} << PF; }
   static constexpr int64_t radius(const Constants&) { return int64_t{1} << (PF - 1); }
   static constexpr int64_t d2_contact(const Constants&) { return int64_t{1} << (2 * PF); }
+  // The KCM of 2^(W - VF) / (2 pi) (make_constants): the constant is 0.64 2^(W - VF - 2), so
+  // fx::Kcm::make gives it VF + 1 fraction bits and the raw value round(2^(W + 1) / (2 pi)).
+  static constexpr fx::Kcm omega_to_angle(const Constants&) {
+    return {static_cast<int64_t>(static_cast<double>(int64_t{1} << (W + 1)) /
+                                     (2 * 3.14159265358979323846) + 0.5),
+            VF + 1};
+  }
   // k has these formats and product rounding (all the force unit uses), and this movement
   // rounding too.
   static bool matches_formats(const Constants& k) {
     return k.fmt.w == W && k.fmt.pos.w == W && k.fmt.pos.f == PF && k.fmt.vel.w == W &&
            k.fmt.vel.f == VF && k.fmt.nrm.w == W && k.fmt.nrm.f == W - 2 && k.fmt.prod == Prod &&
-           k.diameter == diameter(k) && k.radius == radius(k) && k.d2_contact == d2_contact(k);
+           k.diameter == diameter(k) && k.radius == radius(k) && k.d2_contact == d2_contact(k) &&
+           k.omega_to_angle.raw == omega_to_angle(k).raw && k.omega_to_angle.f == omega_to_angle(k).f;
   }
   static bool matches(const Constants& k) { return matches_formats(k) && k.fmt.move == Move; }
 };
@@ -218,7 +227,8 @@ inline void move_particle(const Constants& k, const Modes& md, MoveState& s, int
   uint64_t& sw = sat[Sat::mu_omega];
   const int64_t mdamp = detail::damp(k, md, m, s.w, sw);
   s.w = fx::saturate(s.w + 4 * mdamp, V, sw);  // dw = M dt^2 / I = 4 Ft for R = d/2, I = m R^2/2
-  s.theta = fx::wrap(s.theta + fx::requantise(s.w * k.omega_to_angle.raw, k.omega_to_angle.f,
+  const fx::Kcm o2a = md.omega_to_angle(k);
+  s.theta = fx::wrap(s.theta + fx::requantise(s.w * o2a.raw, o2a.f,
                                                md.prod),
                      md.word(k));
   if (k.walls == WallKind::reflect) {

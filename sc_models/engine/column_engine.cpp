@@ -207,8 +207,9 @@ T* grow_keep(std::vector<T>& v, size_t n) {
 }
 // Calls hit(v), in ascending v, for each v in [v0, v1) that passes the bounding-box filter
 // (bbox_candidate) against (xu, yu): |x[v] - xu| < D and |y[v] - yu| < D. x and y must be
-// readable up to v1 + 3 (the binned arrays are padded). Four members at a time with SSE2 where
-// available (speed only: the same pairs, and no branch on each pair's outcome).
+// readable up to v1 + 7 (the binned arrays are padded). Eight members at a time with SSE2 where
+// available (speed only: the same pairs, and no branch on each pair's outcome; the usual range
+// of at most eight members takes no loop at all).
 template <class Hit>
 inline void scan_bbox(const int32_t* x, const int32_t* y, uint32_t v0, uint32_t v1, int64_t xu,
                       int64_t yu, int64_t D, Hit&& hit) {
@@ -221,19 +222,21 @@ inline void scan_bbox(const int32_t* x, const int32_t* y, uint32_t v0, uint32_t 
     const __m128i yu4 = _mm_set1_epi32(static_cast<int32_t>(yu));
     const __m128i d4 = _mm_set1_epi32(static_cast<int32_t>(D));
     const __m128i nd4 = _mm_set1_epi32(static_cast<int32_t>(-D));
-    for (uint32_t v = v0; v < v1; v += 4) {
+    auto four = [&](uint32_t v) {  // bit t: member v + t passes
       const __m128i dx = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(x + v)), xu4);
       const __m128i dy = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + v)), yu4);
       const __m128i in = _mm_and_si128(
           _mm_and_si128(_mm_cmplt_epi32(dx, d4), _mm_cmpgt_epi32(dx, nd4)),
           _mm_and_si128(_mm_cmplt_epi32(dy, d4), _mm_cmpgt_epi32(dy, nd4)));
-      unsigned mask = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(in)));
-      if (v1 - v < 4) mask &= (1u << (v1 - v)) - 1;
-      while (mask) {
+      return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(in)));
+    };
+    uint32_t v = v0;
+    for (; v + 8 < v1; v += 4)
+      for (unsigned mask = four(v); mask; mask &= mask - 1)
         hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
-        mask &= mask - 1;
-      }
-    }
+    // The last at most eight members (v1 - v of them), without a branch on their number.
+    unsigned mask = (four(v) | four(v + 4) << 4) & ((1u << (v1 > v ? v1 - v : 0)) - 1);
+    for (; mask; mask &= mask - 1) hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
     return;
   }
 #endif
@@ -282,8 +285,8 @@ void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* mem
     start[b] = acc;  // for now: the end of bin b
   }
   uint32_t* const idx = grow(out.idx, n);
-  int32_t* const xs = grow(out.x, n + 4);  // padded for scan_bbox
-  int32_t* const ys = grow(out.y, n + 4);
+  int32_t* const xs = grow(out.x, n + 8);  // padded for scan_bbox
+  int32_t* const ys = grow(out.y, n + 8);
   for (size_t t = n; t-- > 0;) {  // backwards from each bin's end: leaves start[b] at its start
     const uint32_t slot = --start[bin[t]];
     const uint32_t i = members ? members[t] : static_cast<uint32_t>(t);
@@ -297,6 +300,14 @@ void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* mem
 CcWork ColumnEngine::contact_check(int k) {
   CcWork w;
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  // Speed only: column k+2, which the next check reads first (its boundary strip), is fetched
+  // into the cache meanwhile.
+  if (k + 3 < columns()) {
+    const std::vector<Record>& q = m_cols[static_cast<size_t>(k + 3)].p;
+    const char* const b = reinterpret_cast<const char*>(q.data());
+    const size_t bytes = q.size() * sizeof(Record);
+    for (size_t o = 0; o < bytes; o += 64) __builtin_prefetch(b + o);
+  }
   const int64_t D = m_k.diameter;
   const size_t M = p.size();
   w.particles = M;
@@ -505,10 +516,13 @@ IfWork ColumnEngine::store(int k) {
     m_next_pos[m_next_n++] = {xg, r.y, r.id};
     // Outside the domain, or at the word's edge (where the movement unit clamps): noted when
     // the record gets there, not again while it stays.
-    const unsigned where = static_cast<unsigned>(xg < 0 || xg > width || r.y < -half_height ||
-                                                 r.y > half_height) |
-                           static_cast<unsigned>(r.x == edge || r.x == -edge || r.y == edge ||
-                                                 r.y == -edge) << 1;
+    // (The range tests as unsigned comparisons: v < lo or v > hi iff v - lo > hi - lo.)
+    const int64_t y = r.y;
+    const unsigned where =
+        static_cast<unsigned>((static_cast<uint64_t>(xg) > static_cast<uint64_t>(width)) |
+                              (static_cast<uint64_t>(y + half_height) >
+                               static_cast<uint64_t>(2 * half_height))) |
+        static_cast<unsigned>((r.x == edge) | (r.x == -edge) | (y == edge) | (y == -edge)) << 1;
     uint8_t& was = m_outside[r.id];
     if (where != was) {
       if (where & ~unsigned{was}) note_domain_event(r, k, where & ~unsigned{was});
@@ -572,8 +586,11 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
     int64_t sx = 0, sy = 0, sm = 0;
     const int64_t xi = base + r.x;
     uint64_t evaluated = 0;  // contacts and wall contacts of this particle
-    unsigned used = 0;       // any slot not empty? (an all-empty record has nothing to do)
-    for (int s = 0; s < slots; ++s) used |= static_cast<unsigned>(r.slots[static_cast<size_t>(s)].state);
+    // Any slot not empty? (An all-empty record has nothing to do.) All kMaxSlots are tested, a
+    // fixed count: slots past `slots` are never filled, and a non-empty one would only let the
+    // loop below run over the first `slots` (which does nothing for empty ones).
+    unsigned used = 0;
+    for (const Slot& sl : r.slots) used |= static_cast<unsigned>(sl.state);
     if (used != 0) {
       for (int s = 0; s < slots; ++s) {
         Slot& sl = r.slots[static_cast<size_t>(s)];
