@@ -3,10 +3,13 @@
 # are comparable. Usage: scripts/bench.sh BUILD_DIR
 set -euo pipefail
 b=${1:-build/release}
-echo "== functional engine (issue 2, section 8)"
+echo "== functional engine against the float reference, benchmark configuration, 200,000 particles x 1000 steps"
+echo "-- one process, engine and reference back to back on the same assembly (the ratio to quote; goal <= 1.5)"
+"$b/bench/bench_engine" 200000 1000 configs/benchmark.ini --reference --repeat 3
+echo "== functional engine, default configuration"
 "$b/bench/bench_engine" 50000 1000
 "$b/bench/bench_engine" 200000 1000
-echo "== float reference (issue 2, section 8)"
+echo "== float reference, its own workload (docs/reference.md)"
 "$b/bench/bench_reference"
 echo "== platform vs functional engine, 200,000 particles x 1000 steps (issue 3, section 7)"
 echo "-- one process, interleaved step by step (both sides see the same load: the ratio to quote)"

@@ -9,19 +9,6 @@
 
 #include "datapath/units.hpp"
 
-#ifdef DEMVP_PROF
-#include <x86intrin.h>
-#include <cstdio>
-namespace demvp::hw {
-static uint64_t g_t[10];
-struct ProfDump { ~ProfDump() { std::fprintf(stderr, "PROF cc %llu fu %llu mu %llu st %llu end %llu | bin %llu scan %llu pairs %llu cross %llu\n", (unsigned long long)g_t[0], (unsigned long long)g_t[1], (unsigned long long)g_t[2], (unsigned long long)g_t[3], (unsigned long long)g_t[4], (unsigned long long)g_t[5], (unsigned long long)g_t[6], (unsigned long long)g_t[7], (unsigned long long)g_t[8]); } } g_pd;
-}
-#define T0 uint64_t _t = __rdtsc();
-#define TN(i) { uint64_t _n = __rdtsc(); g_t[i] += _n - _t; _t = _n; }
-#else
-#define T0
-#define TN(i)
-#endif
 namespace demvp::hw {
 
 std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const Assembly& a) {
@@ -175,6 +162,7 @@ void ColumnEngine::insert_contact(Record& a, uint32_t b_id, bool touching) {
   }
   if (empty >= 0) {
     a.slots[static_cast<size_t>(empty)] = Slot{b_id, SlotState::current, 0, 0};
+    a.live = static_cast<uint8_t>(a.live | 1u << empty);
     return;
   }
   ++m_stats.slot_overflows;
@@ -322,9 +310,7 @@ CcWork ColumnEngine::contact_check(int k) {
   // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
   // hardware's order (i ascending, then j ascending) by sorting the candidate pairs.
   Binned& B = m_within;
-  T0
   bin_members(p, nullptr, M, B);
-  TN(5)
   // Every scanned pair is written to the next free entry, which only counts when the pair
   // passes the filter (no branch on the filter's outcome).
   size_t nc = 0;
@@ -344,7 +330,6 @@ CcWork ColumnEngine::contact_check(int k) {
       });
     }
   }
-  TN(6)
   std::sort(m_cand.begin(), m_cand.begin() + static_cast<std::ptrdiff_t>(nc));
   for (const uint64_t c : Span{m_cand.data(), nc}) {
     Record& a = p[c >> 32];
@@ -354,7 +339,6 @@ CcWork ColumnEngine::contact_check(int k) {
   // Boundary strips with the next column: particles within 2R of the shared boundary. When the
   // next column belongs to another board, it is that board's edge copy, and only this board's
   // records are written (the other board checks the same pairs for its own).
-  TN(7)
   if (k + 1 < columns()) {
     const bool foreign = board_of(k + 1) != board_of(k);
     std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec
@@ -362,7 +346,6 @@ CcWork ColumnEngine::contact_check(int k) {
     cross_check(p, m_bound[static_cast<size_t>(k)], q, m_bound[static_cast<size_t>(k + 1)], true,
                 !foreign, w, w.pairs_cross);
   }
-  TN(8)
   m_stats.pair_checks += w.pairs_within + w.pairs_cross;
   m_stats.halo_pair_checks += w.pairs_halo;
   m_stats.candidates += w.candidates;
@@ -580,18 +563,16 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
   const int64_t radius = md.radius(m_k), width = m_k.width, half_height = m_k.half_height;
   const fx::Format V = md.vel(m_k);
   const int slots = m_slots;
+  const unsigned slot_bits = (1u << slots) - 1;  // the live bits of the slots in use
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
   for (Record& r : p) {
     int64_t sx = 0, sy = 0, sm = 0;
     const int64_t xi = base + r.x;
     uint64_t evaluated = 0;  // contacts and wall contacts of this particle
-    // Any slot not empty? (An all-empty record has nothing to do.) All kMaxSlots are tested, a
-    // fixed count: slots past `slots` are never filled, and a non-empty one would only let the
-    // loop below run over the first `slots` (which does nothing for empty ones).
-    unsigned used = 0;
-    for (const Slot& sl : r.slots) used |= static_cast<unsigned>(sl.state);
-    if (used != 0) {
+    // An all-empty record (no bit in `live`) has nothing to do.
+    if (r.live != 0) {
+      unsigned live = r.live & ~slot_bits;  // the slots past `slots` (never filled) as they are
       for (int s = 0; s < slots; ++s) {
         Slot& sl = r.slots[static_cast<size_t>(s)];
         if (sl.state == SlotState::old) sl = Slot{};
@@ -629,10 +610,12 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
         sl.fn = static_cast<int32_t>(out.fn);
         sl.fs = static_cast<int32_t>(out.fs);
         sl.state = SlotState::old;
+        live |= 1u << s;
         sx += out.fx;
         sy += out.fy;
         sm += out.m;
       }
+      r.live = static_cast<uint8_t>(live);
     }
     if (spring_walls) {
       // wall_force is 0 at h >= R; the test here only saves the call.
@@ -821,32 +804,27 @@ void ColumnEngine::end_step() {
 
 void ColumnEngine::run_step() {
   const int C = columns();
-  T0
   load(0);
   if (C > 1) load(1);
   for (int k = 0; k < C; ++k) {
     contact_check(k);
-    TN(0)
     force_update(k);
-    TN(1)
     if (k >= 1) {
       movement_update(k - 1);
-      TN(2)
       store(k - 1);
-      TN(3)
     }
     if (k + 2 < C) load(k + 2);
   }
   movement_update(C - 1);
   store(C - 1);
   end_step();
-  TN(4)
 }
 
 namespace {
 
 void io(Archive& ar, Record& r) {
   ar & r.id & r.type & r.x & r.y & r.theta & r.vx & r.vy & r.w & r.fx & r.fy & r.m;
+  if (ar.is_loading()) r.live = 0;  // derived from the slots as they are read
   for (Slot& s : r.slots) {
     int32_t fn = s.fn;
     uint8_t st = static_cast<uint8_t>(s.state);
@@ -856,6 +834,7 @@ void io(Archive& ar, Record& r) {
         throw ArchiveError("the checkpoint is corrupted (a contact slot state of " + std::to_string(st) + ")");
       s.fn = fn;
       s.state = static_cast<SlotState>(st);
+      if (s.state != SlotState::empty) r.live = static_cast<uint8_t>(r.live | 1u << (&s - r.slots.data()));
     }
   }
 }

@@ -44,6 +44,10 @@ constexpr int kSlotForceBits = 24;  // fn: the widest datapath word (fpga.word_b
 struct Record {
   uint32_t id = 0;
   uint16_t type = 0;  // bit 0: fixed (never moves)
+  // Bit s: slots[s] is not empty. Derived from the slots (the engine keeps it with them; not a
+  // hardware field): the force update skips a record without contacts without reading its
+  // slots, which lie in other cache lines (speed only).
+  uint8_t live = 0;
   int32_t x = 0, y = 0, theta = 0, vx = 0, vy = 0, w = 0;  // x relative to the column
   int32_t fx = 0, fy = 0, m = 0;                           // sums written by the force unit
   std::array<Slot, kMaxSlots> slots{};
