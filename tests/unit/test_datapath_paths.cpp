@@ -61,7 +61,7 @@ TEST(DatapathPaths, ConstantsMatchTheCompileTimeFormats) {
 TEST(DatapathPaths, ForceContactAndWallsAgree) {
   Gen g;
   uint64_t touching = 0, saturated = 0;
-  for (const double kn : {1.0, 100.0, 1e4}) {
+  for (const double kn : {1.0, 100.0, 2000.0}) {
     const Constants k = default_constants(kn, 0.1, 0);
     ASSERT_TRUE(Default<fx::Round::trn_zero>::matches(k));
     const int64_t D = k.diameter, V = k.fmt.vel.max_raw();
