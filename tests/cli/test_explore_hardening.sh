@@ -7,7 +7,10 @@
 source "$(dirname "$0")/lib.sh"
 EXPLORE="$BUILD/platform/dem_explore"
 small=(--config "$SRC/configs/small.ini" --set scenario.particles=300)
-bounded() { (ulimit -v 4000000; timeout 30 "$@"); }  # an overflow would loop or exhaust memory
+# An overflow would loop or exhaust memory: a time limit, and (but under AddressSanitizer, which
+# reserves terabytes of shadow address space) a 4 GB address-space limit.
+if grep -q __asan_init "$EXPLORE"; then vlimit=unlimited; else vlimit=4000000; fi
+bounded() { (ulimit -v $vlimit; timeout 120 "$@"); }
 # Ranges at the int64 edges.
 bounded "$EXPLORE" "${small[@]}" --sweep scenario.seed=9223372036854775806..9223372036854775807 \
   --out "$WORK/edge" --emit-jobs "$WORK/edge.jobs" -q || fail "a range ending at INT64_MAX: exit $?"
