@@ -643,7 +643,8 @@ void validate(const Config& c) {
   // unless the message already says so ("key (origin)").
   auto bad = [&](const std::string& what) {
     std::string set_at;
-    for (const auto& [key, at] : c.origin)
+    for (const auto& [key, at] : c.origin) {
+      bool mentioned = false, annotated = false;
       for (size_t p = what.find(key); p != std::string::npos; p = what.find(key, p + 1)) {
         const size_t end = p + key.size();
         const bool whole = (p == 0 || !(std::isalnum(static_cast<unsigned char>(what[p - 1])) ||
@@ -651,9 +652,11 @@ void validate(const Config& c) {
                            (end == what.size() || !(std::isalnum(static_cast<unsigned char>(what[end])) ||
                                                     what[end] == '_'));
         if (!whole) continue;
-        if (what.compare(end, 2, " (") != 0) set_at += (set_at.empty() ? "" : ", ") + key + " at " + at;
-        break;
+        mentioned = true;
+        annotated |= what.compare(end, 2, " (") == 0;
       }
+      if (mentioned && !annotated) set_at += (set_at.empty() ? "" : ", ") + key + " at " + at;
+    }
     fail(where, what + (set_at.empty() ? "" : " [" + set_at + "]"));
   };
   const FpgaConfig& f = c.fpga;
@@ -991,7 +994,18 @@ After parsing, cross-key checks (validate) reject, before anything is allocated:
   ()" + per_board + R"( particles per board with the defaults);
 - particles that cannot fit the domain: `scenario.packing < 0.8` for random and deposit, at
   least one lattice row (`scenario.height >= scenario.spacing`) for implosion;
-- `physics.dt_fraction <= 0.5` (stability of the central-difference integration).
+- `physics.dt_fraction <= 0.5` (stability of the central-difference integration);
+- formats and constants that cannot hold the scenario's values: every constant the 32-bit
+  float reference holds (kn, kt, kn R, dt, dt / m, dt / I, the weight, the dashpots, kt dt) in
+  float's normal range; the initial speed `scenario.speed * dt / d` at least one velocity LSB
+  (`2^-fpga.vel_frac_bits`) and below the velocity format's largest value; gravity's increment
+  per step not rounding to 0; `fpga.pos_frac_bits >= 1` (the radius is half a diameter);
+  `2 physics.gamma_n dt / physics.mass <= 1` and
+  `6 physics.gamma_t_ratio physics.gamma_n dt / physics.mass <= 1` (a dashpot may stop two
+  discs' relative motion within one step, not reverse it: past that damping adds energy).
+
+Each cross-key error names where every key it mentions was set (file:line, `--set`, or the
+checkpoint's text on `--restart`).
 
 The scenarios (software/scenario/scenario.cpp), with d = 2 `physics.radius` and domain height
 H = `scenario.height` d:
