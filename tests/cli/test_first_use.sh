@@ -10,7 +10,7 @@ head -1 "$WORK/out" | grep -q "^demvp platform: 2000 particles, 3 steps" || fail
 grep -q '"config": "# demvp configuration' "$WORK/r.json" || fail "the report lacks the configuration"
 [ "$(wc -l < "$WORK/out")" -lt 30 ] || fail "the summary has $(wc -l < "$WORK/out") lines"
 grep -q "^simulated hardware time: [0-9.]* ms (download [0-9.]* ms" "$WORK/out" || fail "times not in ms: $(grep simulated "$WORK/out")"
-grep -q "^(binding unit: the busiest unit" "$WORK/out" && grep -q "binding resource: board_compute when" "$WORK/out" ||
+grep -q "^(binding unit: on board 0, the unit or path that ended the most column periods" "$WORK/out" && grep -q "binding resource: board_compute when" "$WORK/out" ||
   fail "no legend for binding unit and resource"
 "$PLATFORM" "${run[@]}" --verbose >"$WORK/v" || fail "--verbose"
 grep -q "^effective configuration:" "$WORK/v" && grep -q "^\[scenario\]" "$WORK/v" || fail "--verbose does not print the configuration"
