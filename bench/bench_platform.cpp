@@ -1,5 +1,5 @@
 // The platform against the untimed functional engine, in one process and interleaved step by
-// step (issue 3, section 7; docs/performance.md). The platform (SystemC, the whole board and
+// step (docs/performance.md). The platform (SystemC, the whole board and
 // host) runs the configuration; at each of its step boundaries the functional engine, on its own
 // copy of the same assembly, runs one step. Each side's time is read around its own work, with
 // the wall clock and the process CPU clock, so both see the same machine at the same moment:

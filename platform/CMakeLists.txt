@@ -18,7 +18,7 @@ target_link_libraries(dem_functional PRIVATE demvp_engine demvp_software Boost::
 add_executable(dem_reference dem_reference.cpp)
 target_link_libraries(dem_reference PRIVATE demvp_software Boost::program_options)
 
-# Architecture exploration (issue 5): sweeps, the CCU study, resource fit. No SystemC: it runs
+# Architecture exploration: sweeps, the CCU study, resource fit. No SystemC: it runs
 # dem_platform as subprocesses.
 add_executable(dem_explore dem_explore.cpp explore_sweep.cpp explore_json.cpp explore_study.cpp json.cpp)
 target_link_libraries(dem_explore PRIVATE demvp_resources demvp_software Boost::program_options)

@@ -1,4 +1,4 @@
-// Checkpoint and restart (issue 6, section 2; docs/robustness.md). A checkpoint is the whole
+// Checkpoint and restart (docs/robustness.md). A checkpoint is the whole
 // platform's state at a step boundary: the engine (particles with their contact history,
 // column boundaries, the next step's boundaries, statistics so far), every module's statistics
 // and state (unit busy times and stalls, block-RAM and SRAM-bank counters, bank owners, the PCI

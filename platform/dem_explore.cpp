@@ -1,4 +1,4 @@
-// dem_explore: architecture exploration over dem_platform runs (issue 5): parameter sweeps run in
+// dem_explore: architecture exploration over dem_platform runs: parameter sweeps run in
 // parallel subprocesses (resumable), job lists for GNU parallel / Slurm and their collection, the
 // contact-check-unit study (Fig. 9), the binding-unit / CCU-knee search, and the section-5
 // reproduction (--reproduce section5, docs/results.md). docs/exploration.md.

@@ -1,4 +1,4 @@
-// The paper's section-5 reproduction (issue 5, section 4): the benchmark at 50,000 .. 200,000
+// The paper's section-5 reproduction: the benchmark at 50,000 .. 200,000
 // particles on one and two boards, each point a dem_platform run through the sweep machinery
 // (resumable), laid out like the paper's Tables 5 and 6, with a Fig. 10-style plot.
 // docs/results.md, docs/exploration.md.

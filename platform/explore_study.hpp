@@ -1,5 +1,5 @@
-// The contact-check-unit study (the paper's Fig. 9) and the binding / knee search (issue 5,
-// section 2). The searches are pure functions of measured tables.
+// The contact-check-unit study (the paper's Fig. 9) and the binding / knee search.
+// The searches are pure functions of measured tables.
 #pragma once
 
 #include <string>

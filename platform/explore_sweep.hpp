@@ -1,6 +1,6 @@
 // dem_explore's sweep machinery: sweep specs, the cross product of points, running each point as a
 // dem_platform subprocess, the done check (resume), job lists for GNU parallel / Slurm, and the
-// merged results (issue 5, section 1).
+// merged results.
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Pictures of the assembly without a viewer (issue 6, section 4; --png-every N --png-dir DIR):
+// Pictures of the assembly without a viewer (--png-every N --png-dir DIR):
 // one PNG per output step, discs filled and coloured by speed on a fixed scale (legend in the
 // image), column boundaries as vertical lines (board boundaries wider), the walls as the
 // domain's frame. With the debugger, the float reference is drawn beside the hardware at the

@@ -211,7 +211,7 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
     const Config& c = top.config();
     ex["eq6_bytes_per_step"] = static_cast<double>(c.fpga.record_bytes) * c.fpga.bram_capacity * 4.0 * top.boards();
     r["exchange"] = ex;
-    // Per step (issue 4): the step's length, the slowest board, the longest barrier wait, the
+    // Per step: the step's length, the slowest board, the longest barrier wait, the
     // bytes moved and the share hidden behind computation.
     Json rows = Json::array();
     for (const auto& row : top.host().step_rows()) {

@@ -1,5 +1,5 @@
-// A Chrome trace-event JSON of the platform's activity for the Perfetto UI (--timeline FILE,
-// issue 6 section 4): the signals a VCD would hold, as slices and counters instead of value
+// A Chrome trace-event JSON of the platform's activity for the Perfetto UI (--timeline FILE):
+// the signals a VCD would hold, as slices and counters instead of value
 // changes, so a long --trace-steps window stays readable and compact. One process per board
 // (pid b + 1; pid 0 is the PCI bus), one track (tid) per unit, block RAM, SRAM bank and DMA
 // engine. A unit's busy periods are "X" slices named by their column, the control unit's FSM

@@ -37,7 +37,7 @@ class PlatformTop : public sc_core::sc_module {
   sc::Board& board(int i) { return *m_boards[static_cast<size_t>(i)]; }
   int boards() const { return static_cast<int>(m_boards.size()); }
 
-  // Checkpoint and restart (issue 6, section 2; platform/checkpoint.hpp). `f` is called at every
+  // Checkpoint and restart (platform/checkpoint.hpp). `f` is called at every
   // step boundary where the whole platform is quiescent, with the steps done and whether the
   // run stops there: inside the control unit's FSM with one board running all steps in one
   // start, else in the host's step loop.

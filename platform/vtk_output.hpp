@@ -1,4 +1,4 @@
-// Particle and contact output for ParaView (issue 6, section 4): legacy-VTK poly data, per
+// Particle and contact output for ParaView: legacy-VTK poly data, per
 // output step a particles file (positions; velocity, speed, angular velocity, force, column,
 // contact count, type and id per particle) and a contacts file (one line between the centres of
 // each touching contact, the force chains; normal force, shear force and overlap per line), and

@@ -11,7 +11,7 @@ echo "== functional engine, default configuration"
 "$b/bench/bench_engine" 200000 1000
 echo "== float reference, its own workload (docs/reference.md)"
 "$b/bench/bench_reference"
-echo "== platform vs functional engine, 200,000 particles x 1000 steps (issue 3, section 7)"
+echo "== platform vs functional engine, 200,000 particles x 1000 steps"
 echo "-- one process, interleaved step by step (both sides see the same load: the ratio to quote)"
 "$b/bench/bench_platform" configs/benchmark.ini --set scenario.particles=200000
 echo "-- two processes, back to back (the 20 s goal; the ratio varies with the load)"

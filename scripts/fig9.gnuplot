@@ -1,4 +1,4 @@
-# The contact-check-unit study in the style of the paper's Fig. 9 (issue 5): time per column
+# The contact-check-unit study in the style of the paper's Fig. 9: time per column
 # against particles per column, one curve per CCU count, the measured movement + interface line,
 # and dashed the paper's Eq. 8 line. Written by `dem_explore --study ccu --out DIR`, which calls
 #   gnuplot -e "csv='DIR/fig9.csv'; png='DIR/fig9.png'; svg='DIR/fig9.svg'; nccu=8" scripts/fig9.gnuplot

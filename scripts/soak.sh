@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak (issue 6, section 3): a long deposit of 5,000 discs must finish with every particle
+# Soak: a long deposit of 5,000 discs must finish with every particle
 # conserved, its energy bounded and its memory flat. Runs the deposit for each step count given
 # (default 10,000 and 100,000), under /usr/bin/time -v for the peak RSS, and checks from each
 # report: particles = particles_at_start, no lost particle, no domain exit, position clamp or

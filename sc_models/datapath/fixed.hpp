@@ -1,5 +1,5 @@
-// Fixed-point arithmetic of the hardware datapath (brief section 2: "all hardware data are 16-bit
-// fixed point"), over plain integers so that no SystemC type sits in the hot path. Formats are
+// Fixed-point arithmetic of the hardware datapath (paper section 4.3.10: "the 16 bit
+// fixed point data format of the hardware design"), over plain integers so that no SystemC type sits in the hot path. Formats are
 // run-time values (word length and fraction bits are configuration parameters). Every operation
 // rounds explicitly and saturates symmetrically; each saturation increments a caller's counter.
 // The semantics are those of SystemC's sc_fixed<W, W-F, Q, SC_SAT_SYM> with Q one of the

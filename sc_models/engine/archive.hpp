@@ -1,4 +1,4 @@
-// A small binary archive for checkpoints (issue 6, section 2; docs/robustness.md). One function
+// A small binary archive for checkpoints (docs/robustness.md). One function
 // per class, `void checkpoint(Archive& ar)`, lists the members that make up its state; the same
 // function writes them (Archive::saving) and reads them back (Archive::loading), so the two
 // directions cannot drift apart. Values are stored little-endian as they are in memory on the

@@ -731,7 +731,7 @@ void ColumnEngine::save_step_start() {
   m_touching_at_start = m_stats.touching;
 }
 
-// An independent check of the contact check unit (issue 6, section 3): a uniform cell grid
+// An independent check of the contact check unit: a uniform cell grid
 // over the step's starting positions, every pair of neighbouring cells, the force unit's own
 // touching test (d^2 < (2R)^2 in pos raw). Run only after a step without touching contacts, so
 // it costs nothing in a packed assembly; a sparse one pays one O(N) pass per contact-free step.

@@ -153,7 +153,7 @@ class ColumnEngine {
 
   // The engine's state at a step boundary (records with their contact history, boundaries,
   // the next step's boundaries, arrivals, statistics), written to or read from a checkpoint
-  // (issue 6, section 2). Loading needs an engine built from the same configuration; the
+  // (docs/robustness.md). Loading needs an engine built from the same configuration; the
   // partition (set_partition) must already be set. Only valid between steps.
   void checkpoint(Archive& ar);
 

@@ -75,7 +75,7 @@ class BlockRam : public sc_core::sc_module {
     if (m_waiters) m_port_freed.notify(sc_core::SC_ZERO_TIME);
   }
   int ports_in_use() const { return m_in_use; }
-  // Statistics for a checkpoint (issue 6): only between steps, when the slot is free.
+  // Statistics for a checkpoint: only between steps, when the slot is free.
   void checkpoint(Archive& ar) {
     if (!ar.is_loading() && (m_column >= 0 || m_in_use))
       throw std::logic_error(std::string(name()) + ": checkpoint of a block RAM in use");

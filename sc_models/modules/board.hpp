@@ -57,7 +57,7 @@ class Board : public sc_core::sc_module {
   hw::ColumnEngine& engine() { return m_engine; }
   // Drive the units' and block RAMs' busy/column/port signals (for a VCD or a monitor).
   void enable_signals();
-  // Every block's statistics and state for a checkpoint (issue 6), between steps.
+  // Every block's statistics and state for a checkpoint, between steps.
   void checkpoint(Archive& ar);
 
  private:

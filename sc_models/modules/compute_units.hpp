@@ -84,8 +84,7 @@ class PortClaim {
 // end taken by the control unit's FSM, which is sensitive to end_event() and calls end_if_due():
 // one process activation per job end for all the units that end at that time. Only a port, a
 // bank or a write-back job that is not ready makes the unit wait in its own method, on the
-// resource's event. The simulated times are those of the threads the units used to be
-// (docs/architecture.md, "Processes and events").
+// resource's event (docs/architecture.md, "Processes and events").
 class ColumnUnit : public FpgaUnit {
  public:
   void start(int column, const RamSet& rams) {

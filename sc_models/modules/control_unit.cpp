@@ -195,11 +195,11 @@ void ControlUnit::collect() {
   }
 }
 
-// Decides which units start which column now, then starts them in the order movement, force,
-// contact check, interface: the order in which the units' threads used to take their block-RAM
-// ports and post to the write back when they were woken in one delta (the kernel triggers a
-// delta's notifications last to first), so the simulated times stay as they were. The decisions
-// do not depend on each other's starts.
+// The dataflow schedule: decides which units start which column now, then starts them in the
+// order movement, force, contact check, interface, which is the write back's priority among jobs
+// posted at the same instant and the order in which they take block-RAM ports
+// (docs/architecture.md, "Processes and events"). The decisions do not depend on each other's
+// starts.
 void ControlUnit::dispatch() {
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   int if_col = -1, cc_col = -1, fu_col = -1, mu_col = -1;

@@ -67,7 +67,7 @@ class ControlUnit : public FpgaUnit {
   void set_stop_check(std::function<bool()> f) { m_stop = std::move(f); }
   // Called at every step boundary of a multi-step start, inside the FSM, with the steps done and
   // whether the run stops there: the state is then quiescent (every unit idle, every slot
-  // free) and can be checkpointed (issue 6). The stop check is asked once per step.
+  // free) and can be checkpointed. The stop check is asked once per step.
   void set_step_hook(std::function<void(int64_t steps_done, bool stopping)> f) { m_step_hook = std::move(f); }
   // Restart from a checkpoint: starts the step loop for `steps` more steps without a register
   // write (the run's start register was written before the checkpoint was taken).

@@ -1,4 +1,4 @@
-// The RC1000-PP's DMA controller (platform.md sections 1 and 3): a PCI bus master that moves
+// The RC1000-PP's DMA controller (paper sections 4.1 and 6): a PCI bus master that moves
 // data between a PCI address (host memory, or another board's bridge window for the
 // board-to-board exchange of section 6) and one of its own board's SRAM banks, which it reaches
 // on the board's local bus, not over PCI.
@@ -58,7 +58,7 @@ class DmaEngine : public sc_core::sc_module {
   double dma_bandwidth() const { return m_bandwidth; }
   uint64_t bytes_moved() const { return m_bytes; }
   sc_core::sc_time busy_time() const { return m_busy_time; }
-  // Statistics for a checkpoint (issue 6), taken when no job is queued or running.
+  // Statistics for a checkpoint, taken when no job is queued or running.
   void checkpoint(Archive& ar);
 
   static constexpr const char* msg_type = "demvp/dma_engine";

@@ -57,7 +57,7 @@ class FpgaUnit : public sc_core::sc_module {
   // signal updates cost simulation time on every job.
   void enable_signals(bool on) { m_signals = on; }
   bool signals_enabled() const { return m_signals; }
-  // Statistics for a checkpoint (issue 6), taken between steps when the unit is idle.
+  // Statistics for a checkpoint, taken between steps when the unit is idle.
   virtual void checkpoint(Archive& ar) { ar & m_busy & m_stalls & m_jobs; }
 
  protected:

@@ -89,7 +89,7 @@ class HostCpu : public sc_core::sc_module {
   std::function<void(int64_t)> on_step;
   // Called at every step boundary the host sees (one start per step: several boards, or
   // per_step) after on_step, with whether the run stops there; the platform is quiescent then
-  // and can be checkpointed (issue 6). With one board and one start for all steps the control
+  // and can be checkpointed. With one board and one start for all steps the control
   // unit's step hook plays this part.
   std::function<void(int64_t steps_done, bool stopping)> on_boundary;
   // The host's statistics for a checkpoint (between steps).

@@ -1,4 +1,4 @@
-// The host PC's RAM as a PCI target (platform.md section 1: Pentium III with 1.3 GB). DMA
+// The host PC's RAM as a PCI target (paper section 4.2: the host PC). DMA
 // engines read particles from it and write results back. Sparse storage; the PCI bus dominates
 // the timing, so the access delay defaults to zero and is only annotated (nothing shared here).
 #pragma once

@@ -1,4 +1,4 @@
-// The RC1000-PP's PCI-PCI bridge and local-bus decode (platform.md section 1): the board's PCI
+// The RC1000-PP's PCI-PCI bridge and local-bus decode (paper section 4.1, Fig. 1): the board's PCI
 // window holds the four SRAM banks back to back, [0, banks x bank_bytes), followed by the
 // register window of the FPGA's control unit at regs_offset. Each transaction pays the bridge
 // latency, annotated (the bridge itself is not contended; the PCI bus and the banks are).

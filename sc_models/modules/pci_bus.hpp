@@ -1,4 +1,4 @@
-// The host's shared 32-bit PCI bus (platform.md sections 1 and 3; paper section 6): the host CPU
+// The host's shared 32-bit PCI bus (paper sections 4.1 and 6): the host CPU
 // and every board's DMA engine are masters, host memory and every board's bridge are targets.
 //
 // The bus is the shared resource that sets the multi-board knee, so it is waited for for real:
@@ -64,7 +64,7 @@ class PciBus : public sc_core::sc_module {
   const MasterStats& master_stats(unsigned master) const;
   // Busy time so far divided by `over` (pass the elapsed time of interest, e.g. sc_time_stamp()).
   double utilisation(sc_core::sc_time over) const;
-  // Statistics for a checkpoint (issue 6), taken when the bus is idle.
+  // Statistics for a checkpoint, taken when the bus is idle.
   void checkpoint(Archive& ar);
 
   static constexpr const char* msg_type = "demvp/pci_bus";

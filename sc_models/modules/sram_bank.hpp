@@ -1,4 +1,4 @@
-// One RC1000-PP SRAM bank (platform.md section 1; paper section 3): 2 MB of 32-bit words, owned
+// One RC1000-PP SRAM bank (paper section 4.1): 2 MB of 32-bit words, owned
 // either by the host side (PCI: memory-mapped access through the board's bridge, or the board's
 // DMA engine acting for the host) or by the FPGA, one owner at a time.
 //
@@ -6,7 +6,7 @@
 // SC_THREAD until the other side has released (an SC_METHOD uses request_or_queue() and waits on
 // granted_event()), and waiting requests are granted in request order (FIFO) so that neither
 // side starves. Inside the bank nothing else is shared, so accesses only add words x access_time
-// to the annotated delay (style.md habit 4).
+// to the annotated delay.
 #pragma once
 
 #include <array>
@@ -93,7 +93,7 @@ class SramBank : public sc_core::sc_module {
   unsigned word_bytes() const { return m_word_bytes; }
   sc_core::sc_time access_time() const { return m_access_time; }
   const SideStats& stats(Owner side) const;
-  // Owner and statistics for a checkpoint (issue 6), taken between steps (nobody waiting). The
+  // Owner and statistics for a checkpoint, taken between steps (nobody waiting). The
   // contents are not saved: the particle data lives in the functional engine, which the
   // checkpoint holds (docs/robustness.md).
   void checkpoint(Archive& ar);

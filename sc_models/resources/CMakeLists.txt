@@ -1,3 +1,3 @@
-# Resource model (issue 5, section 3): pure C++, header-only.
+# Resource model: pure C++, header-only.
 add_library(demvp_resources INTERFACE)
 target_include_directories(demvp_resources INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,4 +1,4 @@
-// Resource model of the DEM accelerator on a Virtex-E (issue 5, section 3): operator counts per
+// Resource model of the DEM accelerator on a Virtex-E: operator counts per
 // unit from the paper's Table 4, per-operator slice costs for a w-bit word, block RAM per column
 // slot, and the fit against the XCV2000E. Pure C++, header-only (docs/exploration.md states every
 // figure and where it comes from).

@@ -20,7 +20,7 @@ constexpr OpMix kUpdateOps{8, 12, 3, 0};       // Table 3
 constexpr OpMix kReboxOps{2, 2, 0, 0};
 constexpr OpMix kWallOps{3, 2, 0, 0};
 
-// The paper's software calibration point (brief section 5).
+// The paper's software calibration point (paper section 5.1).
 constexpr double kCalibrationSeconds = 3120.0;
 constexpr int64_t kCalibrationParticles = 100000;
 constexpr int64_t kCalibrationSteps = 1000;

@@ -1,5 +1,5 @@
 // The 32-bit float software reference (paper section 5: "an optimised software simulator"):
-// Cundall-Strack discs (brief section 4), Eigen vector arithmetic, cell-list domain
+// Cundall-Strack discs (paper section 2, docs/physics.md), Eigen vector arithmetic, cell-list domain
 // decomposition with reboxing. The oracle for bulk behaviour of the hardware datapath.
 #pragma once
 

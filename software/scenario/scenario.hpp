@@ -15,7 +15,7 @@ struct ParticleInit {
   double x, y;       // m, domain coordinates: 0 <= x < width, 0 <= y < height
   double vx, vy;     // m/s
   double omega;      // rad/s
-  bool fixed;        // type flag: fixed particles never move (section 4 of the brief: walls)
+  bool fixed;        // type flag: fixed particles never move (docs/physics.md: walls)
 };
 
 struct Domain {

@@ -1,5 +1,5 @@
 # With a contact-check-bound column, adding contact check units shortens the step until another
-# unit binds, and never lengthens it (issue 3, section 6).
+# unit binds, and never lengthens it.
 source "$(dirname "$0")/lib.sh"
 cfg="$SRC/tests/configs/dense.ini"
 prev=""

@@ -1,4 +1,4 @@
-# Issue 6, section 2: checkpoint and restart. A run of 2K steps and a run of K steps, checkpoint,
+# Checkpoint and restart. A run of 2K steps and a run of K steps, checkpoint,
 # restart, K more steps give bit-identical final states and identical reports (times included;
 # only wall_time_s may differ), for one board (one start for all steps), two boards (one start
 # per step, the host's barrier) and the debugger's per-step mode; a run of K steps extended by a

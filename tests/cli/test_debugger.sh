@@ -1,4 +1,4 @@
-# The paper's debugger (section 4.3.10, issue 3 section 5): float reference and platform side by
+# The paper's debugger (section 4.3.10): float reference and platform side by
 # side on a 5,000-particle implosion for 500 steps; the per-step differences stay bounded.
 # Bounds (measured values in docs/fixed-point.md): centroid difference < 0.5 % of the domain
 # width at every step, mean speeds within 5 %, mean position difference < 0.5 d, no particle lost.

@@ -1,5 +1,5 @@
 # dem_explore --emit-jobs through real GNU parallel, then --collect: the merged results equal the
-# built-in runner's (same rows and values; wall times aside). Issue 5, section 1.
+# built-in runner's (same rows and values; wall times aside).
 source "$(dirname "$0")/lib.sh"
 EXPLORE="$BUILD/platform/dem_explore"
 command -v parallel >/dev/null || fail "GNU parallel not installed (Debian package 'parallel', scripts/debian-packages.txt)"

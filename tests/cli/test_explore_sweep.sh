@@ -1,4 +1,4 @@
-# dem_explore sweeps (issue 5, sections 1 and 6): a 2 x 2 sweep gives four rows with the right swept
+# dem_explore sweeps: a 2 x 2 sweep gives four rows with the right swept
 # values in a fixed order; a rerun skips all four; a truncated report is redone; a failed point is
 # recorded and makes the exit code non-zero while the others run.
 source "$(dirname "$0")/lib.sh"

@@ -1,4 +1,4 @@
-# Issue 6, section 3: particles that leave the domain are counted and named (a deposit on soft
+# Particles that leave the domain are counted and named (a deposit on soft
 # spring walls sinks through the floor: kn = 200 N/m holds no pile), --strict turns them into
 # exit 3; the same deposit at kn = 10^4 N/m and the section-5 benchmark show no exits, no
 # position clamps and no step with overlaps but no contacts found. (configs/deposit.ini's own

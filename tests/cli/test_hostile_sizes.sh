@@ -1,4 +1,4 @@
-# Hostile sizes and physics (issue 6.1): each refused before anything runs, exit code 2, a message
+# Hostile sizes and physics: each refused before anything runs, exit code 2, a message
 # naming the key and the limit, and no output file of any kind written (report, state, VCD,
 # debugger CSV, timeline, PNG directory, nor their .tmp).
 source "$(dirname "$0")/lib.sh"

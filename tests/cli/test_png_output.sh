@@ -1,5 +1,4 @@
-# --png-every N --png-dir DIR draws the assembly at step 0 and every N-th step (issue 6,
-# section 4). A PNG decoder in python3 (zlib and struct only) reads the images back: chunk CRCs
+# --png-every N --png-dir DIR draws the assembly at step 0 and every N-th step. A PNG decoder in python3 (zlib and struct only) reads the images back: chunk CRCs
 # and the zlib stream are valid, the domain's longer side is --png-size pixels, discs are drawn
 # in the speed colours, the column boundaries are where the final state (--state-out) puts them,
 # two runs give the same bytes, the debugger draws the float reference beside the hardware,

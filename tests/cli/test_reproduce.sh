@@ -1,4 +1,4 @@
-# The section-5 reproduction (issue 5, section 4), shortened: dem_explore --reproduce section5 on
+# The section-5 reproduction, shortened: dem_explore --reproduce section5 on
 # two particle counts and 2 steps gives one row per count, in order, with positive times and
 # speedups, the two-board hardware time below the one-board time, the software time from the
 # one-board run, the banner of a shortened run, the plot, and a rerun that skips every point.

@@ -1,4 +1,4 @@
-# Issue 6: SIGINT/SIGTERM stop the run at the next step boundary with a report marked incomplete
+# SIGINT/SIGTERM stop the run at the next step boundary with a report marked incomplete
 # and exit 128 + signal; --strict turns a failure the hardware would hide (here contact-slot
 # overflows, with one slot per particle) into exit 3, and passes a clean run.
 source "$(dirname "$0")/lib.sh"

@@ -1,4 +1,4 @@
-# Issue 4, section 3: two boards on the section-5 benchmark at 50,000 particles run faster than
+# Two boards on the section-5 benchmark at 50,000 particles run faster than
 # one and slower than half of one (3 steps: the step time is steady from the first step).
 source "$(dirname "$0")/lib.sh"
 for n in 1 2; do

@@ -1,4 +1,4 @@
-# Particle and contact output for ParaView (issue 6, section 4): --vtk-every N --vtk-dir DIR
+# Particle and contact output for ParaView: --vtk-every N --vtk-dir DIR
 # writes the initial state and every N-th step as legacy-VTK poly data plus .pvd collections;
 # read back: the point count is the particle count, every data array has one value per point,
 # the positions lie in the domain, the collections list every file with increasing times. Each

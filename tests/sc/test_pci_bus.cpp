@@ -1,8 +1,8 @@
 // PciBus: burst timing of one master, burst-by-burst FIFO sharing between two masters (bandwidth
 // never exceeded, interleaving, utilisation), decode errors, target delay, debug transport.
 //
-// Oracle: the expected times below are the architecture's arithmetic (platform.md section 1:
-// per burst overhead + bytes / bandwidth), written independently of the bus model.
+// Oracle: the expected times below are the architecture's arithmetic (paper section 6.1 and docs/architecture.md,
+// "Timing model of each unit": per burst overhead + bytes / bandwidth), written independently of the bus model.
 #include "sc_test_main.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 2, section 7: the float reference and the 16-bit fixed-point engine agree on the bulk
+// The float reference and the 16-bit fixed-point engine agree on the bulk
 // behaviour of a 5,000-particle implosion after 500 steps (default configuration: stiffness at
 // the 16-bit limit): centroid within 0.5 % of the domain width, mean speed within 5 %. The
 // differences are printed, so the test log states them.

@@ -1,4 +1,4 @@
-// Hostile and broken input (issue 6.1): sizes and physics bounded by validate before anything is
+// Hostile and broken input: sizes and physics bounded by validate before anything is
 // allocated, each error naming the key and the limit; and the fuzz regressions and seed corpus
 // (tests/fuzz/) replayed through the fuzz targets' own checks.
 #include <gtest/gtest.h>

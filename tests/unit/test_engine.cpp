@@ -218,7 +218,7 @@ TEST(Engine, PartitionIndependent) {
   }
 }
 
-// Issue 4, section 3: over 1,000 steps of an implosion on 4 boards, every particle is in exactly
+// Over 1,000 steps of an implosion on 4 boards, every particle is in exactly
 // one place after every step (none lost or duplicated), and particles do cross board boundaries.
 TEST(Engine, FourBoardsConserveParticlesEveryStep) {
   Config c;

@@ -1,4 +1,4 @@
-// Failures the hardware would hide (issue 6, section 3), counted by the engine: particles leaving
+// Failures the hardware would hide, counted by the engine: particles leaving
 // the domain or clamped at the position word's edge, and steps whose contact check found no
 // contact although discs overlapped.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The resource model (sc_models/resources, issue 5 section 3): its operator counts are the paper's
+// The resource model (sc_models/resources): its operator counts are the paper's
 // Table 4 (transcribed here independently), the default design fits an XCV2000E, and designs with
 // many contact check units or a larger block-RAM column stop fitting.
 #include <gtest/gtest.h>
