@@ -146,8 +146,8 @@ const std::vector<Key>& keys() {
                "counted and reported), abort = stop the run."),
       KEY_WORD(fpga, cc_pairs, CcPairs, "ordered unordered",
                "Pairs a contact check unit steps through in a column of M particles (section "
-               "4.3.2: N^2 checks): ordered = every particle against every other one, M(M-1) "
-               "pairs; unordered = each pair once, M(M-1)/2. Both add the boundary-strip pairs "
+               "4.3.2: N^2 checks): ordered = every particle against every particle of the "
+               "column, itself included, M^2 pairs; unordered = each pair once, M(M-1)/2. Both add the boundary-strip pairs "
                "with the next column; the physics is the same (docs/hardware-rules.md)."),
       KEY_INT(fpga, word_bits, i32, "bits", 8, 24, "Datapath word length (16)."),
       KEY_INT(fpga, pos_frac_bits, i32, "bits", 0, 23,

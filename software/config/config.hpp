@@ -66,7 +66,7 @@ struct FpgaConfig {
   double col_min_width = 2.0;        // diameters; narrower columns would miss contacts
   int slots = 6;                     // neighbour slots per particle (section 4.3.2)
   OverflowPolicy overflow = OverflowPolicy::drop;
-  CcPairs cc_pairs = CcPairs::ordered;  // ordered: M^2 - M pairs per column; unordered: M(M-1)/2
+  CcPairs cc_pairs = CcPairs::ordered;  // ordered: M^2 pairs per column (section 4.3.2); unordered: M(M-1)/2
   int word_bits = 16;                // datapath word length
   int pos_frac_bits = 10;            // fraction bits of positions, in diameters (y: +-32 d)
   int vel_frac_bits = 18;            // fraction bits of velocities/forces, in diameters per step
