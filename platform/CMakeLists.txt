@@ -25,3 +25,5 @@ target_link_libraries(dem_explore PRIVATE demvp_resources demvp_software Boost::
 target_compile_definitions(dem_explore PRIVATE DEMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The section-5 reproduction (dem_explore --reproduce section5, docs/results.md).
 target_sources(dem_explore PRIVATE explore_reproduce.cpp)
+# The word-length study (dem_explore --study wordlength, docs/results.md).
+target_sources(dem_explore PRIVATE explore_wordlength.cpp)

@@ -19,6 +19,7 @@
 #include "explore_reproduce.hpp"
 #include "explore_study.hpp"
 #include "explore_sweep.hpp"
+#include "explore_wordlength.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -33,7 +34,7 @@ namespace {
 
 struct Options {
   std::string config, out, emit_jobs, collect, study, balance_table, platform, gnuplot_script;
-  std::string reproduce, particles, command;
+  std::string reproduce, particles, command, bits;
   std::vector<std::string> sweeps, sets;
   int jobs = 0;
   int steps = 0;
@@ -198,8 +199,44 @@ int plot_fig9(const Options& o, const fs::path& dir, int nccu) {
   return rc;
 }
 
+// --study wordlength (platform/explore_wordlength.cpp, docs/results.md "Word length").
+int cmd_wordlength(const Options& o) {
+  Plan p = base_plan(o);
+  WordlengthSpec spec;
+  try {
+    if (!o.bits.empty()) {
+      spec.bits.clear();
+      for (const std::string& b : parse_spec(o.bits)) {
+        size_t used = 0;
+        spec.bits.push_back(std::stoi(b, &used));
+        if (used != b.size()) throw std::invalid_argument("--bits: '" + b + "' is not an integer");
+      }
+    }
+    if (!o.particles.empty()) {
+      size_t used = 0;
+      spec.particles = std::stol(o.particles, &used);
+      if (used != o.particles.size()) throw std::invalid_argument("--particles '" + o.particles + "' is not a number");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study wordlength: ") + e.what());
+  } catch (const std::out_of_range&) {
+    throw BadInput("--study wordlength: --bits or --particles out of range");
+  }
+  if (o.steps > 0) spec.implosion_steps = spec.deposit_steps = o.steps;
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/wordlength.gnuplot"
+                                                      : o.gnuplot_script;
+  try {
+    return wordlength_study(p, spec, jobs_of(o), progress_of(o), o.quiet, script);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(e.what());
+  }
+}
+
 int cmd_study(const Options& o) {
-  if (o.study != "ccu") throw BadInput("--study '" + o.study + "': the only study is 'ccu'");
+  if (o.study == "wordlength") return cmd_wordlength(o);
+  if (o.study != "ccu") throw BadInput("--study '" + o.study + "': the studies are 'ccu' and 'wordlength'");
   Plan p = base_plan(o);
   const int nccu = 8, rows_per_lattice_column = 5, columns = 16;
   const std::string steps = o.steps > 0 ? std::to_string(o.steps) : "3";
@@ -411,12 +448,15 @@ int main(int argc, char** argv) {
       ("steps", po::value(&o.steps), "shorthand for --set run.steps=N")
       ("emit-jobs", po::value(&o.emit_jobs), "write one shell command per point to this file instead of running")
       ("collect", po::value(&o.collect), "merge the reports of DIR (after --emit-jobs) into results.csv/json")
-      ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9) into --out")
+      ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9); 'wordlength': accuracy and cost "
+                                     "against fpga.word_bits (docs/results.md); into --out")
+      ("bits", po::value(&o.bits), "--study wordlength: word lengths, A..B or a list (default 12..24)")
       ("binding", po::bool_switch(&o.binding), "which unit binds, and the CCU count past which more units stop helping")
       ("max-ccus", po::value(&o.max_ccus), "--binding: largest CCU count tried (default 16)")
       ("balance-table", po::value(&o.balance_table), "balanced CCU counts from a fig9.csv-style table")
       ("reproduce", po::value(&o.reproduce), "'section5': the paper's benchmark at 50,000..200,000 particles, 1 and 2 boards, into --out (table.md, table.csv, section5.png/svg)")
-      ("particles", po::value(&o.particles), "--reproduce: comma-separated particle counts instead of the paper's 50000..200000")
+      ("particles", po::value(&o.particles), "--reproduce: comma-separated particle counts instead of the paper's 50000..200000; "
+       "--study wordlength: discs per run (default 500)")
       ("platform", po::value(&o.platform), "dem_platform to run (default: next to dem_explore)")
       ("gnuplot-script", po::value(&o.gnuplot_script), "the Fig. 9 gnuplot script (default scripts/fig9.gnuplot)")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress or summary");

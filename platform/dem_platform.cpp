@@ -18,6 +18,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "bulk_measures.hpp"
 #include "checkpoint.hpp"
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
@@ -110,7 +111,9 @@ class Debugger {
   Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
       : m_ref(cfg, a), m_out(csv), m_path(csv) {
     m_out << "step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
-             "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles\n";
+             "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles,"
+             "hw_kinetic_energy_J,sw_kinetic_energy_J,hw_gyration_radius_m,sw_gyration_radius_m,"
+             "hw_centroid_y_m,sw_centroid_y_m,hw_contacts,sw_contacts\n";
   }
   bool ok() const { return static_cast<bool>(m_out); }
   // Flushes and closes the CSV; false if any write failed (a full disk).
@@ -126,6 +129,8 @@ class Debugger {
     const Snapshot h = e.snapshot(), s = m_ref.snapshot();
     double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0, hs = 0, ss = 0;
     size_t i = 0, j = 0, n = 0;
+    const double m = e.physics().mass;
+    BulkSums hb, sb;  // platform / reference, over the particles both hold (platform/bulk_measures.hpp)
     while (i < h.size() && j < s.size()) {  // both ordered by id; lost particles drop out
       if (h.id[i] < s.id[j]) { ++i; continue; }
       if (s.id[j] < h.id[i]) { ++j; continue; }
@@ -136,14 +141,18 @@ class Debugger {
       hcx += h.x[i]; hcy += h.y[i]; scx += s.x[j]; scy += s.y[j];
       hs += std::hypot(h.vx[i], h.vy[i]);
       ss += std::hypot(s.vx[j], s.vy[j]);
+      hb.add(m, h.x[i], h.y[i], h.vx[i], h.vy[i]);
+      sb.add(m, s.x[j], s.y[j], s.vx[j], s.vy[j]);
       ++n; ++i; ++j;
     }
     const double dn = n ? static_cast<double>(n) : 1.0;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
                   static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
                   std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), hs / dn, ss / dn, h.size(),
-                  s.size());
+                  s.size(), hb.ke, sb.ke, hb.gyration_radius(), sb.gyration_radius(), hb.centroid_y(),
+                  sb.centroid_y(), engine_contacts(e), m_ref.contacts().size());
     m_out << buf;
   }
   const ReferenceSim& reference() const { return m_ref; }

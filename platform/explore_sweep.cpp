@@ -181,6 +181,7 @@ std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
   std::vector<std::string> a{p.platform};
   if (!p.config.empty()) { a.push_back("--config"); a.push_back(p.config); }
   for (const auto& [k, v] : sets) { a.push_back("--set"); a.push_back(k + "=" + v); }
+  for (const std::string& x : pt.extra_args) a.push_back(x);
   a.push_back("--report");
   a.push_back((point_dir(p, pt) / "report.json").string());
   if (!pt.software) a.push_back("--no-software");

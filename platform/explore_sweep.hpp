@@ -25,6 +25,7 @@ struct Point {
   KeyValues shown;  // the values that label the point (its swept values)
   KeyValues sets;   // the --set overrides of the point (swept values and any derived ones)
   bool software = false;  // run the float reference too (no --no-software): software_time_s, speedup
+  std::vector<std::string> extra_args;  // further dem_platform arguments (e.g. --debugger FILE)
 };
 
 // A file-system-safe id from the shown values, e.g. "fpga.ccus-2_run.steps-3".

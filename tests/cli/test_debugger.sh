@@ -6,7 +6,7 @@ source "$(dirname "$0")/lib.sh"
 "$PLATFORM" --set scenario.particles=5000 --set run.steps=500 --no-software -q \
   --debugger "$WORK/diff.csv" --report "$WORK/r.json" >/dev/null
 [ -f "$WORK/diff.csv" ] && [ ! -e "$WORK/diff.csv.tmp" ] || fail "no debugger CSV"
-head -1 "$WORK/diff.csv" | grep -q '^step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles$' ||
+head -1 "$WORK/diff.csv" | grep -q '^step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles,hw_kinetic_energy_J,sw_kinetic_energy_J,hw_gyration_radius_m,sw_gyration_radius_m,hw_centroid_y_m,sw_centroid_y_m,hw_contacts,sw_contacts$' ||
   fail "unexpected CSV header: $(head -1 "$WORK/diff.csv")"
 rows=$(($(wc -l < "$WORK/diff.csv") - 1))
 [ "$rows" -eq 500 ] || fail "$rows rows, want 500"

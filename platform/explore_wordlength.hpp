@@ -1,0 +1,34 @@
+// The word-length study (dem_explore --study wordlength, docs/results.md "Word length"): the
+// datapath of section 4.3.10 at fpga.word_bits = 12..24 with the Q formats scaled as
+// docs/fixed-point.md sets them, on the implosion and the deposit, against the float reference
+// (the debugger, platform/dem_platform.cpp), with the FPGA cost from the resource model
+// (sc_models/resources/resources.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "explore_sweep.hpp"
+
+namespace demvp::explore {
+
+struct WordlengthSpec {
+  std::vector<int> bits{12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24};  // fpga.word_bits
+  long particles = 500;         // discs per run
+  int implosion_steps = 400;    // through the maximum compression and the rebound
+  int deposit_steps = 800;      // until the pile has settled
+  int realisations = 3;         // seeds 1..n (deposit), lattice spacings 1.01..1.0n (implosion)
+};
+
+// The Q formats of a w-bit word, scaled from the 16-bit defaults so that every range stays what it
+// is at 16 bits (docs/fixed-point.md): positions Q5.(w-6) (+-32 d), velocities and forces with
+// w+2 fraction bits (+-0.125 d/step), the distance LUT with 2^(w-6) entries (its resolution near
+// contact follows the position's).
+KeyValues word_formats(int w);
+
+// Runs the study into p.out (points/..., wordlength.csv, wordlength.png/svg); returns 0 when every
+// point ran. p holds the platform, configuration, global overrides and output directory.
+int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress, bool quiet,
+                     const std::string& gnuplot_script);
+
+}  // namespace demvp::explore
