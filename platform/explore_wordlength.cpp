@@ -210,7 +210,7 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
   std::ostringstream o;
   o << "scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,"
        "mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,"
-       "lost_particles,time_per_step_us,slices,brams,bram_bits,fits,"
+       "touching_overflows,lost_particles,time_per_step_us,slices,brams,bram_bits,fits,"
        "hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,"
        "sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note\n";
   for (const Case& cs : cases) {
@@ -229,12 +229,12 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
       << (cs.stiffness == "limit" ? num(kn_max) : num(kn_common)) << "," << num(kn_max) << ","
       << num(kn_max * q * q) << ",";
     if (!cs.refused.empty()) {
-      o << "refused,0,,,,,,,,,," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits << ","
+      o << "refused,0,,,,,,,,,,," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits << ","
         << (est.fits ? 1 : 0) << ",,,,,,,,,," << quoted(cs.refused) << "\n";
       continue;
     }
     const double d = 2 * c.physics.radius, n = static_cast<double>(cs.points.size());
-    double mpd = 0, xpd = 0, sr = 0, cd = 0, hc = 0, sc = 0, sat = 0, ovf = 0, lost = 0, tps = 0;
+    double mpd = 0, xpd = 0, sr = 0, cd = 0, hc = 0, sc = 0, sat = 0, ovf = 0, tovf = 0, lost = 0, tps = 0;
     Bulk hw, sw;
     for (const size_t i : cs.points) {
       const Series s = read_series(point_dir(p, p.points[i]) / "debugger.csv");
@@ -259,6 +259,7 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
       const Json& rep = res[i].report;
       sat += rep.at("saturations").at("total").num();
       ovf += rep.at("slot_overflows").num();
+      tovf += rep.at("slot_overflows_touching").num();
       lost += rep.at("lost_particles").num();
       tps += rep.at("time_per_step_s").num() / n;
     }
@@ -272,7 +273,7 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
     }
     o << "ok," << cs.points.size() << "," << num(mpd) << "," << num(xpd) << "," << num(sr) << "," << num(cd)
       << "," << num(sc > 0 ? hc / sc : NAN) << "," << num(sat, "%.0f") << "," << num(ovf, "%.0f") << ","
-      << num(lost, "%.0f") << "," << num(tps * 1e6) << "," << est.slices << "," << est.brams << ","
+      << num(tovf, "%.0f") << "," << num(lost, "%.0f") << "," << num(tps * 1e6) << "," << est.slices << "," << est.brams << ","
       << est.brams * dev.bram_bits << "," << (est.fits ? 1 : 0) << ",";
     if (imp)
       o << num(hw.compression_step) << "," << num(sw.compression_step) << "," << num(hw.compression_depth) << ","
