@@ -34,7 +34,8 @@ namespace {
 
 struct Options {
   std::string config, out, emit_jobs, collect, study, balance_table, platform, gnuplot_script;
-  std::string reproduce, particles, command, bits;
+  std::string reproduce, particles, command, bits, scenarios, stiffness;
+  double kn = 0;
   std::vector<std::string> sweeps, sets;
   int jobs = 0;
   int steps = 0;
@@ -223,6 +224,13 @@ int cmd_wordlength(const Options& o) {
     throw BadInput("--study wordlength: --bits or --particles out of range");
   }
   if (o.steps > 0) spec.implosion_steps = spec.deposit_steps = o.steps;
+  try {
+    if (!o.scenarios.empty()) spec.scenarios = parse_spec(o.scenarios);
+    if (!o.stiffness.empty()) spec.stiffnesses = parse_spec(o.stiffness);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study wordlength: ") + e.what());
+  }
+  spec.common_kn = o.kn;
   const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/wordlength.gnuplot"
                                                       : o.gnuplot_script;
   try {
@@ -451,6 +459,9 @@ int main(int argc, char** argv) {
       ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9); 'wordlength': accuracy and cost "
                                      "against fpga.word_bits (docs/results.md); into --out")
       ("bits", po::value(&o.bits), "--study wordlength: word lengths, A..B or a list (default 12..24)")
+      ("scenarios", po::value(&o.scenarios), "--study wordlength: implosion,deposit (default both)")
+      ("stiffness", po::value(&o.stiffness), "--study wordlength: limit,common (default both)")
+      ("kn", po::value(&o.kn), "--study wordlength: the common stiffness in N/m (default: the 16-bit limit)")
       ("binding", po::bool_switch(&o.binding), "which unit binds, and the CCU count past which more units stop helping")
       ("max-ccus", po::value(&o.max_ccus), "--binding: largest CCU count tried (default 16)")
       ("balance-table", po::value(&o.balance_table), "balanced CCU counts from a fig9.csv-style table")

@@ -127,6 +127,16 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
     throw std::invalid_argument("--particles " + std::to_string(spec.particles) + ": allowed: 10 .. 20000");
   if (spec.implosion_steps < 2 || spec.deposit_steps < 2)
     throw std::invalid_argument("--steps: allowed: at least 2");
+  for (const std::string& s : spec.scenarios)
+    if (s != "implosion" && s != "deposit")
+      throw std::invalid_argument("--scenarios: '" + s + "': allowed: implosion, deposit");
+  for (const std::string& s : spec.stiffnesses)
+    if (s != "limit" && s != "common")
+      throw std::invalid_argument("--stiffness: '" + s + "': allowed: limit, common");
+  if (spec.scenarios.empty() || spec.stiffnesses.empty())
+    throw std::invalid_argument("--scenarios and --stiffness need at least one value");
+  if (!(spec.common_kn >= 0) || !std::isfinite(spec.common_kn))
+    throw std::invalid_argument("--kn: allowed: a positive finite stiffness in N/m");
   Config base;
   if (!p.config.empty()) base = load_config_file(p.config);
   for (const auto& [k, v] : p.sets) apply_override(base, k + "=" + v);
@@ -139,14 +149,14 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
   // the platform's default design point.
   KeyValues f16 = word_formats(16);
   f16.emplace_back("scenario.kind", "implosion");
-  const double kn_common = max_stiffness(with(f16));
+  const double kn_common = spec.common_kn > 0 ? spec.common_kn : max_stiffness(with(f16));
   const std::string kn_common_text = num(kn_common, "%.17g");
 
   p.keys = {"scenario", "stiffness", "fpga.word_bits", "realisation"};
   p.points.clear();
   std::vector<Case> cases;
-  for (const char* scen : {"implosion", "deposit"})
-    for (const char* stiff : {"limit", "common"})
+  for (const std::string& scen : spec.scenarios)
+    for (const std::string& stiff : spec.stiffnesses)
       for (const int w : spec.bits) {
         Case cs;
         cs.scenario = scen;

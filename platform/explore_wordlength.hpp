@@ -18,6 +18,9 @@ struct WordlengthSpec {
   int implosion_steps = 400;    // through the maximum compression and the rebound
   int deposit_steps = 800;      // until the pile has settled
   int realisations = 3;         // seeds 1..n (deposit), lattice spacings 1.01..1.0n (implosion)
+  std::vector<std::string> scenarios{"implosion", "deposit"};
+  std::vector<std::string> stiffnesses{"limit", "common"};
+  double common_kn = 0;         // N/m; 0: the 16-bit word's own limit (physics.kn = max at 16 bits)
 };
 
 // The Q formats of a w-bit word, scaled from the 16-bit defaults so that every range stays what it
