@@ -58,3 +58,19 @@ pass "a missing directory is refused before the run for --report, --state-out, -
   --checkpoint-every 2 --checkpoint-dir "$WORK/o/ckpt" >/dev/null || fail "directory outputs"
 [ -d "$WORK/o/png" ] && [ -d "$WORK/o/vtk" ] && [ -f "$WORK/o/ckpt/checkpoint-000000002.ckpt" ] || fail "directories not created"
 pass "directory outputs created"
+# dem_functional --state-out follows the same rules: a symlink, a FIFO or a symlink where its
+# temporary file goes is refused before the run (exit 2), a missing directory too; a new name is
+# written whole.
+echo keep > "$WORK/ftarget"; ln -s "$WORK/ftarget" "$WORK/flink"; mkfifo "$WORK/ffifo"
+ln -s "$WORK/ftarget" "$WORK/fstate.txt.tmp"
+for p in "$WORK/flink" "$WORK/ffifo" "$WORK/fstate.txt" "$WORK/fmissing/x"; do
+  set +e; "$FUNCTIONAL" --config "$SRC/configs/small.ini" --set run.steps=2 --state-out "$p" 2>"$WORK/err" >/dev/null; rc=$?; set -e
+  [ $rc -eq 2 ] || fail "dem_functional --state-out $p: exit $rc: $(cat "$WORK/err")"
+  grep -qF -- "--state-out '$p'" "$WORK/err" || fail "dem_functional: message does not name the path: $(cat "$WORK/err")"
+done
+[ "$(cat "$WORK/ftarget")" = keep ] && [ -L "$WORK/flink" ] && [ -p "$WORK/ffifo" ] || fail "dem_functional replaced or wrote through an output"
+rm -f "$WORK/fstate.txt.tmp"
+"$FUNCTIONAL" --config "$SRC/configs/small.ini" --set run.steps=2 --state-out "$WORK/fstate.txt" >/dev/null ||
+  fail "dem_functional --state-out a new name"
+[ -s "$WORK/fstate.txt" ] && [ ! -e "$WORK/fstate.txt.tmp" ] || fail "dem_functional: state not written whole"
+pass "dem_functional --state-out: symlink, FIFO, a .tmp symlink and a missing directory refused; a new name written"
