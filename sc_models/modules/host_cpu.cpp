@@ -193,13 +193,8 @@ void HostCpu::transfer(size_t src, int column, uint64_t bytes, size_t dst, int w
   d.bank(dbank).request(Owner::host);
   m_exchange.bank_wait += sc_core::sc_time_stamp() - t0;
   if (bytes > 0) {
-    DmaJob j;
-    j.dir = DmaJob::from_board;
-    j.bus_addr = m_p.board_base[dst] + d.bridge().bank_base(static_cast<unsigned>(dbank)) + doff;
-    j.bank = static_cast<unsigned>(sbank);
-    j.bank_offset = soff;
-    j.bytes = bytes;
-    dma_and_wait(src, j);
+    const uint64_t window = m_p.board_base[dst] + d.bridge().bank_base(static_cast<unsigned>(dbank)) + doff;
+    dma_and_wait(src, DmaJob{DmaJob::from_board, window, static_cast<unsigned>(sbank), soff, bytes});
   }
   s.bank(sbank).release(Owner::host);
   if (&s.bank(sbank) != &d.bank(dbank)) d.bank(dbank).release(Owner::host);
@@ -236,21 +231,9 @@ void HostCpu::transfer_via_host(size_t src, int column, uint64_t bytes, size_t d
     m_boards[board]->bank(bank).release(Owner::host);
     lock.unlock();
   };
-  DmaJob up;
-  up.dir = DmaJob::from_board;
-  up.bus_addr = host_addr;
-  up.bank = static_cast<unsigned>(sbank);
-  up.bank_offset = soff;
-  up.bytes = bytes;
-  leg(src, sbank, up);
+  leg(src, sbank, DmaJob{DmaJob::from_board, host_addr, static_cast<unsigned>(sbank), soff, bytes});
   const auto [dbank, doff] = d.halo_location(which);
-  DmaJob down;
-  down.dir = DmaJob::to_board;
-  down.bus_addr = host_addr;
-  down.bank = static_cast<unsigned>(dbank);
-  down.bank_offset = doff;
-  down.bytes = bytes;
-  leg(dst, dbank, down);
+  leg(dst, dbank, DmaJob{DmaJob::to_board, host_addr, static_cast<unsigned>(dbank), doff, bytes});
   exchanged(src, bytes);
 }
 
