@@ -21,14 +21,14 @@ pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET GLOBAL systemc>=2.3)
 pkg_check_modules(TLM REQUIRED IMPORTED_TARGET GLOBAL tlm)
 add_library(SystemC::systemc ALIAS PkgConfig::SYSTEMC)
 add_library(SystemC::tlm ALIAS PkgConfig::TLM)
-# The PNG images (platform/png_output.cpp): drawn and written by cairo.
+# The PNG images (platform/outputs/png_output.cpp): drawn and written by cairo.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)  # the reports and sweep files (platform/json.hpp)
+find_package(nlohmann_json 3 REQUIRED)  # the reports and sweep files (platform/outputs/json.hpp)
 
 enable_testing()
 

@@ -28,8 +28,8 @@
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
 #include "scenario/scenario.hpp"
-#include "state_dump.hpp"
-#include "top.hpp"
+#include "outputs/state_dump.hpp"
+#include "top/top.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@ target_link_libraries(demvp_unit_tests PRIVATE demvp_software demvp_engine demvp
                       GTest::gtest_main)
 target_compile_definitions(demvp_unit_tests PRIVATE
   DEMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DEMVP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-# test_json.cpp: platform/json.cpp, the reports' JSON, outside the libraries above.
-target_sources(demvp_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/platform/json.cpp)
+# test_json.cpp: platform/outputs/json.cpp, the reports' JSON, outside the libraries above.
+target_sources(demvp_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/platform/outputs/json.cpp)
 target_include_directories(demvp_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/platform)
 target_link_libraries(demvp_unit_tests PRIVATE nlohmann_json::nlohmann_json)
 gtest_discover_tests(demvp_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

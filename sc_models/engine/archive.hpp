@@ -3,7 +3,7 @@
 // function writes them (Archive::saving) and reads them back (Archive::loading), so the two
 // directions cannot drift apart. Values are stored little-endian as they are in memory on the
 // machines we run on (x86-64, aarch64); the checkpoint file around it carries a version and a
-// checksum (platform/checkpoint.cpp). A read past the end throws ArchiveError.
+// checksum (platform/top/checkpoint.cpp). A read past the end throws ArchiveError.
 #pragma once
 
 #include <array>

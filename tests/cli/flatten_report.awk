@@ -1,4 +1,4 @@
-# Flattens a demvp JSON report (one member per line, as platform/json.cpp prints it) into
+# Flattens a demvp JSON report (one member per line, as platform/outputs/json.cpp prints it) into
 # "path value" lines for numbers and strings, skipping the configuration text and wall times.
 function path(   i, p) { p = ""; for (i = 1; i <= depth; i++) p = p (p == "" ? "" : ".") stack[i]; return p }
 {

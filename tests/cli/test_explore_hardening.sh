@@ -41,7 +41,7 @@ cp "$b/report.json" "$a/report.json"; cp "$b/report.sum" "$a/report.sum"  # a va
 log=$(sweep) || fail "the sweep after the copy"
 echo "$log" | grep -q "1 run, 1 skipped" || fail "a report copied from another point was trusted: $log"
 pass "resume: a changed report and another point's report are redone"
-# A damaged plan: --collect refuses it, naming the file and the place (platform/json.cpp).
+# A damaged plan: --collect refuses it, naming the file and the place (platform/outputs/json.cpp).
 collect_bad() {  # collect_bad "expected text"
   set +e; "$EXPLORE" --collect "$WORK/bad" -q 2>"$WORK/err"; local rc=$?; set -e
   [ $rc -eq 2 ] && grep -qF -- "$WORK/bad/sweep.json: $1" "$WORK/err" || fail "damaged sweep.json: exit $rc: $(cat "$WORK/err")"

@@ -1,5 +1,5 @@
 # --png-every N --png-dir DIR draws the assembly at step 0 and every N-th step (cairo,
-# platform/png_output.cpp). A PNG decoder in python3 (zlib and struct only) reads the images back
+# platform/outputs/png_output.cpp). A PNG decoder in python3 (zlib and struct only) reads the images back
 # and the checks are on what they show: the domain's longer side is --png-size pixels; at every
 # disc's centre (the VTK output of the same step) the pixel has the disc's speed colour on the
 # viridis scale, and far from every disc the domain is white; the column boundaries are where the

@@ -9,7 +9,7 @@
 // swap), never beside it.
 #include "sc_test_main.hpp"
 
-#include "top.hpp"
+#include "top/top.hpp"
 
 using namespace demvp;
 

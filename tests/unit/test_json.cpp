@@ -1,4 +1,4 @@
-// platform/json.hpp: the reports' layout and number format (the text the golden reports and
+// platform/outputs/json.hpp: the reports' layout and number format (the text the golden reports and
 // scripts/timing_fingerprint.sh compare), the strict reader's refusals with their place, and the
 // lenient accessors the sweep uses on reports read back from disk.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "json.hpp"
+#include "outputs/json.hpp"
 
 using demvp::Json;
 

@@ -1,5 +1,5 @@
 // ReferenceSim::contacts(): the touching pairs of the current state with the forces the next
-// step applies (the output of force chains, platform/vtk_output.cpp).
+// step applies (the output of force chains, platform/outputs/vtk_output.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,0 +1,597 @@
+// dem_explore: architecture exploration over dem_platform runs: parameter sweeps run in
+// parallel subprocesses (resumable), job lists for GNU parallel / Slurm and their collection, the
+// contact-check-unit study (Fig. 9), the binding-unit / CCU-knee search, and the section-5
+// reproduction (--reproduce section5, docs/results.md). docs/exploration.md.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "config/config.hpp"
+#include "explore/explore_design.hpp"
+#include "explore/explore_reproduce.hpp"
+#include "explore/explore_slots.hpp"
+#include "explore/explore_study.hpp"
+#include "explore/explore_sweep.hpp"
+#include "explore/explore_wordlength.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using namespace demvp::explore;
+using demvp::Json;
+using demvp::field;
+using demvp::members;
+using demvp::num;
+using demvp::text;
+
+#ifndef DEMVP_SOURCE_DIR
+#define DEMVP_SOURCE_DIR "."
+#endif
+
+namespace {
+
+struct Options {
+  std::string config, out, emit_jobs, collect, study, balance_table, platform, gnuplot_script;
+  std::string reproduce, particles, command, bits, scenarios, stiffness, part, slots;
+  std::vector<std::string> grid;
+  double kn = 0;
+  std::vector<std::string> sweeps, sets;
+  int jobs = 0;
+  int steps = 0;
+  int max_ccus = 16;
+  bool binding = false;
+  bool quiet = false;
+};
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+KeyValues parse_sets(const std::vector<std::string>& sets) {
+  KeyValues kv;
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw BadInput("--set '" + s + "' must be section.key=value");
+    const std::string k = s.substr(0, eq), v = s.substr(eq + 1);
+    bool found = false;
+    for (auto& x : kv)
+      if (x.first == k) { x.second = v; found = true; }
+    if (!found) kv.emplace_back(k, v);
+  }
+  return kv;
+}
+
+Plan base_plan(const Options& o) {
+  Plan p;
+  if (!o.platform.empty()) {
+    p.platform = fs::absolute(o.platform).string();
+  } else {
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw std::runtime_error("cannot resolve /proc/self/exe: " + ec.message());
+    p.platform = (self.parent_path() / "dem_platform").string();
+  }
+  if (access(p.platform.c_str(), X_OK) != 0) throw BadInput("dem_platform not found at '" + p.platform + "'");
+  if (!o.config.empty()) {
+    if (!fs::is_regular_file(o.config)) throw BadInput("configuration '" + o.config + "' not found");
+    p.config = fs::absolute(o.config).lexically_normal().string();
+  }
+  p.sets = parse_sets(o.sets);
+  if (o.steps > 0) {
+    KeyValues s{{"run.steps", std::to_string(o.steps)}};
+    for (auto& kv : p.sets)
+      if (kv.first == "run.steps") kv.second = s[0].second;
+    bool has = false;
+    for (auto& kv : p.sets) has |= kv.first == "run.steps";
+    if (!has) p.sets.push_back(s[0]);
+  }
+  if (o.out.empty()) throw BadInput("--out DIR is required");
+  p.out = fs::absolute(o.out).lexically_normal();
+  return p;
+}
+
+int jobs_of(const Options& o) {
+  if (o.jobs > 0) return o.jobs;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n ? static_cast<int>(n) : 1;
+}
+
+bool progress_of(const Options& o) { return !o.quiet && isatty(STDERR_FILENO); }
+
+int finish(const Plan& p, const std::vector<PointResult>& res, const RunCounts& c, bool quiet) {
+  const int bad = write_results(p, res);
+  if (!quiet)
+    std::printf("dem_explore: %zu points: %d run, %d skipped, %d failed; results in %s\n", p.points.size(), c.run,
+                c.skipped, bad, (p.out / "results.csv").c_str());
+  for (size_t i = 0; i < res.size(); ++i)
+    if (res[i].status != "ok" && !(c.signal && res[i].status == "missing"))
+      std::fprintf(stderr, "dem_explore: point %s %s (exit code %d): %s\n", p.points[i].id.c_str(),
+                   res[i].status.c_str(), res[i].exit_code, res[i].error.c_str());
+  if (c.signal) {
+    std::fprintf(stderr, "dem_explore: stopped by signal %d: the running points were stopped (their checkpoints "
+                 "are in their point directories), %s lists the points done; run the same command again to "
+                 "resume\n", c.signal, (p.out / "results.csv").c_str());
+    return 128 + c.signal;
+  }
+  return bad ? 1 : 0;
+}
+
+int cmd_sweep(const Options& o) {
+  Plan p = base_plan(o);
+  std::vector<std::pair<std::string, std::vector<std::string>>> sw;
+  try {
+    for (const std::string& s : o.sweeps) sw.push_back(parse_sweep(s));
+    p.points = cross_product(sw);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  for (const auto& s : sw) p.keys.push_back(s.first);
+  if (p.points.size() > 100000) throw BadInput("more than 100000 points");
+  write_plan(p);
+  if (!o.emit_jobs.empty()) {
+    emit_jobs(p, fs::absolute(o.emit_jobs));
+    if (!o.quiet)
+      std::printf("dem_explore: %zu job lines in %s; merge with dem_explore --collect %s\n", p.points.size(),
+                  fs::absolute(o.emit_jobs).c_str(), p.out.c_str());
+    return 0;
+  }
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  return finish(p, res, c, o.quiet);
+}
+
+int cmd_collect(const Options& o) {
+  Plan p;
+  std::string err;
+  if (!read_plan(o.collect, p, err)) throw BadInput(err);
+  std::vector<PointResult> res;
+  RunCounts c;
+  for (const Point& pt : p.points) {
+    res.push_back(load_point(p, pt));
+    if (res.back().status == "ok") ++c.skipped;
+  }
+  const int bad = write_results(p, res);
+  if (!o.quiet)
+    std::printf("dem_explore: collected %zu points: %d ok, %d not ok; results in %s\n", p.points.size(), c.skipped,
+                bad, (p.out / "results.csv").c_str());
+  for (size_t i = 0; i < res.size(); ++i)
+    if (res[i].status != "ok")
+      std::fprintf(stderr, "dem_explore: point %s %s: %s\n", p.points[i].id.c_str(), res[i].status.c_str(),
+                   res[i].error.c_str());
+  return bad ? 1 : 0;
+}
+
+double busy(const Json& rep, const std::string& unit) { return num(rep, "units", unit, "busy_s"); }
+
+double per_column(const Json& rep) {
+  const double cols = num(rep, "columns");
+  const double steps = std::atof(config_value(text(rep, "config"), "run.steps").c_str());
+  return cols * steps;
+}
+
+// The longest busy time of the contact check units (they share a column's pairs evenly).
+double ccu_busy(const Json& rep) {
+  double m = 0;
+  for (const auto& [name, u] : members(field(rep, "units")).items())
+    if (name.rfind("contact_check_unit", 0) == 0) m = std::max(m, num(u, "busy_s"));
+  return m;
+}
+
+void print_fig9(const std::vector<Fig9Row>& rows) {
+  std::printf("particles/column  balanced CCUs  movement+interface us  contact check us (1..%zu CCUs)\n",
+              rows.empty() ? size_t{0} : rows[0].cc_s.size());
+  for (const Fig9Row& r : rows) {
+    std::printf("%8d (%6.1f)  %13s  %21.2f ", r.m, r.population,
+                r.balanced ? std::to_string(r.balanced).c_str() : "none", r.mi_s * 1e6);
+    for (const double c : r.cc_s) std::printf(" %8.2f", c * 1e6);
+    std::printf("\n");
+  }
+}
+
+int plot_fig9(const Options& o, const fs::path& dir, int nccu) {
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/fig9.gnuplot"
+                                                      : o.gnuplot_script;
+  if (!fs::is_regular_file(script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", script.c_str());
+    return 1;
+  }
+  const std::string vars = "csv='" + (dir / "fig9.csv").string() + "'; png='" + (dir / "fig9.png").string() +
+                           "'; svg='" + (dir / "fig9.svg").string() + "'; nccu=" + std::to_string(nccu);
+  const int rc = run_command({"gnuplot", "-e", vars, script}, (dir / "gnuplot.out").string(),
+                             (dir / "gnuplot.err").string());
+  if (rc != 0)
+    std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", rc,
+                 (dir / "gnuplot.err").c_str());
+  return rc;
+}
+
+// --study wordlength (platform/explore/explore_wordlength.cpp, docs/results.md "Word length").
+int cmd_wordlength(const Options& o) {
+  Plan p = base_plan(o);
+  WordlengthSpec spec;
+  try {
+    if (!o.bits.empty()) {
+      spec.bits.clear();
+      for (const std::string& b : parse_spec(o.bits)) {
+        size_t used = 0;
+        spec.bits.push_back(std::stoi(b, &used));
+        if (used != b.size()) throw std::invalid_argument("--bits: '" + b + "' is not an integer");
+      }
+    }
+    if (!o.particles.empty()) {
+      size_t used = 0;
+      spec.particles = std::stol(o.particles, &used);
+      if (used != o.particles.size()) throw std::invalid_argument("--particles '" + o.particles + "' is not a number");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study wordlength: ") + e.what());
+  } catch (const std::out_of_range&) {
+    throw BadInput("--study wordlength: --bits or --particles out of range");
+  }
+  if (o.steps > 0) spec.implosion_steps = spec.deposit_steps = o.steps;
+  try {
+    if (!o.scenarios.empty()) spec.scenarios = parse_spec(o.scenarios);
+    if (!o.stiffness.empty()) spec.stiffnesses = parse_spec(o.stiffness);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study wordlength: ") + e.what());
+  }
+  spec.common_kn = o.kn;
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/wordlength.gnuplot"
+                                                      : o.gnuplot_script;
+  try {
+    return wordlength_study(p, spec, jobs_of(o), progress_of(o), o.quiet, script);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(e.what());
+  }
+}
+
+// --study design (platform/explore/explore_design.cpp, docs/results.md "The best design that fits").
+int cmd_design(const Options& o) {
+  Options oo = o;
+  if (oo.config.empty()) oo.config = std::string(DEMVP_SOURCE_DIR) + "/configs/benchmark.ini";
+  DesignSpec spec;
+  try {
+    if (!o.part.empty()) spec.part = o.part;
+    for (const std::string& g : o.grid) set_design_grid(spec, g);
+    if (!o.particles.empty()) {
+      size_t used = 0;
+      spec.particles = std::stol(o.particles, &used);
+      if (used != o.particles.size()) throw std::invalid_argument("--particles '" + o.particles + "' is not a number");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study design: ") + e.what());
+  } catch (const std::out_of_range&) {
+    throw BadInput("--study design: --particles out of range");
+  }
+  if (o.steps > 0) spec.steps = o.steps;
+  oo.steps = 0;  // the study sets run.steps itself
+  Plan p = base_plan(oo);
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/design.gnuplot"
+                                                      : o.gnuplot_script;
+  try {
+    return design_study(p, spec, jobs_of(o), progress_of(o), o.quiet, script);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study design: ") + e.what());
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(e.what());
+  }
+}
+
+// --study slots (platform/explore/explore_slots.cpp, docs/results.md "Contact slots"): --slots, --bits,
+// --scenarios; --particles and --steps scale both scenarios.
+int cmd_slots(const Options& o) {
+  Plan p = base_plan(o);
+  SlotsSpec spec;
+  auto ints = [](const std::string& opt, const std::string& text) {
+    std::vector<int> v;
+    for (const std::string& b : parse_spec(text)) {
+      size_t used = 0;
+      v.push_back(std::stoi(b, &used));
+      if (used != b.size()) throw std::invalid_argument(opt + ": '" + b + "' is not an integer");
+    }
+    return v;
+  };
+  try {
+    if (!o.slots.empty()) spec.slots = ints("--slots", o.slots);
+    if (!o.bits.empty()) spec.bits = ints("--bits", o.bits);
+    if (!o.scenarios.empty()) spec.scenarios = parse_spec(o.scenarios);
+    if (!o.particles.empty()) {
+      size_t used = 0;
+      spec.implosion_particles = spec.deposit_particles = std::stol(o.particles, &used);
+      if (used != o.particles.size()) throw std::invalid_argument("--particles '" + o.particles + "' is not a number");
+    }
+    if (o.steps > 0) spec.implosion_steps = spec.deposit_steps = o.steps;
+    const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/slots.gnuplot"
+                                                        : o.gnuplot_script;
+    return slots_study(p, spec, jobs_of(o), progress_of(o), o.quiet, script);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("--study slots: ") + e.what());
+  } catch (const std::out_of_range&) {
+    throw BadInput("--study slots: --slots, --bits or --particles out of range");
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(std::string("--study slots: ") + e.what());
+  }
+}
+
+int cmd_study(const Options& o) {
+  if (o.study == "wordlength") return cmd_wordlength(o);
+  if (o.study == "design") return cmd_design(o);
+  if (o.study == "slots") return cmd_slots(o);
+  if (o.study != "ccu")
+    throw BadInput("--study '" + o.study + "': the studies are 'ccu', 'wordlength', 'slots' and 'design'");
+  Plan p = base_plan(o);
+  const int nccu = 8, rows_per_lattice_column = 5, columns = 16;
+  const std::string steps = o.steps > 0 ? std::to_string(o.steps) : "3";
+  // Both pair counts of the contact check (section 4.3.2) are run; the configured one (the
+  // configuration's fpga.cc_pairs after --set) gives the ccN_us curves and the balanced count.
+  demvp::Config base;
+  try {
+    if (!p.config.empty()) base = demvp::load_config_file(p.config);
+    for (const auto& [k, v] : p.sets) demvp::apply_override(base, k + "=" + v);
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(e.what());
+  }
+  const char* const modes[2] = {"ordered", "unordered"};
+  const size_t configured = base.fpga.cc_pairs == demvp::CcPairs::ordered ? 0 : 1;
+  p.keys = {"M", "fpga.cc_pairs", "fpga.ccus"};
+  for (int m = 25; m <= 250; m += 25)
+    for (const char* mode : modes)
+    for (int n = 1; n <= nccu; ++n) {
+      Point pt;
+      pt.shown = {{"M", std::to_string(m)}, {"fpga.cc_pairs", mode}, {"fpga.ccus", std::to_string(n)}};
+      // Implosion lattice of M/5 rows (spacing 1.01 d, height M/5 x 1.01 + 0.5 d): the host's layout
+      // puts whole lattice columns into a column up to fpga.col_target = M, so every column is five
+      // lattice columns wide and holds exactly M; 16 columns; thresholds at M and 0 (no boundary
+      // moves), block RAM above M.
+      char height[32];
+      std::snprintf(height, sizeof height, "%.2f", (m / 5) * 1.01 + 0.5);
+      pt.sets = {{"scenario.kind", "implosion"},
+                 {"scenario.height", height},
+                 {"scenario.spacing", "1.01"},
+                 {"scenario.particles", std::to_string(columns * m)},
+                 {"fpga.bram_capacity", "256"},
+                 {"fpga.col_low", "0"},
+                 {"fpga.col_target", std::to_string(m)},
+                 {"fpga.col_high", std::to_string(m)},
+                 {"fpga.ccus", std::to_string(n)},
+                 {"fpga.cc_pairs", mode},
+                 {"run.steps", steps}};
+      pt.id = point_id(pt.shown);
+      p.points.push_back(pt);
+    }
+  (void)rows_per_lattice_column;
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  int rc = finish(p, res, c, o.quiet);
+  if (rc != 0) return rc;
+  std::vector<Fig9Row> rows;
+  for (size_t i = 0; i < p.points.size(); i += 2 * nccu) {
+    Fig9Row r;
+    r.m = std::atoi(p.points[i].shown[0].second.c_str());
+    double mi = 0;
+    for (size_t mode = 0; mode < 2; ++mode)
+      for (int n = 0; n < nccu; ++n) {
+        const Json& rep = res[i + mode * nccu + static_cast<size_t>(n)].report;
+        const double k = per_column(rep);
+        (mode == 0 ? r.cc_ordered_s : r.cc_unordered_s).push_back(ccu_busy(rep) / k);
+        if (mode != configured) continue;
+        mi += (busy(rep, "movement_update_unit") + busy(rep, "interface_unit") / 2) / k;
+        r.population = num(rep, "particles") / num(rep, "columns");
+      }
+    r.cc_s = configured == 0 ? r.cc_ordered_s : r.cc_unordered_s;
+    r.mi_s = mi / nccu;
+    r.balanced = balanced_ccus(r.cc_s, r.mi_s);
+    rows.push_back(r);
+  }
+  const fs::path csv = p.out / "fig9.csv";
+  {
+    FILE* f = std::fopen(csv.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + csv.string());
+    const std::string t = fig9_csv(rows);
+    std::fwrite(t.data(), 1, t.size(), f);
+    std::fclose(f);
+  }
+  if (!o.quiet) print_fig9(rows);
+  plot_fig9(o, p.out, nccu);
+  if (!o.quiet) std::printf("dem_explore: %s, %s, %s\n", csv.c_str(), (p.out / "fig9.png").c_str(),
+                            (p.out / "fig9.svg").c_str());
+  return 0;
+}
+
+// --reproduce section5 (platform/explore/explore_reproduce.cpp, docs/results.md): the benchmark at the
+// paper's particle counts (or --particles), one board with the software reference and two boards.
+int cmd_reproduce(const Options& o) {
+  if (o.reproduce != "section5") throw BadInput("--reproduce '" + o.reproduce + "': the only one is 'section5'");
+  Options oo = o;
+  if (oo.config.empty()) oo.config = std::string(DEMVP_SOURCE_DIR) + "/configs/benchmark.ini";
+  if (oo.steps <= 0) oo.steps = 1000;
+  Plan p = base_plan(oo);
+  std::vector<long> particles;
+  try {
+    particles = o.particles.empty() ? section5_particles() : parse_particle_list(o.particles);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(e.what());
+  }
+  p.keys = {"scenario.particles", "platform.boards"};
+  p.points = section5_points(particles);
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  const int rc = finish(p, res, c, o.quiet);
+  if (rc != 0) return rc;
+  const std::vector<Section5Row> rows = section5_rows(p.points, res);
+  auto put = [](const fs::path& f, const std::string& t) {
+    FILE* fp = std::fopen(f.c_str(), "w");
+    if (!fp) throw std::runtime_error("cannot write " + f.string());
+    std::fwrite(t.data(), 1, t.size(), fp);
+    std::fclose(fp);
+  };
+  const std::string md = section5_markdown(rows, oo.steps, o.command);
+  put(p.out / "table.md", md);
+  put(p.out / "table.csv", section5_csv(rows));
+  const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/section5.gnuplot"
+                                                      : o.gnuplot_script;
+  if (!fs::is_regular_file(script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", script.c_str());
+  } else {
+    const std::string vars = "csv='" + (p.out / "table.csv").string() + "'; png='" +
+                             (p.out / "section5.png").string() + "'; svg='" + (p.out / "section5.svg").string() +
+                             "'; steps=" + std::to_string(oo.steps);
+    const int g = run_command({"gnuplot", "-e", vars, script}, (p.out / "gnuplot.out").string(),
+                              (p.out / "gnuplot.err").string());
+    if (g != 0)
+      std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", g,
+                   (p.out / "gnuplot.err").c_str());
+  }
+  if (!o.quiet) std::printf("%sdem_explore: %s, %s, %s\n", md.c_str(), (p.out / "table.md").c_str(),
+                            (p.out / "table.csv").c_str(), (p.out / "section5.png").c_str());
+  return 0;
+}
+
+int cmd_balance_table(const Options& o) {
+  std::vector<Fig9Row> rows;
+  std::string err;
+  if (!read_fig9_csv(o.balance_table, rows, err)) throw BadInput(err);
+  for (const Fig9Row& r : rows) std::printf("M=%d balanced_ccus=%d\n", r.m, r.balanced);
+  return 0;
+}
+
+int cmd_binding(const Options& o) {
+  Options oo = o;
+  bool temp = false;
+  if (oo.out.empty()) {
+    char tmpl[] = "/tmp/dem_explore_binding.XXXXXX";
+    if (!mkdtemp(tmpl)) throw std::runtime_error("cannot create a temporary directory");
+    oo.out = tmpl;
+    temp = true;
+  }
+  Plan p = base_plan(oo);
+  if (o.max_ccus < 1 || o.max_ccus > 64) throw BadInput("--max-ccus must be 1..64");
+  // The configured CCU count, from the platform's resolved configuration.
+  fs::create_directories(p.out);
+  std::vector<std::string> pc{p.platform};
+  if (!p.config.empty()) { pc.push_back("--config"); pc.push_back(p.config); }
+  for (const auto& [k, v] : p.sets) { pc.push_back("--set"); pc.push_back(k + "=" + v); }
+  pc.push_back("--print-config");
+  const int prc = run_command(pc, (p.out / "config.ini").string(), (p.out / "config.err").string());
+  if (prc != 0) {
+    std::FILE* f = std::fopen((p.out / "config.err").c_str(), "r");
+    char buf[512] = "";
+    if (f) { if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0; std::fclose(f); }
+    throw BadInput(std::string("the configuration does not load: ") + buf);
+  }
+  std::string cfg;
+  {
+    std::FILE* f = std::fopen((p.out / "config.ini").c_str(), "r");
+    char buf[4096];
+    size_t n;
+    while (f && (n = std::fread(buf, 1, sizeof buf, f)) > 0) cfg.append(buf, n);
+    if (f) std::fclose(f);
+  }
+  const int configured = std::atoi(config_value(cfg, "fpga.ccus").c_str());
+  p.keys = {"fpga.ccus"};
+  p.points = cross_product({{"fpga.ccus", parse_spec("1.." + std::to_string(o.max_ccus))}});
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  int rc = finish(p, res, c, true);
+  if (rc != 0) return rc;
+  std::vector<double> t;
+  for (const PointResult& r : res) t.push_back(num(r.report, "time_per_step_s"));
+  const int knee = knee_ccus(t, 0.01);
+  std::printf("ccus  time_per_step_s  binding_unit\n");
+  for (size_t i = 0; i < res.size(); ++i)
+    std::printf("%4zu  %15.6g  %s%s\n", i + 1, t[i], text(res[i].report, "binding_unit").c_str(),
+                static_cast<int>(i + 1) == configured ? "   <- configured" : "");
+  if (configured >= 1 && configured <= o.max_ccus)
+    std::printf("binding unit at fpga.ccus=%d: %s\n", configured,
+                text(res[static_cast<size_t>(configured - 1)].report, "binding_unit").c_str());
+  std::printf("knee: %d CCUs (more units shorten a step by less than 1 %%; at %d CCUs the %s binds)\n", knee, knee,
+              text(res[static_cast<size_t>(knee - 1)].report, "binding_unit").c_str());
+  if (temp) {
+    std::error_code ec;
+    fs::remove_all(p.out, ec);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  po::options_description desc("dem_explore: sweeps and studies over dem_platform runs (docs/exploration.md)");
+  desc.add_options()("help,h", "this help")
+      ("config", po::value(&o.config), "initialisation file (INI) of every point")
+      ("sweep", po::value(&o.sweeps)->composing(), "section.key=SPEC, SPEC a..b, a..b:step or v1,v2,... (repeatable)")
+      ("set", po::value(&o.sets)->composing(), "override section.key=value in every point (repeatable)")
+      ("out", po::value(&o.out), "output directory (points/<id>/report.json, results.csv, results.json)")
+      ("jobs,j", po::value(&o.jobs), "parallel simulations (default: the number of cores)")
+      ("steps", po::value(&o.steps), "shorthand for --set run.steps=N")
+      ("emit-jobs", po::value(&o.emit_jobs), "write one shell command per point to this file instead of running")
+      ("collect", po::value(&o.collect), "merge the reports of DIR (after --emit-jobs) into results.csv/json")
+      ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9); 'wordlength': accuracy and cost "
+                                     "against fpga.word_bits (docs/results.md); 'slots': accuracy and cost against fpga.slots "
+                                     "and fpga.slot_policy; 'design': the fastest design that fits a part (--part, --grid); into --out")
+      ("part", po::value(&o.part), "--study design: the FPGA, XCV2000E (default) or XCVU9P "
+                                   "(sc_models/resources/resources.hpp)")
+      ("grid", po::value(&o.grid)->composing(), "--study design: NAME=LIST replaces one dimension of the grid "
+                                                "(ccus, fast, slow, capacity, word, schedule, pairs; docs/exploration.md)")
+      ("bits", po::value(&o.bits), "--study wordlength: word lengths, A..B or a list (default 12..24); "
+                                   "--study slots: (default 16,24)")
+      ("slots", po::value(&o.slots), "--study slots: fpga.slots values (default 6,7,8,10), each with "
+                                     "fpga.slot_policy = first and nearest")
+      ("scenarios", po::value(&o.scenarios), "--study wordlength: implosion,deposit (default both)")
+      ("stiffness", po::value(&o.stiffness), "--study wordlength: limit,common (default both)")
+      ("kn", po::value(&o.kn), "--study wordlength: the common stiffness in N/m (default: the 16-bit limit)")
+      ("binding", po::bool_switch(&o.binding), "which unit binds, and the CCU count past which more units stop helping")
+      ("max-ccus", po::value(&o.max_ccus), "--binding: largest CCU count tried (default 16)")
+      ("balance-table", po::value(&o.balance_table), "balanced CCU counts from a fig9.csv-style table")
+      ("reproduce", po::value(&o.reproduce), "'section5': the paper's benchmark at 50,000..200,000 particles, 1 and 2 boards, into --out (table.md, table.csv, section5.png/svg)")
+      ("particles", po::value(&o.particles), "--reproduce: comma-separated particle counts instead of the paper's 50000..200000; "
+       "--study wordlength: discs per run (default 500); --study design: particles of the workload (default 10000)")
+      ("platform", po::value(&o.platform), "dem_platform to run (default: next to dem_explore)")
+      ("gnuplot-script", po::value(&o.gnuplot_script), "the Fig. 9 gnuplot script (default scripts/fig9.gnuplot)")
+      ("quiet,q", po::bool_switch(&o.quiet), "no progress or summary");
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    if (vm.count("help")) {
+      std::cout << desc << "\n";
+      return 0;
+    }
+    po::notify(vm);
+    if (o.jobs < 0) throw BadInput("--jobs must be positive");
+    if ((!o.part.empty() || !o.grid.empty()) && o.study != "design")
+      throw BadInput("--part and --grid belong to --study design");
+    if (!o.collect.empty()) return cmd_collect(o);
+    if (!o.balance_table.empty()) return cmd_balance_table(o);
+    if (!o.study.empty()) return cmd_study(o);
+    if (!o.reproduce.empty()) {
+      o.command = "dem_explore";
+      for (int i = 1; i < argc; ++i) o.command += " " + shell_quote(argv[i]);
+      return cmd_reproduce(o);
+    }
+    if (o.binding) return cmd_binding(o);
+    return cmd_sweep(o);
+  } catch (const po::error& e) {
+    std::cerr << "dem_explore: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const BadInput& e) {
+    std::cerr << "dem_explore: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dem_explore: " << e.what() << "\n";
+    return 1;
+  }
+}

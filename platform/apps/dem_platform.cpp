@@ -1,0 +1,752 @@
+// dem_platform: one platform simulation. Parses the options, builds the top, sets the global
+// quantum once, runs, and writes the report (docs/user-guide.md).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+#include <systemc>
+#include <tlm>
+
+#include "top/bulk_measures.hpp"
+#include "top/checkpoint.hpp"
+#include "host/cost_model.hpp"
+#include "reference/reference.hpp"
+#include "outputs/png_output.hpp"
+#include "top/report.hpp"
+#include "outputs/signal_tracer.hpp"
+#include "outputs/state_dump.hpp"
+#include "top/sram_faults.hpp"
+#include "outputs/timeline_tracer.hpp"
+#include "top/top.hpp"
+#include "outputs/vcd_tracer.hpp"
+#include "outputs/vtk_output.hpp"
+
+namespace po = boost::program_options;
+using namespace demvp;
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+struct Options {
+  std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
+  std::string checkpoint_dir, restart, timeline, png_dir;
+  int64_t vtk_every = 0, checkpoint_every = 0;
+  static constexpr int64_t kUnset = INT64_MIN;
+  int64_t png_every = kUnset, png_size = 1024;
+  double png_speed_max = 0;  // 0: default_speed_max
+  std::vector<std::string> sets, faults, dumps;
+  bool print_config = false, no_software = false, quiet = false, software_on_host = false;
+  bool strict = false, verbose = false;
+  uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
+};
+
+// Particles of a snapshot with a non-finite position, velocity or spin.
+int64_t count_nonfinite(const Snapshot& s) {
+  int64_t n = 0;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.vx[i]) ||
+        !std::isfinite(s.vy[i]) || !std::isfinite(s.omega[i]))
+      ++n;
+  return n;
+}
+
+// Progress on a terminal: steps done, simulated time, wall time, estimated time left.
+class Progress : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(Progress);
+  Progress(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step, int64_t first, int64_t steps)
+      : sc_core::sc_module(n), m_step(step), m_first(first), m_steps(steps),
+        m_t0(std::chrono::steady_clock::now()) {
+    SC_METHOD(tick);
+    sensitive << m_step;
+    dont_initialize();
+  }
+  ~Progress() override {
+    if (m_printed) std::fprintf(stderr, "\r%78s\r", "");
+  }
+
+ private:
+  void tick() {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
+    if (wall - m_last < 0.5) return;
+    m_last = wall;
+    const int64_t s = m_step.read();
+    const double left = s > m_first ? wall * static_cast<double>(m_steps - s) / static_cast<double>(s - m_first) : 0;
+    std::fprintf(stderr, "\rstep %lld/%lld  simulated %.4g s  wall %.1f s  left ~%.0f s   ",
+                 static_cast<long long>(s), static_cast<long long>(m_steps),
+                 sc_core::sc_time_stamp().to_seconds(), wall, left);
+    m_printed = true;
+  }
+  const sc_core::sc_signal<int>& m_step;
+  int64_t m_first, m_steps;  // a restarted run begins at m_first
+  std::chrono::steady_clock::time_point m_t0;
+  double m_last = 0;
+  bool m_printed = false;
+};
+
+// Calls `f` with the step count every time one board-0 step ends (one board: the engine's step
+// has ended then).
+class StepWatcher : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(StepWatcher);
+  StepWatcher(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step,
+              std::function<void(int64_t)> f)
+      : sc_core::sc_module(n), m_step(step), m_f(std::move(f)) {
+    SC_METHOD(tick);
+    sensitive << m_step;
+    dont_initialize();
+  }
+
+ private:
+  void tick() { m_f(m_step.read()); }
+  const sc_core::sc_signal<int>& m_step;
+  std::function<void(int64_t)> m_f;
+};
+
+// The paper's debugger (section 4.3.10): float reference and platform side by side, per step.
+class Debugger {
+ public:
+  Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
+      : m_ref(cfg, a), m_out(open_tmp_for_writing(csv)), m_path(csv) {
+    write("step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
+          "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles,"
+          "hw_kinetic_energy_J,sw_kinetic_energy_J,hw_gyration_radius_m,sw_gyration_radius_m,"
+          "hw_centroid_y_m,sw_centroid_y_m,hw_contacts,sw_contacts\n");
+  }
+  ~Debugger() {
+    if (m_out) std::fclose(m_out);
+  }
+  Debugger(const Debugger&) = delete;
+  Debugger& operator=(const Debugger&) = delete;
+  bool ok() const { return m_out != nullptr; }
+  // Flushes and closes the CSV; false if any write failed (a full disk).
+  bool close() {
+    if (!m_out) return false;
+    const bool good = std::fflush(m_out) == 0 && !std::ferror(m_out) && m_good;
+    const bool closed = std::fclose(m_out) == 0;
+    m_out = nullptr;
+    return good && closed;
+  }
+  const std::string& path() const { return m_path; }
+  void step(int64_t steps_done, const hw::ColumnEngine& e) {
+    while (m_ref.steps_done() < steps_done) m_ref.step();
+    const Snapshot h = e.snapshot(), s = m_ref.snapshot();
+    double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0, hs = 0, ss = 0;
+    size_t i = 0, j = 0, n = 0;
+    const double m = e.physics().mass;
+    BulkSums hb, sb;  // platform / reference, over the particles both hold (platform/top/bulk_measures.hpp)
+    while (i < h.size() && j < s.size()) {  // both ordered by id; lost particles drop out
+      if (h.id[i] < s.id[j]) { ++i; continue; }
+      if (s.id[j] < h.id[i]) { ++j; continue; }
+      const double d = std::hypot(h.x[i] - s.x[j], h.y[i] - s.y[j]);
+      sum += d;
+      mx = std::max(mx, d);
+      vsum += std::hypot(h.vx[i] - s.vx[j], h.vy[i] - s.vy[j]);
+      hcx += h.x[i]; hcy += h.y[i]; scx += s.x[j]; scy += s.y[j];
+      hs += std::hypot(h.vx[i], h.vy[i]);
+      ss += std::hypot(s.vx[j], s.vy[j]);
+      hb.add(m, h.x[i], h.y[i], h.vx[i], h.vy[i]);
+      sb.add(m, s.x[j], s.y[j], s.vx[j], s.vy[j]);
+      ++n; ++i; ++j;
+    }
+    const double dn = n ? static_cast<double>(n) : 1.0;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
+                  static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
+                  std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), hs / dn, ss / dn, h.size(),
+                  s.size(), hb.ke, sb.ke, hb.gyration_radius(), sb.gyration_radius(), hb.centroid_y(),
+                  sb.centroid_y(), engine_contacts(e), m_ref.contacts().size());
+    write(buf);
+  }
+  const ReferenceSim& reference() const { return m_ref; }
+
+ private:
+  void write(const std::string& text) {
+    if (m_out && std::fwrite(text.data(), 1, text.size(), m_out) != text.size()) m_good = false;
+  }
+  ReferenceSim m_ref;
+  std::FILE* m_out;
+  bool m_good = true;
+  std::string m_path;
+};
+
+// Every output path, checked before the simulation starts (docs/robustness.md): a file output
+// must be a regular file or a new name (never a symlink, FIFO, device or directory: the output is
+// written to NAME.tmp and renamed over it) in an existing, writable directory; a directory
+// output (--png-dir, --vtk-dir, --checkpoint-dir) is created with its parents and must be
+// writable; no two outputs, and no output and an input, share a path.
+void check_outputs(const Options& opt) {
+  namespace fs = std::filesystem;
+  struct Out { const char* option; std::string path; bool dir; };
+  std::vector<Out> outs;
+  auto add = [&](const char* o, const std::string& p, bool dir) {
+    if (!p.empty()) outs.push_back({o, p, dir});
+  };
+  add("--report", opt.report, false);
+  add("--state-out", opt.state_out, false);
+  add("--vcd", opt.vcd, false);
+  add("--timeline", opt.timeline, false);
+  add("--debugger", opt.debugger, false);
+  add("--vtk-dir", opt.vtk_dir, true);
+  add("--png-dir", opt.png_dir, true);
+  add("--checkpoint-dir", opt.checkpoint_dir, true);
+  auto kind_of = [](const struct stat& st) -> std::string {
+    if (S_ISLNK(st.st_mode)) return "a symbolic link";
+    if (S_ISFIFO(st.st_mode)) return "a FIFO";
+    if (S_ISCHR(st.st_mode)) return "a character device";
+    if (S_ISBLK(st.st_mode)) return "a block device";
+    if (S_ISSOCK(st.st_mode)) return "a socket";
+    if (S_ISDIR(st.st_mode)) return "a directory";
+    if (S_ISREG(st.st_mode)) return "a regular file";
+    return "not a regular file";
+  };
+  auto refuse = [](const Out& o, const std::string& why) {
+    throw ConfigError(std::string(o.option) + " '" + echo_value(o.path) + "': " + why);
+  };
+  auto writable_dir = [&](const Out& o, const fs::path& dir) {
+    const std::string d = dir.empty() ? "." : dir.string();
+    const std::string what = o.dir ? std::string("it") : "its directory '" + echo_value(d) + "'";
+    std::error_code ec;
+    if (o.dir) fs::create_directories(dir, ec);  // a file's directory is not made up
+    if (ec) refuse(o, "cannot create " + what + ": " + ec.message());
+    struct stat st {};
+    if (::stat(d.c_str(), &st) != 0)
+      refuse(o, "cannot write into " + what + ": " + std::strerror(errno) +
+                    (o.dir ? std::string() : " (create it first: mkdir -p '" + echo_value(d) + "')"));
+    if (!S_ISDIR(st.st_mode)) refuse(o, what + " is not a directory");
+    if (::access(d.c_str(), W_OK | X_OK) != 0)
+      refuse(o, "cannot write into " + what + ": " + std::strerror(errno));
+  };
+  for (const Out& o : outs) {
+    struct stat st {};
+    if (o.dir) {
+      // A directory (or a symlink to one: the files are written inside it, through the link).
+      if (::stat(o.path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+        refuse(o, "is " + kind_of(st) + "; allowed: a directory or a new name (created)");
+      writable_dir(o, o.path);
+      continue;
+    }
+    if (::lstat(o.path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      refuse(o, "is " + kind_of(st) +
+                    "; allowed: a regular file (replaced) or a new name: the output is written "
+                    "beside it and renamed over it when complete");
+    const std::string tmp = o.path + ".tmp";
+    if (::lstat(tmp.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+      refuse(o, "its temporary file '" + echo_value(tmp) + "' exists and is " + kind_of(st) +
+                    "; remove it or choose another name");
+    writable_dir(o, fs::path(o.path).parent_path());
+  }
+  // The same path twice: the later output would overwrite the earlier, or an input.
+  auto canon = [](const std::string& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal().string() : c.string();
+  };
+  const std::pair<const char*, std::string> inputs[] = {{"--config", opt.config}, {"--restart", opt.restart}};
+  for (size_t i = 0; i < outs.size(); ++i) {
+    const std::string a = canon(outs[i].path);
+    for (size_t j = i + 1; j < outs.size(); ++j)
+      if (a == canon(outs[j].path) && !(outs[i].dir && outs[j].dir))
+        throw ConfigError(std::string(outs[i].option) + " and " + outs[j].option + " name the same path '" +
+                          echo_value(outs[i].path) + "'; allowed: a different path for each output");
+    for (const auto& in : inputs)
+      if (!in.second.empty() && a == canon(in.second))
+        throw ConfigError(std::string(outs[i].option) + " '" + echo_value(outs[i].path) + "' is the " +
+                          in.first + " input; allowed: a path that is not an input");
+  }
+}
+
+// The configuration of the run: the checkpoint's on --restart (only run.steps may change, to go
+// further), else the file's (or the defaults) with the --set overrides; validated.
+Config load_run_config(const Options& opt, Checkpoint& ckpt) {
+  Config cfg;
+  if (!opt.restart.empty()) {
+    if (!opt.config.empty())
+      throw ConfigError("--restart takes the configuration from the checkpoint; --config is not allowed with it");
+    ckpt = read_checkpoint(opt.restart);
+    cfg = parse_config_text(ckpt.config_text, opt.restart);
+    cfg.source = ckpt.config_source;
+    for (const std::string& s : opt.sets) {
+      const size_t eq = s.find('=');
+      std::string key = s.substr(0, eq);
+      key.erase(0, key.find_first_not_of(" \t"));
+      key.erase(key.find_last_not_of(" \t") + 1);
+      if (key != "run.steps")
+        throw ConfigError("--set '" + s + "' with --restart: allowed: only run.steps (the rest of the "
+                          "configuration is the checkpoint's)");
+      apply_override(cfg, s);
+    }
+    if (cfg.run.steps < ckpt.step)
+      throw ConfigError("--set run.steps = " + std::to_string(cfg.run.steps) + " with --restart '" + opt.restart +
+                        "': allowed: run.steps >= " + std::to_string(ckpt.step) + ", the checkpoint's step");
+  } else {
+    cfg = opt.config.empty() ? Config{} : load_config_file(opt.config);
+    for (const std::string& s : opt.sets) apply_override(cfg, s);
+  }
+  validate(cfg);
+  return cfg;
+}
+
+// The checkpoint options, and what --software-on-host cannot do.
+void check_checkpoint_options(const Options& opt) {
+  if (opt.checkpoint_every < 0)
+    throw ConfigError("--checkpoint-every " + std::to_string(opt.checkpoint_every) + ": allowed: N >= 1");
+  if (opt.checkpoint_every == 0 && !opt.checkpoint_dir.empty())
+    throw ConfigError("--checkpoint-dir needs --checkpoint-every N (N >= 1)");
+  if (opt.software_on_host && (opt.checkpoint_every > 0 || !opt.restart.empty()))
+    throw ConfigError("--software-on-host cannot checkpoint or restart (the host's float reference is not "
+                      "part of the platform state)");
+}
+
+// The report's inputs known before the run; the configuration (with --verbose) and the
+// generator's warnings printed.
+RunInfo begin_info(const Options& opt, const Config& cfg, const Assembly& assembly) {
+  RunInfo info;
+  info.config_text = print_config(cfg);
+  info.warnings = assembly.warnings;
+  if (!opt.quiet) {
+    // The configuration only when asked (it is always in the report's "config").
+    if (opt.verbose) std::cout << "effective configuration:\n" << info.config_text;
+    for (const std::string& w : assembly.warnings) std::cerr << "warning: " << w << "\n";
+  }
+  return info;
+}
+
+// The steps the VCD and the timeline trace (--trace-steps), first to last.
+struct TraceWindow {
+  int64_t first = 0, last = 0;
+};
+
+TraceWindow trace_window(const Options& opt, const Config& cfg) {
+  TraceWindow w;
+  if (opt.vcd.empty() && opt.timeline.empty()) return w;
+  // "A:B" (steps A to B) or "A" (step A alone): plain digits, nothing else.
+  const std::string allowed = "': allowed: A:B (steps A to B) or A (step A alone), plain digits, "
+                              "0 <= A <= B < run.steps = " + std::to_string(cfg.run.steps);
+  const size_t colon = opt.trace_steps.find(':');
+  auto number = [&](const std::string& t, int64_t& v) {
+    if (t.empty() || t.size() > 18 || t.find_first_not_of("0123456789") != std::string::npos)
+      throw ConfigError("--trace-steps '" + echo_value(opt.trace_steps) + allowed);
+    v = std::stoll(t);
+  };
+  number(opt.trace_steps.substr(0, colon), w.first);
+  if (colon == std::string::npos) w.last = w.first;
+  else number(opt.trace_steps.substr(colon + 1), w.last);
+  if (w.last < w.first || w.last >= std::max<int64_t>(cfg.run.steps, 1))
+    throw ConfigError("--trace-steps '" + echo_value(opt.trace_steps) + allowed);
+  return w;
+}
+
+// The PNG options (true when images are asked for), the exclusive outputs, and every output
+// path (check_outputs), before anything is built.
+bool check_output_options(const Options& opt) {
+  const bool png_on = opt.png_every != Options::kUnset || !opt.png_dir.empty();
+  if (png_on) {
+    if (opt.png_every == Options::kUnset) throw ConfigError("--png-dir needs --png-every N (N >= 1)");
+    if (opt.png_every < 1)
+      throw ConfigError("--png-every " + std::to_string(opt.png_every) + ": allowed: N >= 1 (steps between images)");
+    if (opt.png_dir.empty()) throw ConfigError("--png-every needs --png-dir DIR");
+    if (opt.png_size < 32 || opt.png_size > 8192)
+      throw ConfigError("--png-size " + std::to_string(opt.png_size) +
+                        ": allowed: 32 .. 8192 (pixels of the domain's longer side)");
+    if (!(opt.png_speed_max >= 0) || !std::isfinite(opt.png_speed_max))
+      throw ConfigError("--png-speed-max: allowed: a finite speed > 0 in m/s (0 or absent: automatic)");
+  }
+  if (opt.software_on_host && !opt.debugger.empty())
+    throw ConfigError("--software-on-host and --debugger exclude each other");
+  if (opt.software_on_host && (!opt.faults.empty() || !opt.dumps.empty()))
+    throw ConfigError("--software-on-host runs no board: --inject-fault and --dump-sram need the boards");
+  return png_on;
+}
+
+// The kernel's settings, the signal handlers and the platform; a restart's state loaded into it.
+// SIGINT/SIGTERM: the run stops at the next step boundary, reads back, and writes a report marked
+// incomplete; the exit code says which signal.
+// The faults (--inject-fault) are checked against the configuration and the built platform,
+// and every output path (check_outputs) only after the platform is built: a board whose columns
+// do not fit its SRAM refuses the run before anything is written.
+std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg, const Assembly& assembly,
+                                            const Checkpoint& ckpt, RunInfo& info) {
+  std::vector<PlatformTop::Fault> faults;
+  for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg));
+  for (const std::string& d : opt.dumps) parse_dump(d, cfg);
+  tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
+                                           opt.software_on_host, [] { return g_signal != 0; });
+  for (const PlatformTop::Fault& f : faults) top->add_fault(f);
+  check_outputs(opt);
+  // Before a restart's state is loaded: the engine holds the generated assembly, the run's start.
+  info.energy_at_start = mechanical_energy(top->engine());
+  if (!opt.restart.empty()) {
+    restore_checkpoint(*top, ckpt, opt.restart);
+    if (!opt.quiet) std::cout << "restarting from " << opt.restart << " at step " << ckpt.step << "\n";
+  }
+  return top;
+}
+
+// What a run attaches to the platform besides the report, alive until the report is written
+// (the members in the order they are made).
+struct Outputs {
+  std::string ckpt_error, ckpt_last;
+  std::unique_ptr<VcdTracer> vcd;
+  std::unique_ptr<TimelineTracer> timeline;
+  std::unique_ptr<VtkOutput> vtk;
+  std::unique_ptr<StepWatcher> vtk_watch;
+  std::unique_ptr<Progress> progress;
+  std::unique_ptr<Debugger> dbg;
+  std::unique_ptr<PngOutput> png;
+  std::unique_ptr<StepWatcher> png_watch;
+};
+
+// Checkpoints: every N steps, and when a signal stops the run (into --checkpoint-dir, or the
+// current directory). A write error stops the simulation with a clear error.
+void attach_checkpoints(const Options& opt, const Config& cfg, PlatformTop& top, Outputs& out) {
+  const std::string ckpt_dir = opt.checkpoint_dir.empty() ? "." : opt.checkpoint_dir;
+  if (!opt.checkpoint_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.checkpoint_dir, ec);
+    if (ec) throw ConfigError("--checkpoint-dir '" + opt.checkpoint_dir + "': " + ec.message());
+  }
+  if (opt.software_on_host) return;
+  top.set_boundary_hook([&opt, &cfg, &top, &out, ckpt_dir](int64_t steps, bool stopping) {
+    const bool periodic = opt.checkpoint_every > 0 && steps % opt.checkpoint_every == 0;
+    if (!periodic && !stopping) return;
+    const std::string path = ckpt_dir + "/" + checkpoint_name(steps);
+    std::string err;
+    if (!write_file_atomic(path, make_checkpoint(top, cfg, steps), err)) {
+      out.ckpt_error = "checkpoint after step " + std::to_string(steps) + ": " + err;
+      if (!stopping) sc_core::sc_stop();  // a signal's stop still writes the report
+      return;
+    }
+    out.ckpt_last = path;
+  });
+}
+
+// The VCD (board 0) and the timeline (every board) of the trace window.
+void attach_traces(const Options& opt, const TraceWindow& w, PlatformTop& top, Outputs& out) {
+  if (!opt.vcd.empty()) {
+    out.vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, w.first, w.last, opt.vcd_max_bytes);
+    trace_platform(top, *out.vcd, 1);  // board 0, as before the timeline existed
+  }
+  if (!opt.timeline.empty()) {
+    out.timeline = std::make_unique<TimelineTracer>("timeline", opt.timeline, w.first, w.last, opt.timeline_max_bytes);
+    trace_platform(top, *out.timeline, top.boards());
+  }
+}
+
+// Particles and contacts for ParaView every --vtk-every steps: after each step, through the
+// host's step hook (several boards) or board 0's step counter.
+void attach_vtk(const Options& opt, const Config& cfg, int64_t start_step, PlatformTop& top, Outputs& out) {
+  if (opt.vtk_every <= 0 && opt.vtk_dir.empty()) return;
+  if (opt.vtk_every < 1 || opt.vtk_dir.empty())
+    throw ConfigError("--vtk-every N and --vtk-dir DIR go together; allowed: N >= 1");
+  std::error_code ec;
+  std::filesystem::create_directories(opt.vtk_dir, ec);
+  if (ec) throw ConfigError("--vtk-dir '" + opt.vtk_dir + "': " + ec.message());
+  out.vtk = std::make_unique<VtkOutput>(opt.vtk_dir, opt.vtk_every);
+  VtkOutput& vtk = *out.vtk;
+  vtk.maybe_write(top.engine(), start_step);
+  if (cfg.platform.boards > 1) {
+    auto previous = top.host().on_step;
+    top.host().on_step = [&vtk, &top, previous](int64_t s) {
+      if (previous) previous(s);
+      vtk.maybe_write(top.engine(), s);
+    };
+  } else {
+    out.vtk_watch = std::make_unique<StepWatcher>("vtk_watch", top.board(0).control().s_step,
+                                                  [&vtk, &top](int64_t s) { vtk.maybe_write(top.engine(), s); });
+  }
+}
+
+// The paper's debugger (--debugger): the float reference stepped beside the platform after
+// every step, its particles and contacts beside the platform's (--vtk-dir).
+void attach_debugger(const Options& opt, const Config& cfg, const Assembly& assembly, int64_t start_step,
+                     PlatformTop& top, Outputs& out) {
+  if (opt.debugger.empty()) return;
+  out.dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
+  if (!out.dbg->ok())
+    throw ConfigError("--debugger '" + opt.debugger + "': cannot write it: " + std::strerror(errno));
+  Debugger& dbg = *out.dbg;
+  VtkOutput* vtk = out.vtk.get();
+  if (vtk && start_step == 0) vtk->maybe_write_reference(dbg.reference(), 0);
+  auto previous = top.host().on_step;  // keep --vtk-every's hook (several boards)
+  top.host().on_step = [&dbg, &top, vtk, previous](int64_t s) {
+    if (previous) previous(s);
+    dbg.step(s, top.engine());
+    if (vtk) vtk->maybe_write_reference(dbg.reference(), s);
+  };
+}
+
+// PNG images every --png-every steps and at the start; after the debugger's hook, so that the
+// reference has reached the step when the image is drawn.
+void attach_png(const Options& opt, const Config& cfg, int64_t start_step, PlatformTop& top, Outputs& out) {
+  std::error_code ec;
+  std::filesystem::create_directories(opt.png_dir, ec);
+  if (ec) throw ConfigError("--png-dir '" + opt.png_dir + "': " + ec.message());
+  PngStyle style;
+  style.size_px = static_cast<int>(opt.png_size);
+  style.speed_max = opt.png_speed_max > 0 ? opt.png_speed_max
+                                          : default_speed_max(top.engine().snapshot(), top.engine().physics());
+  out.png = std::make_unique<PngOutput>(opt.png_dir, opt.png_every, style);
+  PngOutput& png = *out.png;
+  Debugger* dbg = out.dbg.get();
+  auto draw = [&png, &top, dbg](int64_t s) {
+    if (!dbg || !png.due(s)) return png.maybe_write(top.engine(), s);
+    const Snapshot ref = dbg->reference().snapshot();
+    png.maybe_write(top.engine(), s, &ref);
+  };
+  if (start_step == 0) draw(0);
+  else png.maybe_write(top.engine(), start_step);  // a restart: the reference is not there yet
+  if (cfg.platform.boards > 1 || dbg) {
+    auto previous = top.host().on_step;
+    top.host().on_step = [draw, previous](int64_t s) {
+      if (previous) previous(s);
+      draw(s);
+    };
+  } else {
+    out.png_watch = std::make_unique<StepWatcher>("png_watch", top.board(0).control().s_step, draw);
+  }
+}
+
+// After the simulation: the run must have reached the host's end (or a signal's stop), and
+// every file output is completed (renamed into place) or its error thrown.
+void finish_outputs(const Options& opt, PlatformTop& top, Outputs& out) {
+  out.progress.reset();
+  if (!out.ckpt_error.empty() && g_signal == 0) throw std::runtime_error(out.ckpt_error);
+  if (!top.host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
+  if (!opt.software_on_host) top.adopt_readback();  // what the host read back over PCI
+  std::string err;
+  if (out.vcd && !out.vcd->finish(err)) throw std::runtime_error(err);
+  if (out.timeline && !out.timeline->finish(err)) throw std::runtime_error(err);
+  if (out.dbg) {
+    const std::string tmp = out.dbg->path();
+    const bool written = out.dbg->close();
+    out.dbg.reset();
+    const std::string failure = written ? "" : "cannot write the debugger CSV '" + opt.debugger + "' (disk full?)";
+    if (!finish_atomic(tmp, opt.debugger, failure, err)) throw std::runtime_error(err);
+  }
+  if (out.vtk) out.vtk->finish();
+  if (!opt.state_out.empty() && !write_file_atomic(opt.state_out, dump_state(top.engine()), err))
+    throw std::runtime_error(err);
+}
+
+// Whether the run is complete, and the software side of the report: the host's own float
+// reference (--software-on-host), or the float reference run now and timed by the cost model
+// (unless --no-software or a signal stopped the run).
+void software_figures(const Options& opt, const Config& cfg, const Assembly& assembly, PlatformTop& top,
+                      RunInfo& info) {
+  // Stopped early by a signal: the report says so (steps done < run.steps).
+  info.complete = top.board(0).control().steps_done() >= cfg.run.steps || opt.software_on_host;
+  if (opt.software_on_host) {
+    info.software_on_host = true;
+    info.reference_nonfinite = count_nonfinite(top.host().software()->snapshot());
+    info.software_run = true;
+    info.software_counts = top.host().software()->counts();
+    info.software_time_s = top.host().phases().total.to_seconds();
+  } else if (!opt.no_software && g_signal == 0) {
+    ReferenceSim ref(cfg, assembly);
+    ref.run(cfg.run.steps);
+    info.reference_nonfinite = count_nonfinite(ref.snapshot());
+    info.software_run = true;
+    info.software_counts = ref.counts();
+    info.software_time_s = HostCostModel(cfg.host).seconds(ref.counts());
+  }
+}
+
+// The exit code after the report: 128 + the signal that stopped the run, 3 when --strict finds
+// a failure the hardware would have hidden, else 0.
+int exit_code(const Options& opt, const Config& cfg, const RunInfo& info, const Outputs& out, const Json& report) {
+  if (g_signal != 0) {
+    if (!out.ckpt_error.empty()) std::cerr << "dem_platform: error: " << out.ckpt_error << "\n";
+    std::cerr << "dem_platform: stopped by signal " << g_signal << " after "
+              << integer(report, "steps") << " of " << cfg.run.steps << " steps"
+              << (info.complete ? "" : "; the report is marked incomplete")
+              << (out.ckpt_last.empty() ? "" : "; checkpoint " + out.ckpt_last + " (continue with --restart)") << "\n";
+    return 128 + g_signal;
+  }
+  if (opt.strict) {
+    // Only what changes the physics: candidates refused beyond the slots that do not touch are
+    // routine in a packed assembly and change nothing (docs/robustness.md).
+    const std::vector<std::string> failures = physics_failures(report);
+    if (!failures.empty()) {
+      std::cerr << "dem_platform: --strict: the hardware would have hidden ";
+      for (size_t i = 0; i < failures.size(); ++i) std::cerr << (i ? ", " : "") << failures[i];
+      std::cerr << "\n";
+      return 3;
+    }
+  }
+  return 0;
+}
+
+// One run: configuration, checks of every option and output, the platform and what is attached
+// to it, the simulation, the outputs and the report, the exit code.
+int run(const Options& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Checkpoint ckpt;
+  const Config cfg = load_run_config(opt, ckpt);
+  check_checkpoint_options(opt);
+  if (opt.print_config) {
+    std::cout << print_config(cfg);
+    return 0;
+  }
+  const Assembly assembly = generate(cfg);
+  RunInfo info = begin_info(opt, cfg, assembly);
+  const TraceWindow window = trace_window(opt, cfg);
+  const bool png_on = check_output_options(opt);
+
+  const std::unique_ptr<PlatformTop> top = build_platform(opt, cfg, assembly, ckpt, info);
+  const int64_t start_step = opt.restart.empty() ? 0 : ckpt.step;
+  Outputs out;
+  attach_checkpoints(opt, cfg, *top, out);
+  attach_traces(opt, window, *top, out);
+  attach_vtk(opt, cfg, start_step, *top, out);
+  if (isatty(STDERR_FILENO) && !opt.quiet)
+    out.progress = std::make_unique<Progress>("progress", top->board(0).control().s_step, start_step,
+                                              cfg.run.steps);
+  attach_debugger(opt, cfg, assembly, start_step, *top, out);
+  if (png_on) attach_png(opt, cfg, start_step, *top, out);
+
+  sc_core::sc_start();
+  finish_outputs(opt, *top, out);
+  software_figures(opt, cfg, assembly, *top, info);
+  info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const Json report = make_report(*top, info);
+  if (!opt.quiet) {
+    std::cout << summary_text(report);
+    for (const PlatformTop::Fault& f : top->faults()) std::cout << "fault: " << describe_fault(*top, f) << "\n";
+    for (const std::string& d : opt.dumps) std::cout << dump_sram(*top, parse_dump(d, cfg));
+  }
+  std::string err;
+  if (!opt.report.empty() && !write_file_atomic(opt.report, dump_json(report), err))
+    throw std::runtime_error(err);
+  return exit_code(opt, cfg, info, out, report);
+}
+
+// One line for a command-line error: an unknown option with the nearest known one, else the
+// parser's reason; never the whole help.
+std::string option_error(const po::error& e, const po::options_description& desc) {
+  const auto* unknown = dynamic_cast<const po::unknown_option*>(&e);
+  if (!unknown) return std::string(e.what()) + " (see --help)";
+  std::string name = unknown->get_option_name();
+  std::string bare = name;
+  bare.erase(0, bare.find_first_not_of('-'));
+  bare = bare.substr(0, bare.find('='));
+  std::string best;
+  size_t best_d = SIZE_MAX;
+  for (const auto& o : desc.options()) {
+    const std::string& cand = o->long_name();
+    std::vector<size_t> prev(cand.size() + 1), cur(cand.size() + 1);
+    for (size_t j = 0; j <= cand.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= bare.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= cand.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (bare[i - 1] != cand[j - 1])});
+      std::swap(prev, cur);
+    }
+    const bool prefix = !bare.empty() && cand.compare(0, bare.size(), bare) == 0;
+    const size_t d = prefix ? 0 : prev[cand.size()];
+    if (d < best_d) best_d = d, best = cand;
+  }
+  std::string msg = "unknown option '" + echo_value(name) + "'";
+  if (!best.empty() && best_d <= std::max<size_t>(2, bare.size() / 3)) msg += " (did you mean '--" + best + "'?)";
+  return msg + "; see --help";
+}
+
+}  // namespace
+
+// The program's own main: the SystemC library's main would let the kernel print its copyright
+// banner before sc_main runs; with this variable set it stays silent.
+int main(int argc, char* argv[]) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
+
+int sc_main(int argc, char* argv[]) {
+  Options opt;
+  po::options_description desc("dem_platform: simulate the DEM accelerator platform");
+  desc.add_options()("help,h", "this help")
+      ("config", po::value(&opt.config), "initialisation file (INI); defaults if omitted")
+      ("set", po::value(&opt.sets)->composing(), "override section.key=value (repeatable)")
+      ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
+      ("report", po::value(&opt.report), "write the JSON report to this file")
+      ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
+      ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps A to B to trace, or A, step A alone (default 0:0, the first)")
+      ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
+      ("timeline", po::value(&opt.timeline),
+       "write a Chrome trace-event JSON (Perfetto UI) of the --trace-steps window, every board")
+      ("timeline-max-bytes", po::value(&opt.timeline_max_bytes),
+       "refuse a timeline larger than this (default 256 MiB)")
+      ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
+      ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
+      ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
+      ("vtk-dir", po::value(&opt.vtk_dir),
+       "directory of the VTK particle and contact files and their .pvd collections (created); "
+       "with --debugger also the float reference's")
+      ("checkpoint-every", po::value(&opt.checkpoint_every),
+       "write a checkpoint every N steps (into --checkpoint-dir)")
+      ("checkpoint-dir", po::value(&opt.checkpoint_dir),
+       "directory of the checkpoints (created; default: the current directory, for a signal's)")
+      ("restart", po::value(&opt.restart),
+       "continue the run saved in this checkpoint (its configuration; --set run.steps=N to go further)")
+      ("png-every", po::value(&opt.png_every), "draw the assembly to PNG every N steps and at step 0 (with --png-dir)")
+      ("png-dir", po::value(&opt.png_dir), "directory of the step_NNNNNNNN.png images (created)")
+      ("png-size", po::value(&opt.png_size), "PNG: pixels of the domain's longer side (32 .. 8192, default 1024)")
+      ("png-speed-max", po::value(&opt.png_speed_max),
+       "PNG: m/s at the top of the colour scale (default: the fastest disc at step 0)")
+      ("inject-fault", po::value(&opt.faults)->composing(),
+       "bank=B,offset=O,bit=K,step=S[,board=N]: flip bit K of byte O of SRAM bank B after S steps; "
+       "exchange=N.left|N.right,offset=O,bit=K,step=S: of the edge column board N sends in step S "
+       "(repeatable; docs/robustness.md)")
+      ("dump-sram", po::value(&opt.dumps)->composing(),
+       "[N.]B:OFFSET:LEN: after the run, print LEN bytes of bank B (board N) and the records in them, decoded")
+      ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
+      ("software-on-host", po::bool_switch(&opt.software_on_host),
+       "the host runs the float reference instead of the boards (simulated time = cost model)")
+      ("strict", po::bool_switch(&opt.strict),
+       "exit 3 if the hardware would hide a failure that changes the physics: lost particles, true "
+       "contacts refused for want of a slot, saturations, reference aliases, domain exits, position "
+       "clamps, steps with overlaps but no contacts, a non-finite reference, energy gained with damping")
+      ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")
+      ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    if (vm.count("help")) {
+      std::cout << desc << "\n";
+      return 0;
+    }
+    po::notify(vm);
+    return run(opt);
+  } catch (const po::error& e) {
+    std::cerr << "dem_platform: " << option_error(e, desc) << "\n";
+    return 2;
+  } catch (const ConfigError& e) {
+    std::cerr << "dem_platform: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dem_platform: error: " << e.what() << "\n";
+    return 1;
+  }
+}

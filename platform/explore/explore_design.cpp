@@ -1,0 +1,437 @@
+#include "explore/explore_design.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/physics.hpp"
+#include "config/config.hpp"
+#include "explore/explore_wordlength.hpp"
+#include "resources/resources.hpp"
+
+namespace demvp::explore {
+
+namespace {
+
+std::string num(double v, const char* f = "%.6g") { return csv_number(v, f); }
+
+// A CSV field without separators: commas and line breaks of a message become ';' and ' '.
+std::string plain(std::string s) {
+  for (char& c : s) {
+    if (c == ',') c = ';';
+    if (c == '\n' || c == '\r' || c == '"') c = ' ';
+  }
+  return s;
+}
+
+std::string part_names() {
+  std::string s;
+  for (const resources::Device& d : resources::parts()) s += (s.empty() ? "" : ", ") + d.name;
+  return s;
+}
+
+int to_int(const std::string& name, const std::string& v, int lo, int hi) {
+  size_t used = 0;
+  long x = 0;
+  try {
+    x = std::stol(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v.size() || v.empty() || x < lo || x > hi)
+    throw std::invalid_argument("--grid " + name + ": '" + v + "': allowed: integers " + std::to_string(lo) + " .. " +
+                                std::to_string(hi));
+  return static_cast<int>(x);
+}
+
+double to_fraction(const std::string& name, const std::string& v) {
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v.size() || v.empty() || !(x > 0) || x > 1)
+    throw std::invalid_argument("--grid " + name + ": '" + v +
+                                "': allowed: fractions of the part's clock limit in (0, 1], e.g. 0.5,1");
+  return x;
+}
+
+// One grid point: its parameters, cost and (when run) its index in the plan.
+struct Cell {
+  int ccus = 0, capacity = 0, word = 0;
+  double fast_hz = 0, slow_hz = 0, fast_limit_hz = 0, slow_limit_hz = 0;
+  std::string schedule, pairs;
+  bool paper = false;
+  resources::Estimate est;
+  long plan_index = -1;  // into p.points; -1: not run
+  std::string note;      // why not run, or the failure
+  std::string status;    // ok, failed, not_run
+  double tps_us = NAN;
+  std::string binding;
+  double lost = NAN, overflows = NAN;
+  bool pareto = false, fastest = false;
+};
+
+bool is_paper(const Cell& c) {
+  return c.ccus == 4 && c.fast_hz == 30e6 && c.slow_hz == 7.5e6 && c.capacity == 128 && c.word == 16 &&
+         c.schedule == "paper" && c.pairs == "ordered";
+}
+
+const char* kHeader =
+    "point,paper,ccus,fast_clock_hz,slow_clock_hz,bram_capacity,word_bits,schedule,cc_pairs,slices,brams,"
+    "bram_bits,fits,status,time_per_step_us,binding_unit,lost_particles,slot_overflows,pareto,fastest,"
+    "fast_clock_limit_hz,slow_clock_limit_hz,note\n";
+
+std::string row(size_t k, const Cell& c, const resources::Device& dev) {
+  std::ostringstream o;
+  o << k + 1 << "," << (c.paper ? 1 : 0) << "," << c.ccus << "," << num(c.fast_hz, "%.0f") << ","
+    << num(c.slow_hz, "%.0f") << "," << c.capacity << "," << c.word << "," << c.schedule << "," << c.pairs << ","
+    << c.est.slices << "," << c.est.brams << "," << c.est.brams * dev.bram_bits << "," << (c.est.fits ? 1 : 0)
+    << "," << c.status << "," << num(c.tps_us, "%.4f") << "," << c.binding << "," << num(c.lost, "%.0f") << ","
+    << num(c.overflows, "%.0f") << "," << (c.pareto ? 1 : 0) << "," << (c.fastest ? 1 : 0) << ","
+    << num(std::floor(c.fast_limit_hz + 1e-6), "%.0f") << "," << num(std::floor(c.slow_limit_hz + 1e-6), "%.0f") << "," << plain(c.note) << "\n";
+  return o.str();
+}
+
+std::string describe(const Cell& c) {
+  std::ostringstream o;
+  o << "fpga.ccus=" << c.ccus << " fpga.fast_clock_hz=" << num(c.fast_hz, "%.0f")
+    << " fpga.slow_clock_hz=" << num(c.slow_hz, "%.0f") << " fpga.bram_capacity=" << c.capacity
+    << " fpga.word_bits=" << c.word << " fpga.schedule=" << c.schedule << " fpga.cc_pairs=" << c.pairs;
+  return o.str();
+}
+
+void put(const fs::path& f, const std::string& t) {
+  std::ofstream o(f, std::ios::binary | std::ios::trunc);
+  o << t;
+  if (!o) throw std::runtime_error("cannot write " + f.string());
+}
+
+}  // namespace
+
+std::string design_grid_help() {
+  return "ccus (fpga.ccus, 1 .. 64), fast and slow (fpga.fast_clock_hz, fpga.slow_clock_hz as fractions in "
+         "(0, 1] of the part's limit at the point's word length), capacity (fpga.bram_capacity, 1 .. 4096 "
+         "particles), word (fpga.word_bits, 12 .. 24), schedule (paper, dataflow), pairs (ordered, unordered)";
+}
+
+void set_design_grid(DesignSpec& spec, const std::string& arg) {
+  const size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw std::invalid_argument("--grid '" + arg + "': must be NAME=LIST; the names: " + design_grid_help());
+  const std::string name = arg.substr(0, eq);
+  const std::vector<std::string> v = parse_spec(arg.substr(eq + 1));
+  if (v.empty()) throw std::invalid_argument("--grid " + name + ": no value");
+  if (name == "ccus") {
+    spec.ccus.clear();
+    for (const std::string& x : v) spec.ccus.push_back(to_int(name, x, 1, 64));
+  } else if (name == "fast" || name == "slow") {
+    std::vector<double>& d = name == "fast" ? spec.fast : spec.slow;
+    d.clear();
+    for (const std::string& x : v) d.push_back(to_fraction(name, x));
+  } else if (name == "capacity") {
+    spec.capacity.clear();
+    for (const std::string& x : v) spec.capacity.push_back(to_int(name, x, 1, 4096));
+  } else if (name == "word") {
+    spec.word.clear();
+    // 12 .. 24: the word-length study's range (platform/explore/explore_wordlength.cpp).
+    for (const std::string& x : v) spec.word.push_back(to_int(name, x, 12, 24));
+  } else if (name == "schedule" || name == "pairs") {
+    const std::string a = name == "schedule" ? "paper" : "ordered", b = name == "schedule" ? "dataflow" : "unordered";
+    std::vector<std::string>& d = name == "schedule" ? spec.schedule : spec.pairs;
+    d.clear();
+    for (const std::string& x : v) {
+      if (x != a && x != b) throw std::invalid_argument("--grid " + name + ": '" + x + "': allowed: " + a + ", " + b);
+      d.push_back(x);
+    }
+  } else {
+    throw std::invalid_argument("--grid '" + name + "': unknown; the names: " + design_grid_help());
+  }
+}
+
+int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool quiet,
+                 const std::string& gnuplot_script) {
+  resources::Device dev;
+  if (!resources::find_part(spec.part, dev))
+    throw std::invalid_argument("--part '" + spec.part + "': unknown; allowed: " + part_names() +
+                                " (sc_models/resources/resources.hpp)");
+  if (spec.particles < 100 || spec.particles > 10000000)
+    throw std::invalid_argument("--particles " + std::to_string(spec.particles) + ": allowed: 100 .. 10000000");
+  if (spec.steps < 1) throw std::invalid_argument("--steps " + std::to_string(spec.steps) + ": allowed: at least 1");
+
+  Config base;
+  if (!p.config.empty()) base = load_config_file(p.config);
+  for (const auto& [k, v] : p.sets) apply_override(base, k + "=" + v);
+  // The workload: the configuration with the study's size; the points' own keys come after.
+  const KeyValues size{{"scenario.particles", std::to_string(spec.particles)}, {"run.steps", std::to_string(spec.steps)}};
+  for (const auto& [k, v] : size) apply_override(base, k + "=" + v);
+  // physics.kn = max is the word's own limit; every word runs the 16-bit one (the paper's design
+  // point), so that all points simulate the same material with the same time step.
+  std::string kn_text;
+  if (base.physics.kn_is_max) {
+    Config c16 = base;
+    for (const auto& [k, v] : word_formats(16)) apply_override(c16, k + "=" + v);
+    kn_text = num(max_stiffness(c16), "%.17g");
+  }
+
+  std::vector<Cell> cells;
+  auto add_cell = [&](int w, int cap, int n, const std::string& sch, const std::string& pr, double ff, double sf) {
+    Cell c;
+    c.word = w;
+    c.capacity = cap;
+    c.ccus = n;
+    c.schedule = sch;
+    c.pairs = pr;
+    c.fast_limit_hz = resources::clock_limit_hz(dev.fast_clock_max_hz, w);
+    c.slow_limit_hz = resources::clock_limit_hz(dev.slow_clock_max_hz, w);
+    // Whole hertz, rounded down so that a point at the limit does not exceed it.
+    c.fast_hz = std::floor(c.fast_limit_hz * ff + 1e-6);
+    c.slow_hz = std::floor(c.slow_limit_hz * sf + 1e-6);
+    cells.push_back(c);
+  };
+  for (const int w : spec.word)
+    for (const int cap : spec.capacity)
+      for (const int n : spec.ccus)
+        for (const std::string& sch : spec.schedule)
+          for (const std::string& pr : spec.pairs)
+            for (const double ff : spec.fast)
+              for (const double sf : spec.slow) add_cell(w, cap, n, sch, pr, ff, sf);
+  bool have_paper = false;
+  for (Cell& c : cells) have_paper |= (c.paper = is_paper(c));
+  // The paper's design (section 5: 4 CCUs, 30 / 7.5 MHz, 128-particle columns, 16 bits, its
+  // schedule and N^2 pairs) is always a point, appended when the grid does not hold it.
+  if (!have_paper && resources::clock_limit_hz(dev.fast_clock_max_hz, 16) >= 30e6 &&
+      resources::clock_limit_hz(dev.slow_clock_max_hz, 16) >= 7.5e6) {
+    add_cell(16, 128, 4, "paper", "ordered", 30e6 / resources::clock_limit_hz(dev.fast_clock_max_hz, 16),
+             7.5e6 / resources::clock_limit_hz(dev.slow_clock_max_hz, 16));
+    cells.back().fast_hz = 30e6;
+    cells.back().slow_hz = 7.5e6;
+    cells.back().paper = true;
+  }
+  if (cells.size() > kMaxSweepPoints) throw std::invalid_argument("--grid: more than 100000 points");
+
+  // Pruning: the resource model first (a point that does not fit is not run), then the
+  // configuration's own checks.
+  p.keys = {"fpga.word_bits", "fpga.bram_capacity", "fpga.ccus", "fpga.schedule", "fpga.cc_pairs",
+            "fpga.fast_clock_hz", "fpga.slow_clock_hz"};
+  p.points.clear();
+  int misfit = 0, misfit_slices = 0, misfit_brams = 0, invalid = 0;
+  for (Cell& c : cells) {
+    resources::Design d;
+    d.ccus = c.ccus;
+    d.word_bits = c.word;
+    d.bram_capacity = c.capacity;
+    KeyValues fmt = word_formats(c.word);
+    for (const auto& [k, v] : fmt)
+      if (k == "fpga.lut_bits") d.lut_bits = std::stoi(v);
+    c.est = resources::estimate(d, dev);
+    if (!c.est.fits) {
+      c.status = "not_run";
+      std::string why;
+      if (c.est.slices > dev.slices) {
+        why = std::to_string(c.est.slices) + " slices > " + std::to_string(dev.slices);
+        ++misfit_slices;
+      }
+      if (c.est.brams > dev.brams) {
+        why += (why.empty() ? "" : " and ") + std::to_string(c.est.brams) + " block RAMs > " +
+               std::to_string(dev.brams);
+        ++misfit_brams;
+      }
+      c.note = "does not fit the " + dev.name + ": " + why;
+      ++misfit;
+      continue;
+    }
+    Point pt;
+    pt.shown = {{"fpga.word_bits", std::to_string(c.word)},
+                {"fpga.bram_capacity", std::to_string(c.capacity)},
+                {"fpga.ccus", std::to_string(c.ccus)},
+                {"fpga.schedule", c.schedule},
+                {"fpga.cc_pairs", c.pairs},
+                {"fpga.fast_clock_hz", num(c.fast_hz, "%.0f")},
+                {"fpga.slow_clock_hz", num(c.slow_hz, "%.0f")}};
+    pt.sets = size;
+    for (const auto& kv : fmt) pt.sets.push_back(kv);
+    if (!kn_text.empty()) pt.sets.emplace_back("physics.kn", kn_text);
+    for (const auto& kv : pt.shown)
+      if (kv.first != "fpga.word_bits") pt.sets.push_back(kv);
+    pt.id = point_id(pt.shown);
+    Config cfg = base;
+    try {
+      for (const auto& [k, v] : pt.sets) apply_override(cfg, k + "=" + v);
+      validate(cfg);
+    } catch (const ConfigError& e) {
+      c.status = "not_run";
+      c.note = std::string("invalid configuration: ") + e.what();
+      ++invalid;
+      continue;
+    }
+    c.plan_index = static_cast<long>(p.points.size());
+    p.points.push_back(pt);
+  }
+  std::vector<PointResult> res;
+  RunCounts counts;
+  const int bad = run_study_plan(p, jobs, progress, /*quiet=*/true, res, counts);
+  if (counts.signal) {
+    std::fprintf(stderr, "dem_explore: stopped by signal %d; run the same command again to resume\n", counts.signal);
+    return 128 + counts.signal;
+  }
+
+  // Time per step: the simulated time of each run, from its report.
+  for (Cell& c : cells) {
+    if (c.plan_index < 0) continue;
+    const PointResult& r = res[static_cast<size_t>(c.plan_index)];
+    if (r.status != "ok") {
+      c.status = "failed";
+      c.note = "exit code " + std::to_string(r.exit_code) + ": " + r.error;
+      continue;
+    }
+    c.status = "ok";
+    c.tps_us = demvp::num(r.report, "time_per_step_s") * 1e6;
+    c.binding = demvp::text(r.report, "binding_unit");
+    c.lost = demvp::num(r.report, "lost_particles");
+    c.overflows = demvp::num(r.report, "slot_overflows");
+  }
+  // The Pareto front of time per step against slices: the points no other run point beats in one
+  // and equals or beats in the other. Points equal in both are one design for the front: the one
+  // with the fewest block-RAM bits represents them (then the first in grid order).
+  std::vector<size_t> ok;
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (cells[i].status == "ok") ok.push_back(i);
+  for (const size_t i : ok) {
+    const Cell& a = cells[i];
+    bool dominated = false;
+    for (const size_t j : ok) {
+      if (j == i) continue;
+      const Cell& b = cells[j];
+      const bool le = b.est.slices <= a.est.slices && b.tps_us <= a.tps_us;
+      const bool lt = b.est.slices < a.est.slices || b.tps_us < a.tps_us;
+      const bool tie_wins = b.est.slices == a.est.slices && b.tps_us == a.tps_us &&
+                            (b.est.brams < a.est.brams || (b.est.brams == a.est.brams && j < i));
+      if ((le && lt) || tie_wins) {
+        dominated = true;
+        break;
+      }
+    }
+    cells[i].pareto = !dominated;
+  }
+  // The fastest point that fits: the shortest time per step, then the fewest slices, block RAMs,
+  // then the first in grid order.
+  long fastest = -1;
+  for (const size_t i : ok) {
+    if (fastest < 0) { fastest = static_cast<long>(i); continue; }
+    const Cell& a = cells[i];
+    const Cell& b = cells[static_cast<size_t>(fastest)];
+    if (a.tps_us < b.tps_us || (a.tps_us == b.tps_us && (a.est.slices < b.est.slices ||
+                                                         (a.est.slices == b.est.slices && a.est.brams < b.est.brams))))
+      fastest = static_cast<long>(i);
+  }
+  if (fastest >= 0) cells[static_cast<size_t>(fastest)].fastest = true;
+  // The cheapest point within 1 % of the fastest: the fewest slices, then block RAMs, then the
+  // shortest time, then the first in grid order.
+  long cheapest = -1;
+  for (const size_t i : ok) {
+    const Cell& a = cells[i];
+    if (!(a.tps_us <= 1.01 * cells[static_cast<size_t>(fastest)].tps_us)) continue;
+    if (cheapest < 0) { cheapest = static_cast<long>(i); continue; }
+    const Cell& b = cells[static_cast<size_t>(cheapest)];
+    if (a.est.slices < b.est.slices ||
+        (a.est.slices == b.est.slices &&
+         (a.est.brams < b.est.brams || (a.est.brams == b.est.brams && a.tps_us < b.tps_us))))
+      cheapest = static_cast<long>(i);
+  }
+
+  std::string all = kHeader, front = kHeader;
+  std::vector<size_t> fr;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    all += row(i, cells[i], dev);
+    if (cells[i].pareto) fr.push_back(i);
+  }
+  std::stable_sort(fr.begin(), fr.end(), [&](size_t a, size_t b) { return cells[a].est.slices < cells[b].est.slices; });
+  for (const size_t i : fr) front += row(i, cells[i], dev);
+  put(p.out / "design.csv", all);
+  put(p.out / "design_pareto.csv", front);
+
+  // The summary.
+  long paper = -1;
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (cells[i].paper) paper = static_cast<long>(i);
+  std::ostringstream s;
+  s << "part: " << dev.name << " (" << dev.slices << " slices, " << dev.brams << " block RAMs of " << dev.bram_bits
+    << " bits; clock limits at 16 bits " << num(dev.fast_clock_max_hz / 1e6) << " / "
+    << num(dev.slow_clock_max_hz / 1e6) << " MHz, scaled by 16/word_bits)\n";
+  s << "workload: " << (p.config.empty() ? std::string("the defaults") : p.config)
+    << " with scenario.particles=" << spec.particles << " run.steps=" << spec.steps;
+  for (const auto& [k, v] : p.sets) s << " " << k << "=" << v;
+  s << "\n";
+  const int run_ok = static_cast<int>(ok.size());
+  s << "points: " << cells.size() << " in the grid; " << p.points.size() << " run (" << counts.run << " now, "
+    << counts.skipped << " done before), " << run_ok << " ok, " << bad << " failed; not run: " << misfit
+    << " do not fit (" << misfit_slices << " over the slices, " << misfit_brams << " over the block RAM), " << invalid
+    << " invalid configurations\n";
+  // What the block RAM allows: the largest column capacity that fits at each word of the grid
+  // (the resource model alone; slices do not depend on the capacity).
+  s << "largest fpga.bram_capacity that fits (resource model, " << *std::min_element(spec.ccus.begin(), spec.ccus.end())
+    << " CCUs):";
+  for (const int w : spec.word) {
+    resources::Design d;
+    d.ccus = *std::min_element(spec.ccus.begin(), spec.ccus.end());
+    d.word_bits = w;
+    for (const auto& [k, v] : word_formats(w))
+      if (k == "fpga.lut_bits") d.lut_bits = std::stoi(v);
+    int best = 0;
+    for (int cap = 1; cap <= 4096; ++cap) {
+      d.bram_capacity = cap;
+      if (resources::estimate(d, dev).fits) best = cap;
+    }
+    s << " " << w << " bits: " << (best ? std::to_string(best) : std::string("none")) << (best == 4096 ? " (the key's maximum)" : "")
+      << (w == spec.word.back() ? "\n" : ";");
+  }
+  s << "pareto front (time per step against slices): " << fr.size() << " points\n";
+  auto line = [&](const char* what, long i) {
+    if (i < 0) {
+      s << what << ": none\n";
+      return;
+    }
+    const Cell& c = cells[static_cast<size_t>(i)];
+    s << what << ": point " << i + 1 << ": " << describe(c) << ": ";
+    if (c.status == "ok")
+      s << num(c.tps_us, "%.4f") << " us per step, " << c.est.slices << " slices, " << c.est.brams
+        << " block RAMs (" << c.est.brams * dev.bram_bits << " bits), binding unit " << c.binding << ", "
+        << num(c.lost, "%.0f") << " particles lost\n";
+    else
+      s << c.status << " (" << c.note << ")\n";
+  };
+  line("fastest that fits", fastest);
+  line("cheapest within 1 % of the fastest", cheapest);
+  line("the paper's design", paper);
+  if (fastest >= 0 && paper >= 0 && cells[static_cast<size_t>(paper)].status == "ok")
+    s << "speedup of the fastest over the paper's design: "
+      << num(cells[static_cast<size_t>(paper)].tps_us / cells[static_cast<size_t>(fastest)].tps_us, "%.3f") << "\n";
+  put(p.out / "design_summary.txt", s.str());
+  if (!quiet) std::printf("%s", s.str().c_str());
+
+  if (!fs::is_regular_file(gnuplot_script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", gnuplot_script.c_str());
+  } else if (run_ok > 0) {
+    const std::string vars = "csv='" + (p.out / "design.csv").string() + "'; pareto='" +
+                             (p.out / "design_pareto.csv").string() + "'; png='" + (p.out / "design.png").string() +
+                             "'; svg='" + (p.out / "design.svg").string() + "'; part='" + dev.name +
+                             "'; slices_max=" + std::to_string(dev.slices);
+    const int g = run_command({"gnuplot", "-e", vars, gnuplot_script}, (p.out / "gnuplot.out").string(),
+                              (p.out / "gnuplot.err").string());
+    if (g != 0)
+      std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", g,
+                   (p.out / "gnuplot.err").c_str());
+  }
+  if (!quiet)
+    std::printf("dem_explore: %s, %s, %s, %s\n", (p.out / "design.csv").c_str(), (p.out / "design_pareto.csv").c_str(),
+                (p.out / "design_summary.txt").c_str(), (p.out / "design.png").c_str());
+  return bad ? 1 : 0;
+}
+
+}  // namespace demvp::explore

@@ -1,0 +1,714 @@
+#include "explore/explore_sweep.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "outputs/json.hpp"
+#include "resources/resources.hpp"
+
+extern char** environ;
+
+namespace demvp::explore {
+
+namespace {
+
+// POSIX cksum (IEEE 802.3 CRC-32, most significant bit first, over the data and its length),
+// the same figure as the cksum utility prints.
+uint32_t posix_cksum(const std::string& data) {
+  static const auto table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i << 24;
+      for (int k = 0; k < 8; ++k) c = (c & 0x80000000u) ? (c << 1) ^ 0x04C11DB7u : c << 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  uint32_t crc = 0;
+  auto add = [&](unsigned char b) { crc = (crc << 8) ^ table[((crc >> 24) ^ b) & 0xff]; };
+  for (const char ch : data) add(static_cast<unsigned char>(ch));
+  for (uint64_t n = data.size(); n; n >>= 8) add(static_cast<unsigned char>(n & 0xff));
+  return ~crc;
+}
+
+std::string trim(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const size_t e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+bool parse_int(const std::string& s, long long& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && *end == '\0';
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) return "";
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Written to a temporary file and renamed, so a reader never sees half of it.
+void write_text(const fs::path& p, const std::string& text) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write '" + tmp.string() + "'");
+  }
+  std::error_code ec;
+  fs::rename(tmp, p, ec);
+  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "': " + ec.message());
+}
+
+std::string args_text(const std::vector<std::string>& argv) {
+  std::string t;
+  for (const std::string& a : argv) t += a + "\n";
+  return t;
+}
+
+// A swept value as JSON: a number when it reads as one, else a string.
+Json typed(const std::string& v) {
+  long long i = 0;
+  if (parse_int(v, i)) return Json(static_cast<int64_t>(i));
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (!v.empty() && *end == '\0') return Json(d);
+  return Json(v);
+}
+
+}  // namespace
+
+std::vector<std::string> parse_spec(const std::string& spec) {
+  const std::string s = trim(spec);
+  if (s.empty()) throw std::invalid_argument("empty sweep specification");
+  std::vector<std::string> out;
+  const size_t dots = s.find("..");
+  if (dots != std::string::npos && s.find(',') == std::string::npos) {
+    std::string a = s.substr(0, dots), rest = s.substr(dots + 2), st = "1";
+    const size_t colon = rest.find(':');
+    if (colon != std::string::npos) {
+      st = rest.substr(colon + 1);
+      rest = rest.substr(0, colon);
+    }
+    long long lo = 0, hi = 0, step = 0;
+    if (!parse_int(trim(a), lo) || !parse_int(trim(rest), hi) || !parse_int(trim(st), step))
+      throw std::invalid_argument("range '" + s + "' must be a..b or a..b:step with 64-bit integers");
+    if (step <= 0) throw std::invalid_argument("range '" + s + "': step must be positive");
+    if (hi < lo) throw std::invalid_argument("range '" + s + "': end below start");
+    // In unsigned arithmetic: hi - lo and lo + i * step cannot overflow at the int64 edges.
+    const unsigned long long span = static_cast<unsigned long long>(hi) - static_cast<unsigned long long>(lo);
+    const unsigned long long ustep = static_cast<unsigned long long>(step);
+    if (span / ustep >= kMaxSweepPoints)
+      throw std::invalid_argument("range '" + s + "' has " +
+                                  (span / ustep == ~0ull ? std::string("2^64") : std::to_string(span / ustep + 1)) +
+                                  " values; allowed: at most " + std::to_string(kMaxSweepPoints));
+    const unsigned long long count = span / ustep + 1;
+    for (unsigned long long i = 0; i < count; ++i)
+      out.push_back(std::to_string(static_cast<long long>(static_cast<unsigned long long>(lo) + i * ustep)));
+    return out;
+  }
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    item = trim(item);
+    if (item.empty()) throw std::invalid_argument("list '" + s + "' has an empty value");
+    if (out.size() >= kMaxSweepPoints)
+      throw std::invalid_argument("list has more than " + std::to_string(kMaxSweepPoints) + " values");
+    out.push_back(item);
+  }
+  if (!s.empty() && s.back() == ',') throw std::invalid_argument("list '" + s + "' has an empty value");
+  return out;
+}
+
+std::pair<std::string, std::vector<std::string>> parse_sweep(const std::string& arg) {
+  const size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--sweep '" + arg + "' must be section.key=SPEC");
+  const std::string key = trim(arg.substr(0, eq));
+  if (key.find('.') == std::string::npos)
+    throw std::invalid_argument("--sweep '" + arg + "': the key must be section.key");
+  return {key, parse_spec(arg.substr(eq + 1))};
+}
+
+std::string point_id(const KeyValues& shown) {
+  std::string id;
+  for (const auto& [k, v] : shown) {
+    if (!id.empty()) id += "_";
+    id += k + "-" + v;
+  }
+  std::string safe;
+  bool changed = false;
+  for (const char c : id) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                    c == '-' || c == '_' || c == '+';
+    safe += ok ? c : '~';
+    changed |= !ok;
+  }
+  if (safe.empty()) safe = "default";
+  if (changed || safe.size() > 200) {  // keep ids distinct: FNV-1a of the exact text
+    uint64_t h = 1469598103934665603ull;
+    for (const char c : id) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    if (safe.size() > 200) safe.resize(200);
+    safe += std::string("~") + buf;
+  }
+  return safe;
+}
+
+std::vector<Point> cross_product(const std::vector<std::pair<std::string, std::vector<std::string>>>& sweeps) {
+  // The number of points, before anything is allocated for them.
+  long double total = 1;
+  std::string sizes;
+  for (const auto& [key, values] : sweeps) {
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(values.size());
+    total *= static_cast<long double>(values.size());
+  }
+  if (total > static_cast<long double>(kMaxSweepPoints)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0Lf", total);
+    throw std::invalid_argument("the sweeps give " + sizes + " = " + buf + " points; allowed: at most " +
+                                std::to_string(kMaxSweepPoints));
+  }
+  std::vector<Point> pts(1);
+  for (const auto& [key, values] : sweeps) {  // the first sweep varies slowest
+    std::vector<Point> next;
+    for (const Point& p : pts)
+      for (const std::string& v : values) {
+        Point q = p;
+        bool replaced = false;
+        for (auto& kv : q.shown)
+          if (kv.first == key) { kv.second = v; replaced = true; }
+        if (replaced) throw std::invalid_argument("key '" + key + "' swept twice");
+        q.shown.emplace_back(key, v);
+        q.sets.emplace_back(key, v);
+        next.push_back(std::move(q));
+      }
+    pts = std::move(next);
+  }
+  for (Point& p : pts) p.id = point_id(p.shown);
+  return pts;
+}
+
+fs::path point_dir(const Plan& p, const Point& pt) { return p.out / "points" / pt.id; }
+
+std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
+  // One --set per key: the global ones, overridden by the point's own (last one wins).
+  KeyValues sets = p.sets;
+  for (const auto& [k, v] : pt.sets) {
+    bool found = false;
+    for (auto& kv : sets)
+      if (kv.first == k) { kv.second = v; found = true; }
+    if (!found) sets.emplace_back(k, v);
+  }
+  std::vector<std::string> a{p.platform};
+  if (!p.config.empty()) { a.push_back("--config"); a.push_back(p.config); }
+  for (const auto& [k, v] : sets) { a.push_back("--set"); a.push_back(k + "=" + v); }
+  for (const std::string& x : pt.extra_args) a.push_back(x);
+  a.push_back("--report");
+  a.push_back((point_dir(p, pt) / "report.json").string());
+  if (!pt.software) a.push_back("--no-software");
+  a.push_back("-q");
+  return a;
+}
+
+std::string report_sum_text(const std::string& report) {
+  return std::to_string(posix_cksum(report)) + " " + std::to_string(report.size()) + " report.json\n";
+}
+
+bool point_done(const Plan& p, const Point& pt, Json* report) {
+  const fs::path d = point_dir(p, pt);
+  std::error_code ec;
+  if (!fs::exists(d / "report.json", ec)) return false;
+  if (read_text(d / "args.txt") != args_text(point_argv(p, pt))) return false;
+  // The checksum written when the point's run ended (run_plan, or the job line's cksum): a
+  // report changed, truncated or copied in since is not trusted.
+  const std::string text = read_text(d / "report.json");
+  if (read_text(d / "report.sum") != report_sum_text(text)) return false;
+  Json r;
+  std::string err;
+  if (!parse_json(text, r, err)) return false;
+  for (const char* k : {"complete", "particles", "steps", "columns", "simulated_time_s", "time_per_step_s",
+                        "binding_unit", "units", "pci", "lost_particles", "slot_overflows", "saturations", "config",
+                        "wall_time_s"})
+    if (field(r, k).is_null()) return false;
+  if (members(field(r, "units")).empty() || num(r, "complete") != 1.0) return false;
+  // The report must be of this point's run: every --set of its arguments in its configuration.
+  const std::vector<std::string> argv = point_argv(p, pt);
+  const std::string cfg = demvp::text(r, "config");
+  for (size_t i = 0; i + 1 < argv.size(); ++i) {
+    if (argv[i] != "--set") continue;
+    const std::string& kv = argv[i + 1];
+    const size_t eq = kv.find('=');
+    const std::string want = kv.substr(eq + 1), got = config_value(cfg, kv.substr(0, eq));
+    if (got == want) continue;
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const double a = std::strtod(want.c_str(), &e1), b = std::strtod(got.c_str(), &e2);
+    if (want.empty() || got.empty() || *e1 != '\0' || *e2 != '\0' || a != b) return false;
+  }
+  if (report) *report = std::move(r);
+  return true;
+}
+
+PointResult load_point(const Plan& p, const Point& pt) {
+  PointResult res;
+  const fs::path d = point_dir(p, pt);
+  const std::string rc = trim(read_text(d / "exit_code"));
+  long long code = -1;
+  if (parse_int(rc, code)) res.exit_code = static_cast<int>(code);
+  if (point_done(p, pt, &res.report)) {
+    res.status = "ok";
+    res.exit_code = 0;
+    return res;
+  }
+  std::error_code ec;
+  if (!fs::exists(d / "args.txt", ec) || rc.empty()) {
+    res.status = "missing";
+    res.error = "not run";
+    return res;
+  }
+  res.status = "failed";
+  // The platform's own message ("dem_platform: ..."), else the last line of its stderr.
+  std::stringstream ss(read_text(d / "stderr.txt"));
+  std::string line, last;
+  while (std::getline(ss, line)) {
+    line = trim(line);
+    if (line.rfind("dem_platform", 0) == 0) { res.error = line; break; }
+    if (!line.empty()) last = line;
+  }
+  if (res.error.empty()) res.error = last;
+  if (res.error.empty())
+    res.error = res.exit_code == 0 ? "report missing or incomplete" : "exit code " + std::to_string(res.exit_code);
+  return res;
+}
+
+int run_command(const std::vector<std::string>& argv, const std::string& out_file, const std::string& err_file) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> av;
+  for (const std::string& s : argv) av.push_back(const_cast<char*>(s.c_str()));
+  av.push_back(nullptr);
+  pid_t pid = 0;
+  const bool path = argv[0].find('/') == std::string::npos;
+  const int e = path ? posix_spawnp(&pid, av[0], &fa, nullptr, av.data(), environ)
+                     : posix_spawn(&pid, av[0], &fa, nullptr, av.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (e != 0) return 127;
+  int st = 0;
+  while (waitpid(pid, &st, 0) < 0)
+    if (errno != EINTR) return 127;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+namespace {
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+}  // namespace
+
+RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResult>& results) {
+  RunCounts c;
+  // SIGINT / SIGTERM: no new point starts, the running simulations get the same signal (each
+  // stops at its next step boundary, writes its report marked incomplete and a checkpoint into
+  // its point's directory, as a single run does), and run_plan returns once they have all
+  // ended, with the signal in RunCounts::signal; the caller writes the results of the points done.
+  g_stop_signal = 0;
+  struct sigaction sa {}, old_int {}, old_term {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns at once
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  bool forwarded = false;
+  results.assign(p.points.size(), PointResult{});
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < p.points.size(); ++i) {
+    if (point_done(p, p.points[i], &results[i].report)) {
+      results[i].status = "ok";
+      results[i].exit_code = 0;
+      results[i].skipped = true;
+      ++c.skipped;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  std::map<pid_t, size_t> running;
+  size_t next = 0, finished = 0;
+  auto show = [&] {
+    if (!progress) return;
+    std::fprintf(stderr, "\rdem_explore: %zu/%zu points done, %zu running, %d failed, %d skipped   ",
+                 finished + static_cast<size_t>(c.skipped), p.points.size(), running.size(), c.failed, c.skipped);
+    std::fflush(stderr);
+  };
+  show();
+  auto finish = [&](size_t i, int code) {
+    const fs::path d = point_dir(p, p.points[i]);
+    std::error_code ec;
+    if (code == 0 && fs::exists(d / "report.json", ec))
+      write_text(d / "report.sum", report_sum_text(read_text(d / "report.json")));
+    write_text(d / "exit_code", std::to_string(code) + "\n");
+    results[i] = load_point(p, p.points[i]);
+    if (results[i].status != "ok") {
+      results[i].status = "failed";
+      results[i].exit_code = code;
+      ++c.failed;
+    }
+    ++c.run;
+    ++finished;
+  };
+  while ((next < todo.size() && !g_stop_signal) || !running.empty()) {
+    if (g_stop_signal && !forwarded) {
+      for (const auto& [pid, i] : running) kill(pid, g_stop_signal);
+      forwarded = true;
+    }
+    while (next < todo.size() && static_cast<int>(running.size()) < jobs && !g_stop_signal) {
+      const size_t i = todo[next++];
+      const Point& pt = p.points[i];
+      const fs::path d = point_dir(p, pt);
+      fs::create_directories(d);
+      std::error_code ec;
+      fs::remove(d / "report.json", ec);
+      fs::remove(d / "report.sum", ec);
+      fs::remove(d / "exit_code", ec);
+      const std::vector<std::string> argv = point_argv(p, pt);
+      write_text(d / "args.txt", args_text(argv));
+      posix_spawn_file_actions_t fa;
+      posix_spawn_file_actions_init(&fa);
+      const std::string o = (d / "stdout.txt").string(), e = (d / "stderr.txt").string();
+      posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+      posix_spawn_file_actions_addopen(&fa, 1, o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_addopen(&fa, 2, e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_addchdir_np(&fa, d.c_str());  // a signal's checkpoint goes here
+      std::vector<char*> av;
+      for (const std::string& s : argv) av.push_back(const_cast<char*>(s.c_str()));
+      av.push_back(nullptr);
+      pid_t pid = 0;
+      const int err = posix_spawn(&pid, av[0], &fa, nullptr, av.data(), environ);
+      posix_spawn_file_actions_destroy(&fa);
+      if (err != 0) {
+        write_text(d / "stderr.txt", "cannot start " + argv[0] + ": " + std::strerror(err) + "\n");
+        finish(i, 127);
+        continue;
+      }
+      running[pid] = i;
+    }
+    show();
+    if (running.empty()) continue;
+    int st = 0;
+    const pid_t pid = waitpid(-1, &st, g_stop_signal ? 0 : WNOHANG);
+    if (pid == 0) {  // nothing ended: look again shortly (a signal may have come in between)
+      usleep(20000);
+      continue;
+    }
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      sigaction(SIGINT, &old_int, nullptr);
+      sigaction(SIGTERM, &old_term, nullptr);
+      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const size_t i = it->second;
+    running.erase(it);
+    finish(i, WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st));
+  }
+  show();
+  if (progress) std::fprintf(stderr, "\n");
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  c.signal = g_stop_signal;
+  return c;
+}
+
+void write_plan(const Plan& p) {
+  Json j = Json::object();
+  j["platform"] = p.platform;
+  j["config"] = p.config;
+  Json sets = Json::array();
+  for (const auto& [k, v] : p.sets) {
+    Json kv = Json::array();
+    kv.push_back(k);
+    kv.push_back(v);
+    sets.push_back(kv);
+  }
+  j["sets"] = sets;
+  Json keys = Json::array();
+  for (const std::string& k : p.keys) keys.push_back(k);
+  j["keys"] = keys;
+  Json pts = Json::array();
+  auto kvs = [](const KeyValues& v) {
+    Json a = Json::array();
+    for (const auto& [k, x] : v) {
+      Json kv = Json::array();
+      kv.push_back(k);
+      kv.push_back(x);
+      a.push_back(kv);
+    }
+    return a;
+  };
+  for (const Point& pt : p.points) {
+    Json o = Json::object();
+    o["id"] = pt.id;
+    o["shown"] = kvs(pt.shown);
+    o["sets"] = kvs(pt.sets);
+    if (pt.software) o["software"] = true;
+    pts.push_back(o);
+  }
+  j["points"] = pts;
+  fs::create_directories(p.out);
+  write_text(p.out / "sweep.json", dump_json(j) + "\n");
+}
+
+bool read_plan(const fs::path& dir, Plan& p, std::string& error) {
+  Json j;
+  if (!read_json_file((dir / "sweep.json").string(), j, error)) return false;
+  auto kvs = [](const Json& a) {
+    KeyValues v;
+    for (const Json& kv : elements(a))
+      if (kv.is_array() && kv.size() == 2) v.emplace_back(text(kv[0]), text(kv[1]));
+    return v;
+  };
+  p = Plan{};
+  p.platform = text(j, "platform");
+  p.config = text(j, "config");
+  p.sets = kvs(field(j, "sets"));
+  for (const Json& k : elements(field(j, "keys"))) p.keys.push_back(text(k));
+  for (const Json& o : elements(field(j, "points"))) {
+    Point pt;
+    pt.id = text(o, "id");
+    pt.shown = kvs(field(o, "shown"));
+    pt.sets = kvs(field(o, "sets"));
+    pt.software = num(o, "software") == 1.0;
+    p.points.push_back(pt);
+  }
+  p.out = fs::absolute(dir);
+  if (p.platform.empty() || p.points.empty()) {
+    error = (dir / "sweep.json").string() + ": no platform or no points";
+    return false;
+  }
+  return true;
+}
+
+std::string shell_quote(const std::string& s) {
+  bool plain = !s.empty();
+  for (const char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+          std::strchr("/._-+=:,@%", c)))
+      plain = false;
+  if (plain) return s;
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+void emit_jobs(const Plan& p, const fs::path& jobs_file) {
+  std::string text;
+  for (const Point& pt : p.points) {
+    if (point_done(p, pt, nullptr)) continue;  // resumable: done points are not emitted again
+    const fs::path d = point_dir(p, pt);
+    fs::create_directories(d);
+    const std::vector<std::string> argv = point_argv(p, pt);
+    write_text(d / "args.txt", args_text(argv));
+    const std::string qd = shell_quote(d.string());
+    std::string cmd;
+    for (const std::string& a : argv) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
+    // Run inside the point's directory (a signal's checkpoint lands there); the report's POSIX
+    // cksum is written beside it when the run succeeded (point_done checks it).
+    text += "mkdir -p " + qd + " && cd " + qd + " && rm -f exit_code report.sum && " + cmd +
+            " </dev/null >stdout.txt 2>stderr.txt; rc=$?; if [ $rc -eq 0 ]; then cksum report.json >report.sum; fi; "
+            "echo $rc >exit_code; exit $rc\n";
+  }
+  if (jobs_file.has_parent_path()) fs::create_directories(jobs_file.parent_path());
+  write_text(jobs_file, text);
+}
+
+std::string scalar_text(const Json& j) {
+  if (j.is_null()) return "";
+  if (j.is_string()) return text(j);
+  return trim(dump_json(j, 0));
+}
+
+std::string config_value(const std::string& text, const std::string& key) {
+  const size_t dot = key.find('.');
+  const std::string sec = key.substr(0, dot), k = key.substr(dot + 1);
+  std::stringstream ss(text);
+  std::string line, cur;
+  while (std::getline(ss, line)) {
+    line = trim(line);
+    if (line.empty() || line[0] == '#' || line[0] == ';') continue;
+    if (line[0] == '[') {
+      cur = trim(line.substr(1, line.find(']') - 1));
+      continue;
+    }
+    const size_t eq = line.find('=');
+    if (eq != std::string::npos && cur == sec && trim(line.substr(0, eq)) == k) return trim(line.substr(eq + 1));
+  }
+  return "";
+}
+
+namespace {
+
+struct Row {
+  std::vector<std::string> names;
+  std::vector<Json> values;
+  void add(const std::string& n, Json v) {
+    names.push_back(n);
+    values.push_back(std::move(v));
+  }
+};
+
+int cfg_int(const std::string& text, const std::string& key, int dflt) {
+  long long v = 0;
+  return parse_int(config_value(text, key), v) ? static_cast<int>(v) : dflt;
+}
+
+Row make_row(const Plan& p, const Point& pt, const PointResult& r) {
+  Row row;
+  row.add("id", pt.id);
+  for (const std::string& k : p.keys) {
+    std::string v;
+    for (const auto& kv : pt.shown)
+      if (kv.first == k) v = kv.second;
+    row.add(k, typed(v));
+  }
+  row.add("status", r.status);
+  row.add("exit_code", r.exit_code);
+  row.add("error", r.error);
+  const bool ok = r.status == "ok";
+  const Json& rep = r.report;
+  auto get = [&](const std::string& n, const Json& v) { row.add(n, ok ? v : Json()); };
+  get("particles", field(rep, "particles"));
+  get("steps", field(rep, "steps"));
+  get("columns", field(rep, "columns"));
+  get("time_per_step_s", field(rep, "time_per_step_s"));
+  get("simulated_time_s", field(rep, "simulated_time_s"));
+  get("binding_unit", field(rep, "binding_unit"));
+  double ccu_util = 0;
+  int nccu = 0;
+  for (const auto& [name, u] : members(field(rep, "units")).items())
+    if (name.rfind("contact_check_unit", 0) == 0) {
+      ccu_util += num(u, "utilisation");
+      ++nccu;
+    }
+  get("util_contact_check", nccu ? Json(ccu_util / nccu) : Json());
+  for (const char* u : {"force_update_unit", "movement_update_unit", "interface_unit", "write_back_unit"}) {
+    std::string n = u;
+    n = "util_" + n.substr(0, n.size() - 5);
+    get(n, field(rep, "units", u, "utilisation"));
+  }
+  get("pci_utilisation", field(rep, "pci", "utilisation"));
+  get("pci_bytes", field(rep, "pci", "bytes"));
+  get("lost_particles", field(rep, "lost_particles"));
+  get("slot_overflows", field(rep, "slot_overflows"));
+  get("saturations", field(rep, "saturations", "total"));
+  if (ok) {
+    const std::string& c = text(rep, "config");
+    resources::Design d;
+    d.ccus = cfg_int(c, "fpga.ccus", d.ccus);
+    d.word_bits = cfg_int(c, "fpga.word_bits", d.word_bits);
+    d.bram_capacity = cfg_int(c, "fpga.bram_capacity", d.bram_capacity);
+    d.lut_bits = cfg_int(c, "fpga.lut_bits", d.lut_bits);
+    d.contact_slots = cfg_int(c, "fpga.slots", d.contact_slots);
+    d.nearest = config_value(c, "fpga.slot_policy") == "nearest";
+    d.pos_frac_bits = cfg_int(c, "fpga.pos_frac_bits", d.pos_frac_bits);
+    const resources::Estimate e = resources::estimate(d);
+    row.add("slices", e.slices);
+    row.add("brams", e.brams);
+    row.add("fits", e.fits);
+  } else {
+    row.add("slices", Json());
+    row.add("brams", Json());
+    row.add("fits", Json());
+  }
+  get("wall_time_s", field(rep, "wall_time_s"));
+  return row;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+int write_results(const Plan& p, const std::vector<PointResult>& results) {
+  std::string csv;
+  Json rows = Json::array();
+  int bad = 0;
+  for (size_t i = 0; i < p.points.size(); ++i) {
+    const Row row = make_row(p, p.points[i], results[i]);
+    if (results[i].status != "ok") ++bad;
+    if (i == 0) {
+      for (size_t c = 0; c < row.names.size(); ++c) csv += (c ? "," : "") + csv_field(row.names[c]);
+      csv += "\n";
+    }
+    Json o = Json::object();
+    for (size_t c = 0; c < row.names.size(); ++c) {
+      csv += (c ? "," : "") + csv_field(scalar_text(row.values[c]));
+      o[row.names[c]] = row.values[c];
+    }
+    csv += "\n";
+    rows.push_back(o);
+  }
+  write_text(p.out / "results.csv", csv);
+  Json j = Json::object();
+  j["points"] = static_cast<int64_t>(p.points.size());
+  j["failed"] = bad;
+  j["rows"] = rows;
+  write_text(p.out / "results.json", dump_json(j) + "\n");
+  return bad;
+}
+
+int run_study_plan(const Plan& p, int jobs, bool progress, bool quiet, std::vector<PointResult>& res,
+                   RunCounts& counts) {
+  write_plan(p);
+  counts = run_plan(p, jobs, progress, res);
+  const int bad = write_results(p, res);
+  if (!quiet)
+    std::printf("dem_explore: %zu points: %d run, %d skipped, %d failed; results in %s\n", p.points.size(),
+                counts.run, counts.skipped, bad, (p.out / "results.csv").c_str());
+  for (size_t i = 0; i < res.size(); ++i)
+    if (res[i].status != "ok")
+      std::fprintf(stderr, "dem_explore: point %s %s (exit code %d): %s\n", p.points[i].id.c_str(),
+                   res[i].status.c_str(), res[i].exit_code, res[i].error.c_str());
+  return bad;
+}
+
+std::string csv_number(double v, const char* f) {
+  if (!std::isfinite(v)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace demvp::explore

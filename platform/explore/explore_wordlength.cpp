@@ -1,0 +1,289 @@
+#include "explore/explore_wordlength.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/physics.hpp"
+#include "config/config.hpp"
+#include "resources/resources.hpp"
+
+namespace demvp::explore {
+
+namespace {
+
+std::string num(double v, const char* f = "%.6g") { return csv_number(v, f); }
+
+std::string csv_quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+Series read_series(const fs::path& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read the debugger CSV '" + path.string() + "'");
+  std::string line;
+  std::vector<std::string> head;
+  if (!std::getline(f, line)) throw std::runtime_error(path.string() + ": empty");
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) head.push_back(c);
+  }
+  Series s;
+  int ln = 1;
+  while (std::getline(f, line)) {
+    ++ln;
+    std::stringstream ss(line);
+    std::string c;
+    size_t k = 0;
+    while (std::getline(ss, c, ',') && k < head.size()) {
+      char* end = nullptr;
+      const double v = std::strtod(c.c_str(), &end);
+      if (c.empty() || *end) throw std::runtime_error(path.string() + ":" + std::to_string(ln) + ": not a number");
+      s.col[head[k++]].push_back(v);
+    }
+    if (k != head.size()) throw std::runtime_error(path.string() + ":" + std::to_string(ln) + ": short row");
+  }
+  if (s.rows() == 0) throw std::runtime_error(path.string() + ": no steps");
+  return s;
+}
+
+// The bulk measures of one run, for the platform (prefix "hw_") or the float reference ("sw_"),
+// defined in docs/results.md ("Word length"):
+//   compression_step  the step of the smallest radius of gyration (first one if tied)
+//   compression_depth 1 - (smallest radius of gyration) / (radius of gyration after step 1)
+//   rebound_ke        kinetic energy after the last step / kinetic energy after step 1
+//   pile_height_d     2 x (mean centre height after the last step) / d
+Bulk bulk_of(const Series& s, const std::string& who, double d) {
+  const std::vector<double>& step = s.at("step");
+  const std::vector<double>& rg = s.at(who + "_gyration_radius_m");
+  const std::vector<double>& ke = s.at(who + "_kinetic_energy_J");
+  const std::vector<double>& cy = s.at(who + "_centroid_y_m");
+  Bulk b;
+  const size_t imin = static_cast<size_t>(std::min_element(rg.begin(), rg.end()) - rg.begin());
+  b.compression_step = step[imin];
+  b.compression_depth = rg.front() > 0 ? 1 - rg[imin] / rg.front() : 0;
+  b.rebound_ke = ke.front() > 0 ? ke.back() / ke.front() : 0;
+  b.pile_height_d = 2 * cy.back() / d;
+  return b;
+}
+
+double rel(double hw, double sw) { return sw != 0 ? std::fabs(hw - sw) / std::fabs(sw) : (hw == 0 ? 0 : INFINITY); }
+
+namespace {
+
+struct Case {
+  std::string scenario, stiffness;
+  int bits = 0;
+  std::vector<size_t> points;  // indices into the plan, one per realisation
+  std::string refused;         // validate()'s message when the configuration is not allowed
+  Config cfg;                  // of the first realisation
+};
+
+}  // namespace
+
+KeyValues word_formats(int w) {
+  return {{"fpga.word_bits", std::to_string(w)},
+          {"fpga.pos_frac_bits", std::to_string(w - 6)},
+          {"fpga.vel_frac_bits", std::to_string(w + 2)},
+          {"fpga.lut_bits", std::to_string(w - 6)}};
+}
+
+int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress, bool quiet,
+                     const std::string& gnuplot_script) {
+  if (spec.bits.empty()) throw std::invalid_argument("--bits: no word length");
+  for (const int w : spec.bits)
+    if (w < 12 || w > 24)
+      throw std::invalid_argument("--bits: word length " + std::to_string(w) +
+                                  ": allowed: 12 .. 24 (fpga.word_bits <= 24: the slots' force fields are 24 bits "
+                                  "wide, sc_models/engine/record.hpp; below 12 bits positions keep fewer than 6 "
+                                  "fraction bits)");
+  if (spec.particles < 10 || spec.particles > 20000)
+    throw std::invalid_argument("--particles " + std::to_string(spec.particles) + ": allowed: 10 .. 20000");
+  if (spec.implosion_steps < 2 || spec.deposit_steps < 2)
+    throw std::invalid_argument("--steps: allowed: at least 2");
+  for (const std::string& s : spec.scenarios)
+    if (s != "implosion" && s != "deposit")
+      throw std::invalid_argument("--scenarios: '" + s + "': allowed: implosion, deposit");
+  for (const std::string& s : spec.stiffnesses)
+    if (s != "limit" && s != "common")
+      throw std::invalid_argument("--stiffness: '" + s + "': allowed: limit, common");
+  if (spec.scenarios.empty() || spec.stiffnesses.empty())
+    throw std::invalid_argument("--scenarios and --stiffness need at least one value");
+  if (!(spec.common_kn >= 0) || !std::isfinite(spec.common_kn))
+    throw std::invalid_argument("--kn: allowed: a positive finite stiffness in N/m");
+  Config base;
+  if (!p.config.empty()) base = load_config_file(p.config);
+  for (const auto& [k, v] : p.sets) apply_override(base, k + "=" + v);
+  auto with = [&](const KeyValues& kv) {
+    Config c = base;
+    for (const auto& [k, v] : kv) apply_override(c, k + "=" + v);
+    return c;
+  };
+  // The common stiffness: the 16-bit word's own limit (physics.kn = max with the 16-bit formats),
+  // the platform's default design point.
+  KeyValues f16 = word_formats(16);
+  f16.emplace_back("scenario.kind", "implosion");
+  const double kn_common = spec.common_kn > 0 ? spec.common_kn : max_stiffness(with(f16));
+  const std::string kn_common_text = num(kn_common, "%.17g");
+
+  p.keys = {"scenario", "stiffness", "fpga.word_bits", "realisation"};
+  p.points.clear();
+  std::vector<Case> cases;
+  for (const std::string& scen : spec.scenarios)
+    for (const std::string& stiff : spec.stiffnesses)
+      for (const int w : spec.bits) {
+        Case cs;
+        cs.scenario = scen;
+        cs.stiffness = stiff;
+        cs.bits = w;
+        for (int r = 1; r <= spec.realisations; ++r) {
+          Point pt;
+          pt.shown = {{"scenario", scen}, {"stiffness", stiff}, {"fpga.word_bits", std::to_string(w)},
+                      {"realisation", std::to_string(r)}};
+          pt.sets = word_formats(w);
+          pt.sets.emplace_back("physics.kn", cs.stiffness == "limit" ? std::string("max") : kn_common_text);
+          pt.sets.emplace_back("scenario.particles", std::to_string(spec.particles));
+          if (cs.scenario == "implosion") {
+            // The implosion lattice has no random element: its realisations are three spacings.
+            pt.sets.emplace_back("scenario.kind", "implosion");
+            pt.sets.emplace_back("scenario.spacing", num(1.0 + 0.01 * r, "%.2f"));
+            pt.sets.emplace_back("run.steps", std::to_string(spec.implosion_steps));
+          } else {
+            pt.sets.emplace_back("scenario.kind", "deposit");
+            pt.sets.emplace_back("scenario.seed", std::to_string(r));
+            pt.sets.emplace_back("scenario.height", "20");
+            pt.sets.emplace_back("scenario.packing", "0.4");
+            pt.sets.emplace_back("physics.gravity", "auto");
+            pt.sets.emplace_back("physics.local_damping", "0.3");
+            pt.sets.emplace_back("run.steps", std::to_string(spec.deposit_steps));
+          }
+          pt.id = point_id(pt.shown);
+          pt.extra_args = {"--debugger", (p.out / "points" / pt.id / "debugger.csv").string()};
+          Config c;
+          try {
+            c = with(pt.sets);
+            validate(c);
+          } catch (const ConfigError& e) {
+            cs.refused = e.what();
+            break;
+          }
+          if (r == 1) cs.cfg = c;
+          cs.points.push_back(p.points.size());
+          p.points.push_back(pt);
+        }
+        if (!cs.refused.empty()) {  // drop the realisations already planned
+          for (size_t k = 0; k < cs.points.size(); ++k) p.points.pop_back();
+          cs.points.clear();
+          cs.cfg = with(word_formats(w));
+        }
+        cases.push_back(cs);
+      }
+  std::vector<PointResult> res;
+  RunCounts counts;
+  const int bad = run_study_plan(p, jobs, progress, quiet, res, counts);
+  if (bad) return 1;
+
+  std::ostringstream o;
+  o << "scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,"
+       "mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,"
+       "touching_overflows,lost_particles,time_per_step_us,slices,brams,bram_bits,fits,"
+       "hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,"
+       "sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note\n";
+  for (const Case& cs : cases) {
+    const Config& c = cs.cfg;
+    const double kn_max = max_stiffness(c);
+    const double q = c.fpga.min_step_lsb;
+    resources::Design dsg;
+    dsg.ccus = c.fpga.ccus;
+    dsg.word_bits = c.fpga.word_bits;
+    dsg.bram_capacity = c.fpga.bram_capacity;
+    dsg.lut_bits = c.fpga.lut_bits;
+    dsg.contact_slots = c.fpga.slots;
+    dsg.nearest = c.fpga.slot_policy == SlotPolicy::nearest;
+    dsg.pos_frac_bits = c.fpga.pos_frac_bits;
+    const resources::Estimate est = resources::estimate(dsg);
+    const resources::Device dev;
+    o << cs.scenario << "," << cs.stiffness << "," << cs.bits << "," << c.fpga.pos_frac_bits << ","
+      << c.fpga.vel_frac_bits << "," << c.fpga.lut_bits << ","
+      << (cs.stiffness == "limit" ? num(kn_max) : num(kn_common)) << "," << num(kn_max) << ","
+      << num(kn_max * q * q) << ",";
+    if (!cs.refused.empty()) {
+      o << "refused,0,,,,,,,,,,," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits << ","
+        << (est.fits ? 1 : 0) << ",,,,,,,,,," << csv_quoted(cs.refused) << "\n";
+      continue;
+    }
+    const double d = 2 * c.physics.radius, n = static_cast<double>(cs.points.size());
+    double mpd = 0, xpd = 0, sr = 0, cd = 0, hc = 0, sc = 0, sat = 0, ovf = 0, tovf = 0, lost = 0, tps = 0;
+    Bulk hw, sw;
+    for (const size_t i : cs.points) {
+      const Series s = read_series(point_dir(p, p.points[i]) / "debugger.csv");
+      const size_t last = s.rows() - 1;
+      mpd += s.at("mean_position_diff_m")[last] / d / n;
+      xpd = std::max(xpd, s.at("max_position_diff_m")[last] / d);
+      sr += s.at("hw_mean_speed_mps")[last] / s.at("sw_mean_speed_mps")[last] / n;
+      cd += s.at("centroid_diff_m")[last] / d / n;
+      for (size_t k = 0; k <= last; ++k) {
+        hc += s.at("hw_contacts")[k];
+        sc += s.at("sw_contacts")[k];
+      }
+      hw.add_mean(bulk_of(s, "hw", d), n);
+      sw.add_mean(bulk_of(s, "sw", d), n);
+      const Json& rep = res[i].report;
+      sat += demvp::num(rep, "saturations", "total");
+      ovf += demvp::num(rep, "slot_overflows");
+      tovf += demvp::num(rep, "slot_overflows_touching");
+      lost += demvp::num(rep, "lost_particles");
+      tps += demvp::num(rep, "time_per_step_s") / n;
+    }
+    double worst = 0;
+    const bool imp = cs.scenario == "implosion";
+    if (imp) {
+      worst = std::max({rel(hw.compression_step, sw.compression_step),
+                        rel(hw.compression_depth, sw.compression_depth), rel(hw.rebound_ke, sw.rebound_ke)});
+    } else {
+      worst = rel(hw.pile_height_d, sw.pile_height_d);
+    }
+    o << "ok," << cs.points.size() << "," << num(mpd) << "," << num(xpd) << "," << num(sr) << "," << num(cd)
+      << "," << num(sc > 0 ? hc / sc : NAN) << "," << num(sat, "%.0f") << "," << num(ovf, "%.0f") << ","
+      << num(tovf, "%.0f") << "," << num(lost, "%.0f") << "," << num(tps * 1e6) << "," << est.slices << "," << est.brams << ","
+      << est.brams * dev.bram_bits << "," << (est.fits ? 1 : 0) << ",";
+    if (imp)
+      o << num(hw.compression_step) << "," << num(sw.compression_step) << "," << num(hw.compression_depth) << ","
+        << num(sw.compression_depth) << "," << num(hw.rebound_ke) << "," << num(sw.rebound_ke) << ",,,";
+    else
+      o << ",,,,,," << num(hw.pile_height_d) << "," << num(sw.pile_height_d) << ",";
+    o << num(100 * worst) << "," << (worst <= 0.01 ? 1 : 0) << ",\n";
+  }
+  const fs::path csv = p.out / "wordlength.csv";
+  {
+    std::ofstream f(csv);
+    f << o.str();
+    if (!f) throw std::runtime_error("cannot write " + csv.string());
+  }
+  if (!quiet) std::printf("%s", o.str().c_str());
+  if (!fs::is_regular_file(gnuplot_script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", gnuplot_script.c_str());
+  } else {
+    const std::string vars = "csv='" + csv.string() + "'; png='" + (p.out / "wordlength.png").string() +
+                             "'; svg='" + (p.out / "wordlength.svg").string() + "'";
+    const int g = run_command({"gnuplot", "-e", vars, gnuplot_script}, (p.out / "gnuplot.out").string(),
+                              (p.out / "gnuplot.err").string());
+    if (g != 0)
+      std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", g,
+                   (p.out / "gnuplot.err").c_str());
+  }
+  if (!quiet) std::printf("dem_explore: %s, %s\n", csv.c_str(), (p.out / "wordlength.png").c_str());
+  return 0;
+}
+
+}  // namespace demvp::explore

@@ -1,0 +1,58 @@
+// The run's report: the same figures as JSON (--report) and as the printed summary.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "outputs/json.hpp"
+#include "reference/reference.hpp"
+#include "top/top.hpp"
+
+namespace demvp {
+
+// Kinetic, rotational and gravitational energy of the engine's state (SI, J; the gravity
+// potential from the domain's floor; contact springs left out).
+struct MechanicalEnergy {
+  double kinetic = 0, rotational = 0, potential_gravity = 0;
+  double total() const { return kinetic + rotational + potential_gravity; }
+};
+MechanicalEnergy mechanical_energy(const hw::ColumnEngine& e);
+
+struct RunInfo {
+  std::string config_text;        // print_config of the effective configuration
+  std::vector<std::string> warnings;
+  bool software_run = false;
+  double software_time_s = 0;     // host cost model on the float reference's work
+  ReferenceCounts software_counts;
+  double wall_time_s = 0;
+  bool complete = true;
+  bool software_on_host = false;  // the host ran the float reference instead of the boards
+  MechanicalEnergy energy_at_start;  // the engine's state before the first step
+  // Particles whose float-reference state (position, velocity, spin) is not finite at the end;
+  // -1 when the reference did not run.
+  int64_t reference_nonfinite = -1;
+};
+
+// Failures that change the physics (docs/robustness.md): lost particles, true contacts refused
+// for want of a slot, saturations, reference aliases, domain exits, position clamps, steps with
+// overlaps but no contacts found, a non-finite float reference, energy gained by a damped closed
+// system. One phrase each ("3 lost particles"), empty when there are none. Candidates refused
+// beyond the slots that do not touch change nothing and are not among them. --strict fails on
+// exactly these; the summary prints each as a warning.
+std::vector<std::string> physics_failures(const Json& report);
+
+Json make_report(PlatformTop& top, const RunInfo& info);
+std::string summary_text(const Json& report);
+// Opens `tmp` for writing as a new or truncated regular file: never through a symlink, never a
+// FIFO or device (nullptr with errno set).
+std::FILE* open_tmp_for_writing(const std::string& tmp);
+// Writes text to path atomically (path.tmp, then rename). False with `error` on failure.
+bool write_file_atomic(const std::string& path, const std::string& text, std::string& error);
+// The last step of every atomic output written to `tmp`: if `failure` is empty the file is
+// complete and is renamed to `path`, else (or if the rename fails) `tmp` is removed and `error`
+// says why. Returns whether `path` now holds the output.
+bool finish_atomic(const std::string& tmp, const std::string& path, const std::string& failure,
+                   std::string& error);
+
+}  // namespace demvp

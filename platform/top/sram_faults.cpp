@@ -1,0 +1,164 @@
+#include "top/sram_faults.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/sram_record.hpp"
+
+namespace demvp {
+
+namespace {
+
+// A non-negative integer (decimal or 0x hex) in [lo, hi], or a ConfigError naming the option.
+uint64_t number(const std::string& option, const std::string& key, const std::string& v, uint64_t lo,
+                uint64_t hi) {
+  size_t used = 0;
+  unsigned long long n = 0;
+  bool ok = !v.empty() && v[0] != '-';
+  if (ok) {
+    try {
+      n = std::stoull(v, &used, 0);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || used != v.size() || n < lo || n > hi)
+    throw ConfigError(option + " " + key + "=" + echo_value(v) + ": allowed: an integer " + std::to_string(lo) +
+                      " .. " + std::to_string(hi));
+  return n;
+}
+
+}  // namespace
+
+PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg) {
+  const std::string opt = "--inject-fault '" + echo_value(text) + "':";
+  PlatformTop::Fault f;
+  bool have_bank = false, have_offset = false, have_bit = false, have_step = false;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq), v = eq == std::string::npos ? "" : item.substr(eq + 1);
+    if (key == "board") {
+      f.board = static_cast<int>(number(opt, key, v, 0, static_cast<uint64_t>(cfg.platform.boards - 1)));
+    } else if (key == "exchange") {
+      const size_t dot = v.find('.');
+      const std::string side = dot == std::string::npos ? "" : v.substr(dot + 1);
+      if (side != "left" && side != "right")
+        throw ConfigError(opt + " exchange=" + echo_value(v) + ": allowed: BOARD.left or BOARD.right");
+      f.board = static_cast<int>(number(opt, key, v.substr(0, dot), 0, static_cast<uint64_t>(cfg.platform.boards - 1)));
+      f.side = side == "left" ? 0 : 1;
+    } else if (key == "bank") {
+      f.bank = static_cast<int>(number(opt, key, v, 0, static_cast<uint64_t>(cfg.sram.banks - 1)));
+      have_bank = true;
+    } else if (key == "offset") {
+      f.offset = number(opt, key, v, 0, static_cast<uint64_t>(cfg.sram.bank_bytes - 1));
+      have_offset = true;
+    } else if (key == "bit") {
+      f.bit = static_cast<int>(number(opt, key, v, 0, 7));
+      have_bit = true;
+    } else if (key == "step") {
+      if (cfg.run.steps < 2)
+        throw ConfigError(opt + " a fault lands at a boundary between steps; run.steps = " +
+                          std::to_string(cfg.run.steps) + " has none (allowed: run.steps >= 2)");
+      f.step = static_cast<int64_t>(number(opt, key, v, 1, static_cast<uint64_t>(cfg.run.steps - 1)));
+      have_step = true;
+    } else {
+      throw ConfigError(opt + " unknown key '" + echo_value(key) + "'; allowed: bank, offset, bit, step, board, exchange");
+    }
+  }
+  if (f.side >= 0 && have_bank)
+    throw ConfigError(opt + " exchange= names an edge column in flight, bank= a stored byte: one or the other");
+  if ((!have_bank && f.side < 0) || !have_offset || !have_bit || !have_step)
+    throw ConfigError(opt + " needs bank=B,offset=O,bit=K,step=S (board=N optional), or "
+                      "exchange=N.left|N.right,offset=O,bit=K,step=S");
+  return f;
+}
+
+SramDump parse_dump(const std::string& text, const Config& cfg) {
+  const std::string opt = "--dump-sram '" + echo_value(text) + "':";
+  SramDump d;
+  std::string rest = text;
+  const size_t dot = rest.find('.');
+  const size_t colon = rest.find(':');
+  if (dot != std::string::npos && (colon == std::string::npos || dot < colon)) {
+    d.board = static_cast<int>(number(opt, "board", rest.substr(0, dot), 0,
+                                      static_cast<uint64_t>(cfg.platform.boards - 1)));
+    rest = rest.substr(dot + 1);
+  }
+  std::vector<std::string> parts;
+  std::stringstream in(rest);
+  for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
+  if (parts.size() != 3) throw ConfigError(opt + " allowed: [BOARD.]BANK:OFFSET:LEN");
+  d.bank = static_cast<int>(number(opt, "bank", parts[0], 0, static_cast<uint64_t>(cfg.sram.banks - 1)));
+  d.offset = number(opt, "offset", parts[1], 0, static_cast<uint64_t>(cfg.sram.bank_bytes - 1));
+  d.bytes = number(opt, "length", parts[2], 1,
+                   std::min<uint64_t>(65536, static_cast<uint64_t>(cfg.sram.bank_bytes) - d.offset));
+  return d;
+}
+
+std::string dump_sram(PlatformTop& top, const SramDump& d) {
+  sc::Board& b = top.board(d.board);
+  std::vector<uint8_t> bytes(d.bytes);
+  b.bank(d.bank).dbg_read(d.offset, bytes.data(), bytes.size());
+  std::ostringstream o;
+  char line[32];
+  o << "SRAM board " << d.board << " bank " << d.bank << " bytes " << d.offset << " .. "
+    << d.offset + d.bytes - 1 << " (" << hw::to_string(b.record().layout()) << " record, "
+    << b.record().bytes() << " bytes):\n";
+  for (size_t i = 0; i < bytes.size(); i += 16) {
+    std::snprintf(line, sizeof line, "  %08" PRIx64 " ", d.offset + i);
+    o << line;
+    for (size_t j = i; j < std::min(bytes.size(), i + 16); ++j) {
+      std::snprintf(line, sizeof line, " %02x", bytes[j]);
+      o << line;
+    }
+    o << "\n";
+  }
+  const size_t rb = b.record().bytes();
+  for (uint64_t at = d.offset; at < d.offset + d.bytes;) {
+    uint64_t in_area = 0;
+    const int k = b.column_at(d.bank, at, in_area);
+    if (k < 0) {
+      ++at;
+      continue;
+    }
+    const uint64_t first = (in_area + rb - 1) / rb;  // the first record starting in the range
+    const uint64_t area = at - in_area;
+    for (uint64_t r = first; r < static_cast<uint64_t>(top.engine().population(k)); ++r) {
+      const uint64_t start = area + r * rb;
+      if (start + rb > d.offset + d.bytes) break;
+      std::vector<uint8_t> rec(rb);
+      b.bank(d.bank).dbg_read(start, rec.data(), rb);
+      o << "  column " << k << " record " << r << " @" << start << ": " << b.record().decode(rec.data()) << "\n";
+    }
+    at = area + b.column_bytes();
+  }
+  return o.str();
+}
+
+std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f) {
+  sc::Board& b = top.board(f.board);
+  std::ostringstream o;
+  if (f.side >= 0)
+    o << "edge column board " << f.board << " sends " << (f.side == 0 ? "left" : "right") << " in step " << f.step
+      << ", byte " << f.offset << " bit " << f.bit << " flipped in flight: ";
+  else
+    o << "board " << f.board << " bank " << f.bank << " byte " << f.offset << " bit " << f.bit << " after step "
+      << f.step << ": ";
+  if (!f.done) return o.str() + "not injected (the run ended before)";
+  if (f.column < 0) return o.str() + "outside every column area (no effect)";
+  if (f.record < 0) return o.str() + "column " + std::to_string(f.column) + ", past its records (no effect)";
+  uint64_t in_area = f.offset;
+  if (f.side < 0) b.column_at(f.bank, f.offset, in_area);
+  const int bit = static_cast<int>(in_area % b.record().bytes()) * 8 + f.bit;
+  o << "column " << f.column << " record " << f.record << " (particle " << f.id << ")";
+  for (const auto& fd : b.record().fields()) {
+    const int first = fd.byte_offset * 8 + fd.bit;
+    if (bit >= first && bit < first + fd.bits) return o.str() + ", field " + fd.name + " bit " + std::to_string(bit - first);
+  }
+  return o.str() + ", padding (no effect)";
+}
+
+}  // namespace demvp

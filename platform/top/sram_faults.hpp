@@ -1,0 +1,32 @@
+// The SRAM's contents from the command line (docs/robustness.md, "Faults in the data path"):
+// --inject-fault flips one stored bit at a step boundary, --dump-sram prints stored records
+// decoded. Both are checked against the configuration before the run.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/config.hpp"
+#include "top/top.hpp"
+
+namespace demvp {
+
+// "bank=B,offset=O,bit=K,step=S[,board=N]": bank B of board N (0), byte O, bit K (0..7), after
+// S steps (1 <= S < run.steps). Throws ConfigError naming the option, the key and its range.
+PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg);
+
+// "[N.]B:OFFSET:LEN": LEN bytes (1..65536) of bank B of board N (0) from byte OFFSET.
+struct SramDump {
+  int board = 0, bank = 0;
+  uint64_t offset = 0, bytes = 0;
+};
+SramDump parse_dump(const std::string& text, const Config& cfg);
+// The bytes in hex, 16 a line, then every whole record of the column area the range lies in
+// that the range covers, decoded in the run's record layout; after the run (the host holds the
+// banks again).
+std::string dump_sram(PlatformTop& top, const SramDump& d);
+// Where a fault landed: the column, the record, its id and the field, or "outside every record".
+std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f);
+
+}  // namespace demvp

@@ -1,0 +1,216 @@
+#include "top/top.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace demvp {
+
+PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
+                         bool per_step, bool software_on_host,
+                         std::function<bool()> stop_requested)
+    : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly), m_per_step(per_step) {
+  m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
+  // Contiguous column ranges of equal particle counts, one per board (section 6.1).
+  const int B = cfg.platform.boards, C = m_engine->columns();
+  if (B > C)
+    throw std::runtime_error("platform.boards = " + std::to_string(B) + " but the assembly has only " +
+                             std::to_string(C) + " columns; allowed: at most one board per column");
+  std::vector<int> first{0};
+  {
+    int64_t total = 0, acc = 0;
+    for (int k = 0; k < C; ++k) total += m_engine->population(k);
+    for (int k = 0; k < C && static_cast<int>(first.size()) < B; ++k) {
+      acc += m_engine->population(k);
+      const int left = C - (k + 1), boards_left = B - static_cast<int>(first.size());
+      if (acc * B >= total * static_cast<int64_t>(first.size()) || left == boards_left) first.push_back(k + 1);
+    }
+  }
+  if (B > 1) m_engine->set_partition(first);
+  first.push_back(C);
+  // The host's particle buffer: room for a full column per column (column k at k x the
+  // column's bytes), each column's records packed in the SRAM record's layout; then, with
+  // several boards exchanging through host memory, one buffer per edge lane (two per board).
+  // The SRAM record, one for the platform (the boards, the host's buffer, the read-back).
+  m_record = std::make_unique<hw::SramRecord>(
+      cfg.fpga.record_layout, m_engine->constants().fmt, std::min(cfg.fpga.slots, hw::kMaxSlots),
+      static_cast<uint64_t>(std::max<int64_t>(cfg.scenario.particles - 1, 0)));
+  if (static_cast<int>(m_record->bytes()) != sram_record_bytes(cfg))
+    throw std::logic_error("the SRAM record of " + std::to_string(m_record->bytes()) +
+                           " bytes disagrees with sram_record_bytes() = " + std::to_string(sram_record_bytes(cfg)));
+  if (m_engine->max_id() > m_record->max_id())
+    throw ConfigError("particle id " + std::to_string(m_engine->max_id()) + " exceeds scenario.particles - 1 = " +
+                      std::to_string(cfg.scenario.particles - 1) + ", the largest the SRAM record carries");
+  const hw::SramRecord& record = *m_record;
+  m_record_bytes = record.bytes();
+  m_column_bytes = static_cast<uint64_t>(cfg.fpga.bram_capacity) * m_record_bytes;
+  const uint64_t particle_bytes = static_cast<uint64_t>(C) * m_column_bytes;
+  const uint64_t slot_bytes = m_column_bytes;
+  const bool via_host = B > 1 && cfg.platform.exchange == ExchangePath::host;
+  const uint64_t host_bytes = particle_bytes + (via_host ? 2 * static_cast<uint64_t>(B) * slot_bytes : 0);
+  m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
+  {
+    std::vector<uint8_t> buf;
+    for (int k = 0; k < C; ++k) {
+      const std::vector<hw::Record>& p = m_engine->column(k);
+      buf.resize(p.size() * m_record_bytes);
+      record.pack_column(p.data(), p.size(), buf.data());
+      m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, buf.data(), buf.size());
+    }
+  }
+  m_bus = std::make_unique<sc::PciBus>("pci_bus", cfg.pci.bus_bandwidth,
+                                       sc_core::sc_time(cfg.pci.transaction_overhead, sc_core::SC_SEC),
+                                       static_cast<unsigned>(cfg.pci.burst_bytes));
+  m_bus->i_targets.bind(m_hostmem->t_pci);
+  m_bus->map(0, 0, m_hostmem->size_bytes());
+  sc::HostCpu::Params hp;
+  hp.steps = cfg.run.steps;
+  hp.per_step = per_step;
+  hp.interrupt_latency = sc_core::sc_time(cfg.host.interrupt_latency, sc_core::SC_SEC);
+  hp.record_bytes = static_cast<int>(m_record_bytes);
+  hp.host_column_bytes = m_column_bytes;
+  hp.exchange_via_host = via_host;
+  hp.exchange_buffer_base = particle_bytes;
+  hp.exchange_slot_bytes = slot_bytes;
+  hp.stop_requested = stop_requested;
+  hp.delivered = [this](size_t board, int which, int64_t step) { in_flight(board, which, step); };
+  if (software_on_host) {
+    hp.software_config = &m_cfg;
+    hp.software_assembly = &m_assembly;
+  }
+  std::vector<sc::Board*> boards;
+  for (int b = 0; b < cfg.platform.boards; ++b) {
+    const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
+    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine,
+                                                   record, f, n, B == 1));
+    sc::Board& bd = *m_boards.back();
+    uint64_t stride = kBoardWindowStride;
+    while (stride < bd.bridge().window_bytes()) stride *= 2;
+    const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * stride;
+    m_bus->i_targets.bind(bd.bridge().t_pci);
+    m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
+    bd.dma().i_pci.bind(m_bus->t_masters);
+    hp.board_base.push_back(base);
+    m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
+    bd.irq_o(*m_irq.back());
+    if (stop_requested) bd.control().set_stop_check(stop_requested);
+    boards.push_back(&bd);
+  }
+  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);
+  m_engine->set_step_end_hook([this] { step_boundary(); });
+  m_host->i_pci.bind(m_bus->t_masters);
+  for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
+}
+
+}  // namespace demvp
+
+namespace demvp {
+
+void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
+  if (m_boards.size() == 1 && !m_per_step)
+    m_boards[0]->control().set_step_hook(std::move(f));
+  else
+    m_host->on_boundary = std::move(f);
+}
+
+// The step boundary's bytes: every board writes its columns' arrivals to SRAM and reads its
+// neighbours' edge columns from its halo areas; then any fault due at this boundary.
+void PlatformTop::step_boundary() {
+  for (auto& b : m_boards) b->write_arrivals();
+  if (m_boards.size() > 1)
+    for (auto& b : m_boards)
+      for (int which = 0; which < 2; ++which) {
+        const int k = which == 0 ? b->first_column() - 1 : b->first_column() + b->columns();
+        if (k < 0 || k >= m_engine->columns()) continue;
+        b->read_halo(which, m_halo_buf);
+        m_engine->put_halo(k, m_halo_buf);
+      }
+  for (Fault& f : m_faults)
+    if (!f.done && f.side < 0 && f.step == m_engine->step()) inject(f);
+}
+
+// An edge column has landed in `board`'s halo area `which`: a fault due on that lane in this
+// step flips its bit there, as if on the way.
+void PlatformTop::in_flight(size_t board, int which, int64_t step) {
+  for (Fault& f : m_faults) {
+    if (f.done || f.side < 0 || f.step != step + 1) continue;
+    const int dst = f.side == 0 ? f.board - 1 : f.board + 1;
+    if (dst != static_cast<int>(board) || which != (f.side == 0 ? 1 : 0)) continue;
+    const auto [bank, offset] = m_boards[board]->halo_location(which);
+    flip_bit(m_boards[board]->bank(bank), offset + f.offset, f.bit);
+    const sc::Board& src = *m_boards[static_cast<size_t>(f.board)];
+    const int k = f.side == 0 ? src.first_column() : src.first_column() + src.columns() - 1;
+    note_hit(f, k, f.offset, m_engine->kept(k));  // the kept records are what the exchange carries
+  }
+}
+
+void PlatformTop::flip_bit(sc::SramBank& bank, uint64_t offset, int bit) {
+  uint8_t byte = 0;
+  bank.dbg_read(offset, &byte, 1);
+  byte = static_cast<uint8_t>(byte ^ (1u << bit));
+  bank.dbg_write(offset, &byte, 1);
+}
+
+// A fault landed at byte `in_area` of column k's records, of which the first `records` are
+// real: the record and particle it hit, if any.
+void PlatformTop::note_hit(Fault& f, int k, uint64_t in_area, int records) {
+  f.done = true;
+  f.column = k;
+  if (k < 0) return;
+  const uint64_t r = in_area / m_record_bytes;
+  if (r < static_cast<uint64_t>(records)) {
+    f.record = static_cast<int64_t>(r);
+    f.id = m_engine->column(k)[r].id;
+  }
+}
+
+void PlatformTop::add_fault(const Fault& f) {
+  if (f.side >= 0 && (f.board + (f.side == 0 ? -1 : 1) < 0 || f.board + (f.side == 0 ? -1 : 1) >= boards()))
+    throw ConfigError("--inject-fault exchange=" + std::to_string(f.board) + (f.side == 0 ? ".left" : ".right") +
+                      ": board " + std::to_string(f.board) + " has no neighbour on that side; allowed: " +
+                      (boards() < 2 ? std::string("none (one board exchanges nothing)")
+                                    : "0.right .. " + std::to_string(boards() - 2) + ".right, 1.left .. " +
+                                          std::to_string(boards() - 1) + ".left"));
+  if (f.side >= 0 && f.offset >= m_column_bytes)
+    throw ConfigError("--inject-fault offset=" + std::to_string(f.offset) + " in an edge column: allowed: 0 .. " +
+                      std::to_string(m_column_bytes - 1) + " (fpga.bram_capacity records of " +
+                      std::to_string(m_record_bytes) + " bytes)");
+  m_faults.push_back(f);
+}
+
+void PlatformTop::inject(Fault& f) {
+  sc::Board& b = *m_boards[static_cast<size_t>(f.board)];
+  flip_bit(b.bank(f.bank), f.offset, f.bit);
+  uint64_t in_area = 0;
+  const int k = b.column_at(f.bank, f.offset, in_area);
+  note_hit(f, k, in_area, k < 0 ? 0 : m_engine->population(k));
+}
+
+// The host's buffer after the read-back, unpacked into the engine: what the report, the
+// state file and the final outputs show is what came back over PCI.
+void PlatformTop::adopt_readback() {
+  const hw::SramRecord& record = *m_record;
+  std::vector<uint8_t> buf;
+  std::vector<hw::Record> recs;
+  for (int k = 0; k < m_engine->columns(); ++k) {
+    const size_t n = static_cast<size_t>(m_engine->population(k));
+    buf.resize(n * m_record_bytes);
+    m_hostmem->dbg_read(static_cast<uint64_t>(k) * m_column_bytes, buf.data(), buf.size());
+    record.unpack_column(buf.data(), n, recs);
+    m_engine->put_column(k, recs);
+  }
+}
+
+void PlatformTop::checkpoint(Archive& ar) {
+  ar.expect(static_cast<int64_t>(m_boards.size()), "boards");
+  m_engine->checkpoint(ar);
+  m_hostmem->checkpoint(ar);
+  m_bus->checkpoint(ar);
+  for (auto& b : m_boards) b->checkpoint(ar);
+  m_host->checkpoint(ar);
+  // The banks' contents are the engine's columns at the boundary (the arrivals written).
+  if (ar.is_loading())
+    for (auto& b : m_boards) b->write_all();
+}
+
+}  // namespace demvp

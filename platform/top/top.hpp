@@ -1,0 +1,95 @@
+// The whole platform (sections 4.1, 4.2 and 6, Figs. 1, 2 and 11): the host PC and its memory on
+// one PCI bus with platform.boards RC1000 boards. Only instantiates and binds.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <systemc>
+
+#include "config/config.hpp"
+#include "engine/column_engine.hpp"
+#include "engine/sram_record.hpp"
+#include "modules/board.hpp"
+#include "modules/host_cpu.hpp"
+#include "modules/host_memory.hpp"
+#include "modules/pci_bus.hpp"
+#include "scenario/scenario.hpp"
+
+namespace demvp {
+
+class PlatformTop : public sc_core::sc_module {
+ public:
+  static constexpr uint64_t kBoardWindowBase = 0x1'0000'0000ull;  // boards above host memory
+  static constexpr uint64_t kBoardWindowStride = 0x0100'0000ull;  // 16 MB per board, or the
+                                                                  // window rounded up to 2^k
+
+  // software_on_host: the host runs the float reference instead of the boards.
+  PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
+              bool per_step, bool software_on_host = false,
+              std::function<bool()> stop_requested = {});
+
+  const Config& config() const { return m_cfg; }
+  hw::ColumnEngine& engine() { return *m_engine; }
+  sc::PciBus& bus() { return *m_bus; }
+  sc::HostCpu& host() { return *m_host; }
+  sc::HostMemory& host_memory() { return *m_hostmem; }
+  sc::Board& board(int i) { return *m_boards[static_cast<size_t>(i)]; }
+  int boards() const { return static_cast<int>(m_boards.size()); }
+
+  // Checkpoint and restart (platform/top/checkpoint.hpp). `f` is called at every
+  // step boundary where the whole platform is quiescent, with the steps done and whether the
+  // run stops there: inside the control unit's FSM with one board running all steps in one
+  // start, else in the host's step loop.
+  void set_boundary_hook(std::function<void(int64_t steps_done, bool stopping)> f);
+  // The state of every module and of the engine (not the simulated time: the caller's).
+  void checkpoint(Archive& ar);
+
+  // One flipped bit of SRAM (--inject-fault): bank `bank` of board `board`, at byte `offset`,
+  // bit `bit`, at the step boundary after `step` steps (docs/robustness.md).
+  // With `side` >= 0 the fault is in flight instead: the edge column board `board` sends to its
+  // left (side 0) or right (1) neighbour in step `step` (counted from 1) has bit `bit` of byte
+  // `offset` of its records flipped on the way (it lands in the neighbour's halo area).
+  struct Fault {
+    int board = 0, bank = 0;
+    int side = -1;
+    uint64_t offset = 0;
+    int bit = 0;
+    int64_t step = 0;
+    bool done = false;
+    // Where it landed, noted when injected: the column whose area holds the byte (-1: none),
+    // the record it hit (-1: the area's unused part) and that record's particle.
+    int column = -1;
+    int64_t record = -1;
+    uint32_t id = 0;
+  };
+  void add_fault(const Fault& f);
+  const std::vector<Fault>& faults() const { return m_faults; }
+  // After the run: the records the host read back over PCI replace the engine's copy.
+  void adopt_readback();
+  uint64_t record_bytes() const { return m_record_bytes; }
+  uint64_t column_bytes() const { return m_column_bytes; }
+
+ private:
+  Config m_cfg;
+  Assembly m_assembly;
+  bool m_per_step = false;
+  std::unique_ptr<hw::ColumnEngine> m_engine;
+  std::unique_ptr<hw::SramRecord> m_record;  // before the boards, which refer to it
+  std::unique_ptr<sc::HostMemory> m_hostmem;
+  std::unique_ptr<sc::PciBus> m_bus;
+  std::vector<std::unique_ptr<sc::Board>> m_boards;
+  std::vector<std::unique_ptr<sc_core::sc_signal<bool>>> m_irq;
+  std::unique_ptr<sc::HostCpu> m_host;
+  uint64_t m_record_bytes = 0, m_column_bytes = 0;
+  std::vector<hw::Record> m_halo_buf;
+  std::vector<Fault> m_faults;
+  void step_boundary();
+  static void flip_bit(sc::SramBank& bank, uint64_t offset, int bit);
+  void note_hit(Fault& f, int column, uint64_t in_area, int records);
+  void inject(Fault& f);
+  void in_flight(size_t board, int which, int64_t step);
+};
+
+}  // namespace demvp
