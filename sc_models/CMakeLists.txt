@@ -9,6 +9,7 @@ target_link_libraries(demvp_datapath PUBLIC demvp_software)
 
 add_library(demvp_engine
   engine/column_engine.cpp
+  engine/engine_set.cpp
   engine/sram_record.cpp
 )
 target_include_directories(demvp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -25,7 +25,7 @@ run fast 20000 200 "${rnd[@]}" --set scenario.packing=0.7 --set scenario.speed=3
 run floor-lost 10000 300 --set scenario.kind=deposit --set physics.kn=100 --set fpga.movement_rounding=floor --set fpga.slots=2 --set fpga.bram_capacity=100 --set fpga.col_high=90 --set fpga.col_low=30 --set fpga.col_target=60
 run word12 30000 100 "${rnd[@]}" --set physics.kn=max --set fpga.word_bits=12 --set fpga.pos_frac_bits=6 --set fpga.vel_frac_bits=12 --set scenario.height=20
 run gravity 20000 200 "${rnd[@]}" --set physics.kn=100 --set physics.gravity=9.81 --set physics.gamma_n=5 --set physics.local_damping=0
-run alias8 140000 30 --shuffle-ids "${rnd[@]}" --set scenario.packing=0.75 --set physics.kn=100 --set fpga.slots=8
+run alias8 140000 30 --shuffle-ids "${rnd[@]}" --set scenario.packing=0.75 --set physics.kn=100 --set fpga.slots=8 --set sram.bank_bytes=4194304
 run alias3 140000 30 --shuffle-ids "${rnd[@]}" --set scenario.packing=0.75 --set physics.kn=100 --set fpga.slots=3
 run lut8 20000 200 "${rnd[@]}" --set scenario.packing=0.75 --set fpga.lut_bits=8
 run vel16 20000 200 "${rnd[@]}" --set scenario.packing=0.75 --set fpga.vel_frac_bits=16 --set fpga.pos_frac_bits=9

@@ -146,7 +146,7 @@ class Debugger {
     return good && closed;
   }
   const std::string& path() const { return m_path; }
-  void step(int64_t steps_done, const hw::ColumnEngine& e) {
+  void step(int64_t steps_done, const hw::EngineView& e) {
     while (m_ref.steps_done() < steps_done) m_ref.step();
     const Snapshot h = e.snapshot(), s = m_ref.snapshot();
     double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0, hs = 0, ss = 0;

@@ -232,7 +232,7 @@ PngOutput::PngOutput(std::string dir, int64_t every, PngStyle style)
   if (m_every < 1) throw std::invalid_argument("--png-every must be at least 1");
 }
 
-void PngOutput::maybe_write(const hw::ColumnEngine& e, int64_t step, const Snapshot* reference) {
+void PngOutput::maybe_write(const hw::EngineView& e, int64_t step, const Snapshot* reference) {
   if (!due(step)) return;
   const Snapshot hw = e.snapshot();
   const double raw_m = e.constants().fmt.pos.lsb() * e.constants().diameter_m;  // pos raw -> m

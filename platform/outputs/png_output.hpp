@@ -39,7 +39,7 @@ class PngOutput {
   PngOutput(std::string dir, int64_t every, PngStyle style);
   // Writes the image after `step` steps if step is a multiple of `every`; with `reference`,
   // its state is drawn on the right. Throws on I/O errors.
-  void maybe_write(const hw::ColumnEngine& e, int64_t step, const Snapshot* reference = nullptr);
+  void maybe_write(const hw::EngineView& e, int64_t step, const Snapshot* reference = nullptr);
   bool due(int64_t step) const { return step % m_every == 0; }
   size_t files() const { return m_files; }
   const PngStyle& style() const { return m_style; }

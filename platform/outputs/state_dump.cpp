@@ -4,7 +4,7 @@
 
 namespace demvp {
 
-std::string dump_state(const hw::ColumnEngine& e) {
+std::string dump_state(const hw::EngineView& e) {
   std::ostringstream o;
   o << "step " << e.step() << "\ncolumns " << e.columns() << "\nboundaries";
   for (int k = 0; k <= e.columns(); ++k) o << ' ' << e.boundary(k);

@@ -9,6 +9,6 @@
 
 namespace demvp {
 
-std::string dump_state(const hw::ColumnEngine& e);
+std::string dump_state(const hw::EngineView& e);
 
 }  // namespace demvp

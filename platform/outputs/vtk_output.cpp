@@ -102,7 +102,7 @@ void VtkOutput::write(const std::string& name, const std::string& text, double t
 // the other's if only it holds the contact, after a slot overflow). The lines join the centres
 // as they are now, after the step's movement, and the overlap is measured between them, so a
 // contact that opened in that movement shows an overlap <= 0.
-void VtkOutput::maybe_write(const hw::ColumnEngine& e, int64_t step) {
+void VtkOutput::maybe_write(const hw::EngineView& e, int64_t step) {
   if (step % m_every != 0) return;
   const hw::Constants& k = e.constants();
   const double d = k.diameter_m, dt = k.dt, m = e.physics().mass;

@@ -21,7 +21,7 @@ class VtkOutput {
   VtkOutput(std::string dir, int64_t every);
   // Writes the platform's state after `step` steps if step is a multiple of `every`. Throws on
   // I/O errors.
-  void maybe_write(const hw::ColumnEngine& e, int64_t step);
+  void maybe_write(const hw::EngineView& e, int64_t step);
   // The same for the float reference (stepped to `step` by the caller).
   void maybe_write_reference(const ReferenceSim& ref, int64_t step);
   // Writes the .pvd collections. Throws on I/O errors.

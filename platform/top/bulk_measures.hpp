@@ -36,7 +36,7 @@ struct BulkSums {
 // The distinct contacts the engine's slots hold (a contact is normally held by both discs; after a
 // slot overflow by one of them only): the number of distinct (lower id, higher id) pairs among the
 // non-empty slots.
-inline size_t engine_contacts(const hw::ColumnEngine& e) {
+inline size_t engine_contacts(const hw::EngineView& e) {
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   for (int c = 0; c < e.columns(); ++c)
     for (const hw::Record& r : e.column(c))

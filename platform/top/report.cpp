@@ -38,7 +38,7 @@ Json energy_json(const MechanicalEnergy& m) {
 
 }  // namespace
 
-MechanicalEnergy mechanical_energy(const hw::ColumnEngine& e) {
+MechanicalEnergy mechanical_energy(const hw::EngineView& e) {
   // From the records (as ColumnEngine::snapshot converts them), without copying the state.
   const hw::Constants& k = e.constants();
   const Physics& p = e.physics();
@@ -60,7 +60,7 @@ namespace {
 
 // What ran: the counts, the configuration, the warnings and the phases' times.
 void add_run(Json& r, PlatformTop& top, const RunInfo& info, int64_t steps) {
-  const hw::ColumnEngine& e = top.engine();
+  const hw::EngineView& e = top.engine();
   const auto& ph = top.host().phases();
   const double compute = secs(ph.compute);
   r["complete"] = info.complete;
@@ -266,7 +266,7 @@ Json particle_list_json(const std::vector<hw::LostParticle>& list, size_t max) {
 }
 
 // What went wrong in the physics (docs/robustness.md) and the engine's work counts.
-void add_failures_and_work(Json& r, const hw::ColumnEngine& e) {
+void add_failures_and_work(Json& r, const hw::EngineView& e) {
   const hw::EngineStats& s = e.stats();
   r["lost_particles"] = static_cast<uint64_t>(s.lost.size());
   r["lost_list"] = particle_list_json(s.lost, 1000);
@@ -339,7 +339,7 @@ void add_software_and_energy(Json& r, PlatformTop& top, const RunInfo& info) {
     r["software_time_s"] = Json();
     r["speedup"] = Json();
   }
-  const hw::ColumnEngine& e = top.engine();
+  const hw::EngineView& e = top.engine();
   Json energy = Json::object();
   energy["start"] = energy_json(info.energy_at_start);
   energy["end"] = energy_json(mechanical_energy(e));

@@ -17,7 +17,7 @@ struct MechanicalEnergy {
   double kinetic = 0, rotational = 0, potential_gravity = 0;
   double total() const { return kinetic + rotational + potential_gravity; }
 };
-MechanicalEnergy mechanical_energy(const hw::ColumnEngine& e);
+MechanicalEnergy mechanical_energy(const hw::EngineView& e);
 
 struct RunInfo {
   std::string config_text;        // print_config of the effective configuration

@@ -10,24 +10,11 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
                          bool per_step, bool software_on_host,
                          std::function<bool()> stop_requested)
     : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly), m_per_step(per_step) {
-  m_engine = std::make_unique<hw::ColumnEngine>(cfg, assembly);
-  // Contiguous column ranges of equal particle counts, one per board (section 6.1).
-  const int B = cfg.platform.boards, C = m_engine->columns();
-  if (B > C)
-    throw std::runtime_error("platform.boards = " + std::to_string(B) + " but the assembly has only " +
-                             std::to_string(C) + " columns; allowed: at most one board per column");
-  std::vector<int> first{0};
-  {
-    int64_t total = 0, acc = 0;
-    for (int k = 0; k < C; ++k) total += m_engine->population(k);
-    for (int k = 0; k < C && static_cast<int>(first.size()) < B; ++k) {
-      acc += m_engine->population(k);
-      const int left = C - (k + 1), boards_left = B - static_cast<int>(first.size());
-      if (acc * B >= total * static_cast<int64_t>(first.size()) || left == boards_left) first.push_back(k + 1);
-    }
-  }
-  if (B > 1) m_engine->set_partition(first);
-  first.push_back(C);
+  // One engine per board, each on its contiguous column range (section 6.1).
+  const int B = cfg.platform.boards;
+  m_engine = std::make_unique<hw::EngineSet>(cfg, assembly, B);
+  const int C = m_engine->columns();
+  const std::vector<int>& first = m_engine->first();
   // The host's particle buffer: room for a full column per column (column k at k x the
   // column's bytes), each column's records packed in the SRAM record's layout; then, with
   // several boards exchanging through host memory, one buffer per edge lane (two per board).
@@ -74,6 +61,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.exchange_slot_bytes = slot_bytes;
   hp.stop_requested = stop_requested;
   hp.delivered = [this](size_t board, int which, int64_t step) { in_flight(board, which, step); };
+  hp.end_step = [this] { m_engine->end_step(); };
   if (software_on_host) {
     hp.software_config = &m_cfg;
     hp.software_assembly = &m_assembly;
@@ -81,8 +69,8 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   std::vector<sc::Board*> boards;
   for (int b = 0; b < cfg.platform.boards; ++b) {
     const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
-    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine,
-                                                   record, f, n, B == 1));
+    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg,
+                                                   m_engine->part(b), record, f, n, B == 1));
     sc::Board& bd = *m_boards.back();
     uint64_t stride = kBoardWindowStride;
     while (stride < bd.bridge().window_bytes()) stride *= 2;
@@ -98,6 +86,11 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   }
   m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);
   m_engine->set_step_end_hook([this] { step_boundary(); });
+  m_engine->set_mover_path([this](int from, int to, int k, int side, std::vector<hw::Record>& recs) {
+    carry_movers(from, to, k, side, recs);
+  });
+  m_engine->set_copy_halos(false);
+  if (B > 1) deliver_halos(true);
   m_host->i_pci.bind(m_bus->t_masters);
   for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
 }
@@ -117,16 +110,88 @@ void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
 // neighbours' edge columns from its halo areas; then any fault due at this boundary.
 void PlatformTop::step_boundary() {
   for (auto& b : m_boards) b->write_arrivals();
-  if (m_boards.size() > 1)
-    for (auto& b : m_boards)
-      for (int which = 0; which < 2; ++which) {
-        const int k = which == 0 ? b->first_column() - 1 : b->first_column() + b->columns();
-        if (k < 0 || k >= m_engine->columns()) continue;
-        b->read_halo(which, m_halo_buf);
-        m_engine->put_halo(k, m_halo_buf);
-      }
+  if (m_boards.size() > 1) read_halos();
   for (Fault& f : m_faults)
     if (!f.done && f.side < 0 && f.step == m_engine->step()) inject(f);
+}
+
+// Board `b`'s neighbour edge column k (which: 0 the left one, 1 the right one), and the board
+// that owns it.
+namespace {
+int halo_column(const sc::Board& b, int which) { return which == 0 ? b.first_column() - 1 : b.first_column() + b.columns(); }
+}  // namespace
+
+// The step boundary's part of the edge columns: the exchange delivered each one's kept records
+// into the neighbour's halo area during the step; the arrivals it took in at the boundary follow
+// them there (written by the board that owns the column, untimed like every board's own
+// arrivals), and the neighbour's engine reads the whole column from its halo area.
+void PlatformTop::read_halos() {
+  for (auto& b : m_boards)
+    for (int which = 0; which < 2; ++which) {
+      const int k = halo_column(*b, which);
+      if (k < 0 || k >= m_engine->columns()) continue;
+      const size_t n = static_cast<size_t>(m_engine->population(k)), kept = static_cast<size_t>(m_engine->kept(k));
+      copy_records(*m_boards[static_cast<size_t>(m_engine->owner(k))], k, kept, n - kept, *b, which);
+      b->read_halo(which, n, m_halo_buf);
+      b->engine().put_halo(k, m_halo_buf);
+    }
+}
+
+void PlatformTop::deliver_halos(bool from_host) {
+  const uint64_t rb = m_record_bytes;
+  for (auto& b : m_boards)
+    for (int which = 0; which < 2; ++which) {
+      const int k = halo_column(*b, which);
+      if (k < 0 || k >= m_engine->columns()) continue;
+      const size_t n = static_cast<size_t>(m_engine->population(k));
+      if (from_host) {  // the host's buffer, before the download
+        m_bytes.resize(n * rb);
+        m_hostmem->dbg_read(static_cast<uint64_t>(k) * m_column_bytes, m_bytes.data(), m_bytes.size());
+        const auto [bank, offset] = b->halo_location(which);
+        b->bank(bank).dbg_write(offset, m_bytes.data(), m_bytes.size());
+      } else {
+        copy_records(*m_boards[static_cast<size_t>(m_engine->owner(k))], k, 0, n, *b, which);
+      }
+      b->read_halo(which, n, m_halo_buf);
+      b->engine().put_halo(k, m_halo_buf);
+    }
+}
+
+// Records [from, from + n) of column k's SRAM area on board `src` into the same places of
+// board `dst`'s halo area `which`.
+void PlatformTop::copy_records(sc::Board& src, int k, size_t from, size_t n, sc::Board& dst, int which) {
+  const uint64_t rb = m_record_bytes;
+  m_bytes.resize(n * rb);
+  const auto [sbank, soff] = src.column_location(k);
+  src.bank(sbank).dbg_read(soff + from * rb, m_bytes.data(), m_bytes.size());
+  const auto [dbank, doff] = dst.halo_location(which);
+  dst.bank(dbank).dbg_write(doff + from * rb, m_bytes.data(), m_bytes.size());
+}
+
+// Movers from board `from` into column k of board `to`: written into that column's SRAM area
+// after its kept records and the arrivals before them, and read back by the board that takes
+// them in (untimed, as the arrivals within a board: their words were charged in the store that
+// handed them over).
+void PlatformTop::carry_movers(int from, int to, int k, int side, std::vector<hw::Record>& recs) {
+  (void)from;
+  sc::Board& d = *m_boards[static_cast<size_t>(to)];
+  const hw::ColumnEngine& e = d.engine();
+  const uint64_t rb = m_record_bytes;
+  const size_t before = static_cast<size_t>(e.kept(k)) + (side == 1 ? e.waiting(k, 0) : 0);
+  const size_t cap = static_cast<size_t>(m_cfg.fpga.bram_capacity);
+  // Those past the column's capacity are dropped at the merge (and counted there).
+  const size_t n = before >= cap ? 0 : std::min(recs.size(), cap - before);
+  m_bytes.resize(n * rb);
+  m_record->pack_column(recs.data(), n, m_bytes.data());
+  const auto [bank, offset] = d.column_location(k);
+  d.bank(bank).dbg_write(offset + before * rb, m_bytes.data(), m_bytes.size());
+  d.bank(bank).dbg_read(offset + before * rb, m_bytes.data(), m_bytes.size());
+  std::vector<hw::Record> read;
+  m_record->unpack_column(m_bytes.data(), n, read);
+  for (size_t i = 0; i < n; ++i) {
+    read[i].id = recs[i].id;  // the identity is the simulator's (docs/record-layout.md)
+    recs[i] = read[i];
+  }
 }
 
 // An edge column has landed in `board`'s halo area `which`: a fault due on that lane in this
@@ -208,9 +273,12 @@ void PlatformTop::checkpoint(Archive& ar) {
   m_bus->checkpoint(ar);
   for (auto& b : m_boards) b->checkpoint(ar);
   m_host->checkpoint(ar);
-  // The banks' contents are the engine's columns at the boundary (the arrivals written).
-  if (ar.is_loading())
+  // The banks' contents are the engine's columns at the boundary (the arrivals written), and
+  // the neighbours' edge columns.
+  if (ar.is_loading()) {
     for (auto& b : m_boards) b->write_all();
+    if (m_boards.size() > 1) deliver_halos(false);
+  }
 }
 
 }  // namespace demvp

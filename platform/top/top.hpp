@@ -10,6 +10,7 @@
 
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
+#include "engine/engine_set.hpp"
 #include "engine/sram_record.hpp"
 #include "modules/board.hpp"
 #include "modules/host_cpu.hpp"
@@ -31,7 +32,8 @@ class PlatformTop : public sc_core::sc_module {
               std::function<bool()> stop_requested = {});
 
   const Config& config() const { return m_cfg; }
-  hw::ColumnEngine& engine() { return *m_engine; }
+  // Every board's engine (one per board), read as one for the report and the outputs.
+  hw::EngineSet& engine() { return *m_engine; }
   sc::PciBus& bus() { return *m_bus; }
   sc::HostCpu& host() { return *m_host; }
   sc::HostMemory& host_memory() { return *m_hostmem; }
@@ -75,7 +77,7 @@ class PlatformTop : public sc_core::sc_module {
   Config m_cfg;
   Assembly m_assembly;
   bool m_per_step = false;
-  std::unique_ptr<hw::ColumnEngine> m_engine;
+  std::unique_ptr<hw::EngineSet> m_engine;
   std::unique_ptr<hw::SramRecord> m_record;  // before the boards, which refer to it
   std::unique_ptr<sc::HostMemory> m_hostmem;
   std::unique_ptr<sc::PciBus> m_bus;
@@ -86,6 +88,16 @@ class PlatformTop : public sc_core::sc_module {
   std::vector<hw::Record> m_halo_buf;
   std::vector<Fault> m_faults;
   void step_boundary();
+  // The neighbours' edge columns, whole, into every board's halo areas and engine: from the
+  // host's buffer for the first step (the host holds every column), from the owner's SRAM on
+  // a restart. Untimed.
+  void deliver_halos(bool from_host);
+  // A board's halo area `which` takes the arrivals of the neighbour's edge column k after the
+  // kept records the exchange delivered; then the board's engine reads the column from there.
+  void read_halos();
+  void carry_movers(int from, int to, int k, int side, std::vector<hw::Record>& recs);
+  void copy_records(sc::Board& src, int k, size_t from, size_t n, sc::Board& dst, int which);
+  std::vector<uint8_t> m_bytes;
   static void flip_bit(sc::SramBank& bank, uint64_t offset, int bit);
   void note_hit(Fault& f, int column, uint64_t in_area, int records);
   void inject(Fault& f);

@@ -49,30 +49,62 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
       m_k(make_constants(cfg, m_phys)),
       m_slots(std::min(cfg.fpga.slots, kMaxSlots)),
       m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest) {
+  m_bound = layout_columns(cfg, m_k, a);
+  uint32_t max_id = 0;
+  for (const ParticleInit& p : a.particles) max_id = std::max(max_id, p.id);
+  m_where.reset(a.particles.empty() ? 0 : size_t{max_id} + 1, true, a.particles.size());
+  add_particles(a);
+}
+
+ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a, const std::vector<int64_t>& bounds,
+                           const std::vector<int>& first, int self, size_t ids)
+    : m_cfg(cfg),
+      m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
+      m_k(make_constants(cfg, m_phys)),
+      m_slots(std::min(cfg.fpga.slots, kMaxSlots)),
+      m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest) {
+  m_bound = bounds;
+  if (bounds.size() < 2 || self < 0 || static_cast<size_t>(self) >= first.size())
+    throw std::invalid_argument("ColumnEngine: board " + std::to_string(self) + " of a partition into " +
+                                std::to_string(first.size()) + " boards");
+  m_board_of.assign(bounds.size() - 1, 0);
+  for (size_t b = 0; b < first.size(); ++b)
+    for (size_t k = static_cast<size_t>(std::max(0, first[b])); k < m_board_of.size(); ++k)
+      m_board_of[k] = static_cast<int>(b);
+  m_self = self;
+  m_where.reset(ids, false, a.particles.size());
+  m_halo.assign(m_board_of.size(), Halo{});
+  add_particles(a);
+}
+
+// The records of the particles in this engine's columns, as the host loads them (section 4.3.8),
+// and what follows from them.
+void ColumnEngine::add_particles(const Assembly& a) {
   if (m_k.fmt.w > kSlotForceBits)  // config validation allows at most 24
     throw std::invalid_argument("fpga.word_bits = " + std::to_string(m_k.fmt.w) +
                                 " exceeds the record's " + std::to_string(kSlotForceBits) +
                                 "-bit slot force field");
-  m_bound = layout_columns(cfg, m_k, a);
+  const Config& cfg = m_cfg;
   m_bound_next = m_bound;
   m_cols.resize(m_bound.size() - 1);
-  for (Column& c : m_cols) c.p.reserve(static_cast<size_t>(cfg.fpga.bram_capacity));
+  for (int k = 0; k < columns(); ++k)
+    if (owns(k)) m_cols[static_cast<size_t>(k)].p.reserve(static_cast<size_t>(cfg.fpga.bram_capacity));
   m_min_width = static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, m_k.fmt.pos.f)));
   // |dx| + |dy| < 2 x 2R = 2^(pos.f + 1): the distance field keeps its top bits.
   m_dist_shift = m_k.fmt.pos.f + 1 - slot_distance_bits(m_k.fmt.pos.f);
-  uint32_t max_id = 0;
-  for (const ParticleInit& p : a.particles) max_id = std::max(max_id, p.id);
-  m_where.assign(a.particles.empty() ? 0 : size_t{max_id} + 1, Where{});
-  m_outside.assign(m_where.size(), 0);
   const double d = m_k.diameter_m, dt = m_k.dt;
   uint64_t& sat = m_stats.saturations[Sat::host_load];
   for (const ParticleInit& p : a.particles) {
-    Record r;
-    r.id = p.id;
-    r.type = p.fixed ? 1 : 0;
     const int64_t xg = fx::from_double(p.x / d, {62, m_k.fmt.pos.f}, sat);
     const int k = static_cast<int>(std::upper_bound(m_bound.begin() + 1, m_bound.end() - 1, xg) -
                                    (m_bound.begin() + 1));
+    if (!owns(k)) continue;
+    if (p.id >= m_where.ids())
+      throw std::invalid_argument("ColumnEngine: particle id " + std::to_string(p.id) + " beyond the " +
+                                  std::to_string(m_where.ids()) + " ids of the assembly");
+    Record r;
+    r.id = p.id;
+    r.type = p.fixed ? 1 : 0;
     r.x = static_cast<int32_t>(fx::saturate(xg - m_bound[static_cast<size_t>(k)], m_k.fmt.pos, sat));
     r.y = static_cast<int32_t>(fx::from_double((p.y - m_phys.height / 2) / d, m_k.fmt.pos, sat));
     r.vx = static_cast<int32_t>(fx::from_double(p.vx * dt / d, m_k.fmt.vel, sat));
@@ -82,7 +114,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   }
   m_kept.resize(m_cols.size());
   for (int k = 0; k < columns(); ++k) m_kept[static_cast<size_t>(k)] = population(k);
-  decide_boundaries();
+  if (!is_part()) decide_boundaries();  // a part decides with every board's counts (finish_boundary)
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
   m_nbins = static_cast<size_t>(bins);
@@ -92,6 +124,86 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
   for (int sh = 0; sh < 62; ++sh)
     if (m_k.diameter == int64_t{1} << sh) m_diam_shift = sh;
   save_step_start();
+}
+
+void IdIndex::reset(size_t ids, bool dense, size_t expected) {
+  m_ids = ids;
+  m_dense = dense;
+  m_where.clear();
+  m_flags.clear();
+  m_table.clear();
+  m_used = 0;
+  if (dense) {
+    m_where.assign(ids, Where{});
+    m_flags.assign(ids, 0);
+    return;
+  }
+  size_t n = 64;
+  while (n < 2 * expected + 2) n *= 2;
+  m_table.assign(n, Entry{});
+}
+
+const IdIndex::Entry* IdIndex::find(uint32_t id) const {
+  const size_t mask = m_table.size() - 1;
+  for (size_t h = (uint64_t{id} * 0x9E3779B97F4A7C15ull) >> 32 & mask;; h = (h + 1) & mask) {
+    const Entry& e = m_table[h];
+    if (e.id == id) return &e;
+    if (e.id == kEmpty) return nullptr;
+  }
+}
+
+IdIndex::Entry& IdIndex::slot(uint32_t id) {
+  if (const Entry* e = find(id)) return const_cast<Entry&>(*e);
+  if (2 * (m_used + 1) > m_table.size()) {  // grow: the table stays at most half full
+    std::vector<Entry> old;
+    old.swap(m_table);
+    m_table.assign(2 * old.size(), Entry{});
+    m_used = 0;
+    for (const Entry& e : old)
+      if (e.id != kEmpty) slot(e.id) = e;
+  }
+  const size_t mask = m_table.size() - 1;
+  size_t h = (uint64_t{id} * 0x9E3779B97F4A7C15ull) >> 32 & mask;
+  while (m_table[h].id != kEmpty) h = (h + 1) & mask;
+  ++m_used;
+  m_table[h].id = id;
+  return m_table[h];
+}
+
+IdIndex::Where IdIndex::get(uint32_t id) const {
+  if (m_dense) return m_where[id];
+  const Entry* e = find(id);
+  return e ? e->w : Where{};
+}
+
+uint8_t IdIndex::flags_of(uint32_t id) const {
+  if (m_dense) return m_flags[id];
+  const Entry* e = find(id);
+  return e ? e->flags : 0;
+}
+
+void IdIndex::clear_where() {
+  if (m_dense) std::fill(m_where.begin(), m_where.end(), Where{});
+  for (Entry& e : m_table) e.w = Where{};
+}
+
+std::vector<uint8_t> IdIndex::all_flags() const {
+  if (m_dense) return m_flags;
+  std::vector<uint8_t> f(m_ids, 0);
+  for (const Entry& e : m_table)
+    if (e.id != kEmpty) f[e.id] = e.flags;
+  return f;
+}
+
+void IdIndex::set_all_flags(const std::vector<uint8_t>& f) {
+  if (m_dense) {
+    m_flags = f;
+    return;
+  }
+  for (Entry& e : m_table)
+    if (e.id != kEmpty) e.flags = 0;
+  for (size_t id = 0; id < f.size(); ++id)
+    if (f[id] != 0) flags(static_cast<uint32_t>(id)) = f[id];
 }
 
 int64_t ColumnEngine::particles() const {
@@ -129,11 +241,11 @@ bool ColumnEngine::append(int k, const Record& r, const char* why) {
                                std::to_string(m_cfg.fpga.bram_capacity) +
                                " (fpga.overflow = abort)");
     m_stats.lost.push_back({r.id, m_step, k, why});
-    m_where[r.id] = Where{};
+    m_where.at(r.id) = Where{};
     return false;
   }
   c.p.push_back(r);
-  m_where[r.id] = Where{k, static_cast<int32_t>(c.p.size() - 1)};
+  m_where.at(r.id) = Where{k, static_cast<int32_t>(c.p.size() - 1)};
   m_stats.max_column_population =
       std::max<uint64_t>(m_stats.max_column_population, c.p.size());
   return true;
@@ -141,7 +253,7 @@ bool ColumnEngine::append(int k, const Record& r, const char* why) {
 
 void ColumnEngine::reindex(int k) {
   const std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  for (size_t i = 0; i < p.size(); ++i) m_where[p[i].id] = Where{k, static_cast<int32_t>(i)};
+  for (size_t i = 0; i < p.size(); ++i) m_where.at(p[i].id) = Where{k, static_cast<int32_t>(i)};
 }
 
 // The contact check unit writes neighbour b into a's slots (section 4.3.2: "the addresses of the
@@ -448,25 +560,28 @@ void ColumnEngine::cross_check(std::vector<Record>& left, int64_t base_l, std::v
 // column it shrinks would be narrower than fpga.col_min_width even if its other boundary moved
 // inwards too. Decided from the step's starting populations and widths only, so that every
 // board decides a shared boundary alike.
-void ColumnEngine::decide_boundaries() {
+void ColumnEngine::decide_boundaries(const std::vector<int>* populations) {
   m_bound_next = m_bound;
   const int hi = m_cfg.fpga.col_high, lo = m_cfg.fpga.col_low;
+  auto pop = [&](int k) { return populations ? (*populations)[static_cast<size_t>(k)] : population(k); };
   for (int k = 0; k + 1 < columns(); ++k) {
-    const int mk = population(k), mn = population(k + 1);
+    const int mk = pop(k), mn = pop(k + 1);
     int dir = 0;  // -1: boundary moves left (k shrinks), +1: right (k+1 shrinks)
     if (mk > hi && mn <= hi) dir = -1;
     else if (mn > hi && mk <= hi) dir = +1;
     else if (mk < lo && mn >= lo) dir = +1;
     else if (mn < lo && mk >= lo) dir = -1;
     if (dir == 0) continue;
+    // A part counts the boundaries whose left column it owns (each is decided by every part).
+    const bool counts = owns(k);
     const size_t b = static_cast<size_t>(k + 1);
     const int64_t shrinking = dir < 0 ? m_bound[b] - m_bound[b - 1] : m_bound[b + 1] - m_bound[b];
     if (shrinking - 2 * m_k.radius < m_min_width) {
-      ++m_stats.boundary_clamps;
+      m_stats.boundary_clamps += counts;
       continue;
     }
     m_bound_next[b] += dir * m_k.radius;
-    ++m_stats.boundary_moves;
+    m_stats.boundary_moves += counts;
   }
 }
 
@@ -488,6 +603,7 @@ void ColumnEngine::merge_arrivals() {
 }
 
 void ColumnEngine::set_partition(const std::vector<int>& first) {
+  if (is_part()) throw std::logic_error("ColumnEngine::set_partition on one board's part");
   m_board_of.assign(m_cols.size(), 0);
   for (size_t b = 0; b < first.size(); ++b)
     for (int k = std::max(0, first[b]); k < columns(); ++k) m_board_of[static_cast<size_t>(k)] = static_cast<int>(b);
@@ -542,7 +658,7 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
       ++m_stats.sram_bad_ids;
       r.id = p[i].id;
     }
-    if (r.live != 0) check_slots(r, m_where.size(), m_stats.sram_bad_refs);
+    if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
     if (keep_distances) {
       r.dist = p[i].dist;
       r.touch = p[i].touch;
@@ -557,11 +673,11 @@ void ColumnEngine::put_halo(int k, std::vector<Record>& recs) {
   size_t keep = 0;
   for (size_t i = 0; i < h.rec.size(); ++i) {
     Record& r = h.rec[i];
-    if (r.id >= m_where.size()) {
+    if (r.id >= m_where.ids()) {
       ++m_stats.sram_bad_ids;
       continue;
     }
-    if (r.live != 0) check_slots(r, m_where.size(), m_stats.sram_bad_refs);
+    if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
     if (keep != i) h.rec[keep] = r;
     ++keep;
   }
@@ -612,7 +728,7 @@ IfWork ColumnEngine::store(int k) {
                               (static_cast<uint64_t>(y + half_height) >
                                static_cast<uint64_t>(2 * half_height))) |
         static_cast<unsigned>((r.x == edge) | (r.x == -edge) | (y == edge) | (y == -edge)) << 1;
-    uint8_t& was = m_outside[r.id];
+    uint8_t& was = m_where.flags(r.id);
     if (where != was) {
       if (where & ~unsigned{was}) note_domain_event(r, k, where & ~unsigned{was});
       was = static_cast<uint8_t>(where);
@@ -627,7 +743,7 @@ IfWork ColumnEngine::store(int k) {
     const int dest = xg >= hi_k ? k + 1 : k - 1;
     ++w.moved;
     ++m_stats.reboxed;
-    m_where[r.id] = Where{};
+    m_where.at(r.id) = Where{};
     Column& d = m_cols[static_cast<size_t>(dest)];
     std::vector<Record>& to = dest < k ? d.from_right : d.from_left;
     to.push_back(r);
@@ -689,7 +805,7 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
         if (halo_l >= 0 && (jp = halo_find(halo_l, sl.id))) jcol = halo_l;
         else if (halo_r >= 0 && (jp = halo_find(halo_r, sl.id))) jcol = halo_r;
         if (!jp) {
-          const Where wj = m_where[sl.id];
+          const Where wj = m_where.get(sl.id);
           if (wj.col < 0) {  // the neighbour was dropped by an overflow
             sl = Slot{};
             continue;
@@ -834,37 +950,47 @@ void ColumnEngine::save_step_start() {
 // touching test (d^2 < (2R)^2 in pos raw). Run only after a step without touching contacts, so
 // it costs nothing in a packed assembly; a sparse one pays one O(N) pass per contact-free step.
 void ColumnEngine::check_missed_contacts() {
-  const std::vector<StartPos>& q = m_start_pos;
+  std::pair<uint32_t, uint32_t> first;
+  const uint64_t pairs = overlapping_pairs(m_k, m_start_pos, m_grid_start, m_grid_idx, first);
+  if (pairs == 0) return;
+  ++m_stats.missed_contact_steps;
+  if (m_stats.missed_contacts.size() < EngineStats::kMaxMissedListed)
+    m_stats.missed_contacts.push_back({m_step + 1, pairs, first.first, first.second});
+}
+
+uint64_t ColumnEngine::overlapping_pairs(const Constants& k, const std::vector<StartPos>& q,
+                                         std::vector<uint32_t>& grid_start, std::vector<uint32_t>& grid_idx,
+                                         std::pair<uint32_t, uint32_t>& first) {
   const size_t n = q.size();
-  if (n < 2) return;
+  first = {UINT32_MAX, UINT32_MAX};
+  if (n < 2) return 0;
   // Cells of at least 2R, doubled while the grid would have many more cells than particles.
-  int64_t cell = m_k.diameter;
+  int64_t cell = k.diameter;
   int64_t nx = 0, ny = 0;
   for (;;) {
-    nx = m_k.width / cell + 1;
-    ny = 2 * m_k.half_height / cell + 1;
+    nx = k.width / cell + 1;
+    ny = 2 * k.half_height / cell + 1;
     if (nx * ny <= 4 * static_cast<int64_t>(n) + 1024) break;
     cell *= 2;
   }
   auto cell_of = [&](const StartPos& p) {
     const int64_t cx = std::clamp<int64_t>(p.x / cell, 0, nx - 1);
-    const int64_t cy = std::clamp<int64_t>((p.y + m_k.half_height) / cell, 0, ny - 1);
+    const int64_t cy = std::clamp<int64_t>((p.y + k.half_height) / cell, 0, ny - 1);
     return static_cast<size_t>(cx * ny + cy);
   };
   const size_t cells = static_cast<size_t>(nx * ny);
-  m_grid_start.assign(cells + 1, 0);
-  for (const StartPos& p : q) ++m_grid_start[cell_of(p) + 1];
-  for (size_t c = 0; c < cells; ++c) m_grid_start[c + 1] += m_grid_start[c];
-  m_grid_idx.resize(n);
+  grid_start.assign(cells + 1, 0);
+  for (const StartPos& p : q) ++grid_start[cell_of(p) + 1];
+  for (size_t c = 0; c < cells; ++c) grid_start[c + 1] += grid_start[c];
+  grid_idx.resize(n);
   {
-    std::vector<uint32_t> fill(m_grid_start.begin(), m_grid_start.end() - 1);
-    for (size_t i = 0; i < n; ++i) m_grid_idx[fill[cell_of(q[i])]++] = static_cast<uint32_t>(i);
+    std::vector<uint32_t> fill(grid_start.begin(), grid_start.end() - 1);
+    for (size_t i = 0; i < n; ++i) grid_idx[fill[cell_of(q[i])]++] = static_cast<uint32_t>(i);
   }
   uint64_t pairs = 0;
-  std::pair<uint32_t, uint32_t> first{UINT32_MAX, UINT32_MAX};
   auto test = [&](const StartPos& a, const StartPos& b) {
     const int64_t dx = b.x - a.x, dy = int64_t{b.y} - a.y;
-    if (dx * dx + dy * dy >= m_k.d2_contact) return;
+    if (dx * dx + dy * dy >= k.d2_contact) return;
     ++pairs;
     const std::pair<uint32_t, uint32_t> ab = a.id < b.id ? std::pair(a.id, b.id) : std::pair(b.id, a.id);
     first = std::min(first, ab);
@@ -872,59 +998,100 @@ void ColumnEngine::check_missed_contacts() {
   for (int64_t cx = 0; cx < nx; ++cx)
     for (int64_t cy = 0; cy < ny; ++cy) {
       const size_t c = static_cast<size_t>(cx * ny + cy);
-      for (uint32_t u = m_grid_start[c]; u < m_grid_start[c + 1]; ++u) {
-        const StartPos& a = q[m_grid_idx[u]];
-        for (uint32_t v = u + 1; v < m_grid_start[c + 1]; ++v) test(a, q[m_grid_idx[v]]);
+      for (uint32_t u = grid_start[c]; u < grid_start[c + 1]; ++u) {
+        const StartPos& a = q[grid_idx[u]];
+        for (uint32_t v = u + 1; v < grid_start[c + 1]; ++v) test(a, q[grid_idx[v]]);
         // Half of the eight neighbours: (cx, cy + 1) and (cx + 1, cy - 1 .. cy + 1).
         const int64_t nb[4][2] = {{cx, cy + 1}, {cx + 1, cy - 1}, {cx + 1, cy}, {cx + 1, cy + 1}};
         for (const auto& [bx, by] : nb) {
           if (bx >= nx || by < 0 || by >= ny) continue;
           const size_t d = static_cast<size_t>(bx * ny + by);
-          for (uint32_t v = m_grid_start[d]; v < m_grid_start[d + 1]; ++v) test(a, q[m_grid_idx[v]]);
+          for (uint32_t v = grid_start[d]; v < grid_start[d + 1]; ++v) test(a, q[grid_idx[v]]);
         }
       }
     }
-  if (pairs == 0) return;
-  ++m_stats.missed_contact_steps;
-  if (m_stats.missed_contacts.size() < EngineStats::kMaxMissedListed)
-    m_stats.missed_contacts.push_back({m_step + 1, pairs, first.first, first.second});
+  return pairs;
 }
 
 void ColumnEngine::end_step() {
+  if (is_part())
+    throw std::logic_error("ColumnEngine::end_step on one board's part: the step boundary is the engine set's");
   if (m_stats.touching == m_touching_at_start) check_missed_contacts();
-  m_bound = m_bound_next;
-  ++m_step;
-  const size_t lost = m_stats.lost.size();
+  begin_boundary();
   merge_arrivals();
   decide_boundaries();
   take_halos();
-  // The next step starts with the positions store() collected, less any mover just dropped.
-  m_next_pos.resize(m_next_n);
-  m_start_pos.swap(m_next_pos);
-  m_next_n = 0;
-  if (m_stats.lost.size() != lost)
-    m_start_pos.erase(std::remove_if(m_start_pos.begin(), m_start_pos.end(),
-                                     [&](const StartPos& p) { return m_where[p.id].col < 0; }),
-                      m_start_pos.end());
-  m_touching_at_start = m_stats.touching;
+  start_next_step();
   if (m_step_end_hook) m_step_end_hook();
 }
 
-void ColumnEngine::run_step() {
-  const int C = columns();
-  load(0);
-  if (C > 1) load(1);
-  for (int k = 0; k < C; ++k) {
+void ColumnEngine::begin_boundary() {
+  m_bound = m_bound_next;
+  ++m_step;
+  m_lost_before = m_stats.lost.size();
+}
+
+void ColumnEngine::take_movers(int k, int side, std::vector<Record>& out, std::vector<uint8_t>& flags) {
+  std::vector<Record>& in = side == 0 ? m_cols[static_cast<size_t>(k)].from_left : m_cols[static_cast<size_t>(k)].from_right;
+  out.swap(in);
+  in.clear();
+  flags.clear();
+  for (const Record& r : out) flags.push_back(m_where.flags_of(r.id));
+}
+
+void ColumnEngine::give_movers(int k, int side, const std::vector<Record>& in, const std::vector<uint8_t>& flags) {
+  std::vector<Record>& to = side == 0 ? m_cols[static_cast<size_t>(k)].from_left : m_cols[static_cast<size_t>(k)].from_right;
+  for (size_t i = 0; i < in.size(); ++i) {
+    if (in[i].id >= m_where.ids()) throw std::logic_error("ColumnEngine::give_movers: particle id beyond the assembly's");
+    to.push_back(in[i]);
+    m_where.flags(in[i].id) = i < flags.size() ? flags[i] : 0;
+  }
+}
+
+void ColumnEngine::merge_boundary() {
+  if (!is_part()) throw std::logic_error("ColumnEngine::merge_boundary on the whole assembly: end_step() does it");
+  merge_arrivals();
+}
+
+void ColumnEngine::finish_boundary(const std::vector<int>& populations) {
+  if (populations.size() != m_cols.size())
+    throw std::logic_error("ColumnEngine::finish_boundary: " + std::to_string(populations.size()) +
+                           " column counts for " + std::to_string(m_cols.size()) + " columns");
+  decide_boundaries(&populations);
+  start_next_step();
+}
+
+// The next step starts with the positions store() collected, less any mover just dropped.
+void ColumnEngine::start_next_step() {
+  m_next_pos.resize(m_next_n);
+  m_start_pos.swap(m_next_pos);
+  m_next_n = 0;
+  if (m_stats.lost.size() != m_lost_before)
+    m_start_pos.erase(std::remove_if(m_start_pos.begin(), m_start_pos.end(),
+                                     [&](const StartPos& p) { return m_where.get(p.id).col < 0; }),
+                      m_start_pos.end());
+  m_touching_at_start = m_stats.touching;
+}
+
+void ColumnEngine::run_columns(int first, int last) {
+  if (last <= first) return;
+  load(first);
+  if (first + 1 < last) load(first + 1);
+  for (int k = first; k < last; ++k) {
     contact_check(k);
     force_update(k);
-    if (k >= 1) {
+    if (k > first) {
       movement_update(k - 1);
       store(k - 1);
     }
-    if (k + 2 < C) load(k + 2);
+    if (k + 2 < last) load(k + 2);
   }
-  movement_update(C - 1);
-  store(C - 1);
+  movement_update(last - 1);
+  store(last - 1);
+}
+
+void ColumnEngine::run_step() {
+  run_columns(0, columns());
   end_step();
 }
 
@@ -968,7 +1135,8 @@ void io(Archive& ar, EngineStats& s) {
 
 void ColumnEngine::checkpoint(Archive& ar) {
   ar.expect(static_cast<int64_t>(m_cols.size()), "columns");
-  ar.expect(static_cast<int64_t>(m_where.size()), "particle ids");
+  ar.expect(static_cast<int64_t>(m_where.ids()), "particle ids");
+  ar.expect(static_cast<int64_t>(m_self), "board of the engine (-1: the whole assembly)");
   ar.expect(static_cast<int64_t>(kMaxSlots), "contact slots per record");
   ar & m_step & m_bound & m_bound_next & m_arrived;
   for (Column& c : m_cols) {
@@ -977,22 +1145,25 @@ void ColumnEngine::checkpoint(Archive& ar) {
     ar.sequence(c.p, [](Archive& a, Record& r) { io(a, r); });
   }
   io(ar, m_stats);
-  ar & m_outside;
+  std::vector<uint8_t> flags;
+  if (!ar.is_loading()) flags = m_where.all_flags();
+  ar & flags;
   if (!ar.is_loading()) return;
-  if (m_outside.size() != m_where.size())
-    throw ArchiveError("the checkpoint is corrupted (domain flags for " + std::to_string(m_outside.size()) + " ids)");
+  if (flags.size() != m_where.ids())
+    throw ArchiveError("the checkpoint is corrupted (domain flags for " + std::to_string(flags.size()) + " ids)");
   if (m_bound.size() != m_cols.size() + 1 || m_bound_next.size() != m_bound.size() ||
       (!m_arrived.empty() && m_arrived.size() != m_cols.size()))
     throw ArchiveError("the checkpoint is corrupted (boundary or arrival lists of the wrong length)");
-  std::fill(m_where.begin(), m_where.end(), Where{});
+  m_where.clear_where();
   for (int k = 0; k < columns(); ++k) {
     for (const Record& r : m_cols[static_cast<size_t>(k)].p)
-      if (r.id >= m_where.size())
+      if (r.id >= m_where.ids())
         throw ArchiveError("the checkpoint is corrupted (particle id " + std::to_string(r.id) + " out of range)");
     reindex(k);
     m_kept[static_cast<size_t>(k)] = population(k);
   }
-  take_halos();
+  m_where.set_all_flags(flags);
+  if (!is_part()) take_halos();  // a part's edge copies are delivered again (put_halo)
   save_step_start();  // the positions the next contact check starts from
 }
 

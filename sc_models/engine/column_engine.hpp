@@ -109,15 +109,85 @@ struct EngineStats {
   static constexpr size_t kMaxListed = 1000, kMaxMissedListed = 16;
 };
 
-class ColumnEngine {
+// What the report and the output writers read of the particles' state at a step boundary: one
+// engine (ColumnEngine), or every board's engine together (engine/engine_set.hpp).
+class EngineView {
+ public:
+  virtual ~EngineView() = default;
+  virtual int columns() const = 0;
+  virtual int64_t step() const = 0;
+  virtual int64_t particles() const = 0;       // still in the system
+  virtual int64_t outside_domain() const = 0;  // centres outside the domain now
+  virtual int population(int k) const = 0;
+  virtual int board_of(int k) const = 0;       // the board that computes column k
+  virtual int64_t boundary(int k) const = 0;   // k = 0..columns()
+  virtual const std::vector<Record>& column(int k) const = 0;
+  virtual std::vector<Record> records() const = 0;  // every record, by id
+  virtual Snapshot snapshot() const = 0;            // SI, by id, lost particles omitted
+  virtual const EngineStats& stats() const = 0;
+  virtual const Constants& constants() const = 0;
+  virtual const Config& config() const = 0;
+  virtual const Physics& physics() const = 0;
+};
+
+// Where each particle's record is, by particle id: a flat array over every id when the engine
+// holds the whole assembly, an open-addressing table of the ids it has held when it is one
+// board's part (so that a hundred boards do not each keep an entry for every particle). With
+// each entry the record's domain flags (ColumnEngine::store).
+class IdIndex {
+ public:
+  struct Where {
+    int32_t col = -1, idx = -1;
+  };
+  void reset(size_t ids, bool dense, size_t expected);
+  size_t ids() const { return m_ids; }  // particle ids are 0 .. ids() - 1
+  Where& at(uint32_t id) { return m_dense ? m_where[id] : slot(id).w; }
+  Where get(uint32_t id) const;
+  uint8_t& flags(uint32_t id) { return m_dense ? m_flags[id] : slot(id).flags; }
+  uint8_t flags_of(uint32_t id) const;
+  void clear_where();  // every particle nowhere (flags kept)
+  // Domain flags of every id, in id order (the checkpoint's layout for both kinds).
+  std::vector<uint8_t> all_flags() const;
+  void set_all_flags(const std::vector<uint8_t>& f);
+
+ private:
+  struct Entry {
+    uint32_t id = kEmpty;
+    uint8_t flags = 0;
+    Where w;
+  };
+  static constexpr uint32_t kEmpty = 0xffffffffu;
+  Entry& slot(uint32_t id);
+  const Entry* find(uint32_t id) const;
+  size_t m_ids = 0;
+  bool m_dense = true;
+  std::vector<Where> m_where;
+  std::vector<uint8_t> m_flags;
+  std::vector<Entry> m_table;  // size a power of two, at most half full
+  size_t m_used = 0;
+};
+
+class ColumnEngine final : public EngineView {
  public:
   ColumnEngine(const Config& cfg, const Assembly& assembly);
+  // One board's part of the assembly (section 6): the column boundaries `bounds` of the whole
+  // assembly (layout_columns), board `self` of the partition `first` (board b owns the columns
+  // [first[b], first[b+1])), `a` holding at least this board's particles (the others are not
+  // taken), `ids` the particle ids of the whole assembly. It computes only on its own columns; a
+  // neighbour board's edge column is what put_halo delivers, the particles that cross to
+  // another board leave by take_movers and arrive by give_movers, and the step boundary runs in
+  // two halves (begin_boundary, finish_boundary) around that (engine/engine_set.hpp).
+  ColumnEngine(const Config& cfg, const Assembly& a, const std::vector<int64_t>& bounds,
+               const std::vector<int>& first, int self, size_t ids);
 
-  int columns() const { return static_cast<int>(m_cols.size()); }
-  int64_t step() const { return m_step; }
-  int64_t particles() const;  // still in the system
-  uint64_t max_id() const { return m_where.empty() ? 0 : m_where.size() - 1; }  // largest particle id
-  int64_t outside_domain() const;  // particles whose centre lies outside the domain now
+  int columns() const override { return static_cast<int>(m_cols.size()); }
+  int64_t step() const override { return m_step; }
+  int64_t particles() const override;  // still in the system
+  uint64_t max_id() const { return m_where.ids() == 0 ? 0 : m_where.ids() - 1; }  // largest particle id
+  int64_t outside_domain() const override;  // particles whose centre lies outside the domain now
+  // One board's part: its index in the partition, and whether it owns column k.
+  bool is_part() const { return m_self >= 0; }
+  bool owns(int k) const { return m_self < 0 || board_of(k) == m_self; }
 
   // Unit operations on column k (see the ordering above). Each returns the work done.
   IfWork load(int k);
@@ -135,7 +205,7 @@ class ColumnEngine {
   // PCI), checks the pairs across the shared boundary itself, and writes only its own records.
   // The result is the same for every partition (tests/cli/test_multiboard_*).
   void set_partition(const std::vector<int>& first);
-  int board_of(int k) const { return m_board_of.empty() ? 0 : m_board_of[static_cast<size_t>(k)]; }
+  int board_of(int k) const override { return m_board_of.empty() ? 0 : m_board_of[static_cast<size_t>(k)]; }
 
   // A test hook, off by default: every neighbour-slot write the contact check makes is
   // appended, in order, as (receiving id, neighbour id, outcome): the slot index taken or
@@ -169,18 +239,55 @@ class ColumnEngine {
   // columns: the platform writes them to SRAM there.
   void set_step_end_hook(std::function<void()> f) { m_step_end_hook = std::move(f); }
 
+  // The step boundary of one board's part, in two halves around the exchange of movers:
+  // begin_boundary (the boundaries take their new values), then take_movers / give_movers,
+  // merge_boundary, then finish_boundary with every column's population (the boards' column
+  // counts), which decides the next boundaries exactly as end_step() does on the whole
+  // assembly. A boundary between two boards is decided by both alike and counted by the
+  // board on its left.
+  void begin_boundary();
+  // The movers waiting in column k (another board's) for the step boundary, from its left
+  // neighbour (side 0) or its right (side 1), with their domain flags; the lists are emptied.
+  void take_movers(int k, int side, std::vector<Record>& out, std::vector<uint8_t>& flags);
+  // Movers arriving in own column k from another board, as take_movers gave them.
+  void give_movers(int k, int side, const std::vector<Record>& in, const std::vector<uint8_t>& flags);
+  void merge_boundary();  // the arrivals join their columns (after give_movers)
+  // With every column's population after every board's merge_boundary (the boards' column
+  // counts): the next boundaries and the next step's start.
+  void finish_boundary(const std::vector<int>& populations);
+  // After construction of a part: the first step's boundaries, from every board's counts.
+  void decide_first_boundaries(const std::vector<int>& populations) { decide_boundaries(&populations); }
+  // Movers waiting in column k for the step boundary from its left (side 0) or right (1).
+  size_t waiting(int k, int side) const {
+    const Column& c = m_cols[static_cast<size_t>(k)];
+    return side == 0 ? c.from_left.size() : c.from_right.size();
+  }
+  // The positions the step started from (global x, y, id), for the cell-grid check of a step
+  // without touching contacts; run over every board's positions by engine/engine_set.hpp.
+  struct StartPos { int64_t x; int32_t y; uint32_t id; };
+  const std::vector<StartPos>& start_positions() const { return m_start_pos; }
+  uint64_t touching_this_step() const { return m_stats.touching - m_touching_at_start; }
+  // The overlapping pairs among `q` by the force unit's touching test (0: none), and the first
+  // of them (smallest ids).
+  static uint64_t overlapping_pairs(const Constants& k, const std::vector<StartPos>& q,
+                                    std::vector<uint32_t>& grid_start, std::vector<uint32_t>& grid_idx,
+                                    std::pair<uint32_t, uint32_t>& first);
+
   void run_step();  // the sequential schedule
+  // The step's unit operations on columns [first, last) in the sequential schedule (a board's
+  // columns: no step boundary).
+  void run_columns(int first, int last);
   void run(int64_t steps);
 
-  int population(int k) const { return static_cast<int>(m_cols[static_cast<size_t>(k)].p.size()); }
-  int64_t boundary(int k) const { return m_bound[static_cast<size_t>(k)]; }  // k = 0..columns()
-  std::vector<Record> records() const;  // every record, waiting movers included, by id
-  const std::vector<Record>& column(int k) const { return m_cols[static_cast<size_t>(k)].p; }
-  const EngineStats& stats() const { return m_stats; }
-  const Constants& constants() const { return m_k; }
-  const Config& config() const { return m_cfg; }
-  const Physics& physics() const { return m_phys; }
-  Snapshot snapshot() const;  // SI, ordered by id, lost particles omitted
+  int population(int k) const override { return static_cast<int>(m_cols[static_cast<size_t>(k)].p.size()); }
+  int64_t boundary(int k) const override { return m_bound[static_cast<size_t>(k)]; }  // k = 0..columns()
+  std::vector<Record> records() const override;  // every record, waiting movers included, by id
+  const std::vector<Record>& column(int k) const override { return m_cols[static_cast<size_t>(k)].p; }
+  const EngineStats& stats() const override { return m_stats; }
+  const Constants& constants() const override { return m_k; }
+  const Config& config() const override { return m_cfg; }
+  const Physics& physics() const override { return m_phys; }
+  Snapshot snapshot() const override;  // SI, ordered by id, lost particles omitted
 
   // The engine's state at a step boundary (records with their contact history, boundaries,
   // the next step's boundaries, arrivals, statistics), written to or read from a checkpoint
@@ -193,9 +300,8 @@ class ColumnEngine {
     std::vector<Record> p;
     std::vector<Record> from_left, from_right;  // movers waiting for end_step()
   };
-  struct Where {
-    int32_t col = -1, idx = -1;
-  };
+  using Where = IdIndex::Where;
+  void add_particles(const Assembly& a);
 
   template <class Modes>
   FuWork force_column(int k, const Modes& md);
@@ -203,7 +309,8 @@ class ColumnEngine {
   static void set_distance(Record& a, int s, bool touching, uint16_t dist);
   void check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx, int64_t dy,
                   CcWork& w);
-  void decide_boundaries();
+  void decide_boundaries(const std::vector<int>* populations = nullptr);
+  void start_next_step();
   void merge_arrivals();
   void take_halos();
   void cross_check(std::vector<Record>& left, int64_t base_l, std::vector<Record>& right,
@@ -232,7 +339,9 @@ class ColumnEngine {
   std::vector<uint32_t> m_arrived;    // by column: movers taken in at the last step boundary
   std::vector<int> m_kept;            // by column: records the last store kept in place
   std::function<void()> m_step_end_hook;
-  std::vector<Where> m_where;    // by id
+  IdIndex m_where;               // by id
+  int m_self = -1;               // one board's part: its index in the partition; -1: whole
+  size_t m_lost_before = 0;      // m_stats.lost.size() when the step boundary began
   int64_t m_step = 0;
   int64_t m_min_width = 0;       // pos raw
   int m_slots = 6;
@@ -259,14 +368,12 @@ class ColumnEngine {
   // The positions (global x, y, id) at the start of this step and of the next one (written by
   // store(), where the records pass anyway), for check_missed_contacts. Both are derived from
   // the state at a step boundary: a restored engine rebuilds them with save_step_start().
-  struct StartPos { int64_t x; int32_t y; uint32_t id; };
   std::vector<StartPos> m_start_pos, m_next_pos;
   size_t m_next_n = 0;  // entries of m_next_pos written this step
   uint64_t m_touching_at_start = 0;  // m_stats.touching when the step began
   std::vector<uint32_t> m_grid_start, m_grid_idx;  // scratch of the overlap check
-  // By id: bit 0 the record was outside the domain, bit 1 at the position word's edge, when it
-  // was last stored (so that each exit and clamp is noted once). Derived from the state.
-  std::vector<uint8_t> m_outside;
+  // By id, in m_where: bit 0 the record was outside the domain, bit 1 at the position word's
+  // edge, when it was last stored (so that each exit and clamp is noted once).
 };
 
 // The host's initial column layout (section 4.3.8, Fig. 7): particles sorted by x, a boundary

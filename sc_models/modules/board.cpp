@@ -98,17 +98,14 @@ void Board::write_arrivals() {
   }
 }
 
-// The neighbour's edge column k (which: 0 the left one, 1 the right one): its kept records as
-// the exchange delivered them, then the arrivals it took in at the step boundary.
-void Board::read_halo(int which, std::vector<hw::Record>& out) {
-  const int k = which == 0 ? m_first - 1 : m_first + m_ncols;
-  const size_t rb = m_record.bytes(), kept = static_cast<size_t>(m_engine.kept(k));
+// The neighbour's edge column (which: 0 the left one, 1 the right one), its `records` records as
+// its halo area holds them: the kept records the exchange delivered, then the arrivals.
+void Board::read_halo(int which, size_t records, std::vector<hw::Record>& out) {
+  const size_t rb = m_record.bytes();
   const auto [bank, offset] = halo_location(which);
-  m_buf.resize(kept * rb);
+  m_buf.resize(records * rb);
   m_banks[static_cast<size_t>(bank)]->dbg_read(offset, m_buf.data(), m_buf.size());
-  m_record.unpack_column(m_buf.data(), kept, out);
-  const std::vector<hw::Record>& p = m_engine.column(k);
-  out.insert(out.end(), p.begin() + static_cast<std::ptrdiff_t>(kept), p.end());
+  m_record.unpack_column(m_buf.data(), records, out);
 }
 
 int Board::column_at(int bank, uint64_t offset, uint64_t& in_area) const {

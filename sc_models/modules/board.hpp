@@ -66,7 +66,7 @@ class Board : public sc_core::sc_module {
   // neighbour's edge column is read from the halo area its exchange filled. All columns:
   // write_all (a restart, whose checkpoint holds the engine's state).
   void write_arrivals();
-  void read_halo(int which, std::vector<hw::Record>& out);
+  void read_halo(int which, size_t records, std::vector<hw::Record>& out);
   void write_all();
   // The column whose area holds byte `offset` of bank `bank` (-1: none) and the byte's offset
   // in that area.

@@ -265,7 +265,6 @@ void HostCpu::lane(size_t b, int side) {
 }
 
 void HostCpu::run_steps_together(int64_t first_step) {
-  hw::ColumnEngine& e = m_boards[0]->engine();
   const size_t B = m_boards.size();
   // Two exchange lanes per board (its left and right edge), each one thread for the whole run:
   // started per step by m_step_start (spawning threads per step would cost more than the rest).
@@ -286,7 +285,7 @@ void HostCpu::run_steps_together(int64_t first_step) {
     for (size_t b = 0; b < B; ++b) {
       const int first = m_boards[b]->first_column(), last = first + m_boards[b]->columns() - 1;
       auto bytes = [&](int k) {
-        return static_cast<uint64_t>(e.population(k)) * static_cast<uint64_t>(m_p.record_bytes);
+        return static_cast<uint64_t>(m_boards[b]->engine().population(k)) * static_cast<uint64_t>(m_p.record_bytes);
       };
       if (b > 0) {
         ++m_pending;
@@ -321,7 +320,7 @@ void HostCpu::run_steps_together(int64_t first_step) {
     m_qk.sync();
     row.time = sc_core::sc_time_stamp() - t0;
     m_step_rows.push_back(row);
-    e.end_step();  // the host's barrier ends the step for every board
+    m_p.end_step();  // the host's barrier ends the step for every board
     if (on_step) on_step(step + 1);
     if (stop_here(step + 1)) break;
   }

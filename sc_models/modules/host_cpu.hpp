@@ -47,6 +47,8 @@ class HostCpu : public sc_core::sc_module {
     // Called when an edge column has landed in board `board`'s halo area `which` in step
     // `step` (counted from 0): fault injection into the exchange (--inject-fault exchange=...).
     std::function<void(size_t board, int which, int64_t step)> delivered;
+    // Several boards: the step boundary of every board's engine, at the host's barrier.
+    std::function<void()> end_step;
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
