@@ -467,16 +467,17 @@ void attach_vtk(const Options& opt, const Config& cfg, int64_t start_step, Platf
   if (ec) throw ConfigError("--vtk-dir '" + opt.vtk_dir + "': " + ec.message());
   out.vtk = std::make_unique<VtkOutput>(opt.vtk_dir, opt.vtk_every);
   VtkOutput& vtk = *out.vtk;
-  vtk.maybe_write(top.engine(), start_step);
+  vtk.maybe_write(top.observed(start_step == 0), start_step);
   if (cfg.platform.boards > 1) {
     auto previous = top.host().on_step;
     top.host().on_step = [&vtk, &top, previous](int64_t s) {
       if (previous) previous(s);
-      vtk.maybe_write(top.engine(), s);
+      if (vtk.due(s)) vtk.maybe_write(top.observed(), s);
     };
   } else {
-    out.vtk_watch = std::make_unique<StepWatcher>("vtk_watch", top.board(0).control().s_step,
-                                                  [&vtk, &top](int64_t s) { vtk.maybe_write(top.engine(), s); });
+    out.vtk_watch = std::make_unique<StepWatcher>("vtk_watch", top.board(0).control().s_step, [&vtk, &top](int64_t s) {
+      if (vtk.due(s)) vtk.maybe_write(top.observed(), s);
+    });
   }
 }
 
@@ -494,7 +495,7 @@ void attach_debugger(const Options& opt, const Config& cfg, const Assembly& asse
   auto previous = top.host().on_step;  // keep --vtk-every's hook (several boards)
   top.host().on_step = [&dbg, &top, vtk, previous](int64_t s) {
     if (previous) previous(s);
-    dbg.step(s, top.engine());
+    dbg.step(s, top.observed());
     if (vtk) vtk->maybe_write_reference(dbg.reference(), s);
   };
 }
@@ -512,13 +513,15 @@ void attach_png(const Options& opt, const Config& cfg, int64_t start_step, Platf
   out.png = std::make_unique<PngOutput>(opt.png_dir, opt.png_every, style);
   PngOutput& png = *out.png;
   Debugger* dbg = out.dbg.get();
-  auto draw = [&png, &top, dbg](int64_t s) {
-    if (!dbg || !png.due(s)) return png.maybe_write(top.engine(), s);
+  auto draw = [&png, &top, dbg, start_step](int64_t s) {
+    if (!png.due(s)) return;
+    const hw::EngineView& e = top.observed(s == 0 && start_step == 0);
+    if (!dbg) return png.maybe_write(e, s);
     const Snapshot ref = dbg->reference().snapshot();
-    png.maybe_write(top.engine(), s, &ref);
+    png.maybe_write(e, s, &ref);
   };
   if (start_step == 0) draw(0);
-  else png.maybe_write(top.engine(), start_step);  // a restart: the reference is not there yet
+  else if (png.due(start_step)) png.maybe_write(top.observed(), start_step);  // a restart: the reference is not there yet
   if (cfg.platform.boards > 1 || dbg) {
     auto previous = top.host().on_step;
     top.host().on_step = [draw, previous](int64_t s) {

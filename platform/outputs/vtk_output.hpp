@@ -22,6 +22,7 @@ class VtkOutput {
   // Writes the platform's state after `step` steps if step is a multiple of `every`. Throws on
   // I/O errors.
   void maybe_write(const hw::EngineView& e, int64_t step);
+  bool due(int64_t step) const { return step % m_every == 0; }
   // The same for the float reference (stepped to `step` by the caller).
   void maybe_write_reference(const ReferenceSim& ref, int64_t step);
   // Writes the .pvd collections. Throws on I/O errors.

@@ -79,6 +79,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
     bd.dma().i_pci.bind(m_bus->t_masters);
     hp.board_base.push_back(base);
+    m_board_base.push_back(base);
     m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
     bd.irq_o(*m_irq.back());
     if (stop_requested) bd.control().set_stop_check(stop_requested);
@@ -264,6 +265,51 @@ void PlatformTop::adopt_readback() {
     record.unpack_column(buf.data(), n, recs);
     m_engine->put_column(k, recs);
   }
+}
+
+void PlatformTop::debug_read(uint64_t address, uint8_t* data, size_t bytes) {
+  tlm::tlm_generic_payload gp;
+  gp.set_command(tlm::TLM_READ_COMMAND);
+  gp.set_address(address);
+  gp.set_data_ptr(data);
+  gp.set_data_length(static_cast<unsigned>(bytes));
+  gp.set_streaming_width(static_cast<unsigned>(bytes));
+  const unsigned got = m_host->i_pci->transport_dbg(gp);
+  if (got != bytes)
+    throw std::logic_error("debug read of " + std::to_string(bytes) + " bytes at 0x" + std::to_string(address) +
+                           " returned " + std::to_string(got));
+}
+
+const hw::EngineView& PlatformTop::observed(bool before_download) {
+  if (!m_view) m_view = std::make_unique<hw::ColumnsView>(*m_engine);
+  const uint64_t rb = m_record_bytes;
+  for (int k = 0; k < m_engine->columns(); ++k) {
+    const std::vector<hw::Record>& e = m_engine->column(k);
+    m_bytes.resize(e.size() * rb);
+    // Before the simulation starts the bus has no address map yet: the memories are read
+    // directly (the same bytes).
+    const bool direct = sc_core::sc_get_status() == sc_core::SC_ELABORATION;
+    if (before_download) {
+      const uint64_t at = static_cast<uint64_t>(k) * m_column_bytes;
+      if (direct) m_hostmem->dbg_read(at, m_bytes.data(), m_bytes.size());
+      else debug_read(at, m_bytes.data(), m_bytes.size());
+    } else {
+      const int b = m_engine->owner(k);
+      sc::Board& bd = *m_boards[static_cast<size_t>(b)];
+      const auto [bank, offset] = bd.column_location(k);
+      if (direct) bd.bank(bank).dbg_read(offset, m_bytes.data(), m_bytes.size());
+      else debug_read(m_board_base[static_cast<size_t>(b)] + bd.bridge().bank_base(static_cast<unsigned>(bank)) + offset,
+                      m_bytes.data(), m_bytes.size());
+    }
+    std::vector<hw::Record>& v = m_view->column_buffer(k);
+    m_record->unpack_column(m_bytes.data(), e.size(), v);
+    for (size_t i = 0; i < v.size(); ++i) {
+      v[i].id = e[i].id;
+      v[i].dist = e[i].dist;
+      v[i].touch = e[i].touch;
+    }
+  }
+  return *m_view;
 }
 
 void PlatformTop::checkpoint(Archive& ar) {

@@ -70,6 +70,12 @@ class PlatformTop : public sc_core::sc_module {
   const std::vector<Fault>& faults() const { return m_faults; }
   // After the run: the records the host read back over PCI replace the engine's copy.
   void adopt_readback();
+  // The particles as the platform's memories hold them at this step boundary, read by the host
+  // through the PCI bus's debug path (untimed: observing does not change the run's timing): the
+  // boards' SRAM, or before the download (`before_download`) the host's own buffer. What the
+  // periodic outputs (--vtk-every, --png-every, --debugger) show. The identities, and the slots'
+  // distance fields the SRAM record does not carry, are the engine's (docs/record-layout.md).
+  const hw::EngineView& observed(bool before_download = false);
   uint64_t record_bytes() const { return m_record_bytes; }
   uint64_t column_bytes() const { return m_column_bytes; }
 
@@ -98,6 +104,9 @@ class PlatformTop : public sc_core::sc_module {
   void carry_movers(int from, int to, int k, int side, std::vector<hw::Record>& recs);
   void copy_records(sc::Board& src, int k, size_t from, size_t n, sc::Board& dst, int which);
   std::vector<uint8_t> m_bytes;
+  std::vector<uint64_t> m_board_base;
+  std::unique_ptr<hw::ColumnsView> m_view;
+  void debug_read(uint64_t address, uint8_t* data, size_t bytes);
   static void flip_bit(sc::SramBank& bank, uint64_t offset, int bit);
   void note_hit(Fault& f, int column, uint64_t in_area, int records);
   void inject(Fault& f);

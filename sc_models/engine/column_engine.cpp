@@ -1181,15 +1181,22 @@ std::vector<Record> ColumnEngine::records() const {
 }
 
 Snapshot ColumnEngine::snapshot() const {
-  struct Row { uint32_t id; double x, y, vx, vy, w; };
-  std::vector<Row> rows;
-  const double d = m_k.diameter_m, dt = m_k.dt;
-  const double lp = m_k.fmt.pos.lsb(), lv = m_k.fmt.vel.lsb();
+  std::vector<RecordGroup> groups;
   for (size_t k = 0; k < m_cols.size(); ++k)
     for (const std::vector<Record>* v : {&m_cols[k].p, &m_cols[k].from_left, &m_cols[k].from_right})
-      for (const Record& r : *v)
-      rows.push_back({r.id, static_cast<double>(m_bound[k] + r.x) * lp * d,
-                      static_cast<double>(r.y) * lp * d + m_phys.height / 2,
+      groups.push_back({v, m_bound[k]});
+  return snapshot_of(m_k, m_phys, groups);
+}
+
+Snapshot snapshot_of(const Constants& k, const Physics& phys, const std::vector<RecordGroup>& groups) {
+  struct Row { uint32_t id; double x, y, vx, vy, w; };
+  std::vector<Row> rows;
+  const double d = k.diameter_m, dt = k.dt;
+  const double lp = k.fmt.pos.lsb(), lv = k.fmt.vel.lsb();
+  for (const RecordGroup& g : groups)
+    for (const Record& r : *g.records)
+      rows.push_back({r.id, static_cast<double>(g.base + r.x) * lp * d,
+                      static_cast<double>(r.y) * lp * d + phys.height / 2,
                       r.vx * lv * d / dt, r.vy * lv * d / dt, r.w * lv / dt});
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
   Snapshot s;

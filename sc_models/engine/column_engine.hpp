@@ -376,6 +376,13 @@ class ColumnEngine final : public EngineView {
   // edge, when it was last stored (so that each exit and clamp is noted once).
 };
 
+// SI values of records whose x is relative to `base`, ordered by id.
+struct RecordGroup {
+  const std::vector<Record>* records;
+  int64_t base;
+};
+Snapshot snapshot_of(const Constants& k, const Physics& phys, const std::vector<RecordGroup>& groups);
+
 // The host's initial column layout (section 4.3.8, Fig. 7): particles sorted by x, a boundary
 // every fpga.col_target particles, no column narrower than fpga.col_min_width. Boundaries in
 // pos raw, first 0 and last the domain width.

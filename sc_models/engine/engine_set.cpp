@@ -254,4 +254,34 @@ void EngineSet::checkpoint(Archive& ar) {
   ar.sequence(m_missed, [](Archive& a, MissedContactStep& m) { a & m.step & m.pairs & m.id_a & m.id_b; });
 }
 
+int64_t ColumnsView::particles() const {
+  int64_t n = 0;
+  for (const auto& c : m_cols) n += static_cast<int64_t>(c.size());
+  return n;
+}
+
+int64_t ColumnsView::outside_domain() const {
+  const Constants& k = constants();
+  int64_t n = 0;
+  for (int c = 0; c < columns(); ++c)
+    for (const Record& r : column(c)) {
+      const int64_t xg = boundary(c) + r.x;
+      n += !(xg >= 0 && xg <= k.width && r.y >= -k.half_height && r.y <= k.half_height);
+    }
+  return n;
+}
+
+std::vector<Record> ColumnsView::records() const {
+  std::vector<Record> all;
+  for (const auto& c : m_cols) all.insert(all.end(), c.begin(), c.end());
+  std::sort(all.begin(), all.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
+  return all;
+}
+
+Snapshot ColumnsView::snapshot() const {
+  std::vector<RecordGroup> groups;
+  for (int c = 0; c < columns(); ++c) groups.push_back({&m_cols[static_cast<size_t>(c)], boundary(c)});
+  return snapshot_of(constants(), physics(), groups);
+}
+
 }  // namespace demvp::hw

@@ -16,6 +16,32 @@
 
 namespace demvp::hw {
 
+// The particles as a board's memories hold them at a step boundary: every column's records as
+// read from SRAM, over a view that gives the rest (boundaries, statistics, the constants).
+class ColumnsView final : public EngineView {
+ public:
+  explicit ColumnsView(const EngineView& base) : m_base(base), m_cols(static_cast<size_t>(base.columns())) {}
+  std::vector<Record>& column_buffer(int k) { return m_cols[static_cast<size_t>(k)]; }
+  int columns() const override { return m_base.columns(); }
+  int64_t step() const override { return m_base.step(); }
+  int64_t particles() const override;
+  int64_t outside_domain() const override;
+  int population(int k) const override { return static_cast<int>(m_cols[static_cast<size_t>(k)].size()); }
+  int board_of(int k) const override { return m_base.board_of(k); }
+  int64_t boundary(int k) const override { return m_base.boundary(k); }
+  const std::vector<Record>& column(int k) const override { return m_cols[static_cast<size_t>(k)]; }
+  std::vector<Record> records() const override;
+  Snapshot snapshot() const override;
+  const EngineStats& stats() const override { return m_base.stats(); }
+  const Constants& constants() const override { return m_base.constants(); }
+  const Config& config() const override { return m_base.config(); }
+  const Physics& physics() const override { return m_base.physics(); }
+
+ private:
+  const EngineView& m_base;
+  std::vector<std::vector<Record>> m_cols;
+};
+
 class EngineSet final : public EngineView {
  public:
   // `boards` contiguous column ranges of equal particle counts (section 6.1). Throws if there

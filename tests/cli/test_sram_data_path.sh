@@ -19,13 +19,17 @@ run --set run.steps=12 --debugger "$WORK/fault.csv" --state-out "$WORK/fault.txt
 grep -q "^fault: board 0 bank 0 byte $((area + 13)) bit 6 after step 5: column 0 record 0 (particle [0-9]*), field vy bit 14" "$WORK/fault.out" ||
   fail "the fault's description: $(grep '^fault' "$WORK/fault.out")"
 cmp -s "$WORK/clean.txt" "$WORK/fault.txt" && fail "a flipped vy bit in SRAM changed nothing"
-# The debugger's rows (one per step, after the header) agree up to step 5 and part from step 6.
-for s in 1 2 3 4 5; do
+# The debugger's rows (one per step, after the header) agree up to step 4. The row of step 5 is
+# taken at the boundary where the bit flips, from the bytes the SRAM holds then (the debugger
+# reads the memories, not the engine's copy): it shows the flip; step 6 computes with it.
+for s in 1 2 3 4; do
   [ "$(sed -n "$((s + 1))p" "$WORK/clean.csv")" = "$(sed -n "$((s + 1))p" "$WORK/fault.csv")" ] ||
     fail "the run changed at step $s, before the fault (after step 5)"
 done
+[ "$(sed -n 6p "$WORK/clean.csv")" != "$(sed -n 6p "$WORK/fault.csv")" ] ||
+  fail "the debugger's row of step 5 does not show the bit flipped in SRAM at that boundary (does it read the engine instead of the memory?)"
 [ "$(sed -n 7p "$WORK/clean.csv")" != "$(sed -n 7p "$WORK/fault.csv")" ] || fail "step 6 did not see the flipped bit"
-pass "a flipped vy bit of a stored record changes the run from the next step on"
+pass "a flipped vy bit of a stored record shows in the debugger at its boundary and changes the run from the next step on"
 
 # 2. Past the column's records (the area's last record slot; the column holds fewer): no effect.
 run --set run.steps=12 -q --state-out "$WORK/past.txt" --inject-fault bank=0,offset=$((2 * area - 1)),bit=0,step=5
