@@ -38,7 +38,7 @@ add_test(NAME sc.test_eq8_timing.swap-one-bank COMMAND sc_test_eq8_timing swap-o
 add_test(NAME sc.test_fsm_exclusive.dataflow COMMAND sc_test_fsm_exclusive dataflow)
 # The unit-time tests with the unit built one cycle (or one word) off the rule they check:
 # each must fail (tests/sc/test_unit_times_*.cpp).
-foreach(unit ccu force movement interface control)
+foreach(unit ccu cc_controller force movement interface control)
   if(TARGET sc_test_unit_times_${unit})
     add_test(NAME sc.test_unit_times_${unit}.one-cycle-more COMMAND sc_test_unit_times_${unit} one-cycle-more)
     set_tests_properties(sc.test_unit_times_${unit}.one-cycle-more PROPERTIES WILL_FAIL TRUE TIMEOUT 600)

@@ -42,15 +42,19 @@ void trace_platform(PlatformTop& top, SignalTracer& t, int boards) {
     t.watch(b.control().s_state, p + "control_unit.state", 8);
     t.name_values(p + "control_unit.state", states);
     t.watch(b.control().s_step, p + "control_unit.step", 32);
-    auto unit = [&](sc::FpgaUnit& u, const std::string& n) {
-      t.watch(u.s_busy, p + n + ".busy");
-      t.watch(u.s_column, p + n + ".column", 16);
-    };
-    for (int i = 0; i < b.ccus(); ++i) unit(b.ccu(i), "contact_check_unit" + std::to_string(i));
-    unit(b.force_update(), "force_update_unit");
-    unit(b.movement_update(), "movement_update_unit");
-    unit(b.interface_unit(), "interface_unit");
-    unit(b.write_back(), "write_back_unit");
+    // The unit table's units, in its order: busy and column, then the unit's own signals.
+    for (const sc::Board::Unit& bu : b.units()) {
+      sc::FpgaUnit& u = *bu.unit;
+      t.watch(u.s_busy, p + bu.name + ".busy");
+      t.watch(u.s_column, p + bu.name + ".column", 16);
+      if (!bu.spec->signals) continue;
+      std::vector<sc::UnitSignal> own;
+      bu.spec->signals(u, own);
+      for (const sc::UnitSignal& s : own) {
+        if (s.b) t.watch(*s.b, p + bu.name + "." + s.leaf);
+        else if (s.i) t.watch(*s.i, p + bu.name + "." + s.leaf, s.bits);
+      }
+    }
     for (int i = 0; i < sc::Board::kBramSlots; ++i) {
       t.watch(b.bram(i).s_column, p + "bram" + std::to_string(i) + ".column", 16);
       t.watch(b.bram(i).s_ports, p + "bram" + std::to_string(i) + ".ports", 2);

@@ -90,57 +90,62 @@ void add_run(Json& r, PlatformTop& top, const RunInfo& info, int64_t steps) {
   }
 }
 
-// Board 0's units: busy time, utilisation over the compute phase, stalls by cause; the column
-// periods each unit ended (paper schedule) and the unit that binds.
+// Board 0's units, one block each from the unit table (sc_models/modules/unit_table.hpp), in
+// its order: clock, busy time, utilisation over the compute phase, jobs, stalls by cause (its
+// own and, under waiting_for_<unit>, the FSM's view of what it waited for), and the unit's own
+// figures.
 void add_units(Json& r, sc::Board& b, double compute) {
-  sc::ControlUnit& cu = b.control();
-  const auto& starve = cu.starvation();
-  auto find = [&](const char* n) -> const sc::StallLedger* {
-    auto it = starve.find(n);
-    return it == starve.end() ? nullptr : &it->second;
-  };
+  const auto& starve = b.control().starvation();
   Json units = Json::object();
-  auto unit = [&](const std::string& name, const sc::FpgaUnit& u, const sc::StallLedger* st) {
+  for (const sc::Board::Unit& bu : b.units()) {
+    const sc::FpgaUnit& u = *bu.unit;
+    const auto it = bu.spec->fsm_name.empty() ? starve.end() : starve.find(bu.spec->fsm_name);
     Json j = Json::object();
     j["clock_hz"] = u.clock_hz();
     j["busy_s"] = secs(u.busy_time());
     j["utilisation"] = compute > 0 ? secs(u.busy_time()) / compute : 0.0;
     j["jobs"] = u.jobs();
-    j["stalls"] = stalls_json(u.stalls(), st);
-    units[name] = j;
-  };
-  for (int i = 0; i < b.ccus(); ++i)
-    unit("contact_check_unit" + std::to_string(i), b.ccu(i), find("contact_check"));
-  unit("force_update_unit", b.force_update(), find("force_update"));
-  unit("movement_update_unit", b.movement_update(), find("movement_update"));
-  unit("interface_unit", b.interface_unit(), find("interface"));
-  unit("write_back_unit", b.write_back(), nullptr);
+    j["stalls"] = stalls_json(u.stalls(), it == starve.end() ? nullptr : &it->second);
+    if (bu.spec->figures)
+      for (const sc::UnitFigure& f : bu.spec->figures(u)) j[f.name] = f.value;
+    units[bu.name] = j;
+  }
   r["units"] = units;
-  // The unit that binds: the busiest.
+}
+
+// The unit that binds. Paper schedule: the unit (or the movement + interface path) that ended
+// the most column periods sets the pace; dataflow: the busiest unit (replica 0 for a row of
+// several), in the unit table's order.
+void add_binding(Json& r, sc::Board& b) {
+  sc::ControlUnit& cu = b.control();
   std::string binding;
   double most = -1;
-  auto consider = [&](const std::string& n, const sc::FpgaUnit& u) {
-    if (secs(u.busy_time()) > most) { most = secs(u.busy_time()); binding = n; }
-  };
-  consider("contact_check_unit", b.ccu(0));
-  consider("force_update_unit", b.force_update());
-  consider("movement_update_unit", b.movement_update());
-  consider("interface_unit", b.interface_unit());
-  consider("write_back_unit", b.write_back());
-  if (cu.schedule() == Schedule::paper) {
-    // Fixed-cycle periods: the unit (or the movement + interface path) that ended the most
-    // column periods sets the pace.
-    Json pe = Json::object();
-    uint64_t ends = 0;
-    for (const auto& [who, n] : cu.period_ends()) {
-      pe[who] = n;
-      if (n > ends) {
-        ends = n;
-        binding = who == "movement_update+interface" ? "movement_update_unit+interface_unit" : who + "_unit";
-      }
+  for (const sc::Board::Unit& bu : b.units())
+    if (bu.replica == 0 && bu.spec->binding_candidate && secs(bu.unit->busy_time()) > most) {
+      most = secs(bu.unit->busy_time());
+      binding = bu.spec->name;
     }
-    r["column_periods"] = pe;
+  if (cu.schedule() != Schedule::paper) {
+    r["binding_unit"] = binding;
+    return;
   }
+  auto unit_of = [](const std::string& fsm_name) {
+    for (const sc::UnitSpec& s : sc::unit_table())
+      if (s.fsm_name == fsm_name) return s.name;
+    return fsm_name;
+  };
+  Json pe = Json::object();
+  uint64_t ends = 0;
+  for (const auto& [who, n] : cu.period_ends()) {
+    pe[who] = n;
+    if (n > ends) {
+      ends = n;
+      const size_t plus = who.find('+');
+      binding = plus == std::string::npos ? unit_of(who)
+                                          : unit_of(who.substr(0, plus)) + "+" + unit_of(who.substr(plus + 1));
+    }
+  }
+  r["column_periods"] = pe;
   r["binding_unit"] = binding;
 }
 
@@ -368,6 +373,7 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   Json r = Json::object();
   add_run(r, top, info, steps);
   add_units(r, top.board(0), compute);
+  add_binding(r, top.board(0));
   add_memories(r, top.board(0), compute);
   add_exchange(r, top, steps, compute);
   Json pci = Json::object();

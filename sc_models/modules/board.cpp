@@ -46,36 +46,60 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
 
   for (int i = 0; i < kBramSlots; ++i)
     m_brams.push_back(std::make_unique<BlockRam>(("bram" + std::to_string(i)).c_str(), f.bram_capacity));
-  for (int i = 0; i < f.ccus; ++i)
-    m_ccus.push_back(std::make_unique<ContactCheckUnit>(("ccu" + std::to_string(i)).c_str(),
-                                                        f.fast_clock_hz, f.ccu_pipeline_depth));
-  m_wb = std::make_unique<WriteBackUnit>("write_back_unit", f.fast_clock_hz);
-  m_fu = std::make_unique<ForceUpdateUnit>("force_update_unit", f.slow_clock_hz, f.fu_pipeline_depth,
-                                           f.wb_cycles_per_particle, engine, *m_wb);
-  m_mu = std::make_unique<MovementUpdateUnit>("movement_update_unit", f.slow_clock_hz,
-                                              f.mu_cycles_per_particle, f.mu_pipeline_depth, engine, *m_wb);
-  m_ifu = std::make_unique<InterfaceUnit>("interface_unit", f.fast_clock_hz, m_record, engine, banks,
-                                          [this](int k) { return column_location(k); });
+  build_units(cfg, banks);
   ControlUnit::Units u;
   for (auto& b : m_brams) u.slots.push_back(b.get());
-  for (auto& c : m_ccus) u.ccus.push_back(c.get());
-  u.fu = m_fu.get();
-  u.mu = m_mu.get();
-  u.ifu = m_ifu.get();
-  u.wb = m_wb.get();
+  u.ccus = m_ccus;
+  u.fu = m_fu;
+  u.mu = m_mu;
+  u.ifu = m_ifu;
+  u.wb = m_wb;
   m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u, first_column,
                                             columns, owns_step_end, f.schedule);
   m_bridge->i_regs.bind(m_control->t_regs);
   m_control->irq_o(irq_o);
 }
 
+// The unit table's units: the built_first rows, then the others, each row's replicas in order;
+// m_units keeps the table's order. The FSM's units are found by their role.
+void Board::build_units(const Config& cfg, const std::vector<SramBank*>& banks) {
+  const std::vector<UnitSpec>& table = unit_table();
+  UnitContext ctx{cfg, m_engine, m_record, banks, {}, [this](int k) { return column_location(k); }, nullptr};
+  for (auto& b : m_brams) ctx.slots.push_back(b.get());
+  std::vector<std::vector<Unit>> rows(table.size());
+  for (const bool first : {true, false})
+    for (size_t r = 0; r < table.size(); ++r) {
+      const UnitSpec& s = table[r];
+      if (s.built_first != first) continue;
+      const int n = s.count(cfg.fpga);
+      for (int i = 0; i < n; ++i) {
+        const std::string idx = s.replicas ? std::to_string(i) : "";
+        Unit u{&s, i, s.name + idx, s.make(ctx, s.module + idx, clock_hz(cfg.fpga, s.clock))};
+        if (s.role == FsmRole::write_back) ctx.write_back = dynamic_cast<WriteBackUnit*>(u.unit.get());
+        rows[r].push_back(std::move(u));
+      }
+    }
+  for (auto& row : rows)
+    for (Unit& u : row) m_units.push_back(std::move(u));
+  auto as = [](const Unit& u, auto* typed) {
+    if (!typed) throw std::logic_error("unit table: " + u.name + " has the wrong type for its FSM role");
+    return typed;
+  };
+  for (const Unit& u : m_units) switch (u.spec->role) {
+      case FsmRole::contact_check: m_ccus.push_back(as(u, dynamic_cast<ContactCheckUnit*>(u.unit.get()))); break;
+      case FsmRole::force_update: m_fu = as(u, dynamic_cast<ForceUpdateUnit*>(u.unit.get())); break;
+      case FsmRole::movement_update: m_mu = as(u, dynamic_cast<MovementUpdateUnit*>(u.unit.get())); break;
+      case FsmRole::interface: m_ifu = as(u, dynamic_cast<InterfaceUnit*>(u.unit.get())); break;
+      case FsmRole::write_back: m_wb = as(u, dynamic_cast<WriteBackUnit*>(u.unit.get())); break;
+      case FsmRole::none: break;
+    }
+  if (!m_fu || !m_mu || !m_ifu || !m_wb)
+    throw std::logic_error("unit table: a unit of the FSM is missing");
+}
+
 void Board::enable_signals() {
-  for (auto& c : m_ccus) c->enable_signals(true);
+  for (Unit& u : m_units) u.unit->enable_signals(true);
   for (auto& b : m_brams) b->enable_signals(true);
-  m_fu->enable_signals(true);
-  m_mu->enable_signals(true);
-  m_ifu->enable_signals(true);
-  m_wb->enable_signals(true);
 }
 
 std::pair<int, uint64_t> Board::column_location(int k) const {
@@ -163,11 +187,8 @@ void Board::checkpoint(Archive& ar) {
   m_bridge->checkpoint(ar);
   m_dma->checkpoint(ar);
   for (auto& r : m_brams) r->checkpoint(ar);
-  for (auto& u : m_ccus) u->checkpoint(ar);
-  m_wb->checkpoint(ar);
-  m_fu->checkpoint(ar);
-  m_mu->checkpoint(ar);
-  m_ifu->checkpoint(ar);
+  ar.expect(static_cast<int64_t>(m_units.size()), "units of the FPGA");
+  for (Unit& u : m_units) u.unit->checkpoint(ar);  // the unit table's order
   m_control->checkpoint(ar);
 }
 

@@ -1,7 +1,8 @@
 // One Celoxica RC1000-PP board (section 4.1, Fig. 1): PCI-PCI bridge, DMA controller, four SRAM
 // banks, and the Virtex FPGA with the DEM design of Fig. 3 (control unit, contact check units,
 // force update, movement update, write back and interface units, six dual-port block RAMs).
-// This module only instantiates and binds.
+// This module only instantiates and binds; the FPGA's units come from the unit table
+// (sc_models/modules/unit_table.hpp), in its order.
 #pragma once
 
 #include <memory>
@@ -16,12 +17,22 @@
 #include "modules/dma_engine.hpp"
 #include "modules/pci_bridge.hpp"
 #include "modules/sram_bank.hpp"
+#include "modules/unit_table.hpp"
 #include "modules/write_back_unit.hpp"
 
 namespace demvp::sc {
 
 class Board : public sc_core::sc_module {
  public:
+  // One unit of the FPGA as built from a row of the unit table (replica: its index among the
+  // row's units; name: the row's name, with the index when the row has several).
+  struct Unit {
+    const UnitSpec* spec;
+    int replica;
+    std::string name;
+    std::unique_ptr<FpgaUnit> unit;
+  };
+
   static constexpr int kBramSlots = 6;  // section 4.3.8: six dual-port RAMs
 
   sc_core::sc_out<bool> irq_o;
@@ -49,6 +60,8 @@ class Board : public sc_core::sc_module {
   SramBank& bank(int i) { return *m_banks[static_cast<size_t>(i)]; }
   int banks() const { return static_cast<int>(m_banks.size()); }
   ControlUnit& control() { return *m_control; }
+  // Every unit of the unit table, in its order.
+  const std::vector<Unit>& units() const { return m_units; }
   ForceUpdateUnit& force_update() { return *m_fu; }
   MovementUpdateUnit& movement_update() { return *m_mu; }
   InterfaceUnit& interface_unit() { return *m_ifu; }
@@ -90,11 +103,14 @@ class Board : public sc_core::sc_module {
   std::unique_ptr<PciBridge> m_bridge;
   std::unique_ptr<DmaEngine> m_dma;
   std::vector<std::unique_ptr<BlockRam>> m_brams;
-  std::vector<std::unique_ptr<ContactCheckUnit>> m_ccus;
-  std::unique_ptr<WriteBackUnit> m_wb;
-  std::unique_ptr<ForceUpdateUnit> m_fu;
-  std::unique_ptr<MovementUpdateUnit> m_mu;
-  std::unique_ptr<InterfaceUnit> m_ifu;
+  std::vector<Unit> m_units;
+  void build_units(const Config& cfg, const std::vector<SramBank*>& banks);
+  // The FSM's units among them, by role.
+  std::vector<ContactCheckUnit*> m_ccus;
+  WriteBackUnit* m_wb = nullptr;
+  ForceUpdateUnit* m_fu = nullptr;
+  MovementUpdateUnit* m_mu = nullptr;
+  InterfaceUnit* m_ifu = nullptr;
   std::unique_ptr<ControlUnit> m_control;
 };
 

@@ -147,11 +147,12 @@ class ColumnUnit : public FpgaUnit {
 };
 
 // Contact check unit (section 4.3.2): one bounding-box pair test per fast-clock cycle; n of them
-// share a column's pairs (section 4.3.9). Started by the control unit's contact check
-// controller with its share of the pairs. A unit's service time is known when it starts, so the
-// controller ends the group's column with one timed event at the slowest unit's end instead of
-// one process activation per unit (the group shares no resource within a column); each unit
-// keeps its own busy time, jobs, stalls and trace signals.
+// share a column's pairs (section 4.3.9). Started by the contact check controller
+// (sc_models/modules/contact_check_controller.hpp), which holds the timing rule: it gives each
+// unit its share of the pairs and the time that share takes. The group shares no resource within
+// a column, so the controller ends it with one timed event at the slowest unit's end instead of
+// one process activation per unit; each unit keeps its own busy time, jobs, stalls and trace
+// signals.
 class ContactCheckUnit : public FpgaUnit {
  public:
   SC_HAS_PROCESS(ContactCheckUnit);
@@ -161,16 +162,15 @@ class ContactCheckUnit : public FpgaUnit {
     sensitive << m_trace;
     dont_initialize();
   }
-  // Starts checking `pairs` pairs of `column` now; returns the unit's service time (zero when it
-  // has no pairs). The controller calls finish() once the time has passed.
-  sc_core::sc_time start(int column, uint64_t pairs) {
+  int pipeline_depth() const { return p_pipeline_depth; }  // fast-clock cycles of the compare pipeline
+  // Starts checking `pairs` pairs of `column` now, for `service` (zero when it has no pairs).
+  // The controller calls finish() once the time has passed.
+  void start(int column, uint64_t pairs, const sc_core::sc_time& service) {
     m_column = column;
     m_pairs = pairs;
-    m_service = pairs > 0 ? cycles(static_cast<double>(pairs + p_pipeline_depth))
-                          : sc_core::SC_ZERO_TIME;
+    m_service = service;
     m_idle = false;
     if (pairs > 0 && signals_enabled()) m_trace.notify(sc_core::SC_ZERO_TIME);
-    return m_service;
   }
   // The unit's share is checked (called at or after start + service time).
   void finish() {
@@ -198,7 +198,7 @@ class ContactCheckUnit : public FpgaUnit {
     m_trace_high = false;
     s_busy.write(false);
   }
-  const int p_pipeline_depth;  // fast-clock cycles of the compare pipeline
+  const int p_pipeline_depth;
   int m_column = -1;
   uint64_t m_pairs = 0, m_total_pairs = 0;
   sc_core::sc_time m_service;

@@ -4,16 +4,53 @@
 #include <stdexcept>
 #include <string>
 
+#include "modules/unit_table.hpp"
+
 namespace demvp::sc {
 
 namespace {
-// What an idle unit waits for (account_waits). One table, so that a cause restored from a
-// checkpoint is the same literal the FSM compares by pointer.
-// "period": the paper schedule's unit has finished its column and waits for the period's end.
-const char* const kCauses[] = {"interface", "step_end", "contact_check", "force_update",
-                               "movement_update", "slot", "period"};
-enum CauseIndex { kInterface, kStepEnd, kContactCheck, kForceUpdate, kMovementUpdate, kSlot, kPeriod };
-const char* const kUnitNames[] = {"contact_check", "force_update", "movement_update", "interface"};
+// The FSM's view of its four dispatched units, taken from the unit table
+// (sc_models/modules/unit_table.hpp) by role, in the index order of ControlUnit::Unit: their
+// names, what an idle unit waits for, the block RAMs of a start and the order of the starts.
+enum CauseIndex { kInterface, kStepEnd, kContactCheck, kForceUpdate, kMovementUpdate, kSlot, kPeriod, kNCauses };
+struct FsmNames {
+  static constexpr int kN = 4;
+  std::string unit_str[kN];
+  std::string cause_str[kNCauses];
+  const char* unit[kN];
+  // What an idle unit waits for (account_waits): stable pointers, so that the FSM compares
+  // causes by pointer and a cause restored from a checkpoint is the same pointer.
+  // "period": the paper schedule's unit has finished its column and waits for the period's end.
+  const char* cause[kNCauses];
+  std::vector<int> brams[kN];  // the columns of a start on column k: k + each
+  int order[kN];               // the start order (the table's start_rank)
+};
+
+const FsmNames& fsm_names() {
+  static const FsmNames n = [] {
+    FsmNames f;
+    const FsmRole roles[FsmNames::kN] = {FsmRole::contact_check, FsmRole::force_update,
+                                         FsmRole::movement_update, FsmRole::interface};
+    int rank[FsmNames::kN];
+    for (int u = 0; u < FsmNames::kN; ++u) {
+      const UnitSpec& s = unit_with_role(roles[u]);
+      f.unit_str[u] = s.fsm_name;
+      f.brams[u] = s.bram_columns;
+      rank[u] = s.start_rank;
+      f.order[u] = u;
+      if (s.bram_columns.empty() || s.bram_columns.size() > 3)
+        throw std::logic_error("unit table: " + s.name + " must take one to three block RAMs");
+    }
+    std::stable_sort(f.order, f.order + FsmNames::kN, [&](int a, int b) { return rank[a] < rank[b]; });
+    const std::string causes[kNCauses] = {f.unit_str[3], "step_end", f.unit_str[0], f.unit_str[1],
+                                          f.unit_str[2], "slot", "period"};
+    for (int i = 0; i < kNCauses; ++i) f.cause_str[i] = causes[i];
+    for (int i = 0; i < kNCauses; ++i) f.cause[i] = f.cause_str[i].c_str();
+    for (int u = 0; u < FsmNames::kN; ++u) f.unit[u] = f.unit_str[u].c_str();
+    return f;
+  }();
+  return n;
+}
 }  // namespace
 
 const char* ControlUnit::state_name(State s) {
@@ -32,21 +69,20 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Colu
                          Units units, int first_column, int columns, bool owns_step_end,
                          Schedule schedule)
     : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_engine(engine), m_u(std::move(units)),
-      m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end), m_schedule(schedule) {
+      m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end), m_schedule(schedule),
+      m_ccc("contact_check_controller", engine, m_u.ccus, *m_u.wb) {
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
   // The FSM takes the units' job ends itself (one activation for all the ends of a time); a
   // unit that had to wait for its write back signals done when it has.
-  for (ColumnUnit* u : {static_cast<ColumnUnit*>(m_u.fu), static_cast<ColumnUnit*>(m_u.mu),
-                        static_cast<ColumnUnit*>(m_u.ifu)})
-    u->observe_end();
+  m_ccc.observe_end();
   SC_METHOD(fsm);  // the host's start, every job's end, every completion after a wait
-  sensitive << m_start << m_ccus_end << m_u.fu->end_event() << m_u.mu->end_event()
-            << m_u.ifu->end_event() << m_cc_done << m_u.fu->done_event() << m_u.mu->done_event()
-            << m_u.ifu->done_event();
-  dont_initialize();
-  SC_METHOD(cc_process);  // the contact check controller's waits
-  sensitive << m_cc_resume;
+  sensitive << m_start << m_ccc.end_event() << m_ccc.done_event();
+  for (int u = 0; u < kUnits; ++u)
+    if (ColumnUnit* c = column_unit(u)) {
+      c->observe_end();
+      sensitive << c->end_event() << c->done_event();
+    }
   dont_initialize();
   SC_METHOD(drive_irq);
   sensitive << m_irq_change;
@@ -70,11 +106,22 @@ BlockRam* ControlUnit::slot_of(int column) const {
   return s < 0 ? nullptr : m_u.slots[static_cast<size_t>(s)];
 }
 
-// The block RAMs a unit touches, in slot order (ordered acquisition cannot deadlock).
-RamSet ControlUnit::rams(std::initializer_list<int> columns) const {
+ColumnUnit* ControlUnit::column_unit(int u) const {
+  switch (u) {
+    case kFu: return m_u.fu;
+    case kMu: return m_u.mu;
+    case kIf: return m_u.ifu;
+    default: return nullptr;  // the contact check units: through their controller
+  }
+}
+
+// The block RAMs unit u touches for a job on (local) column `column`: the unit table's
+// bram_columns, in slot order (ordered acquisition cannot deadlock).
+RamSet ControlUnit::rams(int u, int column) const {
   RamSet r;
   int slot[3];
-  for (int c : columns) {
+  for (int off : fsm_names().brams[u]) {
+    const int c = column + off;
     if (c < 0 || c >= m_cols || m_slot[static_cast<size_t>(c)] < 0) continue;
     int i = r.n++;
     const int s = m_slot[static_cast<size_t>(c)];
@@ -106,12 +153,12 @@ void ControlUnit::fsm() {
     m_running = true;
     begin_step();
   }
-  // The jobs that end now (in the order of the starts: movement, force, contact check,
-  // interface).
-  m_u.mu->end_if_due();
-  m_u.fu->end_if_due();
-  if (m_cc_phase == CcPhase::checking && sim_now() >= m_cc_end_time) cc_advance(false);
-  m_u.ifu->end_if_due();
+  // The jobs that end now, in the order of the starts (movement, force, contact check,
+  // interface: the unit table's start_rank).
+  for (int u : fsm_names().order) {
+    if (ColumnUnit* c = column_unit(u)) c->end_if_due();
+    else m_ccc.end_if_due();
+  }
   const bool periods = m_schedule == Schedule::paper;
   for (;;) {
     collect();
@@ -172,7 +219,7 @@ void ControlUnit::collect() {
     return k;
   };
   int k;
-  if ((k = finished(kCc, cc_idle())) >= 0) m_cc[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kCc, m_ccc.idle())) >= 0) m_cc[static_cast<size_t>(k)] = 1;
   if ((k = finished(kFu, m_u.fu->idle())) >= 0) m_fu[static_cast<size_t>(k)] = 1;
   if ((k = finished(kMu, m_u.mu->idle())) >= 0) m_mu[static_cast<size_t>(k)] = 1;
   if ((k = finished(kIf, m_u.ifu->idle())) >= 0) {
@@ -225,7 +272,7 @@ void ControlUnit::dispatch() {
     m_run[kIf] = if_col;
   }
   // Contact check controller: column c once c and c+1 are resident and c-1 is checked.
-  if (m_run[kCc] < 0 && cc_idle()) {
+  if (m_run[kCc] < 0 && m_ccc.idle()) {
     const int c = m_next_cc;
     if (c < m_cols && loaded(c) && loaded(c + 1)) {
       cc_col = c;
@@ -254,12 +301,25 @@ void ControlUnit::dispatch() {
   }
   if (m_next_cc > 0 && m_state == State::prime) set_state(State::stream);
   if (m_next_cc >= m_cols && m_state == State::stream) set_state(State::drain);
-  if (mu_col >= 0) m_u.mu->start(m_first + mu_col, rams({mu_col}));
-  if (fu_col >= 0) m_u.fu->start(m_first + fu_col, rams({fu_col - 1, fu_col, fu_col + 1}));
-  if (cc_col >= 0) cc_start(cc_col);
-  if (if_col >= 0) {
-    m_u.ifu->set_direction(m_if_store);
-    m_u.ifu->start(m_first + if_col, rams({if_col}));
+  start_units({cc_col, fu_col, mu_col, if_col}, false);
+}
+
+// Starts the units given a column (-1: none) in the unit table's start order, which is the
+// write back's priority among jobs posted at the same instant and the order in which they take
+// block-RAM ports (docs/architecture.md, "Processes and events"). The interface unit's job:
+// its direction was set by the dispatch (dataflow), or a load (a period's start).
+void ControlUnit::start_units(std::array<int, kUnits> col, bool periods) {
+  for (int u : fsm_names().order) {
+    const int k = col[static_cast<size_t>(u)];
+    if (k < 0) continue;
+    if (u == kCc) {
+      m_ccc.start(m_first + k, rams(u, k));
+    } else if (u == kIf && periods) {
+      start_interface(k, false, -1);
+    } else {
+      if (u == kIf) m_u.ifu->set_direction(m_if_store);
+      column_unit(u)->start(m_first + k, rams(u, k));
+    }
   }
 }
 
@@ -282,7 +342,7 @@ void ControlUnit::dispatch_period() {
     m_period = false;  // every unit has finished its column
     if (m_last_end >= 0)
       ++m_period_ends[m_last_end == kIf && m_if_followed_mu ? "movement_update+interface"
-                                                            : kUnitNames[m_last_end]];
+                                                            : fsm_names().unit[m_last_end]];
   }
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   int cc_col = -1, fu_col = -1, mu_col = -1, if_col = -1;
@@ -319,10 +379,7 @@ void ControlUnit::dispatch_period() {
   m_run[kMu] = mu_col;
   if (m_next_cc > 0 && m_state == State::prime) set_state(State::stream);
   if (m_next_cc >= m_cols && m_state == State::stream) set_state(State::drain);
-  if (mu_col >= 0) m_u.mu->start(m_first + mu_col, rams({mu_col}));
-  if (fu_col >= 0) m_u.fu->start(m_first + fu_col, rams({fu_col - 1, fu_col, fu_col + 1}));
-  if (cc_col >= 0) cc_start(cc_col);
-  if (if_col >= 0) start_interface(if_col, false, -1);
+  start_units({cc_col, fu_col, mu_col, if_col}, true);
 }
 
 // The interface unit's job in the paper schedule: a load, or a store with the load of `load`
@@ -340,33 +397,34 @@ void ControlUnit::start_interface(int column, bool store, int load) {
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
 void ControlUnit::account_waits() {
+  const char* const* causes = fsm_names().cause;
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
   if (m_run[kCc] < 0)
-    cause[kCc] = kCauses[m_next_cc < m_cols ? kInterface : kStepEnd];
+    cause[kCc] = causes[m_next_cc < m_cols ? kInterface : kStepEnd];
   if (m_run[kFu] < 0)
-    cause[kFu] = kCauses[m_next_fu < m_cols ? kContactCheck : kStepEnd];
+    cause[kFu] = causes[m_next_fu < m_cols ? kContactCheck : kStepEnd];
   if (m_run[kMu] < 0)
-    cause[kMu] = kCauses[m_next_mu < m_cols ? kForceUpdate : kStepEnd];
+    cause[kMu] = causes[m_next_mu < m_cols ? kForceUpdate : kStepEnd];
   if (m_run[kIf] < 0) {
-    if (m_next_store >= m_cols) cause[kIf] = kCauses[kStepEnd];
-    else if (m_next_load < m_cols) cause[kIf] = kCauses[kSlot];
-    else cause[kIf] = kCauses[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
+    if (m_next_store >= m_cols) cause[kIf] = causes[kStepEnd];
+    else if (m_next_load < m_cols) cause[kIf] = causes[kSlot];
+    else cause[kIf] = causes[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
                                   ? kInterface : kMovementUpdate];
   }
   if (m_schedule == Schedule::paper) {
     // A unit that has finished its column waits for the period's end; the interface unit's
     // next job always follows a movement update.
     for (int u = 0; u < kUnits; ++u)
-      if (m_run[u] < 0 && m_period && m_period_col[u] >= 0) cause[u] = kCauses[kPeriod];
+      if (m_run[u] < 0 && m_period && m_period_col[u] >= 0) cause[u] = causes[kPeriod];
     if (m_run[kIf] < 0 && (m_if_after_mu >= 0 || !m_period || m_period_col[kIf] < 0))
-      cause[kIf] = kCauses[m_next_store >= m_cols ? kStepEnd : kMovementUpdate];
+      cause[kIf] = causes[m_next_store >= m_cols ? kStepEnd : kMovementUpdate];
   }
   const sc_core::sc_time now = sim_now();
   for (int u = 0; u < kUnits; ++u) {
     if (cause[u] == m_wait_cause[u]) continue;  // literals: pointer identity is enough
     if (m_wait_cause[u]) book_starve(u, m_wait_cause[u], now - m_wait_since[u]);
-    if (cause[u] == kCauses[kSlot]) ++m_slot_waits;
+    if (cause[u] == causes[kSlot]) ++m_slot_waits;
     m_wait_cause[u] = cause[u];
     m_wait_since[u] = now;
   }
@@ -376,7 +434,7 @@ void ControlUnit::account_waits() {
 // erased) instead of two string-keyed lookups per change of cause.
 void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_time& t) {
   StarveCache& c = m_starve_cache[unit];
-  if (!c.ledger) c.ledger = &m_starve[kUnitNames[unit]];  // the unit's entry exists from its first wait
+  if (!c.ledger) c.ledger = &m_starve[fsm_names().unit[unit]];  // the unit's entry exists from its first wait
   if (t <= sc_core::SC_ZERO_TIME) return;
   for (int i = 0; i < c.n; ++i)
     if (c.cause[i] == cause) {
@@ -391,71 +449,6 @@ void ControlUnit::book_starve(int unit, const char* cause, const sc_core::sc_tim
   slot += t;
 }
 
-void ControlUnit::cc_start(int column) {
-  m_cc_column = column;
-  m_cc_ports.reset(rams({column, column + 1}));
-  m_cc_phase = CcPhase::ports;
-  cc_advance(false);
-}
-
-// The contact check controller's job on one column, in phases as ColumnUnit::advance: the two
-// block RAMs' ports, the check (the group's units share the column's pairs; one timed event at
-// the slowest unit's end, taken by the FSM), the write back of the neighbour lists. A port wait
-// or a write-back wait is booked on every unit of the group.
-void ControlUnit::cc_advance(bool in_process) {
-  const sc_core::sc_time now = sim_now();
-  switch (m_cc_phase) {
-    case CcPhase::idle:
-      return;
-    case CcPhase::ports: {
-      const auto book = [this](const sc_core::sc_time& t) {
-        for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("bram_port", t);
-      };
-      if (!m_cc_ports.take(now, book)) {
-        if (in_process) next_trigger(m_cc_ports.blocked_on());
-        else m_cc_resume.notify(sc_core::SC_ZERO_TIME);
-        return;
-      }
-      const int k = m_cc_column;
-      const hw::CcWork w = m_engine.contact_check(m_first + k);
-      const uint64_t n = m_u.ccus.size(), pairs = w.pairs();
-      m_cc_job = m_u.wb->post(w.inserts, m_first + k);
-      sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;
-      for (uint64_t i = 0; i < n; ++i) {
-        const uint64_t share = pairs / n + (i < pairs % n ? 1 : 0);
-        slowest = std::max(slowest, m_u.ccus[i]->start(m_first + k, share));
-      }
-      m_cc_phase = CcPhase::checking;
-      m_cc_end_time = now + slowest;
-      m_ccus_end.cancel();         // as in ColumnUnit::advance: no stale notification may remain
-      m_ccus_end.notify(slowest);  // a delta notification when no unit has pairs; the FSM takes it
-      return;
-    }
-    case CcPhase::checking:
-      for (ContactCheckUnit* u : m_u.ccus) u->finish();
-      if (!m_u.wb->done(m_cc_job)) {
-        m_cc_phase = CcPhase::write_back;
-        m_cc_wait_since = now;
-        m_u.wb->add_waiter();
-        if (in_process) next_trigger(m_u.wb->finished_event());
-        else m_cc_resume.notify();  // cc_process waits, later in this delta
-        return;
-      }
-      break;
-    case CcPhase::write_back:
-      if (!m_u.wb->done(m_cc_job)) {
-        next_trigger(m_u.wb->finished_event());
-        return;
-      }
-      m_u.wb->remove_waiter();
-      for (ContactCheckUnit* u : m_u.ccus) u->stalls().add("write_back", now - m_cc_wait_since);
-      break;
-  }
-  m_cc_ports.release();
-  m_cc_phase = CcPhase::idle;
-  if (in_process) m_cc_done.notify();  // else the FSM took the end itself
-}
-
 void ControlUnit::resume(uint32_t steps) {
   m_reg_steps = steps;
   m_start_pending = true;
@@ -464,18 +457,19 @@ void ControlUnit::resume(uint32_t steps) {
 
 void ControlUnit::checkpoint(Archive& ar) {
   FpgaUnit::checkpoint(ar);
+  const char* const* causes = fsm_names().cause;
   for (int u = 0; u < kUnits; ++u) {
     if (!ar.is_loading() && m_run[u] >= 0)
       throw std::logic_error(std::string(name()) + ": checkpoint while a unit is running");
     int cause = -1;
     if (!ar.is_loading() && m_wait_cause[u])
       for (int i = 0; i <= kPeriod; ++i)
-        if (m_wait_cause[u] == kCauses[i]) cause = i;
+        if (m_wait_cause[u] == causes[i]) cause = i;
     ar & cause & m_wait_since[u];
     if (ar.is_loading()) {
       if (cause < -1 || cause > kPeriod)
         throw ArchiveError("the checkpoint is corrupted (wait cause " + std::to_string(cause) + ")");
-      m_wait_cause[u] = cause < 0 ? nullptr : kCauses[cause];
+      m_wait_cause[u] = cause < 0 ? nullptr : causes[cause];
     }
   }
   ar & m_steps_done & m_step_time_min & m_step_time_max & m_starve & m_slot_waits & m_store_step & m_done_time & m_done_flag;

@@ -11,9 +11,11 @@
 //   signals: max(t(cc), t(force), t(position) + t(interface)) for the service times they charge.
 // - dataflow: every unit starts a column as soon as the data it needs is resident and the units
 //   it depends on have finished; the interface unit streams beside the others.
-// Also holds the contact check controller that splits a column's pairs over the n units.
+// The contact check controller that splits a column's pairs over the n units (section 4.3.9) is
+// its own module (sc_models/modules/contact_check_controller.hpp), a child of the control unit.
 #pragma once
 
+#include <array>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -26,6 +28,7 @@
 #include <tlm_utils/simple_target_socket.h>
 
 #include "modules/compute_units.hpp"
+#include "modules/contact_check_controller.hpp"
 
 namespace demvp::sc {
 
@@ -101,11 +104,6 @@ class ControlUnit : public FpgaUnit {
   void fsm();  // SC_METHOD: runs whenever a unit is done or the host starts the FPGA
   void begin_step();
   void end_run();
-  // The contact check controller: cc_start() in the FSM's activation, cc_advance() then in the
-  // method cc_process() at the group's end (or when a taken port is freed).
-  void cc_start(int column);
-  void cc_process() { cc_advance(true); }
-  void cc_advance(bool in_process);
   void dispatch();
   void dispatch_period();
   void start_interface(int column, bool store, int load);
@@ -116,7 +114,9 @@ class ControlUnit : public FpgaUnit {
   void drive_irq();  // SC_METHOD: the only writer of irq_o
   void set_irq(bool level);
   BlockRam* slot_of(int column) const;
-  RamSet rams(std::initializer_list<int> columns) const;
+  RamSet rams(int unit, int column) const;
+  ColumnUnit* column_unit(int unit) const;  // null for the contact check units
+  void start_units(std::array<int, kUnits> column, bool periods);
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 
@@ -138,14 +138,8 @@ class ControlUnit : public FpgaUnit {
   bool m_irq_level = false;
   sc_core::sc_event m_irq_change;
   int64_t m_steps_done = 0;
-  sc_core::sc_event m_start, m_cc_done, m_ccus_end, m_cc_resume;
-  int m_cc_column = -1;
-  enum class CcPhase { idle, ports, checking, write_back };
-  CcPhase m_cc_phase = CcPhase::idle;
-  bool cc_idle() const { return m_cc_phase == CcPhase::idle; }
-  PortClaim m_cc_ports;
-  sc_core::sc_time m_cc_wait_since, m_cc_end_time;
-  WriteBackUnit::Ticket m_cc_job = 0;
+  sc_core::sc_event m_start;
+  ContactCheckController m_ccc;  // section 4.3.9
 
   // The run in progress (the steps the host's start asked for).
   bool m_running = false;
