@@ -427,130 +427,167 @@ std::string dur(double t) {
 }
 }  // namespace
 
-std::string summary_text(const Json& r) {
-  std::ostringstream o;
-  char buf[512];
-  auto line = [&](const char* fmt, auto... v) {
+namespace {
+
+// The printed summary, written block by block (as make_report builds the report).
+class Summary {
+ public:
+  explicit Summary(const Json& r) : r(r) {}
+  template <class... V>
+  void line(const char* fmt, V... v) {
     std::snprintf(buf, sizeof buf, fmt, v...);
     o << buf;
-  };
-  auto d = [](const Json& j) { return dur(num(j)); };
-  const int64_t n = integer(r, "particles"), n0 = integer(r, "particles_at_start");
-  const std::string of_start = n == n0 ? "" : " (of " + std::to_string(n0) + " at start)";
-  const bool host_mode = !field(r, "software_on_host").is_null() && num(r, "software_on_host");
-  if (host_mode) {
-    // --software-on-host: no board ran; the host's float reference, timed by its cost model.
-    line("demvp host software: %lld particles, %lld steps on the host CPU (float reference, host cost model; "
-         "no board)%s\n",
-         static_cast<long long>(n0), static_cast<long long>(integer(r, "steps")),
-         num(r, "complete") ? "" : "  [INCOMPLETE]");
+  }
+  static std::string d(const Json& j) { return dur(num(j)); }
+  static long long ll(const Json& j) { return static_cast<long long>(integer(j)); }
+  void warnings() {
     for (const Json& w : elements(field(r, "warnings"))) o << "warning: " << text(w) << "\n";
     for (const std::string& f : physics_failures(r)) o << "warning: " << f << "\n";
-    const int64_t steps = integer(r, "steps");
-    line("simulated host time: %s (%s per step)\n", d(field(r, "software_time_s")).c_str(),
+  }
+  const Json& r;
+  std::ostringstream o;
+
+ private:
+  char buf[512];
+};
+
+// --software-on-host: no board ran; the host's float reference, timed by its cost model.
+void summary_host(Summary& s) {
+  const Json& r = s.r;
+  s.line("demvp host software: %lld particles, %lld steps on the host CPU (float reference, host cost model; "
+         "no board)%s\n",
+         s.ll(field(r, "particles_at_start")), s.ll(field(r, "steps")), num(r, "complete") ? "" : "  [INCOMPLETE]");
+  s.warnings();
+  const int64_t steps = integer(r, "steps");
+  s.line("simulated host time: %s (%s per step)\n", s.d(field(r, "software_time_s")).c_str(),
          dur(steps > 0 ? num(r, "software_time_s") / static_cast<double>(steps) : 0).c_str());
-    const Json& w = field(r, "software_work");
-    line("host work: %lld pair checks, %lld contacts, %lld wall contacts, %lld position updates, %lld reboxes\n",
-         static_cast<long long>(integer(w, "pair_checks")), static_cast<long long>(integer(w, "contacts")),
-         static_cast<long long>(integer(w, "wall_contacts")),
-         static_cast<long long>(integer(w, "position_updates")), static_cast<long long>(integer(w, "reboxes")));
-    line("wall time: %s\n", dur(num(r, "wall_time_s")).c_str());
-    return o.str();
-  }
-  line("demvp platform: %lld particles%s, %lld steps, %lld board(s), %lld columns%s\n",
-       static_cast<long long>(n), of_start.c_str(), static_cast<long long>(integer(r, "steps")),
-       static_cast<long long>(integer(r, "boards")), static_cast<long long>(integer(r, "columns")),
-       num(r, "complete") ? "" : "  [INCOMPLETE]");
-  for (const Json& w : elements(field(r, "warnings"))) o << "warning: " << text(w) << "\n";
-  for (const std::string& f : physics_failures(r)) o << "warning: " << f << "\n";
+  const Json& w = field(r, "software_work");
+  s.line("host work: %lld pair checks, %lld contacts, %lld wall contacts, %lld position updates, %lld reboxes\n",
+         s.ll(field(w, "pair_checks")), s.ll(field(w, "contacts")), s.ll(field(w, "wall_contacts")),
+         s.ll(field(w, "position_updates")), s.ll(field(w, "reboxes")));
+  s.line("wall time: %s\n", dur(num(r, "wall_time_s")).c_str());
+}
+
+// What ran, the warnings, the times and the binding unit.
+void summary_run(Summary& s) {
+  const Json& r = s.r;
+  const int64_t n = integer(r, "particles"), n0 = integer(r, "particles_at_start");
+  const std::string of_start = n == n0 ? "" : " (of " + std::to_string(n0) + " at start)";
+  s.line("demvp platform: %lld particles%s, %lld steps, %lld board(s), %lld columns%s\n",
+         static_cast<long long>(n), of_start.c_str(), s.ll(field(r, "steps")), s.ll(field(r, "boards")),
+         s.ll(field(r, "columns")), num(r, "complete") ? "" : "  [INCOMPLETE]");
+  s.warnings();
   const Json& ph = field(r, "phases");
-  line("simulated hardware time: %s (download %s, compute %s, read-back %s)\n", d(field(r, "simulated_time_s")).c_str(),
-       d(field(ph, "download_s")).c_str(), d(field(ph, "compute_s")).c_str(), d(field(ph, "readback_s")).c_str());
-  line("time per step: %s; binding unit: %s\n", d(field(r, "time_per_step_s")).c_str(),
-       text(r, "binding_unit").c_str());
-  o << "units (busy, utilisation, stalls):\n";
+  s.line("simulated hardware time: %s (download %s, compute %s, read-back %s)\n",
+         s.d(field(r, "simulated_time_s")).c_str(), s.d(field(ph, "download_s")).c_str(),
+         s.d(field(ph, "compute_s")).c_str(), s.d(field(ph, "readback_s")).c_str());
+  s.line("time per step: %s; binding unit: %s\n", s.d(field(r, "time_per_step_s")).c_str(),
+         text(r, "binding_unit").c_str());
+}
+
+// Board 0's units, memories and the PCI bus.
+void summary_units(Summary& s) {
+  const Json& r = s.r;
+  s.o << "units (busy, utilisation, stalls):\n";
   for (const auto& [name, u] : members(field(r, "units")).items()) {
-    line("  %-24s %12s %6.1f %%", name.c_str(), d(field(u, "busy_s")).c_str(), 100 * num(u, "utilisation"));
-    for (const auto& [cause, t] : members(field(u, "stalls")).items()) line("  %s %s", cause.c_str(), dur(num(t)).c_str());
-    o << "\n";
+    s.line("  %-24s %12s %6.1f %%", name.c_str(), s.d(field(u, "busy_s")).c_str(), 100 * num(u, "utilisation"));
+    for (const auto& [cause, t] : members(field(u, "stalls")).items())
+      s.line("  %s %s", cause.c_str(), dur(num(t)).c_str());
+    s.o << "\n";
   }
-  o << "block RAM slots (occupancy, port waits):";
-  for (const Json& s : elements(field(r, "bram_slots")))
-    line(" %.0f%%/%s", 100 * num(s, "occupancy"), d(field(s, "port_wait_s")).c_str());
-  line("; slot waits %lld\n", static_cast<long long>(integer(r, "bram_slot_waits")));
-  o << "SRAM bank waits (fpga/host):";
-  for (const Json& s : elements(field(r, "sram_banks")))
-    line(" %s/%s", d(field(s, "fpga_wait_s")).c_str(), d(field(s, "host_wait_s")).c_str());
-  o << "\n";
+  s.o << "block RAM slots (occupancy, port waits):";
+  for (const Json& b : elements(field(r, "bram_slots")))
+    s.line(" %.0f%%/%s", 100 * num(b, "occupancy"), s.d(field(b, "port_wait_s")).c_str());
+  s.line("; slot waits %lld\n", s.ll(field(r, "bram_slot_waits")));
+  s.o << "SRAM bank waits (fpga/host):";
+  for (const Json& b : elements(field(r, "sram_banks")))
+    s.line(" %s/%s", s.d(field(b, "fpga_wait_s")).c_str(), s.d(field(b, "host_wait_s")).c_str());
+  s.o << "\n";
   const Json& pci = field(r, "pci");
-  line("PCI: %lld bytes, utilisation %.2f %%; binding resource: %s\n",
-       static_cast<long long>(integer(pci, "bytes")), 100 * num(pci, "utilisation"),
-       text(r, "binding_resource").c_str());
-  o << "(binding unit: on board 0, the unit or path that ended the most column periods (paper schedule)\n"
-       " or the busiest unit (dataflow); binding resource: board_compute when the boards' own work sets\n"
-       " the step, pci_bus when edge exchanges take over 10 % of it)\n";
-  if (!field(r, "exchange").is_null()) {
-    const Json& x = field(r, "exchange");
-    if (field(x, "path").is_null())
-      line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, "
+  s.line("PCI: %lld bytes, utilisation %.2f %%; binding resource: %s\n", s.ll(field(pci, "bytes")),
+         100 * num(pci, "utilisation"), text(r, "binding_resource").c_str());
+  s.o << "(binding unit: on board 0, the unit or path that ended the most column periods (paper schedule)\n"
+         " or the busiest unit (dataflow); binding resource: board_compute when the boards' own work sets\n"
+         " the step, pci_bus when edge exchanges take over 10 % of it)\n";
+}
+
+// Several boards: the edge exchange and each board's times.
+void summary_exchange(Summary& s) {
+  const Json& r = s.r;
+  if (field(r, "exchange").is_null()) return;
+  const Json& x = field(r, "exchange");
+  if (field(x, "path").is_null())
+    s.line("edge exchange: %.6g bytes/step (Eq. 6 bound %.6g), %.1f %% hidden behind computation, "
            "%s exposed\n", num(x, "bytes_per_step"), num(x, "eq6_bytes_per_step"),
-           100 * num(x, "hidden_share"), d(field(x, "exposed_s")).c_str());
-    else
-      line("edge exchange through host memory: %.6g column bytes/step, %.6g bus bytes/step (Eq. 6 bound "
+           100 * num(x, "hidden_share"), s.d(field(x, "exposed_s")).c_str());
+  else
+    s.line("edge exchange through host memory: %.6g column bytes/step, %.6g bus bytes/step (Eq. 6 bound "
            "%.6g), %.1f %% hidden behind computation, %s exposed\n", num(x, "bytes_per_step"),
            num(x, "bus_bytes_per_step"), num(x, "eq6_bytes_per_step"),
-           100 * num(x, "hidden_share"), d(field(x, "exposed_s")).c_str());
-    int board = 0;
-    for (const Json& b : elements(field(r, "boards_detail")))
-      line("  board %d: columns %lld from %lld, compute %s, barrier wait %s, SRAM bank wait %s, "
+           100 * num(x, "hidden_share"), s.d(field(x, "exposed_s")).c_str());
+  int board = 0;
+  for (const Json& b : elements(field(r, "boards_detail")))
+    s.line("  board %d: columns %lld from %lld, compute %s, barrier wait %s, SRAM bank wait %s, "
            "movement unit starved %s\n",
-           board++, static_cast<long long>(integer(b, "columns")),
-           static_cast<long long>(integer(b, "first_column")), d(field(b, "compute_s")).c_str(),
-           d(field(b, "barrier_wait_s")).c_str(), d(field(b, "fpga_sram_wait_s")).c_str(),
-           d(field(b, "movement_update_starved_s")).c_str());
-  }
-  line("lost particles: %lld; contact-slot overflows: %lld (%lld true contacts); fixed-point saturations: %lld\n",
-       static_cast<long long>(integer(r, "lost_particles")), static_cast<long long>(integer(r, "slot_overflows")),
-       static_cast<long long>(integer(r, "slot_overflows_touching")),
-       static_cast<long long>(integer(r, "saturations", "total")));
-  if (!field(r, "slot_replacements").is_null())
-    line("contacts displaced by nearer candidates (fpga.slot_policy = nearest): %lld (%lld true contacts)\n",
-         static_cast<long long>(integer(r, "slot_replacements")),
-         static_cast<long long>(integer(r, "slot_replacements_touching")));
+           board++, s.ll(field(b, "columns")), s.ll(field(b, "first_column")), s.d(field(b, "compute_s")).c_str(),
+           s.d(field(b, "barrier_wait_s")).c_str(), s.d(field(b, "fpga_sram_wait_s")).c_str(),
+           s.d(field(b, "movement_update_starved_s")).c_str());
+}
+
+// At most ten particles of a list, then "...".
+void summary_particles(Summary& s, const char* list, const char* what) {
   int shown = 0;
-  for (const Json& l : elements(field(r, "lost_list"))) {
-    if (shown++ == 10) { o << "    ...\n"; break; }
-    line("    lost particle %lld at step %lld, column %lld: %s\n", static_cast<long long>(integer(l, "id")),
-         static_cast<long long>(integer(l, "step")), static_cast<long long>(integer(l, "column")),
-         text(l, "reason").c_str());
+  for (const Json& l : elements(field(s.r, list))) {
+    if (shown++ == 10) {
+      s.o << "    ...\n";
+      break;
+    }
+    s.line("    %s %lld at step %lld, column %lld: %s\n", what, s.ll(field(l, "id")), s.ll(field(l, "step")),
+           s.ll(field(l, "column")), text(l, "reason").c_str());
   }
-  line("domain exits: %lld; position clamps: %lld; outside the domain now: %lld; steps with overlaps "
-       "but no contacts found: %lld\n",
-       static_cast<long long>(integer(r, "domain_exits")),
-       static_cast<long long>(integer(r, "position_clamps")),
-       static_cast<long long>(integer(r, "particles_outside_domain")),
-       static_cast<long long>(integer(r, "missed_contact_steps")));
-  shown = 0;
-  for (const Json& l : elements(field(r, "domain_exit_list"))) {
-    if (shown++ == 10) { o << "    ...\n"; break; }
-    line("    particle %lld at step %lld, column %lld: %s\n", static_cast<long long>(integer(l, "id")),
-         static_cast<long long>(integer(l, "step")), static_cast<long long>(integer(l, "column")),
-         text(l, "reason").c_str());
-  }
+}
+
+// What went wrong in the physics (docs/robustness.md).
+void summary_failures(Summary& s) {
+  const Json& r = s.r;
+  s.line("lost particles: %lld; contact-slot overflows: %lld (%lld true contacts); fixed-point saturations: %lld\n",
+         s.ll(field(r, "lost_particles")), s.ll(field(r, "slot_overflows")), s.ll(field(r, "slot_overflows_touching")),
+         s.ll(field(r, "saturations", "total")));
+  if (!field(r, "slot_replacements").is_null())
+    s.line("contacts displaced by nearer candidates (fpga.slot_policy = nearest): %lld (%lld true contacts)\n",
+           s.ll(field(r, "slot_replacements")), s.ll(field(r, "slot_replacements_touching")));
+  summary_particles(s, "lost_list", "lost particle");
+  s.line("domain exits: %lld; position clamps: %lld; outside the domain now: %lld; steps with overlaps "
+         "but no contacts found: %lld\n",
+         s.ll(field(r, "domain_exits")), s.ll(field(r, "position_clamps")),
+         s.ll(field(r, "particles_outside_domain")), s.ll(field(r, "missed_contact_steps")));
+  summary_particles(s, "domain_exit_list", "particle");
   auto pair_id = [](const Json& m, size_t k) {
     const Json& p = elements(field(m, "first_pair"));
     return static_cast<long long>(k < p.size() ? integer(p[k]) : 0);
   };
   for (const Json& m : elements(field(r, "missed_contact_list")))
-    line("    step %lld: %lld overlapping pairs, no contact found (first: %lld-%lld)\n",
-         static_cast<long long>(integer(m, "step")),
-         static_cast<long long>(integer(m, "overlapping_pairs")),
-         pair_id(m, 0), pair_id(m, 1));
+    s.line("    step %lld: %lld overlapping pairs, no contact found (first: %lld-%lld)\n", s.ll(field(m, "step")),
+           s.ll(field(m, "overlapping_pairs")), pair_id(m, 0), pair_id(m, 1));
+}
+
+}  // namespace
+
+std::string summary_text(const Json& r) {
+  Summary s(r);
+  if (!field(r, "software_on_host").is_null() && num(r, "software_on_host")) {
+    summary_host(s);
+    return s.o.str();
+  }
+  summary_run(s);
+  summary_units(s);
+  summary_exchange(s);
+  summary_failures(s);
   if (!field(r, "software_time_s").is_null())
-    line("software reference on the host cost model: %s; speedup %.3g\n", d(field(r, "software_time_s")).c_str(),
-         num(r, "speedup"));
-  line("wall time: %s\n", dur(num(r, "wall_time_s")).c_str());
-  return o.str();
+    s.line("software reference on the host cost model: %s; speedup %.3g\n", s.d(field(r, "software_time_s")).c_str(),
+           num(r, "speedup"));
+  s.line("wall time: %s\n", dur(num(r, "wall_time_s")).c_str());
+  return s.o.str();
 }
 
 std::FILE* open_tmp_for_writing(const std::string& tmp) {
