@@ -1,4 +1,5 @@
-// Control unit (section 4.3.1, Fig. 8): an explicit FSM that sequences the columns of a step
+// Control unit (section 4.3.1, Fig. 8; the FSM's source is sc_models/modules/control_fsm.cpp,
+// the module's and the registers' sc_models/modules/control_unit.cpp): an explicit FSM that sequences the columns of a step
 // through the interface, contact check, force update and movement update units, owns the six
 // block-RAM slots, and decides at run time which unit works on which column, under the
 // functional engine's ordering rules (docs/architecture.md, "The column schedule"). Two
