@@ -13,8 +13,10 @@
 // q-6, load q-1); periods 1-5 load column q-1 at their start; C + 5 periods in all. A period
 // lasts until its last unit is done, max(t(cc), t(force), t(position) + t(interface)), and the
 // next one starts then. The test checks every unit's busy interval, the number of periods ended
-// by each unit, the step's end (the done interrupt), and the register write that set the step
-// count (one fast-clock cycle per register access).
+// by each unit, the step's end (the done interrupt), the register write that set the step
+// count (one fast-clock cycle per register access), and the FSM's books of its units' waits:
+// each unit's "period" wait (the rest of every period after its column), each unit's wait for
+// its first column, and the interface unit's wait for the movement update before each swap.
 // With the argument one-cycle-more the movement update unit is built with one pipeline cycle
 // more than the configuration the expected periods are computed from, which moves every period
 // from the sixth on: the test must fail (CTest: WILL_FAIL).
@@ -91,7 +93,13 @@ int sc_main(int argc, char* argv[]) {
   };
   sc_time start = b.t0;
   std::map<std::string, uint64_t> ends;
+  // The FSM's books of what its units waited for: a unit that finished its column before the
+  // period's end waits "period" for the rest of it (the contact check group: from its slowest
+  // unit's end); the interface unit waits for the movement update before its swap.
+  std::map<std::string, sc_time> period_wait, if_wait_mu;
+  sc_time period_start[C + 6];
   for (int q = 1; q <= C + 5; ++q) {
+    period_start[q] = start;
     const int cc = q - 3, fu = q - 4, mu = q - 6;
     sc_time len;
     std::string ender;
@@ -115,6 +123,15 @@ int sc_main(int argc, char* argv[]) {
       ended(t_if, "interface");
     }
     ++ends[ender];
+    if (cc >= 0 && cc < C) period_wait["contact_check"] += len - t_cc(cc);
+    if (fu >= 0 && fu < C) period_wait["force_update"] += len - t_fu;
+    if (mu >= 0 && mu < C) {
+      period_wait["movement_update"] += len - t_mu;
+      period_wait["interface"] += len - t_mu - t_if;
+      if_wait_mu["interface"] += t_mu;
+    } else {
+      period_wait["interface"] += len - t_if;
+    }
     start += len;
   }
   for (size_t u = 0; u < us.size(); ++u)
@@ -124,6 +141,24 @@ int sc_main(int argc, char* argv[]) {
   SC_CHECK_EQ(b.register_write, fast(1));  // one fast-clock cycle per register access
   SC_CHECK_EQ(ends["movement_update+interface"], uint64_t{C});
   SC_CHECK_EQ(b.cu->done_time(), start);  // the step's end: the last period's last done
+  // The FSM's waits: "period" as computed above; before its first column each unit waits for
+  // the unit that feeds it (the contact check for the interface unit's first two loads, the
+  // force update for the contact check, ...) from the start bit to its first period; the
+  // interface unit waits for the movement update before each swap.
+  const auto& starve = b.cu->starvation();
+  auto waited = [&](const char* unit, const char* cause) {
+    const auto it = starve.find(unit);
+    if (it == starve.end()) return sc_time(-1, sc_core::SC_SEC);  // not booked at all
+    const auto c = it->second.by_cause.find(cause);
+    return c == it->second.by_cause.end() ? sc_core::SC_ZERO_TIME : c->second;
+  };
+  for (const char* u : {"contact_check", "force_update", "movement_update", "interface"})
+    demvp::test::check(waited(u, "period") == period_wait[u], (std::string(u) + ": waiting for the period's end").c_str(),
+                       __FILE__, __LINE__, waited(u, "period").to_string() + ", expected " + period_wait[u].to_string());
+  SC_CHECK_EQ(waited("contact_check", "interface"), period_start[3] - b.t0);
+  SC_CHECK_EQ(waited("force_update", "contact_check"), period_start[4] - b.t0);
+  SC_CHECK_EQ(waited("movement_update", "force_update"), period_start[6] - b.t0);
+  SC_CHECK_EQ(waited("interface", "movement_update"), if_wait_mu["interface"]);
   // Nothing waited for a port, a bank or the write back: the times are the units' own.
   for (sc::FpgaUnit* u : us) SC_CHECK_EQ(u->stalls().total(), sc_core::SC_ZERO_TIME);
   std::printf("%d periods, step %s (from the start bit at %s)\n", C + 5, (start - b.t0).to_string().c_str(),
