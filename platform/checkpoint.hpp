@@ -17,7 +17,7 @@
 
 namespace demvp {
 
-constexpr uint32_t kCheckpointVersion = 2;  // 2: the exchange counts bus bytes and columns
+constexpr uint32_t kCheckpointVersion = 3;  // 2: the exchange counts bus bytes and columns; 3: the boards' register files
 // The largest payload read_checkpoint accepts, from the checkpoint's own configuration (the
 // payload's first field): 1 MiB for the modules' fixed state, the configuration text, and per
 // particle (a record with its contact history and the engine's per-particle flags: 148 bytes

@@ -72,13 +72,15 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.exchange_via_host = via_host;
   hp.exchange_buffer_base = particle_bytes;
   hp.exchange_slot_bytes = slot_bytes;
+  hp.board_clock_hz = cfg.fpga.fast_clock_hz;
+  for (int k = 0; k < C; ++k) hp.records.push_back(m_engine->population(k));  // the host's buffer
   hp.stop_requested = stop_requested;
+  hp.step_barrier = [this] { m_engine->end_step(); };
   hp.delivered = [this](size_t board, int which, int64_t step) { in_flight(board, which, step); };
   if (software_on_host) {
     hp.software_config = &m_cfg;
     hp.software_assembly = &m_assembly;
   }
-  std::vector<sc::Board*> boards;
   for (int b = 0; b < cfg.platform.boards; ++b) {
     const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
     m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg, *m_engine,
@@ -91,12 +93,12 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
     bd.dma().i_pci.bind(m_bus->t_masters);
     hp.board_base.push_back(base);
+    hp.layout.emplace_back(cfg, m_record_bytes, f, n);  // the driver's own copy of the layout
     m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
     bd.irq_o(*m_irq.back());
     if (stop_requested) bd.control().set_stop_check(stop_requested);
-    boards.push_back(&bd);
   }
-  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);
+  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp);
   m_engine->set_step_end_hook([this] { step_boundary(); });
   m_host->i_pci.bind(m_bus->t_masters);
   for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);

@@ -15,16 +15,15 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
       m_first(first_column),
       m_ncols(columns) {
   const FpgaConfig& f = cfg.fpga;
-  m_column_bytes = static_cast<uint64_t>(f.bram_capacity) * m_record.bytes();
-  m_cols_per_bank = static_cast<int>(static_cast<uint64_t>(cfg.sram.bank_bytes) / m_column_bytes);
-  m_nbanks = cfg.sram.banks;
-  m_paired = f.schedule == Schedule::paper && m_nbanks >= 2;
+  m_layout = ColumnLayout(cfg, m_record.bytes(), first_column, columns);
+  m_column_bytes = m_layout.column_bytes;
+  const int per_bank = m_layout.columns_per_bank;
   // The first two column areas of bank 0 hold the neighbours' edge columns.
-  if (m_cols_per_bank < 1 || columns + 2 > m_cols_per_bank * cfg.sram.banks)
+  if (per_bank < 1 || columns + 2 > per_bank * cfg.sram.banks)
     throw ConfigError(
         std::string(basename()) + " needs " + std::to_string(columns) +
         " columns (+2 for its neighbours' edge columns) but one board's SRAM holds " +
-        std::to_string(std::max(0, m_cols_per_bank) * cfg.sram.banks) +
+        std::to_string(std::max(0, per_bank) * cfg.sram.banks) +
         " (sram.banks x sram.bank_bytes / (fpga.bram_capacity x " + std::to_string(m_record.bytes()) +
         " bytes of the " + hw::to_string(m_record.layout()) + " record), Eq. 9)");
   const sc_core::sc_time access(cfg.sram.access_ns, sc_core::SC_NS);
@@ -35,11 +34,11 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
                                                  static_cast<unsigned>(cfg.sram.word_bits / 8), access));
     banks.push_back(m_banks.back().get());
   }
-  // The register window follows the banks, whatever their size.
+  // The register window follows the banks, whatever their size, and holds the column table.
   m_bridge = std::make_unique<PciBridge>(
       "bridge", static_cast<unsigned>(cfg.sram.banks), static_cast<uint64_t>(cfg.sram.bank_bytes),
-      sc_core::sc_time(cfg.pci.bridge_latency_ns, sc_core::SC_NS),
-      static_cast<uint64_t>(cfg.sram.banks) * static_cast<uint64_t>(cfg.sram.bank_bytes));
+      sc_core::sc_time(cfg.pci.bridge_latency_ns, sc_core::SC_NS), m_layout.regs_offset(),
+      regs::window_bytes(columns));
   for (int i = 0; i < cfg.sram.banks; ++i) m_bridge->i_bank[static_cast<size_t>(i)].bind(m_banks[static_cast<size_t>(i)]->t_host);
   m_dma = std::make_unique<DmaEngine>("dma", cfg.pci.dma_bandwidth, static_cast<unsigned>(cfg.pci.burst_bytes));
   m_dma->bind_banks(banks);
@@ -65,8 +64,21 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   u.wb = m_wb.get();
   m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u, first_column,
                                             columns, owns_step_end, f.schedule);
-  m_bridge->i_regs.bind(m_control->t_regs);
-  m_control->irq_o(irq_o);
+  // The host's registers: the bridge's register window goes to the register file, which forwards
+  // the control unit's block and drives the board's interrupt line.
+  RegisterFile::Sources rs;
+  rs.dma = m_dma.get();
+  rs.banks = banks;
+  rs.columns = columns;
+  rs.records = [this](int k) { return m_engine.population(m_first + k); };
+  rs.stored_in_step = [this](int k) { return m_control->stored_in_step(k); };
+  rs.stored_event = &m_control->stored_event();
+  m_regs = std::make_unique<RegisterFile>("registers", f.fast_clock_hz, std::move(rs));
+  m_bridge->i_regs.bind(m_regs->t_regs);
+  m_regs->i_control.bind(m_control->t_regs);
+  m_control->irq_o(m_done_irq);
+  m_regs->done_i(m_done_irq);
+  m_regs->irq_o(irq_o);
 }
 
 void Board::enable_signals() {
@@ -77,12 +89,6 @@ void Board::enable_signals() {
   m_ifu->enable_signals(true);
   m_wb->enable_signals(true);
 }
-
-std::pair<int, uint64_t> Board::column_location(int k) const {
-  return area_location(k - m_first + 2);  // areas 0 and 1: the neighbours' edge columns
-}
-
-std::pair<int, uint64_t> Board::halo_location(int which) const { return area_location(which); }
 
 void Board::write_arrivals() {
   const size_t rb = m_record.bytes();
@@ -133,23 +139,6 @@ void Board::write_all() {
   }
 }
 
-// Column areas in bank order. Paired: the banks form pairs (0, 1), (2, 3), ... and a pair's areas
-// alternate between its two banks, so that the column the interface unit writes back and the
-// one it reads next (five areas on, in the paper schedule) are always in different banks. The
-// board's areas are spread evenly over the pairs, so that the FPGA leaves the first pair, which
-// holds the neighbours' edge columns and the board's first column, part-way through the step
-// and the host can transfer them meanwhile (section 6.1, Fig. 12). A bank without a partner
-// takes the areas the pairs cannot hold, in order.
-std::pair<int, uint64_t> Board::area_location(int area) const {
-  const int per_bank = m_cols_per_bank;
-  if (!m_paired) return {area / per_bank, static_cast<uint64_t>(area % per_bank) * m_column_bytes};
-  const int pairs = m_nbanks / 2, areas = m_ncols + 2;
-  const int per_pair = std::min(2 * per_bank, (areas + pairs - 1) / pairs);
-  const int pair = area / per_pair, in = area % per_pair;
-  if (pair >= pairs) return {2 * pairs, static_cast<uint64_t>(area - pairs * per_pair) * m_column_bytes};
-  return {2 * pair + in % 2, static_cast<uint64_t>(in / 2) * m_column_bytes};
-}
-
 }  // namespace demvp::sc
 
 namespace demvp::sc {
@@ -161,6 +150,7 @@ void Board::checkpoint(Archive& ar) {
   ar.expect(static_cast<int64_t>(m_ccus.size()), "contact check units");
   for (auto& b : m_banks) b->checkpoint(ar);
   m_bridge->checkpoint(ar);
+  m_regs->checkpoint(ar);
   m_dma->checkpoint(ar);
   for (auto& r : m_brams) r->checkpoint(ar);
   for (auto& u : m_ccus) u->checkpoint(ar);

@@ -1,5 +1,5 @@
-// One Celoxica RC1000-PP board (section 4.1, Fig. 1): PCI-PCI bridge, DMA controller, four SRAM
-// banks, and the Virtex FPGA with the DEM design of Fig. 3 (control unit, contact check units,
+// One Celoxica RC1000-PP board (section 4.1, Fig. 1): PCI-PCI bridge, register file, DMA
+// controller, four SRAM banks, and the Virtex FPGA with the DEM design of Fig. 3 (control unit, contact check units,
 // force update, movement update, write back and interface units, six dual-port block RAMs).
 // This module only instantiates and binds.
 #pragma once
@@ -11,10 +11,12 @@
 #include "engine/column_engine.hpp"
 #include "engine/sram_record.hpp"
 #include "modules/block_ram.hpp"
+#include "modules/column_layout.hpp"
 #include "modules/compute_units.hpp"
 #include "modules/control_unit.hpp"
 #include "modules/dma_engine.hpp"
 #include "modules/pci_bridge.hpp"
+#include "modules/register_file.hpp"
 #include "modules/sram_bank.hpp"
 #include "modules/write_back_unit.hpp"
 
@@ -35,16 +37,18 @@ class Board : public sc_core::sc_module {
   // bank and byte offset. With the paper schedule consecutive columns alternate between the two
   // banks of a pair (docs/architecture.md, "SRAM layout"); with the dataflow schedule each bank
   // holds consecutive columns.
-  std::pair<int, uint64_t> column_location(int k) const;
-  int columns_per_bank() const { return m_cols_per_bank; }
+  std::pair<int, uint64_t> column_location(int k) const { return m_layout.column(k); }
+  int columns_per_bank() const { return m_layout.columns_per_bank; }
   int first_column() const { return m_first; }
   int columns() const { return m_ncols; }
+  const ColumnLayout& layout() const { return m_layout; }
   // Where a neighbour's edge column lands (which: 0 left, 1 right): the first two column areas,
   // in the banks the FPGA releases once it has moved on and re-acquires first in the next step
   // (Fig. 12).
-  std::pair<int, uint64_t> halo_location(int which) const;
+  std::pair<int, uint64_t> halo_location(int which) const { return m_layout.halo(which); }
 
   PciBridge& bridge() { return *m_bridge; }
+  RegisterFile& registers() { return *m_regs; }
   DmaEngine& dma() { return *m_dma; }
   SramBank& bank(int i) { return *m_banks[static_cast<size_t>(i)]; }
   int banks() const { return static_cast<int>(m_banks.size()); }
@@ -81,13 +85,12 @@ class Board : public sc_core::sc_module {
   const hw::SramRecord& m_record;
   std::vector<uint8_t> m_buf;
   int m_first = 0, m_ncols = 0;
-  int m_cols_per_bank = 1;
-  int m_nbanks = 1;
-  bool m_paired = false;  // banks in pairs, areas alternating (column_location)
-  std::pair<int, uint64_t> area_location(int area) const;
+  ColumnLayout m_layout;
   uint64_t m_column_bytes = 0;
   std::vector<std::unique_ptr<SramBank>> m_banks;
   std::unique_ptr<PciBridge> m_bridge;
+  std::unique_ptr<RegisterFile> m_regs;
+  sc_core::sc_signal<bool> m_done_irq{"done_irq", false};  // control unit -> register file
   std::unique_ptr<DmaEngine> m_dma;
   std::vector<std::unique_ptr<BlockRam>> m_brams;
   std::vector<std::unique_ptr<ContactCheckUnit>> m_ccus;

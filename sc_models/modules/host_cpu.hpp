@@ -3,8 +3,16 @@
 // gives the banks to the FPGA, waits for the done interrupt, takes the banks back and reads the
 // results by DMA. Runs all steps in one go, or one step per start when a per-step hook is set
 // (the debugger).
+//
+// It reaches a board only as host software does: transactions on its PCI socket to the board's
+// window (the SRAM banks and the register file, sc_models/modules/board_registers.hpp) and the
+// board's interrupt line. Each board's interrupt is served by a handler thread that waits the
+// interrupt latency, reads and clears the cause register and wakes whoever waits for a cause;
+// nothing polls in zero time. What it knows of a board besides is the configuration it computed
+// when it downloaded: the board's column layout (sc_models/modules/column_layout.hpp).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -13,10 +21,11 @@
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
-#include <tlm_utils/tlm_quantumkeeper.h>
 
+#include "config/config.hpp"
 #include "host/cost_model.hpp"
-#include "modules/board.hpp"
+#include "modules/archive_sc.hpp"
+#include "modules/column_layout.hpp"
 #include "reference/reference.hpp"
 
 namespace demvp::sc {
@@ -30,6 +39,9 @@ class HostCpu : public sc_core::sc_module {
     uint64_t host_buffer_base = 0;        // PCI address of the particle buffer in host memory
     uint64_t host_column_bytes = 0;       // its room per column (column k at k x this)
     std::vector<uint64_t> board_base;     // PCI address of each board's window
+    std::vector<ColumnLayout> layout;     // each board's columns in its SRAM
+    std::vector<int> records;             // records of every column in the particle buffer
+    double board_clock_hz = 30e6;         // the boards' fast clock (their cycle counter)
     int record_bytes = 34;
     // The edge-column exchange between boards (section 6.1, platform.exchange): through host
     // memory (each column read by its board's DMA into a host buffer, then written by the
@@ -47,6 +59,9 @@ class HostCpu : public sc_core::sc_module {
     // Called when an edge column has landed in board `board`'s halo area `which` in step
     // `step` (counted from 0): fault injection into the exchange (--inject-fault exchange=...).
     std::function<void(size_t board, int which, int64_t step)> delivered;
+    // Several boards: the step boundary of the functional engine the boards share, at the
+    // host's barrier (docs/architecture.md, "Where a particle's bytes are").
+    std::function<void()> step_barrier;
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
@@ -87,7 +102,7 @@ class HostCpu : public sc_core::sc_module {
   sc_core::sc_vector<sc_core::sc_in<bool>> irq_i;
 
   SC_HAS_PROCESS(HostCpu);
-  HostCpu(sc_core::sc_module_name name, Params p, std::vector<Board*> boards);
+  HostCpu(sc_core::sc_module_name name, Params p);
 
   // Called in per-step mode after every step, with the step count completed.
   std::function<void(int64_t)> on_step;
@@ -113,32 +128,46 @@ class HostCpu : public sc_core::sc_module {
   bool finished() const { return m_finished; }
 
  private:
+  size_t boards() const { return m_p.board_base.size(); }
   void driver();
+  // One transaction on the PCI socket to board `board`'s register window, waiting its time.
+  void pci(size_t board, tlm::tlm_command cmd, uint64_t reg, void* data, unsigned bytes);
+  uint32_t read_reg(size_t board, uint64_t reg);
   void write_reg(size_t board, uint64_t reg, uint32_t value);
-  void dma_all(DmaJob::Dir dir);
-  void wait_irqs();
+  // A write through the debug interface (no time): a restart putting back the registers the
+  // checkpointed run had written.
+  void restore_reg(size_t board, uint64_t reg, uint32_t value);
+  void isr(size_t board);                 // one handler thread per board
+  uint64_t irq_seen(size_t board, uint32_t causes) const;
+  void wait_irq(size_t board, uint32_t causes, uint64_t seen);
+  void wait_done(size_t board);
+  void acquire_banks(size_t board, uint32_t banks);
+  void release_banks(size_t board, uint32_t banks);
+  // Programs one DMA job on `board` (its registers under a host lock) and returns its ticket.
+  uint64_t queue_dma(size_t board, bool to_pci, uint64_t pci_addr, int bank, uint64_t offset,
+                     uint64_t bytes, bool irq);
+  void wait_dma(size_t board, uint64_t ticket);
+  // Records of the board's local column once its write-back of step `step` (from 0) is in SRAM.
+  uint64_t stored_records(size_t board, int local, int64_t step);
+  void dma_all(bool to_board);
   void run_steps_together(int64_t first_step);
   bool stop_here(int64_t steps_done);
   void run_software();
-  void transfer(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step);
-  void transfer_via_host(size_t src, int column, uint64_t bytes, size_t dst, int which, int64_t step,
-                         uint64_t host_addr);
+  void transfer(size_t src, int column, size_t dst, int which, int64_t step);
+  void transfer_via_host(size_t src, int column, size_t dst, int which, int64_t step, uint64_t host_addr);
   void exchanged(size_t src, uint64_t bytes);
   void lane(size_t board, int side);
   struct Lane {
     bool pending = false;
     int column = 0;
-    uint64_t bytes = 0;
     int64_t step = 0;
   };
   std::vector<Lane> m_lane_work;  // [2 b] left edge, [2 b + 1] right edge of board b
   sc_core::sc_event m_step_start;
-  void dma_and_wait(size_t board, const DmaJob& job);
   sc_core::sc_mutex& host_bank_lock(size_t board, int bank);
 
   Params m_p;
-  std::vector<Board*> m_boards;
-  tlm_utils::tlm_quantumkeeper m_qk;
+  sc_core::sc_time m_cycle;          // the boards' fast-clock period
   Phases m_phases;
   sc_core::sc_time m_compute_start;  // when the first start was given (end of the download)
   bool m_resume = false;
@@ -151,9 +180,17 @@ class HostCpu : public sc_core::sc_module {
   std::vector<StepRow> m_step_rows;
   std::vector<uint64_t> m_dma_started;  // jobs given to each board's DMA engine
   std::map<std::pair<size_t, int>, std::unique_ptr<sc_core::sc_mutex>> m_bank_locks;
+  std::vector<std::unique_ptr<sc_core::sc_mutex>> m_dma_locks;  // one driver lock per DMA engine
+  // The interrupt handlers' view: causes served per board and bit, the done interrupts not yet
+  // taken, the done time read with them (several boards).
+  std::vector<std::array<uint64_t, 32>> m_irq_count;
+  std::vector<int> m_done_pending;
+  std::vector<sc_core::sc_time> m_done_time;
+  bool m_want_done_time = false;
+  sc_core::sc_event m_irq_served;
   int m_pending = 0;                    // exchange transfers of this step still running
   sc_core::sc_event m_transfer_done;
-  sc_core::sc_time m_all_done;
+  std::vector<std::pair<sc_core::sc_time, uint64_t>> m_delivered;  // this step's columns
 };
 
 }  // namespace demvp::sc
