@@ -73,6 +73,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.exchange_buffer_base = particle_bytes;
   hp.exchange_slot_bytes = slot_bytes;
   hp.board_clock_hz = cfg.fpga.fast_clock_hz;
+  hp.pci_burst_bytes = static_cast<unsigned>(cfg.pci.burst_bytes);
   for (int k = 0; k < C; ++k) hp.records.push_back(m_engine->population(k));  // the host's buffer
   hp.stop_requested = stop_requested;
   hp.step_barrier = [this] { m_engine->end_step(); };

@@ -29,8 +29,15 @@ HostCpu::HostCpu(sc_core::sc_module_name name, Params p)
 }
 
 // Register accesses are uncached PCI cycles: the thread waits for each (the bus charges the
-// arbitration, the transaction and the bridge's and the register file's time).
+// arbitration, the transaction and the bridge's and the register file's time). Several words
+// go in one transaction, in whole words per bus burst.
 void HostCpu::pci(size_t board, tlm::tlm_command cmd, uint64_t reg, void* data, unsigned bytes) {
+  const unsigned most = std::max(4u, m_p.pci_burst_bytes / 4 * 4);
+  if (bytes > most) {
+    for (unsigned o = 0; o < bytes; o += most)
+      pci(board, cmd, reg + o, static_cast<unsigned char*>(data) + o, std::min(most, bytes - o));
+    return;
+  }
   tlm::tlm_generic_payload gp;
   gp.set_command(cmd);
   gp.set_address(m_p.board_base[board] + m_p.layout[board].regs_offset() + reg);

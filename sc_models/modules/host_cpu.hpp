@@ -42,6 +42,7 @@ class HostCpu : public sc_core::sc_module {
     std::vector<ColumnLayout> layout;     // each board's columns in its SRAM
     std::vector<int> records;             // records of every column in the particle buffer
     double board_clock_hz = 30e6;         // the boards' fast clock (their cycle counter)
+    unsigned pci_burst_bytes = 4096;      // the bus's longest transaction (pci.burst_bytes)
     int record_bytes = 34;
     // The edge-column exchange between boards (section 6.1, platform.exchange): through host
     // memory (each column read by its board's DMA into a host buffer, then written by the

@@ -1,6 +1,7 @@
 // The RC1000-PP's PCI-PCI bridge and local-bus decode (paper section 4.1, Fig. 1): the board's PCI
 // window holds the four SRAM banks back to back, [0, banks x bank_bytes), followed by the
-// register window of the FPGA's control unit at regs_offset. Each transaction pays the bridge
+// register window at regs_offset, which goes to the board's register file
+// (sc_models/modules/register_file.hpp). Each transaction pays the bridge
 // latency, annotated (the bridge itself is not contended; the PCI bus and the banks are).
 // Errors of the banks and of the register target come back in the response status.
 #pragma once
@@ -21,7 +22,7 @@ class PciBridge : public sc_core::sc_module {
  public:
   tlm_utils::simple_target_socket<PciBridge> t_pci;                     // from PciBus::i_targets
   sc_core::sc_vector<tlm_utils::simple_initiator_socket<PciBridge>> i_bank;  // to SramBank::t_host
-  tlm_utils::simple_initiator_socket<PciBridge> i_regs;                 // control unit registers
+  tlm_utils::simple_initiator_socket<PciBridge> i_regs;                 // the register file
 
   static constexpr uint64_t default_regs_offset = 0x0080'0000;  // just above 4 x 2 MB of SRAM
   static constexpr uint64_t default_regs_bytes = 0x1000;
