@@ -17,8 +17,9 @@
 
 namespace demvp {
 
-constexpr uint32_t kCheckpointVersion = 3;  // 2: the exchange counts bus bytes and columns;
-                                            // 3: the FPGA's units in the unit table's order, with their count
+constexpr uint32_t kCheckpointVersion = 4;  // 2: the exchange counts bus bytes and columns; 3: the boards'
+                                            // register files; 4: the FPGA's units in the unit table's order,
+                                            // with their count, and one engine per board
 // The largest payload read_checkpoint accepts, from the checkpoint's own configuration (the
 // payload's first field): 1 MiB for the modules' fixed state, the configuration text, and per
 // particle (a record with its contact history and the engine's per-particle flags: 148 bytes

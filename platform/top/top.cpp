@@ -59,14 +59,16 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   hp.exchange_via_host = via_host;
   hp.exchange_buffer_base = particle_bytes;
   hp.exchange_slot_bytes = slot_bytes;
+  hp.board_clock_hz = cfg.fpga.fast_clock_hz;
+  hp.pci_burst_bytes = static_cast<unsigned>(cfg.pci.burst_bytes);
+  for (int k = 0; k < C; ++k) hp.records.push_back(m_engine->population(k));  // the host's buffer
   hp.stop_requested = stop_requested;
+  hp.step_barrier = [this] { m_engine->end_step(); };
   hp.delivered = [this](size_t board, int which, int64_t step) { in_flight(board, which, step); };
-  hp.end_step = [this] { m_engine->end_step(); };
   if (software_on_host) {
     hp.software_config = &m_cfg;
     hp.software_assembly = &m_assembly;
   }
-  std::vector<sc::Board*> boards;
   for (int b = 0; b < cfg.platform.boards; ++b) {
     const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
     m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg,
@@ -80,12 +82,12 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     bd.dma().i_pci.bind(m_bus->t_masters);
     hp.board_base.push_back(base);
     m_board_base.push_back(base);
+    hp.layout.emplace_back(cfg, m_record_bytes, f, n);  // the driver's own copy of the layout
     m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
     bd.irq_o(*m_irq.back());
     if (stop_requested) bd.control().set_stop_check(stop_requested);
-    boards.push_back(&bd);
   }
-  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp, boards);
+  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp);
   m_engine->set_step_end_hook([this] { step_boundary(); });
   m_engine->set_mover_path([this](int from, int to, int k, int side, std::vector<hw::Record>& recs) {
     carry_movers(from, to, k, side, recs);
