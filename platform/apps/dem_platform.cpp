@@ -720,8 +720,9 @@ int sc_main(int argc, char* argv[]) {
        "PNG: m/s at the top of the colour scale (default: the fastest disc at step 0)")
       ("inject-fault", po::value(&opt.faults)->composing(),
        "bank=B,offset=O,bit=K,step=S[,board=N]: flip bit K of byte O of SRAM bank B after S steps; "
-       "exchange=N.left|N.right,offset=O,bit=K,step=S: of the edge column board N sends in step S "
-       "(repeatable; docs/robustness.md)")
+       "exchange=N.left|N.right,offset=O,bit=K,step=S: of the edge column board N sends in step S; "
+       "bram=S,offset=O,bit=K,step=N[,board=N]: of block-RAM slot S's contents when a column is loaded "
+       "into it in step N (repeatable; docs/robustness.md)")
       ("dump-sram", po::value(&opt.dumps)->composing(),
        "[N.]B:OFFSET:LEN: after the run, print LEN bytes of bank B (board N) and the records in them, decoded")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")

@@ -34,7 +34,7 @@ uint64_t number(const std::string& option, const std::string& key, const std::st
 PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg) {
   const std::string opt = "--inject-fault '" + echo_value(text) + "':";
   PlatformTop::Fault f;
-  bool have_bank = false, have_offset = false, have_bit = false, have_step = false;
+  bool have_bank = false, have_offset = false, have_bit = false, have_step = false, have_bram = false;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
@@ -49,6 +49,9 @@ PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg) {
         throw ConfigError(opt + " exchange=" + echo_value(v) + ": allowed: BOARD.left or BOARD.right");
       f.board = static_cast<int>(number(opt, key, v.substr(0, dot), 0, static_cast<uint64_t>(cfg.platform.boards - 1)));
       f.side = side == "left" ? 0 : 1;
+    } else if (key == "bram") {
+      f.bram = static_cast<int>(number(opt, key, v, 0, sc::Board::kBramSlots - 1));
+      have_bram = true;
     } else if (key == "bank") {
       f.bank = static_cast<int>(number(opt, key, v, 0, static_cast<uint64_t>(cfg.sram.banks - 1)));
       have_bank = true;
@@ -59,20 +62,32 @@ PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg) {
       f.bit = static_cast<int>(number(opt, key, v, 0, 7));
       have_bit = true;
     } else if (key == "step") {
+      have_step = true;
+      f.field = v;
+    } else {
+      throw ConfigError(opt + " unknown key '" + echo_value(key) + "'; allowed: bank, bram, offset, bit, step, board, exchange");
+    }
+  }
+  if (have_step) {
+    const std::string v = f.field;
+    f.field.clear();
+    if (have_bram) {  // during a step: the load of that step
+      f.step = static_cast<int64_t>(number(opt, "step", v, 1, static_cast<uint64_t>(cfg.run.steps)));
+    } else {
       if (cfg.run.steps < 2)
         throw ConfigError(opt + " a fault lands at a boundary between steps; run.steps = " +
                           std::to_string(cfg.run.steps) + " has none (allowed: run.steps >= 2)");
-      f.step = static_cast<int64_t>(number(opt, key, v, 1, static_cast<uint64_t>(cfg.run.steps - 1)));
-      have_step = true;
-    } else {
-      throw ConfigError(opt + " unknown key '" + echo_value(key) + "'; allowed: bank, offset, bit, step, board, exchange");
+      f.step = static_cast<int64_t>(number(opt, "step", v, 1, static_cast<uint64_t>(cfg.run.steps - 1)));
     }
   }
+  if (have_bram && (have_bank || f.side >= 0))
+    throw ConfigError(opt + " bram= names a block RAM slot, bank= a stored byte, exchange= an edge column: one of them");
+  if (have_bram) have_bank = true;
   if (f.side >= 0 && have_bank)
     throw ConfigError(opt + " exchange= names an edge column in flight, bank= a stored byte: one or the other");
   if ((!have_bank && f.side < 0) || !have_offset || !have_bit || !have_step)
-    throw ConfigError(opt + " needs bank=B,offset=O,bit=K,step=S (board=N optional), or "
-                      "exchange=N.left|N.right,offset=O,bit=K,step=S");
+    throw ConfigError(opt + " needs bank=B,offset=O,bit=K,step=S (board=N optional), "
+                      "bram=S,offset=O,bit=K,step=N (board=N optional), or exchange=N.left|N.right,offset=O,bit=K,step=S");
   return f;
 }
 
@@ -141,6 +156,14 @@ std::string dump_sram(PlatformTop& top, const SramDump& d) {
 std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f) {
   sc::Board& b = top.board(f.board);
   std::ostringstream o;
+  if (f.bram >= 0) {
+    o << "board " << f.board << " block RAM " << f.bram << " byte " << f.offset << " bit " << f.bit << " in step "
+      << f.step << ": ";
+    if (!f.done) return o.str() + "not injected (no column was loaded into that slot in that step)";
+    if (f.record < 0) return o.str() + "column " + std::to_string(f.column) + ", past its records (no effect)";
+    return o.str() + "column " + std::to_string(f.column) + " record " + std::to_string(f.record) + " (particle " +
+           std::to_string(f.id) + "), field " + f.field;
+  }
   if (f.side >= 0)
     o << "edge column board " << f.board << " sends " << (f.side == 0 ? "left" : "right") << " in step " << f.step
       << ", byte " << f.offset << " bit " << f.bit << " flipped in flight: ";

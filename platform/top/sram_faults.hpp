@@ -13,7 +13,10 @@
 namespace demvp {
 
 // "bank=B,offset=O,bit=K,step=S[,board=N]": bank B of board N (0), byte O, bit K (0..7), after
-// S steps (1 <= S < run.steps). Throws ConfigError naming the option, the key and its range.
+// S steps (1 <= S < run.steps); or "bram=S,offset=O,bit=K,step=N[,board=N]": block-RAM slot S
+// (0..5), byte O of its contents in the paper's record layout, bit K, when a column is loaded
+// into it in step N (1 <= N <= run.steps). Throws ConfigError naming the option, the key and its
+// range.
 PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg);
 
 // "[N.]B:OFFSET:LEN": LEN bytes (1..65536) of bank B of board N (0) from byte OFFSET.

@@ -86,6 +86,7 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
     bd.irq_o(*m_irq.back());
     if (stop_requested) bd.control().set_stop_check(stop_requested);
+    bd.interface_unit().set_load_hook([this, b](int k) { bram_loaded(b, k); });
   }
   m_host = std::make_unique<sc::HostCpu>("host_cpu", hp);
   m_engine->set_step_end_hook([this] { step_boundary(); });
@@ -239,11 +240,87 @@ void PlatformTop::add_fault(const Fault& f) {
                       (boards() < 2 ? std::string("none (one board exchanges nothing)")
                                     : "0.right .. " + std::to_string(boards() - 2) + ".right, 1.left .. " +
                                           std::to_string(boards() - 1) + ".left"));
+  if (f.bram >= 0) {
+    if (m_engine->constants().fmt.w != 16 || m_cfg.fpga.slot_policy != SlotPolicy::first)
+      throw ConfigError("--inject-fault bram=: the block RAM's word layout is modelled for fpga.word_bits = 16 and "
+                        "fpga.slot_policy = first only; allowed: those settings");
+    const uint64_t slot_bytes = static_cast<uint64_t>(m_cfg.fpga.bram_capacity) * bram_record_bytes();
+    if (f.offset >= slot_bytes)
+      throw ConfigError("--inject-fault offset=" + std::to_string(f.offset) + " in a block RAM: allowed: 0 .. " +
+                        std::to_string(slot_bytes - 1) + " (fpga.bram_capacity records of " +
+                        std::to_string(bram_record_bytes()) + " bytes)");
+  }
   if (f.side >= 0 && f.offset >= m_column_bytes)
     throw ConfigError("--inject-fault offset=" + std::to_string(f.offset) + " in an edge column: allowed: 0 .. " +
                       std::to_string(m_column_bytes - 1) + " (fpga.bram_capacity records of " +
                       std::to_string(m_record_bytes) + " bytes)");
   m_faults.push_back(f);
+}
+
+uint64_t PlatformTop::bram_record_bytes() const {
+  const hw::Constants& k = m_engine->constants();
+  return 2ull * static_cast<uint64_t>(k.fmt.w) *
+         static_cast<uint64_t>(hw::bram_entries_per_particle(std::min(m_cfg.fpga.slots, hw::kMaxSlots), k.fmt.w, 0));
+}
+
+namespace {
+// Bit `bit` of a 16-bit two's-complement word held sign-extended in v.
+void flip16(int32_t& v, int bit) { v = static_cast<int16_t>(static_cast<uint16_t>(v) ^ (1u << bit)); }
+}  // namespace
+
+// A column has just been loaded into a block-RAM slot of `board`: a block-RAM fault due there
+// in this step flips its bit in the record the slot holds (the engine's copy is what the slot
+// holds), in the paper's word order (sc_models/engine/record.hpp): x, y, theta, vx, vy, omega,
+// Fx, Fy, M, the type flag, the 32-bit identity, then per slot its reference, normal and shear
+// force. A reference that then names no particle empties its slot (counted, as from SRAM).
+void PlatformTop::bram_loaded(int board, int k) {
+  for (Fault& f : m_faults) {
+    if (f.done || f.bram < 0 || f.board != board) continue;
+    const hw::ColumnEngine& e = m_engine->part(board);
+    if (f.step != e.step() + 1 || m_boards[static_cast<size_t>(board)]->bram(f.bram).column() != k) continue;
+    f.done = true;
+    f.column = k;
+    const uint64_t rb = bram_record_bytes();
+    const uint64_t r = f.offset / rb;
+    if (r >= static_cast<uint64_t>(e.population(k))) continue;
+    std::vector<hw::Record> recs = e.column(k);
+    hw::Record& rec = recs[r];
+    f.record = static_cast<int64_t>(r);
+    f.id = rec.id;
+    const int word = static_cast<int>(f.offset % rb) / 2, bit = static_cast<int>(f.offset % 2) * 8 + f.bit;
+    static const char* const kWords[] = {"x", "y", "theta", "vx", "vy", "omega", "fx", "fy", "m"};
+    int32_t* const fields[] = {&rec.x, &rec.y, &rec.theta, &rec.vx, &rec.vy, &rec.w, &rec.fx, &rec.fy, &rec.m};
+    const int slots = std::min(m_cfg.fpga.slots, hw::kMaxSlots);
+    const std::string at = " bit " + std::to_string(bit);
+    if (word < 9) {
+      flip16(*fields[word], bit);
+      f.field = kWords[word] + at;
+    } else if (word == 9) {
+      rec.type = static_cast<uint16_t>(rec.type ^ (1u << bit));
+      f.field = "type" + at;
+    } else if (word < 12) {
+      f.field = "identity" + at + " (the simulator keeps identities: no effect)";
+    } else if (word < 12 + 3 * slots) {
+      const int sl = (word - 12) / 3, part = (word - 12) % 3;
+      hw::Slot& slot = rec.slots[static_cast<size_t>(sl)];
+      const std::string name = "slot " + std::to_string(sl) + (part == 0 ? " reference" : part == 1 ? " fn" : " fs");
+      if (slot.state == hw::SlotState::empty) {
+        f.field = name + at + " (an empty slot: no effect)";
+      } else if (part == 0) {
+        slot.id = (slot.id & ~0xffffu) | ((slot.id ^ (1u << bit)) & 0xffffu);
+        f.field = name + at;
+      } else {
+        int32_t v = part == 1 ? slot.fn : slot.fs;
+        flip16(v, bit);
+        if (part == 1) slot.fn = v;
+        else slot.fs = v;
+        f.field = name + at;
+      }
+    } else {
+      f.field = "unused bits (no effect)";
+    }
+    m_engine->part(board).put_column(k, recs);
+  }
 }
 
 void PlatformTop::inject(Fault& f) {

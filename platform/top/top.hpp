@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <systemc>
@@ -53,9 +54,15 @@ class PlatformTop : public sc_core::sc_module {
   // With `side` >= 0 the fault is in flight instead: the edge column board `board` sends to its
   // left (side 0) or right (1) neighbour in step `step` (counted from 1) has bit `bit` of byte
   // `offset` of its records flipped on the way (it lands in the neighbour's halo area).
+  // With `bram` >= 0 the fault is in a block RAM: bit `bit` of byte `offset` of block-RAM slot
+  // `bram`'s contents in the paper's record layout (two 256-bit entries a particle, 16-bit words
+  // in the field order of sc_models/engine/record.hpp; a third entry past six slots), flipped
+  // when the interface unit has loaded a column into that slot in step `step` (counted from 1).
   struct Fault {
     int board = 0, bank = 0;
     int side = -1;
+    int bram = -1;
+    std::string field;  // block RAM: the field the bit lies in, and what it did
     uint64_t offset = 0;
     int bit = 0;
     int64_t step = 0;
@@ -110,6 +117,11 @@ class PlatformTop : public sc_core::sc_module {
   static void flip_bit(sc::SramBank& bank, uint64_t offset, int bit);
   void note_hit(Fault& f, int column, uint64_t in_area, int records);
   void inject(Fault& f);
+  void bram_loaded(int board, int column);
+ public:
+  // Bytes a particle takes in a block-RAM slot (the paper's layout), and a slot's bytes.
+  uint64_t bram_record_bytes() const;
+ private:
   void in_flight(size_t board, int which, int64_t step);
 };
 

@@ -108,6 +108,7 @@ void InterfaceUnit::read_column(int k) {
   m_banks[static_cast<size_t>(bank)]->fpga_read(offset, m_bytes_buf.data(), m_bytes_buf.size());
   m_record->unpack_column(m_bytes_buf.data(), n, m_scratch);
   m_engine.put_column(k, m_scratch);
+  if (m_loaded) m_loaded(k);
 }
 
 void InterfaceUnit::write_column(int k) {

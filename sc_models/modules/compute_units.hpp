@@ -317,6 +317,9 @@ class InterfaceUnit : public ColumnUnit {
     m_load_column = load_column;
   }
   uint64_t bytes() const { return m_bytes; }
+  // Called after each load has put column k's records into its block-RAM slot (a fault
+  // injected into the slot's contents, --inject-fault bram=...).
+  void set_load_hook(std::function<void(int column)> f) { m_loaded = std::move(f); }
   // The banks the unit holds between steps are part of the state (SramBank::checkpoint restores
   // their owner).
   void checkpoint(Archive& ar) override {
@@ -338,6 +341,7 @@ class InterfaceUnit : public ColumnUnit {
   std::vector<uint8_t> m_bytes_buf;          // one column's records as SRAM bytes
   std::vector<hw::Record> m_scratch;         // one column's records as read
   void read_column(int k);                   // SRAM -> engine
+  std::function<void(int column)> m_loaded;
   void write_column(int k);                  // engine -> SRAM (the kept records)
   hw::ColumnEngine& m_engine;
   std::vector<SramBank*> m_banks;

@@ -31,6 +31,26 @@ done
 [ "$(sed -n 7p "$WORK/clean.csv")" != "$(sed -n 7p "$WORK/fault.csv")" ] || fail "step 6 did not see the flipped bit"
 pass "a flipped vy bit of a stored record shows in the debugger at its boundary and changes the run from the next step on"
 
+# 1b. A block-RAM bit: byte 1 of slot 2's first record is x's upper byte (16-bit words in the
+# order of sc_models/engine/record.hpp), flipped when step 5 loads a column into the slot: the
+# debugger's rows agree up to step 4 and part in step 5; an identity word changes nothing.
+run --set run.steps=12 --debugger "$WORK/bram.csv" --state-out "$WORK/bram.txt" \
+  --inject-fault bram=2,offset=1,bit=3,step=5 > "$WORK/bram.out"
+grep -q "^fault: board 0 block RAM 2 byte 1 bit 3 in step 5: column [0-9]* record 0 (particle [0-9]*), field x bit 11" "$WORK/bram.out" ||
+  fail "the block-RAM fault's description: $(grep '^fault' "$WORK/bram.out")"
+for s in 1 2 3 4; do
+  [ "$(sed -n "$((s + 1))p" "$WORK/clean.csv")" = "$(sed -n "$((s + 1))p" "$WORK/bram.csv")" ] ||
+    fail "the run changed at step $s, before the block-RAM fault (step 5)"
+done
+[ "$(sed -n 6p "$WORK/clean.csv")" != "$(sed -n 6p "$WORK/bram.csv")" ] || fail "step 5 did not compute with the flipped block-RAM bit"
+run --set run.steps=12 -q --state-out "$WORK/bram-id.txt" --inject-fault bram=1,offset=20,bit=0,step=5
+cmp -s "$WORK/clean.txt" "$WORK/bram-id.txt" || fail "a flipped identity bit in block RAM changed the run"
+out=$(run --set run.steps=12 --inject-fault bram=0,offset=99999,bit=0,step=5 2>&1) && fail "block-RAM offset 99999 accepted"
+echo "$out" | grep -q "offset=99999 in a block RAM: allowed: 0 .. 8191 (fpga.bram_capacity records of 64 bytes)" || fail "message: $out"
+out=$(run --set run.steps=12 --inject-fault bram=6,offset=0,bit=0,step=5 2>&1) && fail "bram=6 accepted"
+echo "$out" | grep -q "bram=6: allowed: an integer 0 .. 5" || fail "message: $out"
+pass "a flipped block-RAM bit changes the step it is loaded in; an identity word changes nothing; bad slots and offsets refused"
+
 # 2. Past the column's records (the area's last record slot; the column holds fewer): no effect.
 run --set run.steps=12 -q --state-out "$WORK/past.txt" --inject-fault bank=0,offset=$((2 * area - 1)),bit=0,step=5
 cmp -s "$WORK/clean.txt" "$WORK/past.txt" || fail "a bit flipped past the column's records changed the run"
