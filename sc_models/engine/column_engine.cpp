@@ -330,13 +330,19 @@ void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* mem
 CcWork ColumnEngine::contact_check(int k) {
   CcWork w;
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  // Speed only: column k+2, which the next check reads first (its boundary strip), is fetched
-  // into the cache meanwhile.
-  if (k + 3 < columns()) {
-    const std::vector<Record>& q = m_cols[static_cast<size_t>(k + 3)].p;
-    const char* const b = reinterpret_cast<const char*>(q.data());
-    const size_t bytes = q.size() * sizeof(Record);
-    for (size_t o = 0; o < bytes; o += 64) __builtin_prefetch(b + o);
+  // Speed only: the first cache line of each record of column k+3 (its fields but the slots;
+  // the check of column k+2 reads it first, in its boundary strip) is fetched meanwhile, and
+  // the slots of the records of column k+2 that have contacts (their first lines were fetched
+  // a column earlier), which the force update and this check's neighbour writes read.
+  if (k + 3 < columns())
+    for (const Record& r : m_cols[static_cast<size_t>(k + 3)].p) __builtin_prefetch(&r);
+  if (k + 2 < columns()) {
+    const bool third = m_nearest || 12 * m_slots + 48 > 128;  // slots or distances in line 3
+    for (const Record& r : m_cols[static_cast<size_t>(k + 2)].p)
+      if (r.live) {
+        __builtin_prefetch(reinterpret_cast<const char*>(&r) + 64);
+        if (third) __builtin_prefetch(reinterpret_cast<const char*>(&r) + 128);
+      }
   }
   const int64_t D = m_k.diameter;
   const size_t M = p.size();
@@ -1001,11 +1007,15 @@ void ColumnEngine::run(int64_t steps) {
 }
 
 std::vector<Record> ColumnEngine::records() const {
-  std::vector<Record> all;
+  // Sorted through pointers: a Record (64-byte aligned) is not passed by value.
+  std::vector<const Record*> by_id;
   for (const Column& c : m_cols)
     for (const std::vector<Record>* v : {&c.p, &c.from_left, &c.from_right})
-      all.insert(all.end(), v->begin(), v->end());
-  std::sort(all.begin(), all.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
+      for (const Record& r : *v) by_id.push_back(&r);
+  std::sort(by_id.begin(), by_id.end(), [](const Record* a, const Record* b) { return a->id < b->id; });
+  std::vector<Record> all;
+  all.reserve(by_id.size());
+  for (const Record* r : by_id) all.push_back(*r);
   return all;
 }
 

@@ -46,7 +46,12 @@ constexpr int kSlotForceBits = 24;  // fn: the widest datapath word (fpga.word_b
 // charges its block RAM, sc_models/resources/resources.hpp). fpga.slot_policy = nearest adds a
 // distance field per slot (slot_distance_bits). Held here in int32 for speed; every value stays
 // within the datapath's word length.
-struct Record {
+//
+// Aligned to a 64-byte cache line (192 bytes, three lines; speed only): the fields every unit
+// reads each step (id to m, 48 bytes) then lie in one line, the first, and a record without
+// contacts costs the engine's passes one line of memory traffic instead of one or two of the
+// unaligned 188-byte record.
+struct alignas(64) Record {
   uint32_t id = 0;
   uint16_t type = 0;  // bit 0: fixed (never moves)
   // Bit s: slots[s] is not empty. Derived from the slots (the engine keeps it with them; not a
@@ -66,6 +71,7 @@ struct Record {
   std::array<uint16_t, kMaxSlots> dist{};
   bool fixed() const { return type & 1u; }
 };
+static_assert(sizeof(Record) == 192 && alignof(Record) == 64, "a record takes three cache lines");
 
 constexpr int kBramWordsPerParticle = 30;   // 16-bit words used of the 32 in two entries (6 slots)
 constexpr int kBramEntriesPerParticle = 2;  // 256-bit entries (6 slots)
