@@ -240,35 +240,47 @@ T* grow_keep(std::vector<T>& v, size_t n) {
 // readable up to v1 + 7 (the binned arrays are padded). Eight members at a time with SSE2 where
 // available (speed only: the same pairs, and no branch on each pair's outcome; the usual range
 // of at most eight members takes no loop at all).
+// In 32 bits with SSE2: valid when x, y, xu and yu lie in [-2^29, 2^29) and 0 < D < 2^30 (the
+// caller's test), so that no difference overflows and the comparisons are those of
+// bbox_candidate. Positions stay within the datapath word (<= 24 bits), and D = 2^pos.f is
+// below 2^30 (make_constants), so the test holds but for a corrupted state.
+constexpr int64_t kSseLimit = int64_t{1} << 29;
+inline bool fits_sse(int64_t v) { return v >= -kSseLimit && v < kSseLimit; }
+#ifdef __SSE2__
+template <class Hit>
+inline void scan_bbox_sse(const int32_t* x, const int32_t* y, uint32_t v0, uint32_t v1,
+                          int32_t xu, int32_t yu, int32_t D, Hit&& hit) {
+  const __m128i xu4 = _mm_set1_epi32(xu);
+  const __m128i yu4 = _mm_set1_epi32(yu);
+  const __m128i d4 = _mm_set1_epi32(D);
+  const __m128i nd4 = _mm_set1_epi32(-D);
+  auto four = [&](uint32_t v) {  // bit t: member v + t passes
+    const __m128i dx = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(x + v)), xu4);
+    const __m128i dy = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + v)), yu4);
+    const __m128i in = _mm_and_si128(
+        _mm_and_si128(_mm_cmplt_epi32(dx, d4), _mm_cmpgt_epi32(dx, nd4)),
+        _mm_and_si128(_mm_cmplt_epi32(dy, d4), _mm_cmpgt_epi32(dy, nd4)));
+    return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(in)));
+  };
+  uint32_t v = v0;
+  for (; v + 8 < v1; v += 4)
+    for (unsigned mask = four(v); mask; mask &= mask - 1)
+      hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
+  // The last at most eight members (v1 - v of them), without a branch on their number.
+  unsigned mask = (four(v) | four(v + 4) << 4) & ((1u << (v1 > v ? v1 - v : 0)) - 1);
+  for (; mask; mask &= mask - 1) hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
+}
+#endif
+// sse: x, y, xu, yu and D fit the 32-bit filter (Binned::fits for x and y, fits_sse for xu, yu).
 template <class Hit>
 inline void scan_bbox(const int32_t* x, const int32_t* y, uint32_t v0, uint32_t v1, int64_t xu,
-                      int64_t yu, int64_t D, Hit&& hit) {
+                      int64_t yu, int64_t D, bool sse, Hit&& hit) {
 #ifdef __SSE2__
-  // In 32 bits: positions and their differences stay within the datapath word (<= 24 bits), and
-  // D = 2^pos.f is below 2^30 (make_constants), so the comparisons are those of bbox_candidate.
-  if (D > 0 && D < (int64_t{1} << 30) && xu >= -(int64_t{1} << 29) && xu < (int64_t{1} << 29) &&
-      yu >= -(int64_t{1} << 29) && yu < (int64_t{1} << 29)) {
-    const __m128i xu4 = _mm_set1_epi32(static_cast<int32_t>(xu));
-    const __m128i yu4 = _mm_set1_epi32(static_cast<int32_t>(yu));
-    const __m128i d4 = _mm_set1_epi32(static_cast<int32_t>(D));
-    const __m128i nd4 = _mm_set1_epi32(static_cast<int32_t>(-D));
-    auto four = [&](uint32_t v) {  // bit t: member v + t passes
-      const __m128i dx = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(x + v)), xu4);
-      const __m128i dy = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + v)), yu4);
-      const __m128i in = _mm_and_si128(
-          _mm_and_si128(_mm_cmplt_epi32(dx, d4), _mm_cmpgt_epi32(dx, nd4)),
-          _mm_and_si128(_mm_cmplt_epi32(dy, d4), _mm_cmpgt_epi32(dy, nd4)));
-      return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(in)));
-    };
-    uint32_t v = v0;
-    for (; v + 8 < v1; v += 4)
-      for (unsigned mask = four(v); mask; mask &= mask - 1)
-        hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
-    // The last at most eight members (v1 - v of them), without a branch on their number.
-    unsigned mask = (four(v) | four(v + 4) << 4) & ((1u << (v1 > v ? v1 - v : 0)) - 1);
-    for (; mask; mask &= mask - 1) hit(v + static_cast<uint32_t>(__builtin_ctz(mask)));
-    return;
-  }
+  if (sse)
+    return scan_bbox_sse(x, y, v0, v1, static_cast<int32_t>(xu), static_cast<int32_t>(yu),
+                         static_cast<int32_t>(D), hit);
+#else
+  (void)sse;
 #endif
   for (uint32_t v = v0; v < v1; ++v)
     if (bbox_candidate(x[v] - xu, y[v] - yu, D)) hit(v);
@@ -290,21 +302,17 @@ size_t ColumnEngine::bin_of(int64_t y) const {
   return static_cast<size_t>(std::clamp<int64_t>(b, 1, static_cast<int64_t>(m_nbins) - 2));
 }
 
-// Counting sort of the members (ascending record indices; null: all of q) into y-bins, stable,
-// so that each bin lists its members in ascending index order. Bins 0 and nb-1 stay empty.
-void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
-                               Binned& out) {
-  const size_t nb = m_nbins;
-  // Locals (not members) in the loops: the counter stores could otherwise alias them.
-  const int64_t hh = m_k.half_height, D = m_k.diameter;
-  const int sh = m_diam_shift;
+namespace {
+// bin_members' loops, with `members` null (kAll: every record of q) or not as a compile-time
+// constant (speed only).
+template <bool kAll>
+bool bin_into(const Record* rec, const uint32_t* members, size_t n, size_t nb, int64_t hh,
+              int64_t D, int sh, uint32_t* start, uint32_t* bin, uint32_t* idx, int32_t* xs,
+              int32_t* ys) {
   const int64_t top = static_cast<int64_t>(nb) - 2;
-  const Record* rec = q.data();
-  uint32_t* const start = grow(out.start, nb + 1);
   std::fill(start, start + nb + 1, 0u);
-  uint32_t* const bin = grow(out.bin, n);
   for (size_t t = 0; t < n; ++t) {
-    const int64_t v = rec[members ? members[t] : t].y + hh;  // bin_of(), inlined
+    const int64_t v = rec[kAll ? t : members[t]].y + hh;  // bin_of(), inlined
     const int64_t b = std::clamp<int64_t>((v >= 0 && sh >= 0 ? v >> sh : v / D) + 2, 1, top);
     bin[t] = static_cast<uint32_t>(b);
     ++start[b];
@@ -314,17 +322,37 @@ void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* mem
     acc += start[b];
     start[b] = acc;  // for now: the end of bin b
   }
-  uint32_t* const idx = grow(out.idx, n);
-  int32_t* const xs = grow(out.x, n + 8);  // padded for scan_bbox
-  int32_t* const ys = grow(out.y, n + 8);
+  // Every x and y in [-2^29, 2^29) iff each plus 2^29 (mod 2^32) is below 2^30.
+  uint32_t span = 0;
   for (size_t t = n; t-- > 0;) {  // backwards from each bin's end: leaves start[b] at its start
     const uint32_t slot = --start[bin[t]];
-    const uint32_t i = members ? members[t] : static_cast<uint32_t>(t);
+    const uint32_t i = kAll ? static_cast<uint32_t>(t) : members[t];
     const Record& r = rec[i];
     idx[slot] = i;
     xs[slot] = r.x;
     ys[slot] = r.y;
+    span |= (static_cast<uint32_t>(r.x) + (1u << 29)) | (static_cast<uint32_t>(r.y) + (1u << 29));
   }
+  return span < (1u << 30);
+}
+}  // namespace
+
+// Counting sort of the members (ascending record indices; null: all of q) into y-bins, stable,
+// so that each bin lists its members in ascending index order. Bins 0 and nb-1 stay empty.
+void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
+                               Binned& out) {
+  const size_t nb = m_nbins;
+  // Locals (not members) in the loops: the counter stores could otherwise alias them.
+  const int64_t hh = m_k.half_height, D = m_k.diameter;
+  uint32_t* const start = grow(out.start, nb + 1);
+  uint32_t* const bin = grow(out.bin, n);
+  uint32_t* const idx = grow(out.idx, n);
+  int32_t* const xs = grow(out.x, n + 8);  // padded for scan_bbox
+  int32_t* const ys = grow(out.y, n + 8);
+  const bool coords_fit =
+      members ? bin_into<false>(q.data(), members, n, nb, hh, D, m_diam_shift, start, bin, idx, xs, ys)
+              : bin_into<true>(q.data(), nullptr, n, nb, hh, D, m_diam_shift, start, bin, idx, xs, ys);
+  out.fits = coords_fit && D > 0 && D < (int64_t{1} << 30);
 }
 
 CcWork ColumnEngine::contact_check(int k) {
@@ -368,18 +396,22 @@ CcWork ColumnEngine::contact_check(int k) {
   const uint32_t* const bidx = B.idx.data();
   const int32_t* const bx = B.x.data();
   const int32_t* const by = B.y.data();
+  const uint32_t* const bstart = B.start.data();
+  const bool sse = B.fits;  // the members' x, y (so every xu, yu too) fit the 32-bit filter
   for (size_t b = 1; b + 1 < nb; ++b) {
-    const uint32_t s0 = B.start[b], s1 = B.start[b + 1], s2 = B.start[b + 2];
+    const uint32_t s0 = bstart[b], s1 = bstart[b + 1], s2 = bstart[b + 2];
     if (s1 == s0) continue;
     uint64_t* const cand = grow_keep(m_cand, nc + size_t{s1 - s0} * (s2 - s0));
+    uint64_t* out = cand + nc;  // a local pointer: its stores cannot alias the loop's state
     for (uint32_t u = s0; u < s1; ++u) {
       const uint64_t iu = bidx[u];
       // The rest of bin b, then bin b+1.
-      scan_bbox(bx, by, u + 1, s2, bx[u], by[u], D, [&](uint32_t v) {
+      scan_bbox(bx, by, u + 1, s2, bx[u], by[u], D, sse, [&](uint32_t v) {
         const uint64_t iv = bidx[v];
-        cand[nc++] = iu < iv ? (iu << 32) | iv : (iv << 32) | iu;
+        *out++ = iu < iv ? (iu << 32) | iv : (iv << 32) | iu;
       });
     }
+    nc = static_cast<size_t>(out - cand);
   }
   std::sort(m_cand.begin(), m_cand.begin() + static_cast<std::ptrdiff_t>(nc));
   for (const uint64_t c : Span{m_cand.data(), nc}) {
@@ -436,8 +468,10 @@ void ColumnEngine::cross_check(std::vector<Record>& left, int64_t base_l, std::v
     const int64_t xi = base_l + left[i].x - edge, yi = left[i].y;
     const uint32_t v0 = R.start[b - 1], v1 = R.start[b + 2];  // bins b-1, b, b+1
     uint64_t* const cand = grow_keep(m_cand, nc + (v1 - v0));
-    scan_bbox(rx, ry, v0, v1, xi, yi, D,
-              [&](uint32_t v) { cand[nc++] = (uint64_t{i} << 32) | ridx[v]; });
+    uint64_t* out = cand + nc;
+    scan_bbox(rx, ry, v0, v1, xi, yi, D, R.fits && fits_sse(xi) && fits_sse(yi),
+              [&](uint32_t v) { *out++ = (uint64_t{i} << 32) | ridx[v]; });
+    nc = static_cast<size_t>(out - cand);
   }
   std::sort(m_cand.begin(), m_cand.begin() + static_cast<std::ptrdiff_t>(nc));
   for (const uint64_t c : Span{m_cand.data(), nc}) {
@@ -604,28 +638,33 @@ IfWork ColumnEngine::store(int k) {
   const size_t n = p.size();
   const int64_t width = m_k.width, half_height = m_k.half_height, edge = m_k.fmt.pos.max_raw();
   if (m_next_pos.size() < m_next_n + n) m_next_pos.resize(m_next_n + n);
+  // Locals in the loop (speed only): the record stores cannot alias them.
+  StartPos* const next = m_next_pos.data() + m_next_n;
+  m_next_n += n;
+  uint8_t* const outside = m_outside.data();
+  Record* const rec = p.data();
+  const uint64_t uwidth = static_cast<uint64_t>(width), uheight = static_cast<uint64_t>(2 * half_height);
   size_t keep = 0;
   for (size_t i = 0; i < n; ++i) {
-    Record& r = p[i];
-    const int64_t xg = base + r.x;
-    m_next_pos[m_next_n++] = {xg, r.y, r.id};
+    Record& r = rec[i];
+    const int64_t x = r.x, y = r.y;
+    const int64_t xg = base + x;
+    next[i] = {xg, r.y, r.id};
     // Outside the domain, or at the word's edge (where the movement unit clamps): noted when
     // the record gets there, not again while it stays.
     // (The range tests as unsigned comparisons: v < lo or v > hi iff v - lo > hi - lo.)
-    const int64_t y = r.y;
     const unsigned where =
-        static_cast<unsigned>((static_cast<uint64_t>(xg) > static_cast<uint64_t>(width)) |
-                              (static_cast<uint64_t>(y + half_height) >
-                               static_cast<uint64_t>(2 * half_height))) |
-        static_cast<unsigned>((r.x == edge) | (r.x == -edge) | (y == edge) | (y == -edge)) << 1;
-    uint8_t& was = m_outside[r.id];
+        static_cast<unsigned>((static_cast<uint64_t>(xg) > uwidth) |
+                              (static_cast<uint64_t>(y + half_height) > uheight)) |
+        static_cast<unsigned>(((x < 0 ? -x : x) == edge) | ((y < 0 ? -y : y) == edge)) << 1;
+    uint8_t& was = outside[r.id];
     if (where != was) {
       if (where & ~unsigned{was}) note_domain_event(r, k, where & ~unsigned{was});
       was = static_cast<uint8_t>(where);
     }
     if (xg >= lo_k && xg < hi_k) {  // stays: re-based in place, compacted over any movers
       r.x = static_cast<int32_t>(xg - lo);
-      if (keep != i) p[keep] = r;
+      if (keep != i) rec[keep] = r;
       ++keep;
       continue;
     }
@@ -680,8 +719,18 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
   for (Record& r : p) {
-    int64_t sx = 0, sy = 0, sm = 0;
     const int64_t xi = base + r.x;
+    // A record without contacts (no bit in `live`) and at least R from every spring wall has
+    // nothing to evaluate: zero sums (no saturation), one cycle (speed only: the same as the
+    // general path below).
+    if (r.live == 0 &&
+        !(spring_walls & ((left_wall & (xi < radius)) | (right_wall & (width - xi < radius)) |
+                          (r.y + half_height < radius) | (half_height - r.y < radius)))) {
+      r.fx = r.fy = r.m = 0;
+      ++cycles;
+      continue;
+    }
+    int64_t sx = 0, sy = 0, sm = 0;
     uint64_t evaluated = 0;  // contacts and wall contacts of this particle
     // An all-empty record (no bit in `live`) has nothing to do.
     if (r.live != 0) {

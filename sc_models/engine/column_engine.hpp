@@ -248,6 +248,7 @@ class ColumnEngine {
     std::vector<uint32_t> idx;    // record index, ascending within each bin
     std::vector<int32_t> x, y;    // that record's x (column-relative) and y
     std::vector<uint32_t> bin;    // bin of the t-th member (input order)
+    bool fits = false;            // every x and y in [-2^29, 2^29), 0 < 2R < 2^30 (SSE2 filter)
   };
   void bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n, Binned& out);
   size_t bin_of(int64_t y) const;
