@@ -217,15 +217,19 @@ inline void move_particle(const Constants& k, const Modes& md, MoveState& s, int
   const fx::Format P = md.pos(k);
   const fx::Format V = md.vel(k);
   uint64_t& sv = sat[Sat::mu_v];
-  const int64_t fxd = detail::damp(k, md, fx_, s.vx, sv);
-  const int64_t fyd = detail::damp(k, md, fx::saturate(fy_ - k.gravity, V, sv), s.vy, sv);
+  uint64_t& sw = sat[Sat::mu_omega];
+  // In free flight (no force and moment but gravity) every damped term is 0: detail::damp gives
+  // 0 for f = 0, and fy - gravity = 0 does not saturate. They are not formed then (speed only).
+  const bool free_flight = (fx_ | m) == 0 && fy_ == k.gravity;
+  const int64_t fxd = free_flight ? 0 : detail::damp(k, md, fx_, s.vx, sv);
+  const int64_t fyd =
+      free_flight ? 0 : detail::damp(k, md, fx::saturate(fy_ - k.gravity, V, sv), s.vy, sv);
+  const int64_t mdamp = free_flight ? 0 : detail::damp(k, md, m, s.w, sw);
   s.vx = fx::saturate(s.vx + fxd, V, sv);
   s.vy = fx::saturate(s.vy + fyd, V, sv);
   uint64_t& sp = sat[Sat::mu_pos];
   s.x = fx::saturate(s.x + fx::requantise(s.vx, V.f - P.f, md.move), P, sp);
   s.y = fx::saturate(s.y + fx::requantise(s.vy, V.f - P.f, md.move), P, sp);
-  uint64_t& sw = sat[Sat::mu_omega];
-  const int64_t mdamp = detail::damp(k, md, m, s.w, sw);
   s.w = fx::saturate(s.w + 4 * mdamp, V, sw);  // dw = M dt^2 / I = 4 Ft for R = d/2, I = m R^2/2
   const fx::Kcm o2a = md.omega_to_angle(k);
   s.theta = fx::wrap(s.theta + fx::requantise(s.w * o2a.raw, o2a.f,

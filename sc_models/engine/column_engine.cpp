@@ -305,18 +305,26 @@ size_t ColumnEngine::bin_of(int64_t y) const {
 namespace {
 // bin_members' loops, with `members` null (kAll: every record of q) or not as a compile-time
 // constant (speed only).
+// With kAll, also the records whose x >= strip_x into strip, their number into n_strip.
 template <bool kAll>
 bool bin_into(const Record* rec, const uint32_t* members, size_t n, size_t nb, int64_t hh,
               int64_t D, int sh, uint32_t* start, uint32_t* bin, uint32_t* idx, int32_t* xs,
-              int32_t* ys) {
+              int32_t* ys, int64_t strip_x, uint32_t* strip, size_t& n_strip) {
   const int64_t top = static_cast<int64_t>(nb) - 2;
   std::fill(start, start + nb + 1, 0u);
+  size_t ns = 0;
   for (size_t t = 0; t < n; ++t) {
-    const int64_t v = rec[kAll ? t : members[t]].y + hh;  // bin_of(), inlined
+    const Record& r = rec[kAll ? t : members[t]];
+    const int64_t v = r.y + hh;  // bin_of(), inlined
     const int64_t b = std::clamp<int64_t>((v >= 0 && sh >= 0 ? v >> sh : v / D) + 2, 1, top);
     bin[t] = static_cast<uint32_t>(b);
     ++start[b];
+    if (kAll) {
+      strip[ns] = static_cast<uint32_t>(t);
+      ns += r.x >= strip_x;
+    }
   }
+  n_strip = ns;
   uint32_t acc = 0;
   for (size_t b = 0; b <= nb; ++b) {
     acc += start[b];
@@ -339,8 +347,8 @@ bool bin_into(const Record* rec, const uint32_t* members, size_t n, size_t nb, i
 
 // Counting sort of the members (ascending record indices; null: all of q) into y-bins, stable,
 // so that each bin lists its members in ascending index order. Bins 0 and nb-1 stay empty.
-void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
-                               Binned& out) {
+size_t ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n,
+                                 Binned& out, int64_t strip_x) {
   const size_t nb = m_nbins;
   // Locals (not members) in the loops: the counter stores could otherwise alias them.
   const int64_t hh = m_k.half_height, D = m_k.diameter;
@@ -349,10 +357,14 @@ void ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* mem
   uint32_t* const idx = grow(out.idx, n);
   int32_t* const xs = grow(out.x, n + 8);  // padded for scan_bbox
   int32_t* const ys = grow(out.y, n + 8);
+  size_t n_strip = 0;
   const bool coords_fit =
-      members ? bin_into<false>(q.data(), members, n, nb, hh, D, m_diam_shift, start, bin, idx, xs, ys)
-              : bin_into<true>(q.data(), nullptr, n, nb, hh, D, m_diam_shift, start, bin, idx, xs, ys);
+      members ? bin_into<false>(q.data(), members, n, nb, hh, D, m_diam_shift, start, bin, idx,
+                                xs, ys, strip_x, nullptr, n_strip)
+              : bin_into<true>(q.data(), nullptr, n, nb, hh, D, m_diam_shift, start, bin, idx,
+                               xs, ys, strip_x, grow(m_left, n), n_strip);
   out.fits = coords_fit && D > 0 && D < (int64_t{1} << 30);
+  return n_strip;
 }
 
 CcWork ColumnEngine::contact_check(int k) {
@@ -389,7 +401,9 @@ CcWork ColumnEngine::contact_check(int k) {
   // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
   // hardware's order (i ascending, then j ascending) by sorting the candidate pairs.
   Binned& B = m_within;
-  bin_members(p, nullptr, M, B);
+  // The right strip (base + x >= the next boundary - 2R) is listed in m_left on the way.
+  const size_t right_strip =
+      bin_members(p, nullptr, M, B, m_bound[static_cast<size_t>(k) + 1] - D - m_bound[static_cast<size_t>(k)]);
   // Every scanned pair is written to the next free entry, which only counts when the pair
   // passes the filter (no branch on the filter's outcome).
   size_t nc = 0;
@@ -427,7 +441,7 @@ CcWork ColumnEngine::contact_check(int k) {
     std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec
                                      : m_cols[static_cast<size_t>(k + 1)].p;
     cross_check(p, m_bound[static_cast<size_t>(k)], q, m_bound[static_cast<size_t>(k + 1)], true,
-                !foreign, w, w.pairs_cross);
+                !foreign, w, w.pairs_cross, right_strip);
   }
   m_stats.pair_checks += w.pairs_within + w.pairs_cross;
   m_stats.halo_pair_checks += w.pairs_halo;
@@ -440,19 +454,24 @@ CcWork ColumnEngine::contact_check(int k) {
 // index, then right index), written into the records asked for.
 void ColumnEngine::cross_check(std::vector<Record>& left, int64_t base_l, std::vector<Record>& right,
                                int64_t edge, bool into_left, bool into_right, CcWork& w,
-                               uint64_t& pairs) {
+                               uint64_t& pairs, size_t left_n) {
   const int64_t D = m_k.diameter;
   const size_t M = left.size();
   uint32_t* const l = grow(m_left, M);
-  uint32_t* const r = grow(m_right, right.size());
-  size_t nl = 0, nr = 0;
-  for (size_t i = 0; i < M; ++i) {
-    l[nl] = static_cast<uint32_t>(i);
-    nl += base_l + left[i].x >= edge - D;
+  const size_t MR = right.size();
+  uint32_t* const r = grow(m_right, MR);
+  size_t nl = left_n, nr = 0;
+  if (left_n == kStripUnknown) {
+    nl = 0;
+    for (size_t i = 0; i < M; ++i) {
+      l[nl] = static_cast<uint32_t>(i);
+      nl += base_l + left[i].x >= edge - D;
+    }
   }
-  for (size_t j = 0; j < right.size(); ++j) {
+  const Record* const rr = right.data();
+  for (size_t j = 0; j < MR; ++j) {
     r[nr] = static_cast<uint32_t>(j);
-    nr += right[j].x < D;
+    nr += rr[j].x < D;
   }
   pairs += nl * nr;
   if (nl == 0 || nr == 0) return;
@@ -644,6 +663,7 @@ IfWork ColumnEngine::store(int k) {
   uint8_t* const outside = m_outside.data();
   Record* const rec = p.data();
   const uint64_t uwidth = static_cast<uint64_t>(width), uheight = static_cast<uint64_t>(2 * half_height);
+  const int64_t edge2 = edge * edge;  // x, y are int32: x * x is exact
   size_t keep = 0;
   for (size_t i = 0; i < n; ++i) {
     Record& r = rec[i];
@@ -656,7 +676,7 @@ IfWork ColumnEngine::store(int k) {
     const unsigned where =
         static_cast<unsigned>((static_cast<uint64_t>(xg) > uwidth) |
                               (static_cast<uint64_t>(y + half_height) > uheight)) |
-        static_cast<unsigned>(((x < 0 ? -x : x) == edge) | ((y < 0 ? -y : y) == edge)) << 1;
+        static_cast<unsigned>((x * x == edge2) | (y * y == edge2)) << 1;  // |x| or |y| = edge
     uint8_t& was = outside[r.id];
     if (where != was) {
       if (where & ~unsigned{was}) note_domain_event(r, k, where & ~unsigned{was});
@@ -718,14 +738,16 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
   const unsigned slot_bits = (1u << slots) - 1;  // the live bits of the slots in use
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
+  // A record without contacts (no bit in `live`) and at least R from every spring wall (the
+  // centre in [x_lo, x_hi] x [y_lo, y_hi]: wall_force is 0 at h >= R) has nothing to evaluate:
+  // zero sums (no saturation), one cycle (speed only: what the general path below gives).
+  const int64_t x_lo = spring_walls && left_wall ? radius : INT64_MIN;
+  const int64_t x_hi = spring_walls && right_wall ? width - radius : INT64_MAX;
+  const int64_t y_lo = spring_walls ? radius - half_height : INT64_MIN;
+  const int64_t y_hi = spring_walls ? half_height - radius : INT64_MAX;
   for (Record& r : p) {
     const int64_t xi = base + r.x;
-    // A record without contacts (no bit in `live`) and at least R from every spring wall has
-    // nothing to evaluate: zero sums (no saturation), one cycle (speed only: the same as the
-    // general path below).
-    if (r.live == 0 &&
-        !(spring_walls & ((left_wall & (xi < radius)) | (right_wall & (width - xi < radius)) |
-                          (r.y + half_height < radius) | (half_height - r.y < radius)))) {
+    if (r.live == 0 && xi >= x_lo && xi <= x_hi && r.y >= y_lo && r.y <= y_hi) {
       r.fx = r.fy = r.m = 0;
       ++cycles;
       continue;

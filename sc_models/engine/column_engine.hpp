@@ -206,8 +206,11 @@ class ColumnEngine {
   void decide_boundaries();
   void merge_arrivals();
   void take_halos();
+  // left_n: the right strip of `left` is already in m_left (bin_members), left_n members.
+  static constexpr size_t kStripUnknown = SIZE_MAX;
   void cross_check(std::vector<Record>& left, int64_t base_l, std::vector<Record>& right,
-                   int64_t edge, bool into_left, bool into_right, CcWork& w, uint64_t& pairs);
+                   int64_t edge, bool into_left, bool into_right, CcWork& w, uint64_t& pairs,
+                   size_t left_n = kStripUnknown);
   const Record* halo_find(int col, uint32_t id) const;
   void reindex(int k);
   bool append(int k, const Record& r, const char* why);
@@ -250,7 +253,10 @@ class ColumnEngine {
     std::vector<uint32_t> bin;    // bin of the t-th member (input order)
     bool fits = false;            // every x and y in [-2^29, 2^29), 0 < 2R < 2^30 (SSE2 filter)
   };
-  void bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n, Binned& out);
+  // With members null (all of q) also lists in m_left the records whose x >= strip_x (in index
+  // order; returns their number): the right boundary strip of cross_check.
+  size_t bin_members(const std::vector<Record>& q, const uint32_t* members, size_t n, Binned& out,
+                     int64_t strip_x = INT64_MAX);
   size_t bin_of(int64_t y) const;
   size_t m_nbins = 0;              // y-bins, the two always-empty guard bins included
   int m_diam_shift = -1;           // 2R = 2^m_diam_shift pos raw (-1: not a power of two)
