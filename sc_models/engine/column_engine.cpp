@@ -377,12 +377,15 @@ CcWork ColumnEngine::contact_check(int k) {
   if (k + 3 < columns())
     for (const Record& r : m_cols[static_cast<size_t>(k + 3)].p) __builtin_prefetch(&r);
   if (k + 2 < columns()) {
-    const bool third = m_nearest || 12 * m_slots + 48 > 128;  // slots or distances in line 3
-    for (const Record& r : m_cols[static_cast<size_t>(k + 2)].p)
-      if (r.live) {
-        __builtin_prefetch(reinterpret_cast<const char*>(&r) + 64);
-        if (third) __builtin_prefetch(reinterpret_cast<const char*>(&r) + 128);
-      }
+    // Without a branch on `live` (badly predicted): a record without contacts prefetches its
+    // first line again, which is in the cache.
+    const size_t third = m_nearest || 12 * m_slots + 48 > 128 ? 128 : 0;  // slots or distances in line 3
+    for (const Record& r : m_cols[static_cast<size_t>(k + 2)].p) {
+      const char* const b = reinterpret_cast<const char*>(&r);
+      const bool live = r.live != 0;
+      __builtin_prefetch(b + (live ? 64 : 0));
+      if (third) __builtin_prefetch(b + (live ? third : 0));
+    }
   }
   const int64_t D = m_k.diameter;
   const size_t M = p.size();
