@@ -247,19 +247,21 @@ T* grow_keep(std::vector<T>& v, size_t n) {
 constexpr int64_t kSseLimit = int64_t{1} << 29;
 inline bool fits_sse(int64_t v) { return v >= -kSseLimit && v < kSseLimit; }
 #ifdef __SSE2__
+// -D < d < D as one comparison: d + D - 1, as an unsigned 32-bit value, is at most 2D - 2 (d + D - 1
+// does not overflow for |d| < 2^30); an unsigned comparison is a signed one of both sides plus
+// 2^31. So each member's x + cx (cx = D - 1 + 2^31 - xu, modulo 2^32) is compared with 2D - 1 - 2^31,
+// and the same for y.
 template <class Hit>
 inline void scan_bbox_sse(const int32_t* x, const int32_t* y, uint32_t v0, uint32_t v1,
                           int32_t xu, int32_t yu, int32_t D, Hit&& hit) {
-  const __m128i xu4 = _mm_set1_epi32(xu);
-  const __m128i yu4 = _mm_set1_epi32(yu);
-  const __m128i d4 = _mm_set1_epi32(D);
-  const __m128i nd4 = _mm_set1_epi32(-D);
+  const uint32_t bias = static_cast<uint32_t>(D) - 1u + 0x80000000u;
+  const __m128i cx4 = _mm_set1_epi32(static_cast<int32_t>(bias - static_cast<uint32_t>(xu)));
+  const __m128i cy4 = _mm_set1_epi32(static_cast<int32_t>(bias - static_cast<uint32_t>(yu)));
+  const __m128i lim4 = _mm_set1_epi32(static_cast<int32_t>(2 * static_cast<uint32_t>(D) - 1u + 0x80000000u));
   auto four = [&](uint32_t v) {  // bit t: member v + t passes
-    const __m128i dx = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(x + v)), xu4);
-    const __m128i dy = _mm_sub_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + v)), yu4);
-    const __m128i in = _mm_and_si128(
-        _mm_and_si128(_mm_cmplt_epi32(dx, d4), _mm_cmpgt_epi32(dx, nd4)),
-        _mm_and_si128(_mm_cmplt_epi32(dy, d4), _mm_cmpgt_epi32(dy, nd4)));
+    const __m128i tx = _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(x + v)), cx4);
+    const __m128i ty = _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(y + v)), cy4);
+    const __m128i in = _mm_and_si128(_mm_cmpgt_epi32(lim4, tx), _mm_cmpgt_epi32(lim4, ty));
     return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(in)));
   };
   uint32_t v = v0;
