@@ -158,15 +158,27 @@ int64_t EngineSet::boundary(int k) const {
   return owned(std::min(k, columns() - 1)).boundary(k);
 }
 
+namespace {
+// Sorted through pointers: a Record (64-byte aligned) is not passed by value.
+std::vector<Record> by_id(const std::vector<const std::vector<Record>*>& groups) {
+  std::vector<const Record*> p;
+  for (const std::vector<Record>* g : groups)
+    for (const Record& r : *g) p.push_back(&r);
+  std::sort(p.begin(), p.end(), [](const Record* a, const Record* b) { return a->id < b->id; });
+  std::vector<Record> all;
+  all.reserve(p.size());
+  for (const Record* r : p) all.push_back(*r);
+  return all;
+}
+}  // namespace
+
 std::vector<Record> EngineSet::records() const {
   if (m_parts.size() == 1) return m_parts.front()->records();
-  std::vector<Record> all;
-  for (const auto& p : m_parts) {
-    std::vector<Record> r = p->records();
-    all.insert(all.end(), r.begin(), r.end());
-  }
-  std::sort(all.begin(), all.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
-  return all;
+  std::vector<std::vector<Record>> parts;
+  for (const auto& p : m_parts) parts.push_back(p->records());
+  std::vector<const std::vector<Record>*> groups;
+  for (const auto& r : parts) groups.push_back(&r);
+  return by_id(groups);
 }
 
 Snapshot EngineSet::snapshot() const {
@@ -272,10 +284,9 @@ int64_t ColumnsView::outside_domain() const {
 }
 
 std::vector<Record> ColumnsView::records() const {
-  std::vector<Record> all;
-  for (const auto& c : m_cols) all.insert(all.end(), c.begin(), c.end());
-  std::sort(all.begin(), all.end(), [](const Record& a, const Record& b) { return a.id < b.id; });
-  return all;
+  std::vector<const std::vector<Record>*> groups;
+  for (const auto& c : m_cols) groups.push_back(&c);
+  return by_id(groups);
 }
 
 Snapshot ColumnsView::snapshot() const {
