@@ -50,6 +50,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
       m_slots(std::min(cfg.fpga.slots, kMaxSlots)),
       m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest) {
   m_bound = layout_columns(cfg, m_k, a);
+  m_hi = static_cast<int>(m_bound.size()) - 1;
   uint32_t max_id = 0;
   for (const ParticleInit& p : a.particles) max_id = std::max(max_id, p.id);
   m_where.reset(a.particles.empty() ? 0 : size_t{max_id} + 1, true, a.particles.size());
@@ -57,7 +58,7 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
 }
 
 ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a, const std::vector<int64_t>& bounds,
-                           const std::vector<int>& first, int self, size_t ids)
+                           const std::vector<int>& first, int self, size_t ids, bool flat_index)
     : m_cfg(cfg),
       m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
       m_k(make_constants(cfg, m_phys)),
@@ -72,7 +73,9 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a, const std::vect
     for (size_t k = static_cast<size_t>(std::max(0, first[b])); k < m_board_of.size(); ++k)
       m_board_of[k] = static_cast<int>(b);
   m_self = self;
-  m_where.reset(ids, false, a.particles.size());
+  m_lo = std::max(0, first[static_cast<size_t>(self)]);
+  m_hi = static_cast<size_t>(self) + 1 < first.size() ? first[static_cast<size_t>(self) + 1] : static_cast<int>(m_board_of.size());
+  m_where.reset(ids, flat_index, a.particles.size());
   m_halo.assign(m_board_of.size(), Halo{});
   add_particles(a);
 }
@@ -625,10 +628,15 @@ void ColumnEngine::cross_check(std::vector<Record>& left, int64_t base_l, std::v
 // inwards too. Decided from the step's starting populations and widths only, so that every
 // board decides a shared boundary alike.
 void ColumnEngine::decide_boundaries(const std::vector<int>* populations) {
-  m_bound_next = m_bound;
+  // A part decides the boundaries of its own columns (the first and last shared with its
+  // neighbours, who decide them alike); the two beyond (its neighbours' edge columns' outer
+  // boundaries) it is given (set_next_boundary).
+  const int b0 = std::max(1, m_lo), b1 = std::min(columns() - 1, m_hi);
+  for (int b = std::max(0, m_lo - 1); b <= std::min(columns(), m_hi + 1); ++b)
+    m_bound_next[static_cast<size_t>(b)] = m_bound[static_cast<size_t>(b)];
   const int hi = m_cfg.fpga.col_high, lo = m_cfg.fpga.col_low;
   auto pop = [&](int k) { return populations ? (*populations)[static_cast<size_t>(k)] : population(k); };
-  for (int k = 0; k + 1 < columns(); ++k) {
+  for (int k = b0 - 1; k < b1; ++k) {
     const int mk = pop(k), mn = pop(k + 1);
     int dir = 0;  // -1: boundary moves left (k shrinks), +1: right (k+1 shrinks)
     if (mk > hi && mn <= hi) dir = -1;
@@ -653,8 +661,11 @@ void ColumnEngine::decide_boundaries(const std::vector<int>* populations) {
 // first. A column already at fpga.bram_capacity loses the excess, as the hardware would
 // (section 4.3.9); each loss is recorded by id.
 void ColumnEngine::merge_arrivals() {
-  m_arrived.assign(m_cols.size(), 0);
-  for (size_t k = 0; k < m_cols.size(); ++k) {
+  // A part's movers arrive only in its own columns (those for a neighbour board's left with
+  // take_movers).
+  m_arrived.resize(m_cols.size());
+  for (size_t k = static_cast<size_t>(m_lo); k < static_cast<size_t>(m_hi); ++k) {
+    m_arrived[k] = 0;
     Column& c = m_cols[k];
     for (std::vector<Record>* in : {&c.from_left, &c.from_right}) {
       for (const Record& r : *in) {
@@ -1107,7 +1118,10 @@ void ColumnEngine::end_step() {
 }
 
 void ColumnEngine::begin_boundary() {
-  m_bound = m_bound_next;
+  // A part keeps the boundaries of its columns and of its neighbours' edge columns.
+  const size_t b0 = static_cast<size_t>(std::max(0, m_lo - 1)), b1 = std::min(m_bound.size(), static_cast<size_t>(m_hi) + 2);
+  std::copy(m_bound_next.begin() + static_cast<std::ptrdiff_t>(b0), m_bound_next.begin() + static_cast<std::ptrdiff_t>(b1),
+            m_bound.begin() + static_cast<std::ptrdiff_t>(b0));
   ++m_step;
   m_lost_before = m_stats.lost.size();
 }

@@ -131,8 +131,9 @@ class EngineView {
 };
 
 // Where each particle's record is, by particle id: a flat array over every id when the engine
-// holds the whole assembly, an open-addressing table of the ids it has held when it is one
-// board's part (so that a hundred boards do not each keep an entry for every particle). With
+// holds the whole assembly or a large part of it, an open-addressing table of the ids it has
+// held when it is a small board's part (so that a hundred boards do not each keep an entry for
+// every particle). With
 // each entry the record's domain flags (ColumnEngine::store).
 class IdIndex {
  public:
@@ -177,8 +178,9 @@ class ColumnEngine final : public EngineView {
   // neighbour board's edge column is what put_halo delivers, the particles that cross to
   // another board leave by take_movers and arrive by give_movers, and the step boundary runs in
   // two halves (begin_boundary, finish_boundary) around that (engine/engine_set.hpp).
+  // `flat_index`: the id index as a flat array over every id rather than a table (IdIndex).
   ColumnEngine(const Config& cfg, const Assembly& a, const std::vector<int64_t>& bounds,
-               const std::vector<int>& first, int self, size_t ids);
+               const std::vector<int>& first, int self, size_t ids, bool flat_index);
 
   int columns() const override { return static_cast<int>(m_cols.size()); }
   int64_t step() const override { return m_step; }
@@ -255,6 +257,10 @@ class ColumnEngine final : public EngineView {
   // With every column's population after every board's merge_boundary (the boards' column
   // counts): the next boundaries and the next step's start.
   void finish_boundary(const std::vector<int>& populations);
+  // The next step's boundary b as this part decided it, and one its neighbour decided (the
+  // outer boundary of that neighbour's edge column, which this part sees as a halo).
+  int64_t next_boundary(int b) const { return m_bound_next[static_cast<size_t>(b)]; }
+  void set_next_boundary(int b, int64_t v) { m_bound_next[static_cast<size_t>(b)] = v; }
   // After construction of a part: the first step's boundaries, from every board's counts.
   void decide_first_boundaries(const std::vector<int>& populations) { decide_boundaries(&populations); }
   // Movers waiting in column k for the step boundary from its left (side 0) or right (1).
@@ -344,6 +350,7 @@ class ColumnEngine final : public EngineView {
   std::function<void()> m_step_end_hook;
   IdIndex m_where;               // by id
   int m_self = -1;               // one board's part: its index in the partition; -1: whole
+  int m_lo = 0, m_hi = 0;        // the columns it computes: [m_lo, m_hi)
   size_t m_lost_before = 0;      // m_stats.lost.size() when the step boundary began
   int64_t m_step = 0;
   int64_t m_min_width = 0;       // pos raw

@@ -30,7 +30,7 @@ void too_many_boards(int B, int C) {
 
 }  // namespace
 
-EngineSet::EngineSet(const Config& cfg, const Assembly& a, int B) {
+EngineSet::EngineSet(const Config& cfg, const Assembly& a, int B, Index index) {
   if (B <= 1) {
     m_parts.push_back(std::make_unique<ColumnEngine>(cfg, a));
     const int C = m_parts.front()->columns();
@@ -70,13 +70,25 @@ EngineSet::EngineSet(const Config& cfg, const Assembly& a, int B) {
     mine.domain = a.domain;
     for (size_t i = 0; i < a.particles.size(); ++i)
       if (m_owner[static_cast<size_t>(col[i])] == b) mine.particles.push_back(a.particles[i]);
-    m_parts.push_back(std::make_unique<ColumnEngine>(cfg, mine, bounds, firsts, b, ids));
+    const bool flat = index == Index::flat || (index == Index::automatic && ids <= 8 * mine.particles.size() + 4096);
+    m_parts.push_back(std::make_unique<ColumnEngine>(cfg, mine, bounds, firsts, b, ids, flat));
   }
   // Every board decides its first boundaries from every board's counts.
   m_pops.assign(static_cast<size_t>(C), 0);
   for (int c = 0; c < C; ++c) m_pops[static_cast<size_t>(c)] = population(c);
   for (auto& p : m_parts) p->decide_first_boundaries(m_pops);
+  share_boundaries();
   copy_halos();
+}
+
+// Each board's next boundaries beyond its neighbours' edge columns, from those neighbours.
+void EngineSet::share_boundaries() {
+  const int B = boards();
+  for (int b = 0; b < B; ++b) {
+    const int f = m_first[static_cast<size_t>(b)], l = m_first[static_cast<size_t>(b) + 1];
+    if (b > 0 && f - 1 >= 0) m_parts[static_cast<size_t>(b)]->set_next_boundary(f - 1, part(b - 1).next_boundary(f - 1));
+    if (b + 1 < B) m_parts[static_cast<size_t>(b)]->set_next_boundary(l + 1, part(b + 1).next_boundary(l + 1));
+  }
 }
 
 void EngineSet::copy_halos() {
@@ -120,6 +132,7 @@ void EngineSet::end_step() {
   for (auto& p : m_parts) p->merge_boundary();
   for (int c = 0; c < columns(); ++c) m_pops[static_cast<size_t>(c)] = population(c);
   for (auto& p : m_parts) p->finish_boundary(m_pops);
+  share_boundaries();
   copy_halos();
   if (m_hook) m_hook();
 }

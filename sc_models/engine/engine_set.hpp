@@ -45,8 +45,11 @@ class ColumnsView final : public EngineView {
 class EngineSet final : public EngineView {
  public:
   // `boards` contiguous column ranges of equal particle counts (section 6.1). Throws if there
-  // are more boards than columns.
-  EngineSet(const Config& cfg, const Assembly& a, int boards);
+  // are more boards than columns. A board's id index (IdIndex) is a flat array while the board
+  // holds at least an eighth of the ids (9 bytes an id: at most 72 bytes a particle over eight
+  // boards), a table beyond; `index` can force either (the tests).
+  enum class Index { automatic, flat, table };
+  EngineSet(const Config& cfg, const Assembly& a, int boards, Index index = Index::automatic);
 
   int boards() const { return static_cast<int>(m_parts.size()); }
   ColumnEngine& part(int b) { return *m_parts[static_cast<size_t>(b)]; }
@@ -98,6 +101,7 @@ class EngineSet final : public EngineView {
   const ColumnEngine& owned(int k) const { return *m_parts[static_cast<size_t>(owner(k))]; }
   void move_across();
   void copy_halos();
+  void share_boundaries();
   bool m_copy_halos = true;
   std::vector<Record> m_halo;
   std::vector<std::unique_ptr<ColumnEngine>> m_parts;

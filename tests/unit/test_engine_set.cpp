@@ -53,7 +53,7 @@ bool same_records(const std::vector<Record>& a, const std::vector<Record>& b) {
 
 }  // namespace
 
-// 2, 3 and 4 boards over 200 steps: the set's records, boundaries and counts equal the whole
+// 2, 3 and 4 boards over 200 steps, with both kinds of id index: the set's records, boundaries and counts equal the whole
 // engine's after every 20 steps; every board's engine holds only particles of its own columns;
 // particles cross board boundaries.
 TEST(EngineSet, PerBoardEnginesEqualTheWholeEngine) {
@@ -61,9 +61,10 @@ TEST(EngineSet, PerBoardEnginesEqualTheWholeEngine) {
   c.fpga.col_target = 15;
   c.physics.local_damping = 0.02;
   const Assembly a = cloud(400, 40, 30, 5, 3.0);
-  for (int boards : {2, 3, 4}) {
+  for (const auto& [boards, index] : {std::pair{2, EngineSet::Index::table}, std::pair{3, EngineSet::Index::flat},
+                                      std::pair{4, EngineSet::Index::table}, std::pair{4, EngineSet::Index::automatic}}) {
     ColumnEngine whole(c, a), parted(c, a);  // parted: one engine told the partition
-    EngineSet set(c, a, boards);
+    EngineSet set(c, a, boards, index);
     ASSERT_EQ(set.boards(), boards);
     parted.set_partition(std::vector<int>(set.first().begin(), set.first().end() - 1));
     ASSERT_EQ(set.columns(), whole.columns());
@@ -117,7 +118,7 @@ TEST(EngineSet, WithoutTheEdgeCopiesThePhysicsDiffers) {
   c.fpga.col_target = 15;
   const Assembly a = cloud(400, 40, 30, 5, 3.0);
   ColumnEngine whole(c, a);
-  EngineSet set(c, a, 2);
+  EngineSet set(c, a, 2, EngineSet::Index::table);
   set.set_copy_halos(false);
   for (int s = 0; s < 50; ++s) {
     whole.run_step();
