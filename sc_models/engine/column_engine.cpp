@@ -43,6 +43,11 @@ std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const
   return b;
 }
 
+int initial_column(const Constants& k, const std::vector<int64_t>& bounds, double x, uint64_t& sat, int64_t& xg) {
+  xg = fx::from_double(x / k.diameter_m, {62, k.fmt.pos.f}, sat);
+  return static_cast<int>(std::upper_bound(bounds.begin() + 1, bounds.end() - 1, xg) - (bounds.begin() + 1));
+}
+
 ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
     : m_cfg(cfg),
       m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
@@ -98,9 +103,8 @@ void ColumnEngine::add_particles(const Assembly& a) {
   const double d = m_k.diameter_m, dt = m_k.dt;
   uint64_t& sat = m_stats.saturations[Sat::host_load];
   for (const ParticleInit& p : a.particles) {
-    const int64_t xg = fx::from_double(p.x / d, {62, m_k.fmt.pos.f}, sat);
-    const int k = static_cast<int>(std::upper_bound(m_bound.begin() + 1, m_bound.end() - 1, xg) -
-                                   (m_bound.begin() + 1));
+    int64_t xg = 0;
+    const int k = initial_column(m_k, m_bound, p.x, sat, xg);
     if (!owns(k)) continue;
     if (p.id >= m_where.ids())
       throw std::invalid_argument("ColumnEngine: particle id " + std::to_string(p.id) + " beyond the " +

@@ -401,5 +401,9 @@ Snapshot snapshot_of(const Constants& k, const Physics& phys, const std::vector<
 // every fpga.col_target particles, no column narrower than fpga.col_min_width. Boundaries in
 // pos raw, first 0 and last the domain width.
 std::vector<int64_t> layout_columns(const Config& cfg, const Constants& k, const Assembly& a);
+// The column a particle at x (m) starts in, of the boundaries `bounds` (pos raw), and its x in pos
+// raw (`xg`); a saturation of the conversion is counted in `sat`. One rule for the engine and the
+// engine set's partition.
+int initial_column(const Constants& k, const std::vector<int64_t>& bounds, double x, uint64_t& sat, int64_t& xg);
 
 }  // namespace demvp::hw

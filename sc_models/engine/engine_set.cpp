@@ -52,8 +52,8 @@ EngineSet::EngineSet(const Config& cfg, const Assembly& a, int B, Index index) {
   for (size_t i = 0; i < a.particles.size(); ++i) {
     const ParticleInit& p = a.particles[i];
     max_id = std::max(max_id, p.id);
-    const int64_t xg = fx::from_double(p.x / k.diameter_m, {62, k.fmt.pos.f}, sat);
-    col[i] = static_cast<int>(std::upper_bound(bounds.begin() + 1, bounds.end() - 1, xg) - (bounds.begin() + 1));
+    int64_t xg = 0;
+    col[i] = initial_column(k, bounds, p.x, sat, xg);
     int& n = pops[static_cast<size_t>(col[i])];
     n = std::min(n + 1, cfg.fpga.bram_capacity);
   }
