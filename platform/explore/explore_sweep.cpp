@@ -329,121 +329,199 @@ int run_command(const std::vector<std::string>& argv, const std::string& out_fil
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
 
+int run_gnuplot(const fs::path& dir, const std::string& script, const std::string& vars) {
+  if (!fs::is_regular_file(script)) {
+    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", script.c_str());
+    return 1;
+  }
+  const int rc = run_command({"gnuplot", "-e", vars, script}, (dir / "gnuplot.out").string(),
+                             (dir / "gnuplot.err").string());
+  if (rc != 0)
+    std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", rc,
+                 (dir / "gnuplot.err").c_str());
+  return rc;
+}
+
+void write_study_file(const fs::path& f, const std::string& text) {
+  std::ofstream o(f, std::ios::binary | std::ios::trunc);
+  o << text;
+  if (!o) throw std::runtime_error("cannot write " + f.string());
+}
+
 namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
-}  // namespace
 
-RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResult>& results) {
-  RunCounts c;
-  // SIGINT / SIGTERM: no new point starts, the running simulations get the same signal (each
-  // stops at its next step boundary, writes its report marked incomplete and a checkpoint into
-  // its point's directory, as a single run does), and run_plan returns once they have all
-  // ended, with the signal in RunCounts::signal; the caller writes the results of the points done.
-  g_stop_signal = 0;
-  struct sigaction sa {}, old_int {}, old_term {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns at once
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  bool forwarded = false;
-  results.assign(p.points.size(), PointResult{});
-  std::vector<size_t> todo;
-  for (size_t i = 0; i < p.points.size(); ++i) {
-    if (point_done(p, p.points[i], &results[i].report)) {
-      results[i].status = "ok";
-      results[i].exit_code = 0;
-      results[i].skipped = true;
-      ++c.skipped;
-    } else {
-      todo.push_back(i);
+// SIGINT and SIGTERM caught into g_stop_signal for the life of a plan's run (no SA_RESTART:
+// waitpid returns at once); the previous handlers come back at its end.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;
+    sigaction(SIGINT, &sa, &m_old_int);
+    sigaction(SIGTERM, &sa, &m_old_term);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &m_old_int, nullptr);
+    sigaction(SIGTERM, &m_old_term, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction m_old_int {}, m_old_term {};
+};
+
+// Starts point pt as a dem_platform subprocess in its directory (cleared of an earlier outcome),
+// stdout and stderr to files there; returns its pid, or -1 with the reason in its stderr.txt.
+pid_t start_point(const Plan& p, const Point& pt) {
+  const fs::path d = point_dir(p, pt);
+  fs::create_directories(d);
+  std::error_code ec;
+  fs::remove(d / "report.json", ec);
+  fs::remove(d / "report.sum", ec);
+  fs::remove(d / "exit_code", ec);
+  const std::vector<std::string> argv = point_argv(p, pt);
+  write_text(d / "args.txt", args_text(argv));
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string o = (d / "stdout.txt").string(), e = (d / "stderr.txt").string();
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addchdir_np(&fa, d.c_str());  // a signal's checkpoint goes here
+  std::vector<char*> av;
+  for (const std::string& s : argv) av.push_back(const_cast<char*>(s.c_str()));
+  av.push_back(nullptr);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, av[0], &fa, nullptr, av.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (err == 0) return pid;
+  write_text(d / "stderr.txt", "cannot start " + argv[0] + ": " + std::strerror(err) + "\n");
+  return -1;
+}
+
+// One run of a plan: the points not yet done, at most `jobs` subprocesses at a time.
+class PlanRunner {
+ public:
+  PlanRunner(const Plan& p, int jobs, bool progress, std::vector<PointResult>& results)
+      : m_p(p), m_jobs(jobs), m_progress(progress), m_results(results) {}
+
+  // The points done before (point_done) count as skipped; the others are to run.
+  void skip_done() {
+    m_results.assign(m_p.points.size(), PointResult{});
+    for (size_t i = 0; i < m_p.points.size(); ++i) {
+      if (point_done(m_p, m_p.points[i], &m_results[i].report)) {
+        m_results[i].status = "ok";
+        m_results[i].exit_code = 0;
+        m_results[i].skipped = true;
+        ++m_c.skipped;
+      } else {
+        m_todo.push_back(i);
+      }
     }
   }
-  std::map<pid_t, size_t> running;
-  size_t next = 0, finished = 0;
-  auto show = [&] {
-    if (!progress) return;
-    std::fprintf(stderr, "\rdem_explore: %zu/%zu points done, %zu running, %d failed, %d skipped   ",
-                 finished + static_cast<size_t>(c.skipped), p.points.size(), running.size(), c.failed, c.skipped);
-    std::fflush(stderr);
-  };
-  show();
-  auto finish = [&](size_t i, int code) {
-    const fs::path d = point_dir(p, p.points[i]);
-    std::error_code ec;
-    if (code == 0 && fs::exists(d / "report.json", ec))
-      write_text(d / "report.sum", report_sum_text(read_text(d / "report.json")));
-    write_text(d / "exit_code", std::to_string(code) + "\n");
-    results[i] = load_point(p, p.points[i]);
-    if (results[i].status != "ok") {
-      results[i].status = "failed";
-      results[i].exit_code = code;
-      ++c.failed;
+  // Points are left to start (and no signal came), or some still run.
+  bool busy() const { return (m_next < m_todo.size() && !g_stop_signal) || !m_running.empty(); }
+  // After a signal: the running simulations get it too, once.
+  void forward_signal() {
+    if (!g_stop_signal || m_forwarded) return;
+    for (const auto& [pid, i] : m_running) kill(pid, g_stop_signal);
+    m_forwarded = true;
+  }
+  // Starts points until `jobs` run (none after a signal).
+  void start_points() {
+    while (m_next < m_todo.size() && static_cast<int>(m_running.size()) < m_jobs && !g_stop_signal) {
+      const size_t i = m_todo[m_next++];
+      const pid_t pid = start_point(m_p, m_p.points[i]);
+      if (pid < 0) finish(i, 127);
+      else m_running[pid] = i;
     }
-    ++c.run;
-    ++finished;
-  };
-  while ((next < todo.size() && !g_stop_signal) || !running.empty()) {
-    if (g_stop_signal && !forwarded) {
-      for (const auto& [pid, i] : running) kill(pid, g_stop_signal);
-      forwarded = true;
-    }
-    while (next < todo.size() && static_cast<int>(running.size()) < jobs && !g_stop_signal) {
-      const size_t i = todo[next++];
-      const Point& pt = p.points[i];
-      const fs::path d = point_dir(p, pt);
-      fs::create_directories(d);
-      std::error_code ec;
-      fs::remove(d / "report.json", ec);
-      fs::remove(d / "report.sum", ec);
-      fs::remove(d / "exit_code", ec);
-      const std::vector<std::string> argv = point_argv(p, pt);
-      write_text(d / "args.txt", args_text(argv));
-      posix_spawn_file_actions_t fa;
-      posix_spawn_file_actions_init(&fa);
-      const std::string o = (d / "stdout.txt").string(), e = (d / "stderr.txt").string();
-      posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-      posix_spawn_file_actions_addopen(&fa, 1, o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_addopen(&fa, 2, e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_addchdir_np(&fa, d.c_str());  // a signal's checkpoint goes here
-      std::vector<char*> av;
-      for (const std::string& s : argv) av.push_back(const_cast<char*>(s.c_str()));
-      av.push_back(nullptr);
-      pid_t pid = 0;
-      const int err = posix_spawn(&pid, av[0], &fa, nullptr, av.data(), environ);
-      posix_spawn_file_actions_destroy(&fa);
-      if (err != 0) {
-        write_text(d / "stderr.txt", "cannot start " + argv[0] + ": " + std::strerror(err) + "\n");
-        finish(i, 127);
-        continue;
-      }
-      running[pid] = i;
-    }
-    show();
-    if (running.empty()) continue;
+  }
+  // Waits for a running point to end (after a signal: blocks; else looks again shortly) and
+  // records its outcome.
+  void wait_one() {
+    if (m_running.empty()) return;
     int st = 0;
     const pid_t pid = waitpid(-1, &st, g_stop_signal ? 0 : WNOHANG);
     if (pid == 0) {  // nothing ended: look again shortly (a signal may have come in between)
       usleep(20000);
-      continue;
+      return;
     }
     if (pid < 0) {
-      if (errno == EINTR) continue;
-      sigaction(SIGINT, &old_int, nullptr);
-      sigaction(SIGTERM, &old_term, nullptr);
+      if (errno == EINTR) return;
       throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
     }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
+    auto it = m_running.find(pid);
+    if (it == m_running.end()) return;
     const size_t i = it->second;
-    running.erase(it);
+    m_running.erase(it);
     finish(i, WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st));
   }
-  show();
+  // The progress line on stderr (when asked for).
+  void show() const {
+    if (!m_progress) return;
+    std::fprintf(stderr, "\rdem_explore: %zu/%zu points done, %zu running, %d failed, %d skipped   ",
+                 m_finished + static_cast<size_t>(m_c.skipped), m_p.points.size(), m_running.size(), m_c.failed,
+                 m_c.skipped);
+    std::fflush(stderr);
+  }
+  RunCounts counts() const { return m_c; }
+
+ private:
+  // Point i ended with exit code `code`: its report's checksum and exit code are written beside
+  // it and its outcome read back.
+  void finish(size_t i, int code) {
+    const fs::path d = point_dir(m_p, m_p.points[i]);
+    std::error_code ec;
+    if (code == 0 && fs::exists(d / "report.json", ec))
+      write_text(d / "report.sum", report_sum_text(read_text(d / "report.json")));
+    write_text(d / "exit_code", std::to_string(code) + "\n");
+    m_results[i] = load_point(m_p, m_p.points[i]);
+    if (m_results[i].status != "ok") {
+      m_results[i].status = "failed";
+      m_results[i].exit_code = code;
+      ++m_c.failed;
+    }
+    ++m_c.run;
+    ++m_finished;
+  }
+
+  const Plan& m_p;
+  const int m_jobs;
+  const bool m_progress;
+  std::vector<PointResult>& m_results;
+  RunCounts m_c;
+  std::vector<size_t> m_todo;       // indices of the points to run, in plan order
+  std::map<pid_t, size_t> m_running;  // pid -> point index
+  size_t m_next = 0, m_finished = 0;  // into m_todo; points run to their end
+  bool m_forwarded = false;
+};
+
+}  // namespace
+
+RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResult>& results) {
+  // SIGINT / SIGTERM: no new point starts, the running simulations get the same signal (each
+  // stops at its next step boundary, writes its report marked incomplete and a checkpoint into
+  // its point's directory, as a single run does), and run_plan returns once they have all
+  // ended, with the signal in RunCounts::signal; the caller writes the results of the points done.
+  const StopSignals stop;
+  PlanRunner run(p, jobs, progress, results);
+  run.skip_done();
+  run.show();
+  while (run.busy()) {
+    run.forward_signal();
+    run.start_points();
+    run.show();
+    run.wait_one();
+  }
+  run.show();
   if (progress) std::fprintf(stderr, "\n");
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
+  RunCounts c = run.counts();
   c.signal = g_stop_signal;
   return c;
 }

@@ -88,5 +88,11 @@ std::string shell_quote(const std::string& s);
 // Runs argv (argv[0] searched in PATH if it has no '/'), stdout/stderr to files; returns the exit
 // code (128 + signal if killed, 127 if it could not start).
 int run_command(const std::vector<std::string>& argv, const std::string& out_file, const std::string& err_file);
+// A study's plot: gnuplot -e vars script, its output in dir/gnuplot.out and dir/gnuplot.err. A
+// missing script or a failing gnuplot is a warning on stderr (no plot), not an error; returns
+// gnuplot's exit code, 1 when the script is missing.
+int run_gnuplot(const fs::path& dir, const std::string& script, const std::string& vars);
+// A study's output file f, replaced by text; throws std::runtime_error naming f when it cannot.
+void write_study_file(const fs::path& f, const std::string& text);
 
 }  // namespace demvp::explore
