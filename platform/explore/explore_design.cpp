@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -106,12 +105,6 @@ std::string describe(const Cell& c) {
   return o.str();
 }
 
-void put(const fs::path& f, const std::string& t) {
-  std::ofstream o(f, std::ios::binary | std::ios::trunc);
-  o << t;
-  if (!o) throw std::runtime_error("cannot write " + f.string());
-}
-
 }  // namespace
 
 std::string design_grid_help() {
@@ -154,8 +147,10 @@ void set_design_grid(DesignSpec& spec, const std::string& arg) {
   }
 }
 
-int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool quiet,
-                 const std::string& gnuplot_script) {
+namespace {
+
+// The part the study prices against, after the workload's size is checked.
+resources::Device design_part(const DesignSpec& spec) {
   resources::Device dev;
   if (!resources::find_part(spec.part, dev))
     throw std::invalid_argument("--part '" + spec.part + "': unknown; allowed: " + part_names() +
@@ -163,103 +158,144 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
   if (spec.particles < 100 || spec.particles > 10000000)
     throw std::invalid_argument("--particles " + std::to_string(spec.particles) + ": allowed: 100 .. 10000000");
   if (spec.steps < 1) throw std::invalid_argument("--steps " + std::to_string(spec.steps) + ": allowed: at least 1");
+  return dev;
+}
 
+// The workload's size: every point sets it, before its own keys.
+KeyValues workload_size(const DesignSpec& spec) {
+  return {{"scenario.particles", std::to_string(spec.particles)}, {"run.steps", std::to_string(spec.steps)}};
+}
+
+// The workload: the configuration with the global overrides and the study's size.
+Config design_base(const Plan& p, const KeyValues& size) {
   Config base;
   if (!p.config.empty()) base = load_config_file(p.config);
   for (const auto& [k, v] : p.sets) apply_override(base, k + "=" + v);
-  // The workload: the configuration with the study's size; the points' own keys come after.
-  const KeyValues size{{"scenario.particles", std::to_string(spec.particles)}, {"run.steps", std::to_string(spec.steps)}};
   for (const auto& [k, v] : size) apply_override(base, k + "=" + v);
-  // physics.kn = max is the word's own limit; every word runs the 16-bit one (the paper's design
-  // point), so that all points simulate the same material with the same time step.
-  std::string kn_text;
-  if (base.physics.kn_is_max) {
-    Config c16 = base;
-    for (const auto& [k, v] : word_formats(16)) apply_override(c16, k + "=" + v);
-    kn_text = num(max_stiffness(c16), "%.17g");
-  }
+  return base;
+}
 
+// physics.kn for every point: physics.kn = max is the word's own limit; every word runs the
+// 16-bit one (the paper's design point), so that all points simulate the same material with the
+// same time step. Empty when the configuration names a stiffness.
+std::string common_kn_text(const Config& base) {
+  if (!base.physics.kn_is_max) return "";
+  Config c16 = base;
+  for (const auto& [k, v] : word_formats(16)) apply_override(c16, k + "=" + v);
+  return num(max_stiffness(c16), "%.17g");
+}
+
+// The grid point of word w, capacity cap, n CCUs, a schedule and pair count, with the clocks at
+// the fractions ff, sf of the part's limits at w.
+Cell make_cell(const resources::Device& dev, int w, int cap, int n, const std::string& sch, const std::string& pr,
+               double ff, double sf) {
+  Cell c;
+  c.word = w;
+  c.capacity = cap;
+  c.ccus = n;
+  c.schedule = sch;
+  c.pairs = pr;
+  c.fast_limit_hz = resources::clock_limit_hz(dev.fast_clock_max_hz, w);
+  c.slow_limit_hz = resources::clock_limit_hz(dev.slow_clock_max_hz, w);
+  // Whole hertz, rounded down so that a point at the limit does not exceed it.
+  c.fast_hz = std::floor(c.fast_limit_hz * ff + 1e-6);
+  c.slow_hz = std::floor(c.slow_limit_hz * sf + 1e-6);
+  return c;
+}
+
+// The grid's points in grid order, the paper's design marked (or appended).
+std::vector<Cell> grid_cells(const DesignSpec& spec, const resources::Device& dev) {
   std::vector<Cell> cells;
-  auto add_cell = [&](int w, int cap, int n, const std::string& sch, const std::string& pr, double ff, double sf) {
-    Cell c;
-    c.word = w;
-    c.capacity = cap;
-    c.ccus = n;
-    c.schedule = sch;
-    c.pairs = pr;
-    c.fast_limit_hz = resources::clock_limit_hz(dev.fast_clock_max_hz, w);
-    c.slow_limit_hz = resources::clock_limit_hz(dev.slow_clock_max_hz, w);
-    // Whole hertz, rounded down so that a point at the limit does not exceed it.
-    c.fast_hz = std::floor(c.fast_limit_hz * ff + 1e-6);
-    c.slow_hz = std::floor(c.slow_limit_hz * sf + 1e-6);
-    cells.push_back(c);
-  };
   for (const int w : spec.word)
     for (const int cap : spec.capacity)
       for (const int n : spec.ccus)
         for (const std::string& sch : spec.schedule)
           for (const std::string& pr : spec.pairs)
             for (const double ff : spec.fast)
-              for (const double sf : spec.slow) add_cell(w, cap, n, sch, pr, ff, sf);
+              for (const double sf : spec.slow) cells.push_back(make_cell(dev, w, cap, n, sch, pr, ff, sf));
   bool have_paper = false;
   for (Cell& c : cells) have_paper |= (c.paper = is_paper(c));
   // The paper's design (section 5: 4 CCUs, 30 / 7.5 MHz, 128-particle columns, 16 bits, its
   // schedule and N^2 pairs) is always a point, appended when the grid does not hold it.
   if (!have_paper && resources::clock_limit_hz(dev.fast_clock_max_hz, 16) >= 30e6 &&
       resources::clock_limit_hz(dev.slow_clock_max_hz, 16) >= 7.5e6) {
-    add_cell(16, 128, 4, "paper", "ordered", 30e6 / resources::clock_limit_hz(dev.fast_clock_max_hz, 16),
-             7.5e6 / resources::clock_limit_hz(dev.slow_clock_max_hz, 16));
+    cells.push_back(make_cell(dev, 16, 128, 4, "paper", "ordered",
+                              30e6 / resources::clock_limit_hz(dev.fast_clock_max_hz, 16),
+                              7.5e6 / resources::clock_limit_hz(dev.slow_clock_max_hz, 16)));
     cells.back().fast_hz = 30e6;
     cells.back().slow_hz = 7.5e6;
     cells.back().paper = true;
   }
   if (cells.size() > kMaxSweepPoints) throw std::invalid_argument("--grid: more than 100000 points");
+  return cells;
+}
 
-  // Pruning: the resource model first (a point that does not fit is not run), then the
-  // configuration's own checks.
+// The grid points not run, and why.
+struct Pruned {
+  int misfit = 0, misfit_slices = 0, misfit_brams = 0, invalid = 0;
+};
+
+// The resource model's design of ccus contact check units at word w with columns of cap particles.
+resources::Design grid_design(int ccus, int w, int cap) {
+  resources::Design d;
+  d.ccus = ccus;
+  d.word_bits = w;
+  d.bram_capacity = cap;
+  for (const auto& [k, v] : word_formats(w))
+    if (k == "fpga.lut_bits") d.lut_bits = std::stoi(v);
+  return d;
+}
+
+// Prices c with the resource model; a point that does not fit is marked not run, with why.
+bool fits_part(Cell& c, const resources::Device& dev, Pruned& pruned) {
+  c.est = resources::estimate(grid_design(c.ccus, c.word, c.capacity), dev);
+  if (c.est.fits) return true;
+  c.status = "not_run";
+  std::string why;
+  if (c.est.slices > dev.slices) {
+    why = std::to_string(c.est.slices) + " slices > " + std::to_string(dev.slices);
+    ++pruned.misfit_slices;
+  }
+  if (c.est.brams > dev.brams) {
+    why += (why.empty() ? "" : " and ") + std::to_string(c.est.brams) + " block RAMs > " + std::to_string(dev.brams);
+    ++pruned.misfit_brams;
+  }
+  c.note = "does not fit the " + dev.name + ": " + why;
+  ++pruned.misfit;
+  return false;
+}
+
+// The plan's point of a cell: the workload's size, the word's formats, the common stiffness and
+// the cell's keys.
+Point cell_point(const Cell& c, const KeyValues& size, const std::string& kn_text) {
+  Point pt;
+  pt.shown = {{"fpga.word_bits", std::to_string(c.word)},
+              {"fpga.bram_capacity", std::to_string(c.capacity)},
+              {"fpga.ccus", std::to_string(c.ccus)},
+              {"fpga.schedule", c.schedule},
+              {"fpga.cc_pairs", c.pairs},
+              {"fpga.fast_clock_hz", num(c.fast_hz, "%.0f")},
+              {"fpga.slow_clock_hz", num(c.slow_hz, "%.0f")}};
+  pt.sets = size;
+  for (const auto& kv : word_formats(c.word)) pt.sets.push_back(kv);
+  if (!kn_text.empty()) pt.sets.emplace_back("physics.kn", kn_text);
+  for (const auto& kv : pt.shown)
+    if (kv.first != "fpga.word_bits") pt.sets.push_back(kv);
+  pt.id = point_id(pt.shown);
+  return pt;
+}
+
+// Pruning: the resource model first (a point that does not fit is not run), then the
+// configuration's own checks; the points left make the plan.
+Pruned plan_cells(Plan& p, std::vector<Cell>& cells, const Config& base, const KeyValues& size,
+                  const std::string& kn_text, const resources::Device& dev) {
   p.keys = {"fpga.word_bits", "fpga.bram_capacity", "fpga.ccus", "fpga.schedule", "fpga.cc_pairs",
             "fpga.fast_clock_hz", "fpga.slow_clock_hz"};
   p.points.clear();
-  int misfit = 0, misfit_slices = 0, misfit_brams = 0, invalid = 0;
+  Pruned pruned;
   for (Cell& c : cells) {
-    resources::Design d;
-    d.ccus = c.ccus;
-    d.word_bits = c.word;
-    d.bram_capacity = c.capacity;
-    KeyValues fmt = word_formats(c.word);
-    for (const auto& [k, v] : fmt)
-      if (k == "fpga.lut_bits") d.lut_bits = std::stoi(v);
-    c.est = resources::estimate(d, dev);
-    if (!c.est.fits) {
-      c.status = "not_run";
-      std::string why;
-      if (c.est.slices > dev.slices) {
-        why = std::to_string(c.est.slices) + " slices > " + std::to_string(dev.slices);
-        ++misfit_slices;
-      }
-      if (c.est.brams > dev.brams) {
-        why += (why.empty() ? "" : " and ") + std::to_string(c.est.brams) + " block RAMs > " +
-               std::to_string(dev.brams);
-        ++misfit_brams;
-      }
-      c.note = "does not fit the " + dev.name + ": " + why;
-      ++misfit;
-      continue;
-    }
-    Point pt;
-    pt.shown = {{"fpga.word_bits", std::to_string(c.word)},
-                {"fpga.bram_capacity", std::to_string(c.capacity)},
-                {"fpga.ccus", std::to_string(c.ccus)},
-                {"fpga.schedule", c.schedule},
-                {"fpga.cc_pairs", c.pairs},
-                {"fpga.fast_clock_hz", num(c.fast_hz, "%.0f")},
-                {"fpga.slow_clock_hz", num(c.slow_hz, "%.0f")}};
-    pt.sets = size;
-    for (const auto& kv : fmt) pt.sets.push_back(kv);
-    if (!kn_text.empty()) pt.sets.emplace_back("physics.kn", kn_text);
-    for (const auto& kv : pt.shown)
-      if (kv.first != "fpga.word_bits") pt.sets.push_back(kv);
-    pt.id = point_id(pt.shown);
+    if (!fits_part(c, dev, pruned)) continue;
+    const Point pt = cell_point(c, size, kn_text);
     Config cfg = base;
     try {
       for (const auto& [k, v] : pt.sets) apply_override(cfg, k + "=" + v);
@@ -267,21 +303,17 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
     } catch (const ConfigError& e) {
       c.status = "not_run";
       c.note = std::string("invalid configuration: ") + e.what();
-      ++invalid;
+      ++pruned.invalid;
       continue;
     }
     c.plan_index = static_cast<long>(p.points.size());
     p.points.push_back(pt);
   }
-  std::vector<PointResult> res;
-  RunCounts counts;
-  const int bad = run_study_plan(p, jobs, progress, /*quiet=*/true, res, counts);
-  if (counts.signal) {
-    std::fprintf(stderr, "dem_explore: stopped by signal %d; run the same command again to resume\n", counts.signal);
-    return 128 + counts.signal;
-  }
+  return pruned;
+}
 
-  // Time per step: the simulated time of each run, from its report.
+// Time per step: the simulated time of each run, from its report.
+void read_cells(std::vector<Cell>& cells, const std::vector<PointResult>& res) {
   for (Cell& c : cells) {
     if (c.plan_index < 0) continue;
     const PointResult& r = res[static_cast<size_t>(c.plan_index)];
@@ -296,12 +328,12 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
     c.lost = demvp::num(r.report, "lost_particles");
     c.overflows = demvp::num(r.report, "slot_overflows");
   }
-  // The Pareto front of time per step against slices: the points no other run point beats in one
-  // and equals or beats in the other. Points equal in both are one design for the front: the one
-  // with the fewest block-RAM bits represents them (then the first in grid order).
-  std::vector<size_t> ok;
-  for (size_t i = 0; i < cells.size(); ++i)
-    if (cells[i].status == "ok") ok.push_back(i);
+}
+
+// The Pareto front of time per step against slices: the points no other run point beats in one
+// and equals or beats in the other. Points equal in both are one design for the front: the one
+// with the fewest block-RAM bits represents them (then the first in grid order).
+void mark_pareto(std::vector<Cell>& cells, const std::vector<size_t>& ok) {
   for (const size_t i : ok) {
     const Cell& a = cells[i];
     bool dominated = false;
@@ -319,8 +351,11 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
     }
     cells[i].pareto = !dominated;
   }
-  // The fastest point that fits: the shortest time per step, then the fewest slices, block RAMs,
-  // then the first in grid order.
+}
+
+// The fastest point that fits: the shortest time per step, then the fewest slices, block RAMs,
+// then the first in grid order; -1 when none ran.
+long fastest_cell(const std::vector<Cell>& cells, const std::vector<size_t>& ok) {
   long fastest = -1;
   for (const size_t i : ok) {
     if (fastest < 0) { fastest = static_cast<long>(i); continue; }
@@ -330,9 +365,12 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
                                                          (a.est.slices == b.est.slices && a.est.brams < b.est.brams))))
       fastest = static_cast<long>(i);
   }
-  if (fastest >= 0) cells[static_cast<size_t>(fastest)].fastest = true;
-  // The cheapest point within 1 % of the fastest: the fewest slices, then block RAMs, then the
-  // shortest time, then the first in grid order.
+  return fastest;
+}
+
+// The cheapest point within 1 % of the fastest: the fewest slices, then block RAMs, then the
+// shortest time, then the first in grid order; -1 when none ran.
+long cheapest_cell(const std::vector<Cell>& cells, const std::vector<size_t>& ok, long fastest) {
   long cheapest = -1;
   for (const size_t i : ok) {
     const Cell& a = cells[i];
@@ -344,7 +382,18 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
          (a.est.brams < b.est.brams || (a.est.brams == b.est.brams && a.tps_us < b.tps_us))))
       cheapest = static_cast<long>(i);
   }
+  return cheapest;
+}
 
+// What the study found, for its summary.
+struct Found {
+  std::vector<size_t> ok;  // the points that ran, in grid order
+  long fastest = -1, cheapest = -1, paper = -1;
+  size_t front = 0;        // points on the Pareto front
+};
+
+// design.csv (every point) and design_pareto.csv (the front, by slices); returns the front's size.
+size_t write_tables(const Plan& p, const std::vector<Cell>& cells, const resources::Device& dev) {
   std::string all = kHeader, front = kHeader;
   std::vector<size_t> fr;
   for (size_t i = 0; i < cells.size(); ++i) {
@@ -353,36 +402,19 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
   }
   std::stable_sort(fr.begin(), fr.end(), [&](size_t a, size_t b) { return cells[a].est.slices < cells[b].est.slices; });
   for (const size_t i : fr) front += row(i, cells[i], dev);
-  put(p.out / "design.csv", all);
-  put(p.out / "design_pareto.csv", front);
+  write_study_file(p.out / "design.csv", all);
+  write_study_file(p.out / "design_pareto.csv", front);
+  return fr.size();
+}
 
-  // The summary.
-  long paper = -1;
-  for (size_t i = 0; i < cells.size(); ++i)
-    if (cells[i].paper) paper = static_cast<long>(i);
+// What the block RAM allows: the largest column capacity that fits at each word of the grid
+// (the resource model alone; slices do not depend on the capacity).
+std::string capacity_line(const DesignSpec& spec, const resources::Device& dev) {
+  const int ccus = *std::min_element(spec.ccus.begin(), spec.ccus.end());
   std::ostringstream s;
-  s << "part: " << dev.name << " (" << dev.slices << " slices, " << dev.brams << " block RAMs of " << dev.bram_bits
-    << " bits; clock limits at 16 bits " << num(dev.fast_clock_max_hz / 1e6) << " / "
-    << num(dev.slow_clock_max_hz / 1e6) << " MHz, scaled by 16/word_bits)\n";
-  s << "workload: " << (p.config.empty() ? std::string("the defaults") : p.config)
-    << " with scenario.particles=" << spec.particles << " run.steps=" << spec.steps;
-  for (const auto& [k, v] : p.sets) s << " " << k << "=" << v;
-  s << "\n";
-  const int run_ok = static_cast<int>(ok.size());
-  s << "points: " << cells.size() << " in the grid; " << p.points.size() << " run (" << counts.run << " now, "
-    << counts.skipped << " done before), " << run_ok << " ok, " << bad << " failed; not run: " << misfit
-    << " do not fit (" << misfit_slices << " over the slices, " << misfit_brams << " over the block RAM), " << invalid
-    << " invalid configurations\n";
-  // What the block RAM allows: the largest column capacity that fits at each word of the grid
-  // (the resource model alone; slices do not depend on the capacity).
-  s << "largest fpga.bram_capacity that fits (resource model, " << *std::min_element(spec.ccus.begin(), spec.ccus.end())
-    << " CCUs):";
+  s << "largest fpga.bram_capacity that fits (resource model, " << ccus << " CCUs):";
   for (const int w : spec.word) {
-    resources::Design d;
-    d.ccus = *std::min_element(spec.ccus.begin(), spec.ccus.end());
-    d.word_bits = w;
-    for (const auto& [k, v] : word_formats(w))
-      if (k == "fpga.lut_bits") d.lut_bits = std::stoi(v);
+    resources::Design d = grid_design(ccus, w, 0);
     int best = 0;
     for (int cap = 1; cap <= 4096; ++cap) {
       d.bram_capacity = cap;
@@ -391,43 +423,100 @@ int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool q
     s << " " << w << " bits: " << (best ? std::to_string(best) : std::string("none")) << (best == 4096 ? " (the key's maximum)" : "")
       << (w == spec.word.back() ? "\n" : ";");
   }
-  s << "pareto front (time per step against slices): " << fr.size() << " points\n";
-  auto line = [&](const char* what, long i) {
-    if (i < 0) {
-      s << what << ": none\n";
-      return;
-    }
-    const Cell& c = cells[static_cast<size_t>(i)];
-    s << what << ": point " << i + 1 << ": " << describe(c) << ": ";
-    if (c.status == "ok")
-      s << num(c.tps_us, "%.4f") << " us per step, " << c.est.slices << " slices, " << c.est.brams
-        << " block RAMs (" << c.est.brams * dev.bram_bits << " bits), binding unit " << c.binding << ", "
-        << num(c.lost, "%.0f") << " particles lost\n";
-    else
-      s << c.status << " (" << c.note << ")\n";
-  };
-  line("fastest that fits", fastest);
-  line("cheapest within 1 % of the fastest", cheapest);
-  line("the paper's design", paper);
-  if (fastest >= 0 && paper >= 0 && cells[static_cast<size_t>(paper)].status == "ok")
-    s << "speedup of the fastest over the paper's design: "
-      << num(cells[static_cast<size_t>(paper)].tps_us / cells[static_cast<size_t>(fastest)].tps_us, "%.3f") << "\n";
-  put(p.out / "design_summary.txt", s.str());
-  if (!quiet) std::printf("%s", s.str().c_str());
+  return s.str();
+}
 
-  if (!fs::is_regular_file(gnuplot_script)) {
-    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", gnuplot_script.c_str());
-  } else if (run_ok > 0) {
-    const std::string vars = "csv='" + (p.out / "design.csv").string() + "'; pareto='" +
-                             (p.out / "design_pareto.csv").string() + "'; png='" + (p.out / "design.png").string() +
-                             "'; svg='" + (p.out / "design.svg").string() + "'; part='" + dev.name +
-                             "'; slices_max=" + std::to_string(dev.slices);
-    const int g = run_command({"gnuplot", "-e", vars, gnuplot_script}, (p.out / "gnuplot.out").string(),
-                              (p.out / "gnuplot.err").string());
-    if (g != 0)
-      std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", g,
-                   (p.out / "gnuplot.err").c_str());
+// One named point of the summary: its keys and time, or why it has none.
+std::string cell_line(const char* what, long i, const std::vector<Cell>& cells, const resources::Device& dev) {
+  std::ostringstream s;
+  if (i < 0) {
+    s << what << ": none\n";
+    return s.str();
   }
+  const Cell& c = cells[static_cast<size_t>(i)];
+  s << what << ": point " << i + 1 << ": " << describe(c) << ": ";
+  if (c.status == "ok")
+    s << num(c.tps_us, "%.4f") << " us per step, " << c.est.slices << " slices, " << c.est.brams
+      << " block RAMs (" << c.est.brams * dev.bram_bits << " bits), binding unit " << c.binding << ", "
+      << num(c.lost, "%.0f") << " particles lost\n";
+  else
+    s << c.status << " (" << c.note << ")\n";
+  return s.str();
+}
+
+// design_summary.txt: the part, the workload, the counts, the capacities and the named points.
+std::string summary(const Plan& p, const DesignSpec& spec, const resources::Device& dev, const std::vector<Cell>& cells,
+                    const Found& f, const Pruned& pruned, const RunCounts& counts, int bad) {
+  std::ostringstream s;
+  s << "part: " << dev.name << " (" << dev.slices << " slices, " << dev.brams << " block RAMs of " << dev.bram_bits
+    << " bits; clock limits at 16 bits " << num(dev.fast_clock_max_hz / 1e6) << " / "
+    << num(dev.slow_clock_max_hz / 1e6) << " MHz, scaled by 16/word_bits)\n";
+  s << "workload: " << (p.config.empty() ? std::string("the defaults") : p.config)
+    << " with scenario.particles=" << spec.particles << " run.steps=" << spec.steps;
+  for (const auto& [k, v] : p.sets) s << " " << k << "=" << v;
+  s << "\n";
+  s << "points: " << cells.size() << " in the grid; " << p.points.size() << " run (" << counts.run << " now, "
+    << counts.skipped << " done before), " << f.ok.size() << " ok, " << bad << " failed; not run: " << pruned.misfit
+    << " do not fit (" << pruned.misfit_slices << " over the slices, " << pruned.misfit_brams
+    << " over the block RAM), " << pruned.invalid << " invalid configurations\n";
+  s << capacity_line(spec, dev);
+  s << "pareto front (time per step against slices): " << f.front << " points\n";
+  s << cell_line("fastest that fits", f.fastest, cells, dev);
+  s << cell_line("cheapest within 1 % of the fastest", f.cheapest, cells, dev);
+  s << cell_line("the paper's design", f.paper, cells, dev);
+  if (f.fastest >= 0 && f.paper >= 0 && cells[static_cast<size_t>(f.paper)].status == "ok")
+    s << "speedup of the fastest over the paper's design: "
+      << num(cells[static_cast<size_t>(f.paper)].tps_us / cells[static_cast<size_t>(f.fastest)].tps_us, "%.3f")
+      << "\n";
+  return s.str();
+}
+
+// design.png / design.svg: the points and the front against the part's slices. Without a point
+// that ran there is nothing to plot (a missing script is named all the same).
+void plot_design(const Plan& p, const resources::Device& dev, const std::string& gnuplot_script, bool any_ok) {
+  if (!any_ok && fs::is_regular_file(gnuplot_script)) return;
+  const std::string vars = "csv='" + (p.out / "design.csv").string() + "'; pareto='" +
+                           (p.out / "design_pareto.csv").string() + "'; png='" + (p.out / "design.png").string() +
+                           "'; svg='" + (p.out / "design.svg").string() + "'; part='" + dev.name +
+                           "'; slices_max=" + std::to_string(dev.slices);
+  run_gnuplot(p.out, gnuplot_script, vars);
+}
+
+}  // namespace
+
+int design_study(Plan p, const DesignSpec& spec, int jobs, bool progress, bool quiet,
+                 const std::string& gnuplot_script) {
+  const resources::Device dev = design_part(spec);
+  const KeyValues size = workload_size(spec);
+  const Config base = design_base(p, size);
+  const std::string kn_text = common_kn_text(base);
+  std::vector<Cell> cells = grid_cells(spec, dev);
+  const Pruned pruned = plan_cells(p, cells, base, size, kn_text, dev);
+
+  std::vector<PointResult> res;
+  RunCounts counts;
+  const int bad = run_study_plan(p, jobs, progress, /*quiet=*/true, res, counts);
+  if (counts.signal) {
+    std::fprintf(stderr, "dem_explore: stopped by signal %d; run the same command again to resume\n", counts.signal);
+    return 128 + counts.signal;
+  }
+
+  read_cells(cells, res);
+  Found f;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].status == "ok") f.ok.push_back(i);
+    if (cells[i].paper) f.paper = static_cast<long>(i);
+  }
+  mark_pareto(cells, f.ok);
+  f.fastest = fastest_cell(cells, f.ok);
+  if (f.fastest >= 0) cells[static_cast<size_t>(f.fastest)].fastest = true;
+  f.cheapest = cheapest_cell(cells, f.ok, f.fastest);
+  f.front = write_tables(p, cells, dev);
+
+  const std::string s = summary(p, spec, dev, cells, f, pruned, counts, bad);
+  write_study_file(p.out / "design_summary.txt", s);
+  if (!quiet) std::printf("%s", s.c_str());
+  plot_design(p, dev, gnuplot_script, !f.ok.empty());
   if (!quiet)
     std::printf("dem_explore: %s, %s, %s, %s\n", (p.out / "design.csv").c_str(), (p.out / "design_pareto.csv").c_str(),
                 (p.out / "design_summary.txt").c_str(), (p.out / "design.png").c_str());
