@@ -79,6 +79,105 @@ Bulk bulk_of(const Series& s, const std::string& who, double d) {
 
 double rel(double hw, double sw) { return sw != 0 ? std::fabs(hw - sw) / std::fabs(sw) : (hw == 0 ? 0 : INFINITY); }
 
+Config study_config(const Plan& p) {
+  Config base;
+  if (!p.config.empty()) base = load_config_file(p.config);
+  for (const auto& [k, v] : p.sets) apply_override(base, k + "=" + v);
+  return base;
+}
+
+Config with_sets(const Config& base, const KeyValues& kv) {
+  Config c = base;
+  for (const auto& [k, v] : kv) apply_override(c, k + "=" + v);
+  return c;
+}
+
+double common_stiffness(const Config& base) {
+  KeyValues f16 = word_formats(16);
+  f16.emplace_back("scenario.kind", "implosion");
+  return max_stiffness(with_sets(base, f16));
+}
+
+void add_deposit_sets(KeyValues& sets, int r, int steps) {
+  sets.emplace_back("scenario.kind", "deposit");
+  sets.emplace_back("scenario.seed", std::to_string(r));
+  sets.emplace_back("scenario.height", "20");
+  sets.emplace_back("scenario.packing", "0.4");
+  sets.emplace_back("physics.gravity", "auto");
+  sets.emplace_back("physics.local_damping", "0.3");
+  sets.emplace_back("run.steps", std::to_string(steps));
+}
+
+RunMeans run_means(const Plan& p, const std::vector<PointResult>& res, const std::vector<size_t>& points, double d) {
+  RunMeans m;
+  const double n = static_cast<double>(points.size());
+  for (const size_t i : points) {
+    const Series s = read_series(point_dir(p, p.points[i]) / "debugger.csv");
+    const size_t last = s.rows() - 1;
+    m.mean_pos_diff_d += s.at("mean_position_diff_m")[last] / d / n;
+    m.max_pos_diff_d = std::max(m.max_pos_diff_d, s.at("max_position_diff_m")[last] / d);
+    m.speed_ratio += s.at("hw_mean_speed_mps")[last] / s.at("sw_mean_speed_mps")[last] / n;
+    m.centroid_diff_d += s.at("centroid_diff_m")[last] / d / n;
+    for (size_t k = 0; k <= last; ++k) {
+      m.hw_contacts += s.at("hw_contacts")[k];
+      m.sw_contacts += s.at("sw_contacts")[k];
+    }
+    m.hw.add_mean(bulk_of(s, "hw", d), n);
+    m.sw.add_mean(bulk_of(s, "sw", d), n);
+    const Json& rep = res[i].report;
+    m.saturations += demvp::num(rep, "saturations", "total");
+    m.overflows += demvp::num(rep, "slot_overflows");
+    m.touching_overflows += demvp::num(rep, "slot_overflows_touching");
+    m.replacements += demvp::num(rep, "slot_replacements");  // absent (0) under `first`
+    m.touching_replacements += demvp::num(rep, "slot_replacements_touching");
+    m.lost += demvp::num(rep, "lost_particles");
+    m.time_per_step_s += demvp::num(rep, "time_per_step_s") / n;
+  }
+  return m;
+}
+
+double bulk_worst(const Bulk& hw, const Bulk& sw, bool implosion) {
+  if (implosion)
+    return std::max({rel(hw.compression_step, sw.compression_step), rel(hw.compression_depth, sw.compression_depth),
+                     rel(hw.rebound_ke, sw.rebound_ke)});
+  return rel(hw.pile_height_d, sw.pile_height_d);
+}
+
+std::string bulk_fields(const Bulk& hw, const Bulk& sw, bool implosion) {
+  std::ostringstream o;
+  if (implosion)
+    o << num(hw.compression_step) << "," << num(sw.compression_step) << "," << num(hw.compression_depth) << ","
+      << num(sw.compression_depth) << "," << num(hw.rebound_ke) << "," << num(sw.rebound_ke) << ",,,";
+  else
+    o << ",,,,,," << num(hw.pile_height_d) << "," << num(sw.pile_height_d) << ",";
+  const double worst = bulk_worst(hw, sw, implosion);
+  o << num(100 * worst) << "," << (worst <= 0.01 ? 1 : 0);
+  return o.str();
+}
+
+resources::Design priced_design(const Config& c, int capacity) {
+  resources::Design dsg;
+  dsg.ccus = c.fpga.ccus;
+  dsg.word_bits = c.fpga.word_bits;
+  dsg.bram_capacity = capacity;
+  dsg.lut_bits = c.fpga.lut_bits;
+  dsg.contact_slots = c.fpga.slots;
+  dsg.nearest = c.fpga.slot_policy == SlotPolicy::nearest;
+  dsg.pos_frac_bits = c.fpga.pos_frac_bits;
+  return dsg;
+}
+
+void write_study_table(const Plan& p, const std::string& name, const std::string& csv_text, bool quiet,
+                       const std::string& gnuplot_script) {
+  const fs::path csv = p.out / (name + ".csv");
+  write_study_file(csv, csv_text);
+  if (!quiet) std::printf("%s", csv_text.c_str());
+  const std::string vars = "csv='" + csv.string() + "'; png='" + (p.out / (name + ".png")).string() + "'; svg='" +
+                           (p.out / (name + ".svg")).string() + "'";
+  run_gnuplot(p.out, gnuplot_script, vars);
+  if (!quiet) std::printf("dem_explore: %s, %s\n", csv.c_str(), (p.out / (name + ".png")).c_str());
+}
+
 namespace {
 
 struct Case {
@@ -89,17 +188,8 @@ struct Case {
   Config cfg;                  // of the first realisation
 };
 
-}  // namespace
-
-KeyValues word_formats(int w) {
-  return {{"fpga.word_bits", std::to_string(w)},
-          {"fpga.pos_frac_bits", std::to_string(w - 6)},
-          {"fpga.vel_frac_bits", std::to_string(w + 2)},
-          {"fpga.lut_bits", std::to_string(w - 6)}};
-}
-
-int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress, bool quiet,
-                     const std::string& gnuplot_script) {
+// The study's ranges (docs/results.md, "Word length"); throws std::invalid_argument.
+void check_spec(const WordlengthSpec& spec) {
   if (spec.bits.empty()) throw std::invalid_argument("--bits: no word length");
   for (const int w : spec.bits)
     if (w < 12 || w > 24)
@@ -121,19 +211,109 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
     throw std::invalid_argument("--scenarios and --stiffness need at least one value");
   if (!(spec.common_kn >= 0) || !std::isfinite(spec.common_kn))
     throw std::invalid_argument("--kn: allowed: a positive finite stiffness in N/m");
-  Config base;
-  if (!p.config.empty()) base = load_config_file(p.config);
-  for (const auto& [k, v] : p.sets) apply_override(base, k + "=" + v);
-  auto with = [&](const KeyValues& kv) {
-    Config c = base;
-    for (const auto& [k, v] : kv) apply_override(c, k + "=" + v);
-    return c;
-  };
-  // The common stiffness: the 16-bit word's own limit (physics.kn = max with the 16-bit formats),
-  // the platform's default design point.
-  KeyValues f16 = word_formats(16);
-  f16.emplace_back("scenario.kind", "implosion");
-  const double kn_common = spec.common_kn > 0 ? spec.common_kn : max_stiffness(with(f16));
+}
+
+// Realisation r of a case: the word's formats, its stiffness (the limit: physics.kn = max; else
+// kn_common_text) and its scenario.
+Point case_point(const Plan& p, const WordlengthSpec& spec, const Case& cs, int r, const std::string& kn_common_text) {
+  Point pt;
+  pt.shown = {{"scenario", cs.scenario}, {"stiffness", cs.stiffness}, {"fpga.word_bits", std::to_string(cs.bits)},
+              {"realisation", std::to_string(r)}};
+  pt.sets = word_formats(cs.bits);
+  pt.sets.emplace_back("physics.kn", cs.stiffness == "limit" ? std::string("max") : kn_common_text);
+  pt.sets.emplace_back("scenario.particles", std::to_string(spec.particles));
+  if (cs.scenario == "implosion") {
+    // The implosion lattice has no random element: its realisations are three spacings.
+    pt.sets.emplace_back("scenario.kind", "implosion");
+    pt.sets.emplace_back("scenario.spacing", num(1.0 + 0.01 * r, "%.2f"));
+    pt.sets.emplace_back("run.steps", std::to_string(spec.implosion_steps));
+  } else {
+    add_deposit_sets(pt.sets, r, spec.deposit_steps);
+  }
+  pt.id = point_id(pt.shown);
+  pt.extra_args = {"--debugger", (p.out / "points" / pt.id / "debugger.csv").string()};
+  return pt;
+}
+
+// One case's realisations added to the plan; a configuration validate() refuses plans none of
+// them and keeps the refusal.
+Case plan_case(Plan& p, const WordlengthSpec& spec, const Config& base, const std::string& scen,
+               const std::string& stiff, int w, const std::string& kn_common_text) {
+  Case cs;
+  cs.scenario = scen;
+  cs.stiffness = stiff;
+  cs.bits = w;
+  for (int r = 1; r <= spec.realisations; ++r) {
+    const Point pt = case_point(p, spec, cs, r, kn_common_text);
+    Config c;
+    try {
+      c = with_sets(base, pt.sets);
+      validate(c);
+    } catch (const ConfigError& e) {
+      cs.refused = e.what();
+      break;
+    }
+    if (r == 1) cs.cfg = c;
+    cs.points.push_back(p.points.size());
+    p.points.push_back(pt);
+  }
+  if (!cs.refused.empty()) {  // drop the realisations already planned
+    for (size_t k = 0; k < cs.points.size(); ++k) p.points.pop_back();
+    cs.points.clear();
+    cs.cfg = with_sets(base, word_formats(w));
+  }
+  return cs;
+}
+
+const char* const kHeader =
+    "scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,"
+    "mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,"
+    "touching_overflows,lost_particles,time_per_step_us,slices,brams,bram_bits,fits,"
+    "hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,"
+    "sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note\n";
+
+// A case's row of wordlength.csv: its formats and stiffness, then either the refusal or the
+// realisations' means against the float reference, with the resource model's cost.
+std::string case_row(const Plan& p, const std::vector<PointResult>& res, const Case& cs, double kn_common) {
+  const Config& c = cs.cfg;
+  const double kn_max = max_stiffness(c);
+  const double q = c.fpga.min_step_lsb;
+  const resources::Estimate est = resources::estimate(priced_design(c, c.fpga.bram_capacity));
+  const resources::Device dev;
+  std::ostringstream o;
+  o << cs.scenario << "," << cs.stiffness << "," << cs.bits << "," << c.fpga.pos_frac_bits << ","
+    << c.fpga.vel_frac_bits << "," << c.fpga.lut_bits << ","
+    << (cs.stiffness == "limit" ? num(kn_max) : num(kn_common)) << "," << num(kn_max) << ","
+    << num(kn_max * q * q) << ",";
+  if (!cs.refused.empty()) {
+    o << "refused,0,,,,,,,,,,," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits << ","
+      << (est.fits ? 1 : 0) << ",,,,,,,,,," << csv_quoted(cs.refused) << "\n";
+    return o.str();
+  }
+  const RunMeans m = run_means(p, res, cs.points, 2 * c.physics.radius);
+  o << "ok," << cs.points.size() << "," << num(m.mean_pos_diff_d) << "," << num(m.max_pos_diff_d) << ","
+    << num(m.speed_ratio) << "," << num(m.centroid_diff_d) << ","
+    << num(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << "," << num(m.saturations, "%.0f") << ","
+    << num(m.overflows, "%.0f") << "," << num(m.touching_overflows, "%.0f") << "," << num(m.lost, "%.0f") << ","
+    << num(m.time_per_step_s * 1e6) << "," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits
+    << "," << (est.fits ? 1 : 0) << "," << bulk_fields(m.hw, m.sw, cs.scenario == "implosion") << ",\n";
+  return o.str();
+}
+
+}  // namespace
+
+KeyValues word_formats(int w) {
+  return {{"fpga.word_bits", std::to_string(w)},
+          {"fpga.pos_frac_bits", std::to_string(w - 6)},
+          {"fpga.vel_frac_bits", std::to_string(w + 2)},
+          {"fpga.lut_bits", std::to_string(w - 6)}};
+}
+
+int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress, bool quiet,
+                     const std::string& gnuplot_script) {
+  check_spec(spec);
+  const Config base = study_config(p);
+  const double kn_common = spec.common_kn > 0 ? spec.common_kn : common_stiffness(base);
   const std::string kn_common_text = num(kn_common, "%.17g");
 
   p.keys = {"scenario", "stiffness", "fpga.word_bits", "realisation"};
@@ -141,148 +321,15 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
   std::vector<Case> cases;
   for (const std::string& scen : spec.scenarios)
     for (const std::string& stiff : spec.stiffnesses)
-      for (const int w : spec.bits) {
-        Case cs;
-        cs.scenario = scen;
-        cs.stiffness = stiff;
-        cs.bits = w;
-        for (int r = 1; r <= spec.realisations; ++r) {
-          Point pt;
-          pt.shown = {{"scenario", scen}, {"stiffness", stiff}, {"fpga.word_bits", std::to_string(w)},
-                      {"realisation", std::to_string(r)}};
-          pt.sets = word_formats(w);
-          pt.sets.emplace_back("physics.kn", cs.stiffness == "limit" ? std::string("max") : kn_common_text);
-          pt.sets.emplace_back("scenario.particles", std::to_string(spec.particles));
-          if (cs.scenario == "implosion") {
-            // The implosion lattice has no random element: its realisations are three spacings.
-            pt.sets.emplace_back("scenario.kind", "implosion");
-            pt.sets.emplace_back("scenario.spacing", num(1.0 + 0.01 * r, "%.2f"));
-            pt.sets.emplace_back("run.steps", std::to_string(spec.implosion_steps));
-          } else {
-            pt.sets.emplace_back("scenario.kind", "deposit");
-            pt.sets.emplace_back("scenario.seed", std::to_string(r));
-            pt.sets.emplace_back("scenario.height", "20");
-            pt.sets.emplace_back("scenario.packing", "0.4");
-            pt.sets.emplace_back("physics.gravity", "auto");
-            pt.sets.emplace_back("physics.local_damping", "0.3");
-            pt.sets.emplace_back("run.steps", std::to_string(spec.deposit_steps));
-          }
-          pt.id = point_id(pt.shown);
-          pt.extra_args = {"--debugger", (p.out / "points" / pt.id / "debugger.csv").string()};
-          Config c;
-          try {
-            c = with(pt.sets);
-            validate(c);
-          } catch (const ConfigError& e) {
-            cs.refused = e.what();
-            break;
-          }
-          if (r == 1) cs.cfg = c;
-          cs.points.push_back(p.points.size());
-          p.points.push_back(pt);
-        }
-        if (!cs.refused.empty()) {  // drop the realisations already planned
-          for (size_t k = 0; k < cs.points.size(); ++k) p.points.pop_back();
-          cs.points.clear();
-          cs.cfg = with(word_formats(w));
-        }
-        cases.push_back(cs);
-      }
+      for (const int w : spec.bits) cases.push_back(plan_case(p, spec, base, scen, stiff, w, kn_common_text));
   std::vector<PointResult> res;
   RunCounts counts;
   const int bad = run_study_plan(p, jobs, progress, quiet, res, counts);
   if (bad) return 1;
 
-  std::ostringstream o;
-  o << "scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,"
-       "mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,"
-       "touching_overflows,lost_particles,time_per_step_us,slices,brams,bram_bits,fits,"
-       "hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,"
-       "sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note\n";
-  for (const Case& cs : cases) {
-    const Config& c = cs.cfg;
-    const double kn_max = max_stiffness(c);
-    const double q = c.fpga.min_step_lsb;
-    resources::Design dsg;
-    dsg.ccus = c.fpga.ccus;
-    dsg.word_bits = c.fpga.word_bits;
-    dsg.bram_capacity = c.fpga.bram_capacity;
-    dsg.lut_bits = c.fpga.lut_bits;
-    dsg.contact_slots = c.fpga.slots;
-    dsg.nearest = c.fpga.slot_policy == SlotPolicy::nearest;
-    dsg.pos_frac_bits = c.fpga.pos_frac_bits;
-    const resources::Estimate est = resources::estimate(dsg);
-    const resources::Device dev;
-    o << cs.scenario << "," << cs.stiffness << "," << cs.bits << "," << c.fpga.pos_frac_bits << ","
-      << c.fpga.vel_frac_bits << "," << c.fpga.lut_bits << ","
-      << (cs.stiffness == "limit" ? num(kn_max) : num(kn_common)) << "," << num(kn_max) << ","
-      << num(kn_max * q * q) << ",";
-    if (!cs.refused.empty()) {
-      o << "refused,0,,,,,,,,,,," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits << ","
-        << (est.fits ? 1 : 0) << ",,,,,,,,,," << csv_quoted(cs.refused) << "\n";
-      continue;
-    }
-    const double d = 2 * c.physics.radius, n = static_cast<double>(cs.points.size());
-    double mpd = 0, xpd = 0, sr = 0, cd = 0, hc = 0, sc = 0, sat = 0, ovf = 0, tovf = 0, lost = 0, tps = 0;
-    Bulk hw, sw;
-    for (const size_t i : cs.points) {
-      const Series s = read_series(point_dir(p, p.points[i]) / "debugger.csv");
-      const size_t last = s.rows() - 1;
-      mpd += s.at("mean_position_diff_m")[last] / d / n;
-      xpd = std::max(xpd, s.at("max_position_diff_m")[last] / d);
-      sr += s.at("hw_mean_speed_mps")[last] / s.at("sw_mean_speed_mps")[last] / n;
-      cd += s.at("centroid_diff_m")[last] / d / n;
-      for (size_t k = 0; k <= last; ++k) {
-        hc += s.at("hw_contacts")[k];
-        sc += s.at("sw_contacts")[k];
-      }
-      hw.add_mean(bulk_of(s, "hw", d), n);
-      sw.add_mean(bulk_of(s, "sw", d), n);
-      const Json& rep = res[i].report;
-      sat += demvp::num(rep, "saturations", "total");
-      ovf += demvp::num(rep, "slot_overflows");
-      tovf += demvp::num(rep, "slot_overflows_touching");
-      lost += demvp::num(rep, "lost_particles");
-      tps += demvp::num(rep, "time_per_step_s") / n;
-    }
-    double worst = 0;
-    const bool imp = cs.scenario == "implosion";
-    if (imp) {
-      worst = std::max({rel(hw.compression_step, sw.compression_step),
-                        rel(hw.compression_depth, sw.compression_depth), rel(hw.rebound_ke, sw.rebound_ke)});
-    } else {
-      worst = rel(hw.pile_height_d, sw.pile_height_d);
-    }
-    o << "ok," << cs.points.size() << "," << num(mpd) << "," << num(xpd) << "," << num(sr) << "," << num(cd)
-      << "," << num(sc > 0 ? hc / sc : NAN) << "," << num(sat, "%.0f") << "," << num(ovf, "%.0f") << ","
-      << num(tovf, "%.0f") << "," << num(lost, "%.0f") << "," << num(tps * 1e6) << "," << est.slices << "," << est.brams << ","
-      << est.brams * dev.bram_bits << "," << (est.fits ? 1 : 0) << ",";
-    if (imp)
-      o << num(hw.compression_step) << "," << num(sw.compression_step) << "," << num(hw.compression_depth) << ","
-        << num(sw.compression_depth) << "," << num(hw.rebound_ke) << "," << num(sw.rebound_ke) << ",,,";
-    else
-      o << ",,,,,," << num(hw.pile_height_d) << "," << num(sw.pile_height_d) << ",";
-    o << num(100 * worst) << "," << (worst <= 0.01 ? 1 : 0) << ",\n";
-  }
-  const fs::path csv = p.out / "wordlength.csv";
-  {
-    std::ofstream f(csv);
-    f << o.str();
-    if (!f) throw std::runtime_error("cannot write " + csv.string());
-  }
-  if (!quiet) std::printf("%s", o.str().c_str());
-  if (!fs::is_regular_file(gnuplot_script)) {
-    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", gnuplot_script.c_str());
-  } else {
-    const std::string vars = "csv='" + csv.string() + "'; png='" + (p.out / "wordlength.png").string() +
-                             "'; svg='" + (p.out / "wordlength.svg").string() + "'";
-    const int g = run_command({"gnuplot", "-e", vars, gnuplot_script}, (p.out / "gnuplot.out").string(),
-                              (p.out / "gnuplot.err").string());
-    if (g != 0)
-      std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", g,
-                   (p.out / "gnuplot.err").c_str());
-  }
-  if (!quiet) std::printf("dem_explore: %s, %s\n", csv.c_str(), (p.out / "wordlength.png").c_str());
+  std::string csv = kHeader;
+  for (const Case& cs : cases) csv += case_row(p, res, cs, kn_common);
+  write_study_table(p, "wordlength", csv, quiet, gnuplot_script);
   return 0;
 }
 

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "config/config.hpp"
 #include "explore/explore_sweep.hpp"
+#include "resources/resources.hpp"
 
 namespace demvp::explore {
 
@@ -58,6 +60,38 @@ double rel(double hw, double sw);
 // w+2 fraction bits (+-0.125 d/step), the distance LUT with 2^(w-6) entries (its resolution near
 // contact follows the position's).
 KeyValues word_formats(int w);
+
+// The pieces the word-length and the contact-slot studies (platform/explore/explore_slots.cpp)
+// share.
+// The configuration of a study's plan: its file (or the defaults) with the global overrides.
+Config study_config(const Plan& p);
+// base with the overrides kv, in order.
+Config with_sets(const Config& base, const KeyValues& kv);
+// The common stiffness: the 16-bit word's own limit (physics.kn = max with the 16-bit formats,
+// on the implosion), the platform's default design point.
+double common_stiffness(const Config& base);
+// The deposit of realisation r (seed r) over `steps` steps (docs/results.md, "Word length").
+void add_deposit_sets(KeyValues& sets, int r, int steps);
+// The means (maxima for max_pos_diff_d, sums for the counts) over a case's realisations, from
+// their debugger CSVs and reports; d is the disc diameter in m.
+struct RunMeans {
+  double mean_pos_diff_d = 0, max_pos_diff_d = 0, speed_ratio = 0, centroid_diff_d = 0;
+  double hw_contacts = 0, sw_contacts = 0;  // summed over every step
+  double saturations = 0, overflows = 0, touching_overflows = 0, replacements = 0, touching_replacements = 0;
+  double lost = 0, time_per_step_s = 0;
+  Bulk hw, sw;
+};
+RunMeans run_means(const Plan& p, const std::vector<PointResult>& res, const std::vector<size_t>& points, double d);
+// The largest relative difference of the scenario's bulk measures (the implosion's compression
+// step, depth and rebound; the deposit's pile height), platform against float reference.
+double bulk_worst(const Bulk& hw, const Bulk& sw, bool implosion);
+// A case's CSV fields hw_compression_step .. bulk_within_1pct (no separator after the last).
+std::string bulk_fields(const Bulk& hw, const Bulk& sw, bool implosion);
+// The resource model's design of configuration c, priced with columns of `capacity` particles.
+resources::Design priced_design(const Config& c, int capacity);
+// A study's table p.out/NAME.csv (printed unless quiet) and its plot NAME.png / NAME.svg.
+void write_study_table(const Plan& p, const std::string& name, const std::string& csv, bool quiet,
+                       const std::string& gnuplot_script);
 
 // Runs the study into p.out (points/..., wordlength.csv, wordlength.png/svg); returns 0 when every
 // point ran. p holds the platform, configuration, global overrides and output directory.
