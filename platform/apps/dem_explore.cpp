@@ -196,21 +196,12 @@ void print_fig9(const std::vector<Fig9Row>& rows) {
   }
 }
 
-int plot_fig9(const Options& o, const fs::path& dir, int nccu) {
+void plot_fig9(const Options& o, const fs::path& dir, int nccu) {
   const std::string script = o.gnuplot_script.empty() ? std::string(DEMVP_SOURCE_DIR) + "/scripts/fig9.gnuplot"
                                                       : o.gnuplot_script;
-  if (!fs::is_regular_file(script)) {
-    std::fprintf(stderr, "dem_explore: warning: gnuplot script '%s' not found; no plot\n", script.c_str());
-    return 1;
-  }
   const std::string vars = "csv='" + (dir / "fig9.csv").string() + "'; png='" + (dir / "fig9.png").string() +
                            "'; svg='" + (dir / "fig9.svg").string() + "'; nccu=" + std::to_string(nccu);
-  const int rc = run_command({"gnuplot", "-e", vars, script}, (dir / "gnuplot.out").string(),
-                             (dir / "gnuplot.err").string());
-  if (rc != 0)
-    std::fprintf(stderr, "dem_explore: warning: gnuplot failed (exit code %d, see %s); no plot\n", rc,
-                 (dir / "gnuplot.err").c_str());
-  return rc;
+  run_gnuplot(dir, script, vars);
 }
 
 // --study wordlength (platform/explore/explore_wordlength.cpp, docs/results.md "Word length").
@@ -323,17 +314,14 @@ int cmd_slots(const Options& o) {
   }
 }
 
-int cmd_study(const Options& o) {
-  if (o.study == "wordlength") return cmd_wordlength(o);
-  if (o.study == "design") return cmd_design(o);
-  if (o.study == "slots") return cmd_slots(o);
-  if (o.study != "ccu")
-    throw BadInput("--study '" + o.study + "': the studies are 'ccu', 'wordlength', 'slots' and 'design'");
-  Plan p = base_plan(o);
-  const int nccu = 8, rows_per_lattice_column = 5, columns = 16;
-  const std::string steps = o.steps > 0 ? std::to_string(o.steps) : "3";
-  // Both pair counts of the contact check (section 4.3.2) are run; the configured one (the
-  // configuration's fpga.cc_pairs after --set) gives the ccN_us curves and the balanced count.
+// The CCU study's grid (Fig. 9): 1 .. kFig9Ccus contact check units, columns of M = 25 .. 250
+// particles, kFig9Columns columns, each kLatticeColumns implosion lattice columns wide.
+constexpr int kFig9Ccus = 8, kFig9Columns = 16, kLatticeColumns = 5;
+// Both pair counts of the contact check (section 4.3.2), each a row block of the plan.
+const char* const kPairModes[2] = {"ordered", "unordered"};
+
+// The configuration the CCU study starts from: its file with the global overrides.
+demvp::Config ccu_base(const Plan& p) {
   demvp::Config base;
   try {
     if (!p.config.empty()) base = demvp::load_config_file(p.config);
@@ -341,48 +329,45 @@ int cmd_study(const Options& o) {
   } catch (const demvp::ConfigError& e) {
     throw BadInput(e.what());
   }
-  const char* const modes[2] = {"ordered", "unordered"};
-  const size_t configured = base.fpga.cc_pairs == demvp::CcPairs::ordered ? 0 : 1;
-  p.keys = {"M", "fpga.cc_pairs", "fpga.ccus"};
-  for (int m = 25; m <= 250; m += 25)
-    for (const char* mode : modes)
-    for (int n = 1; n <= nccu; ++n) {
-      Point pt;
-      pt.shown = {{"M", std::to_string(m)}, {"fpga.cc_pairs", mode}, {"fpga.ccus", std::to_string(n)}};
-      // Implosion lattice of M/5 rows (spacing 1.01 d, height M/5 x 1.01 + 0.5 d): the host's layout
-      // puts whole lattice columns into a column up to fpga.col_target = M, so every column is five
-      // lattice columns wide and holds exactly M; 16 columns; thresholds at M and 0 (no boundary
-      // moves), block RAM above M.
-      char height[32];
-      std::snprintf(height, sizeof height, "%.2f", (m / 5) * 1.01 + 0.5);
-      pt.sets = {{"scenario.kind", "implosion"},
-                 {"scenario.height", height},
-                 {"scenario.spacing", "1.01"},
-                 {"scenario.particles", std::to_string(columns * m)},
-                 {"fpga.bram_capacity", "256"},
-                 {"fpga.col_low", "0"},
-                 {"fpga.col_target", std::to_string(m)},
-                 {"fpga.col_high", std::to_string(m)},
-                 {"fpga.ccus", std::to_string(n)},
-                 {"fpga.cc_pairs", mode},
-                 {"run.steps", steps}};
-      pt.id = point_id(pt.shown);
-      p.points.push_back(pt);
-    }
-  (void)rows_per_lattice_column;
-  write_plan(p);
-  std::vector<PointResult> res;
-  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
-  int rc = finish(p, res, c, o.quiet);
-  if (rc != 0) return rc;
+  return base;
+}
+
+// The point of M particles per column, one pair mode and n CCUs.
+Point ccu_point(int m, const char* mode, int n, const std::string& steps) {
+  Point pt;
+  pt.shown = {{"M", std::to_string(m)}, {"fpga.cc_pairs", mode}, {"fpga.ccus", std::to_string(n)}};
+  // Implosion lattice of M/5 rows (spacing 1.01 d, height M/5 x 1.01 + 0.5 d): the host's layout
+  // puts whole lattice columns into a column up to fpga.col_target = M, so every column is five
+  // lattice columns wide and holds exactly M; 16 columns; thresholds at M and 0 (no boundary
+  // moves), block RAM above M.
+  char height[32];
+  std::snprintf(height, sizeof height, "%.2f", (m / kLatticeColumns) * 1.01 + 0.5);
+  pt.sets = {{"scenario.kind", "implosion"},
+             {"scenario.height", height},
+             {"scenario.spacing", "1.01"},
+             {"scenario.particles", std::to_string(kFig9Columns * m)},
+             {"fpga.bram_capacity", "256"},
+             {"fpga.col_low", "0"},
+             {"fpga.col_target", std::to_string(m)},
+             {"fpga.col_high", std::to_string(m)},
+             {"fpga.ccus", std::to_string(n)},
+             {"fpga.cc_pairs", mode},
+             {"run.steps", steps}};
+  pt.id = point_id(pt.shown);
+  return pt;
+}
+
+// Fig. 9's rows from the runs: per M, each CCU count's contact check time per column in both
+// pair modes, the movement and interface time and the balanced count in the configured mode.
+std::vector<Fig9Row> fig9_rows(const Plan& p, const std::vector<PointResult>& res, size_t configured) {
   std::vector<Fig9Row> rows;
-  for (size_t i = 0; i < p.points.size(); i += 2 * nccu) {
+  for (size_t i = 0; i < p.points.size(); i += 2 * kFig9Ccus) {
     Fig9Row r;
     r.m = std::atoi(p.points[i].shown[0].second.c_str());
     double mi = 0;
     for (size_t mode = 0; mode < 2; ++mode)
-      for (int n = 0; n < nccu; ++n) {
-        const Json& rep = res[i + mode * nccu + static_cast<size_t>(n)].report;
+      for (int n = 0; n < kFig9Ccus; ++n) {
+        const Json& rep = res[i + mode * kFig9Ccus + static_cast<size_t>(n)].report;
         const double k = per_column(rep);
         (mode == 0 ? r.cc_ordered_s : r.cc_unordered_s).push_back(ccu_busy(rep) / k);
         if (mode != configured) continue;
@@ -390,23 +375,47 @@ int cmd_study(const Options& o) {
         r.population = num(rep, "particles") / num(rep, "columns");
       }
     r.cc_s = configured == 0 ? r.cc_ordered_s : r.cc_unordered_s;
-    r.mi_s = mi / nccu;
+    r.mi_s = mi / kFig9Ccus;
     r.balanced = balanced_ccus(r.cc_s, r.mi_s);
     rows.push_back(r);
   }
+  return rows;
+}
+
+// --study ccu (Fig. 9, docs/exploration.md): the contact check units' time against the movement
+// and interface units' over the column population.
+int cmd_ccu(const Options& o) {
+  Plan p = base_plan(o);
+  const std::string steps = o.steps > 0 ? std::to_string(o.steps) : "3";
+  // Both pair counts are run; the configured one (the configuration's fpga.cc_pairs after --set)
+  // gives the ccN_us curves and the balanced count.
+  const size_t configured = ccu_base(p).fpga.cc_pairs == demvp::CcPairs::ordered ? 0 : 1;
+  p.keys = {"M", "fpga.cc_pairs", "fpga.ccus"};
+  for (int m = 25; m <= 250; m += 25)
+    for (const char* mode : kPairModes)
+      for (int n = 1; n <= kFig9Ccus; ++n) p.points.push_back(ccu_point(m, mode, n, steps));
+  write_plan(p);
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
+  const int rc = finish(p, res, c, o.quiet);
+  if (rc != 0) return rc;
+  const std::vector<Fig9Row> rows = fig9_rows(p, res, configured);
   const fs::path csv = p.out / "fig9.csv";
-  {
-    FILE* f = std::fopen(csv.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + csv.string());
-    const std::string t = fig9_csv(rows);
-    std::fwrite(t.data(), 1, t.size(), f);
-    std::fclose(f);
-  }
+  write_study_file(csv, fig9_csv(rows));
   if (!o.quiet) print_fig9(rows);
-  plot_fig9(o, p.out, nccu);
+  plot_fig9(o, p.out, kFig9Ccus);
   if (!o.quiet) std::printf("dem_explore: %s, %s, %s\n", csv.c_str(), (p.out / "fig9.png").c_str(),
                             (p.out / "fig9.svg").c_str());
   return 0;
+}
+
+int cmd_study(const Options& o) {
+  if (o.study == "wordlength") return cmd_wordlength(o);
+  if (o.study == "design") return cmd_design(o);
+  if (o.study == "slots") return cmd_slots(o);
+  if (o.study != "ccu")
+    throw BadInput("--study '" + o.study + "': the studies are 'ccu', 'wordlength', 'slots' and 'design'");
+  return cmd_ccu(o);
 }
 
 // --reproduce section5 (platform/explore/explore_reproduce.cpp, docs/results.md): the benchmark at the
