@@ -121,79 +121,102 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int n) 
 
 }  // namespace
 
-std::string render_png(const std::vector<PngPanel>& panels, const Physics& phys,
-                       const PngStyle& style, const std::string& header) {
-  const double scale = style.size_px / std::max(phys.width, phys.height);  // px per m
-  const int wd = std::max(1, static_cast<int>(std::lround(phys.width * scale)));
-  const int hd = std::max(1, static_cast<int>(std::lround(phys.height * scale)));
-  const int fs = style.size_px >= 512 ? 2 : 1;  // legend scale
-  const double font_px = 7.0 * fs + 4;
-  const std::string speed_label = "speed (m/s)", col_label = "column boundary", board_label = "board boundary";
-  const std::string vmax = fmt("%.3g", style.speed_max);
-  // The text's size, measured with the font on a scratch surface.
-  int th = 0, header_w = 0, speed_w = 0, col_w = 0, vmax_w = 0;
+namespace {
+
+const std::string kSpeedLabel = "speed (m/s)", kColumnLabel = "column boundary", kBoardLabel = "board boundary";
+
+// The image's layout in pixels: the domain's size, the text's, the panels' row and the legend's.
+struct Layout {
+  double scale = 0;           // px per m
+  int wd = 0, hd = 0;         // the domain
+  int fs = 1;                 // legend scale
+  double font_px = 0;
+  std::string vmax;           // the colour bar's top label
+  int th = 0, header_w = 0, speed_w = 0, col_w = 0, vmax_w = 0;  // text height and widths
+  int pad = 0, gap = 0;
+  bool titles = false;        // a title above each panel (more than one)
+  int top = 0;                // first row inside the frame
+  int n = 0;                  // panels
+  int bar_w = 0, bar_h = 0;   // the colour bar
+  int width = 0, height = 0, legend_y = 0;
+};
+
+// The layout, with the text's size measured with the font on a scratch surface.
+Layout layout_of(const std::vector<PngPanel>& panels, const Physics& phys, const PngStyle& style,
+                 const std::string& header) {
+  Layout l;
+  l.scale = style.size_px / std::max(phys.width, phys.height);
+  l.wd = std::max(1, static_cast<int>(std::lround(phys.width * l.scale)));
+  l.hd = std::max(1, static_cast<int>(std::lround(phys.height * l.scale)));
+  l.fs = style.size_px >= 512 ? 2 : 1;
+  l.font_px = 7.0 * l.fs + 4;
+  l.vmax = fmt("%.3g", style.speed_max);
   {
     Cairo m(1, 1);
-    font(m.cr, font_px);
+    font(m.cr, l.font_px);
     cairo_font_extents_t f;
     cairo_font_extents(m.cr, &f);
-    th = static_cast<int>(std::ceil(f.ascent + f.descent));
-    header_w = static_cast<int>(std::ceil(text_width(m.cr, header)));
-    speed_w = static_cast<int>(std::ceil(text_width(m.cr, speed_label)));
-    col_w = static_cast<int>(std::ceil(std::max(text_width(m.cr, col_label), text_width(m.cr, board_label))));
-    vmax_w = static_cast<int>(std::ceil(text_width(m.cr, vmax)));
+    l.th = static_cast<int>(std::ceil(f.ascent + f.descent));
+    l.header_w = static_cast<int>(std::ceil(text_width(m.cr, header)));
+    l.speed_w = static_cast<int>(std::ceil(text_width(m.cr, kSpeedLabel)));
+    l.col_w = static_cast<int>(std::ceil(std::max(text_width(m.cr, kColumnLabel), text_width(m.cr, kBoardLabel))));
+    l.vmax_w = static_cast<int>(std::ceil(text_width(m.cr, l.vmax)));
   }
-  const int pad = 6 * fs + 4, gap = 4 * fs;
-  const bool titles = panels.size() > 1;
-  const int top = pad + th + gap + (titles ? th + gap : 0) + 1;  // first row inside the frame
-  const int n = static_cast<int>(panels.size());
-  const int bar_w = 128 * fs, bar_h = 8 * fs;
-  const int legend_w = bar_w + gap * 2 + speed_w + pad + 3 * fs + gap + col_w;
-  const int width = std::max({pad + n * (wd + 2) + (n - 1) * pad + pad, pad + legend_w + pad, pad + header_w + pad});
-  const int legend_y = top + hd + 1 + pad;
-  const int height = legend_y + bar_h + gap + th + pad;
-  static const int registered = std::atexit(release_font_caches);
-  (void)registered;
-  Cairo c(width, height);
-  cairo_t* cr = c.cr;
-  fill(cr, 0, 0, width, height, kBackground);
-  font(cr, font_px);
+  l.pad = 6 * l.fs + 4;
+  l.gap = 4 * l.fs;
+  l.titles = panels.size() > 1;
+  l.n = static_cast<int>(panels.size());
+  l.bar_w = 128 * l.fs;
+  l.bar_h = 8 * l.fs;
+  const int fs = l.fs, pad = l.pad, gap = l.gap, n = l.n;
+  l.top = pad + l.th + gap + (l.titles ? l.th + gap : 0) + 1;
+  const int legend_w = l.bar_w + gap * 2 + l.speed_w + pad + 3 * fs + gap + l.col_w;
+  l.width = std::max({pad + n * (l.wd + 2) + (n - 1) * pad + pad, pad + legend_w + pad, pad + l.header_w + pad});
+  l.legend_y = l.top + l.hd + 1 + pad;
+  l.height = l.legend_y + l.bar_h + l.gap + l.th + pad;
+  return l;
+}
 
-  text(cr, pad, pad, header, kInk);
-  for (int p = 0; p < n; ++p) {
-    const PngPanel& panel = panels[static_cast<size_t>(p)];
-    const int x0 = pad + 1 + p * (wd + 2 + pad);
-    if (titles) text(cr, x0 - 1, pad + th + gap, panel.title, kInk);
-    const double r = phys.radius * scale;
-    cairo_save(cr);
-    cairo_rectangle(cr, x0, top, wd, hd);  // the domain
-    cairo_clip(cr);
-    if (panel.state) {
-      const Snapshot& s = *panel.state;
-      for (size_t i = 0; i < s.size(); ++i) {
-        const double cx = s.x[i] * scale, cy = (phys.height - s.y[i]) * scale;  // y up
-        if (!std::isfinite(cx) || !std::isfinite(cy) || std::abs(cx) > 1e7 || std::abs(cy) > 1e7) continue;
-        colour(cr, viridis(std::hypot(s.vx[i], s.vy[i]) / style.speed_max));
-        if (r < 0.71) {  // under a pixel: its nearest pixel
-          cairo_rectangle(cr, x0 + std::floor(cx), top + std::floor(cy), 1, 1);
-        } else {  // anti-aliased
-          cairo_new_sub_path(cr);
-          cairo_arc(cr, x0 + cx, top + cy, r, 0, 2 * M_PI);
-        }
-        cairo_fill(cr);
-      }
+// The discs of a state coloured by speed, the domain's left edge at x0 (clipped by the caller).
+void draw_discs(cairo_t* cr, const Layout& l, int x0, const Snapshot& s, const Physics& phys, const PngStyle& style) {
+  const double r = phys.radius * l.scale;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double cx = s.x[i] * l.scale, cy = (phys.height - s.y[i]) * l.scale;  // y up
+    if (!std::isfinite(cx) || !std::isfinite(cy) || std::abs(cx) > 1e7 || std::abs(cy) > 1e7) continue;
+    colour(cr, viridis(std::hypot(s.vx[i], s.vy[i]) / style.speed_max));
+    if (r < 0.71) {  // under a pixel: its nearest pixel
+      cairo_rectangle(cr, x0 + std::floor(cx), l.top + std::floor(cy), 1, 1);
+    } else {  // anti-aliased
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x0 + cx, l.top + cy, r, 0, 2 * M_PI);
     }
-    cairo_restore(cr);
-    auto vline = [&](double xm, int half, Rgb col) {
-      const int x = std::clamp(static_cast<int>(std::floor(xm * scale)), 0, wd - 1);
-      fill(cr, std::max(x0, x0 + x - half), top, std::min(x0 + wd, x0 + x + half + 1), top + hd, col);
-    };
-    for (double b : panel.boundaries_m) vline(b, 0, kColumn);
-    for (double b : panel.board_boundaries_m) vline(b, 1, kBoard);
-    frame(cr, x0 - 1, top - 1, x0 + wd + 1, top + hd + 1, kInk);  // the walls
+    cairo_fill(cr);
   }
+}
 
-  // Legend: the colour bar from 0 to speed_max (viridis' stops), then a boundary sample.
+// Panel p: its title, its discs inside the domain, the column and board boundaries, the walls.
+void draw_panel(cairo_t* cr, const Layout& l, int p, const PngPanel& panel, const Physics& phys,
+                const PngStyle& style) {
+  const int x0 = l.pad + 1 + p * (l.wd + 2 + l.pad), top = l.top, wd = l.wd, hd = l.hd;
+  if (l.titles) text(cr, x0 - 1, l.pad + l.th + l.gap, panel.title, kInk);
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, top, wd, hd);  // the domain
+  cairo_clip(cr);
+  if (panel.state) draw_discs(cr, l, x0, *panel.state, phys, style);
+  cairo_restore(cr);
+  auto vline = [&](double xm, int half, Rgb col) {
+    const int x = std::clamp(static_cast<int>(std::floor(xm * l.scale)), 0, wd - 1);
+    fill(cr, std::max(x0, x0 + x - half), top, std::min(x0 + wd, x0 + x + half + 1), top + hd, col);
+  };
+  for (double b : panel.boundaries_m) vline(b, 0, kColumn);
+  for (double b : panel.board_boundaries_m) vline(b, 1, kBoard);
+  frame(cr, x0 - 1, top - 1, x0 + wd + 1, top + hd + 1, kInk);  // the walls
+}
+
+// Legend: the colour bar from 0 to speed_max (viridis' stops), then a boundary sample (and a
+// board boundary's, below it, when a panel has boards).
+void draw_legend(cairo_t* cr, const Layout& l, const std::vector<PngPanel>& panels) {
+  const int pad = l.pad, gap = l.gap, fs = l.fs, th = l.th, bar_w = l.bar_w, bar_h = l.bar_h, legend_y = l.legend_y;
   cairo_pattern_t* bar = cairo_pattern_create_linear(pad, 0, pad + bar_w, 0);
   for (int k = 0; k <= 8; ++k) {
     const Rgb v = viridis(k / 8.0);
@@ -205,26 +228,46 @@ std::string render_png(const std::vector<PngPanel>& panels, const Physics& phys,
   cairo_pattern_destroy(bar);
   frame(cr, pad - 1, legend_y - 1, pad + bar_w + 1, legend_y + bar_h + 1, kInk);
   text(cr, pad, legend_y + bar_h + gap, "0", kInk);
-  text(cr, pad + bar_w - vmax_w, legend_y + bar_h + gap, vmax, kInk);
+  text(cr, pad + bar_w - l.vmax_w, legend_y + bar_h + gap, l.vmax, kInk);
   int x = pad + bar_w + 2 * gap;
-  text(cr, x, legend_y, speed_label, kInk);
-  x += speed_w + pad;
+  text(cr, x, legend_y, kSpeedLabel, kInk);
+  x += l.speed_w + pad;
   fill(cr, x, legend_y - fs, x + fs, legend_y + th + fs, kColumn);
-  text(cr, x + fs + gap, legend_y, col_label, kInk);
+  text(cr, x + fs + gap, legend_y, kColumnLabel, kInk);
   bool boards = false;
   for (const PngPanel& p : panels) boards = boards || !p.board_boundaries_m.empty();
   if (boards) {  // below the column sample
     const int y = legend_y + bar_h + gap;
     fill(cr, x - fs, y - fs, x + 2 * fs, y + th + fs, kBoard);
-    text(cr, x + fs + gap, y, board_label, kInk);
+    text(cr, x + fs + gap, y, kBoardLabel, kInk);
   }
+}
+
+// The surface's PNG bytes; throws when Cairo failed drawing or encoding.
+std::string encode_png(const Cairo& c) {
   cairo_surface_flush(c.surface);
   std::string png;
   const cairo_status_t st = cairo_surface_write_to_png_stream(c.surface, append, &png);
-  if (st != CAIRO_STATUS_SUCCESS || cairo_status(cr) != CAIRO_STATUS_SUCCESS)
+  if (st != CAIRO_STATUS_SUCCESS || cairo_status(c.cr) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("cannot draw the PNG image: ") +
-                             cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : cairo_status(cr)));
+                             cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : cairo_status(c.cr)));
   return png;
+}
+
+}  // namespace
+
+std::string render_png(const std::vector<PngPanel>& panels, const Physics& phys,
+                       const PngStyle& style, const std::string& header) {
+  const Layout l = layout_of(panels, phys, style, header);
+  static const int registered = std::atexit(release_font_caches);
+  (void)registered;
+  Cairo c(l.width, l.height);
+  fill(c.cr, 0, 0, l.width, l.height, kBackground);
+  font(c.cr, l.font_px);
+  text(c.cr, l.pad, l.pad, header, kInk);
+  for (int p = 0; p < l.n; ++p) draw_panel(c.cr, l, p, panels[static_cast<size_t>(p)], phys, style);
+  draw_legend(c.cr, l, panels);
+  return encode_png(c);
 }
 
 PngOutput::PngOutput(std::string dir, int64_t every, PngStyle style)
