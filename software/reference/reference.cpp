@@ -96,6 +96,11 @@ struct ReferenceSim::Impl {
   std::vector<uint32_t> mv_pid, mv_from, mv_to;
 
   void init(const Config& cfg, const Assembly& a, double cell_size);
+  void set_constants(double Hd);                                  // the floats, from p
+  void lay_out_grid(double W, double Hd, double cell_size);       // cell size, cells, columns' walls
+  std::vector<uint32_t> id_order(const Assembly& a) const;        // pid -> index in a (by id)
+  void sort_into_cells(const Assembly& a, const std::vector<uint32_t>& order);  // the slots
+  void allocate_history();                                        // contacts and rebox lists
   template <bool kCommit>
   void force_pass(float* FX, float* FY, float* MZ, EnergyAcc* e,
                   std::vector<ReferenceContact>* out = nullptr);
@@ -112,6 +117,10 @@ struct ReferenceSim::Impl {
   void grow_history();
   template <bool kDamp, bool kReflect>
   void update_and_rebox();
+  template <bool kDamp>
+  void leapfrog_column(uint32_t b, uint32_t e);
+  uint32_t reflect_column(int cx, uint32_t b, uint32_t e);
+  void rebox_column(int cx, uint32_t b, uint32_t e);
   void rebox_candidate(uint32_t i, int cx, int cy);
   void move_particle(uint32_t from_cell, uint32_t to_cell, uint32_t slot);
   void swap_slots(uint32_t a, uint32_t b);
@@ -127,7 +136,15 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
   p = resolve_physics(cfg, W, Hd);
   if (!(p.radius > 0) || !(p.mass > 0) || !(p.dt > 0) || !std::isfinite(p.dt))
     throw std::invalid_argument("ReferenceSim: radius, mass and dt must be positive");
+  set_constants(Hd);
+  N = static_cast<uint32_t>(a.particles.size());
+  lay_out_grid(W, Hd, cell_size);
+  sort_into_cells(a, id_order(a));
+  allocate_history();
+}
 
+// The constants in float, from the resolved physics; Hd is the domain's height.
+void ReferenceSim::Impl::set_constants(double Hd) {
   R = static_cast<float>(p.radius);
   D = static_cast<float>(p.diameter);
   D2 = D * D;
@@ -144,9 +161,10 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
   ktdt = static_cast<float>(p.kt * p.dt);
   H = static_cast<float>(Hd);
   Hm = static_cast<float>(Hd - p.radius);
+}
 
-  N = static_cast<uint32_t>(a.particles.size());
-
+// The grid of the W x Hd domain for N particles, and each column's wall positions.
+void ReferenceSim::Impl::lay_out_grid(double W, double Hd, double cell_size) {
   // Cell size: at least one diameter; enlarged if the grid would have far more cells than
   // particles (sparse or huge domains), since empty cells still cost a visit.
   double sc = cell_size > 0 ? cell_size : kAutoCellDiameters * p.diameter;
@@ -158,7 +176,6 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
   inv_sf = 1.0f / sf;
   ncx = std::max(1, static_cast<int>(std::ceil(W / s)));
   ncy = std::max(1, static_cast<int>(std::ceil(Hd / s)));
-  const uint32_t ncells = static_cast<uint32_t>(ncx) * static_cast<uint32_t>(ncy);
 
   col_xr.resize(ncx);
   col_xw.resize(ncx);
@@ -169,8 +186,10 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
     col_xw[cx] = static_cast<float>(W - origin);
     col_right[cx] = (cx == ncx - 1 || origin + s > W - p.radius) ? 1 : 0;
   }
+}
 
-  // Dense particle index by id order.
+// Dense particle index by id order; throws on a duplicate id.
+std::vector<uint32_t> ReferenceSim::Impl::id_order(const Assembly& a) const {
   std::vector<uint32_t> order(N);
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) {
@@ -180,8 +199,13 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
     if (a.particles[order[k]].id == a.particles[order[k - 1]].id)
       throw std::invalid_argument("ReferenceSim: duplicate particle id " +
                                   std::to_string(a.particles[order[k]].id));
+  return order;
+}
 
-  // Cell of every particle, then a stable counting sort (pid order within a cell).
+// Cell of every particle, then a stable counting sort (pid order within a cell) into the slots;
+// throws on a non-finite position or velocity.
+void ReferenceSim::Impl::sort_into_cells(const Assembly& a, const std::vector<uint32_t>& order) {
+  const uint32_t ncells = static_cast<uint32_t>(ncx) * static_cast<uint32_t>(ncy);
   std::vector<uint32_t> cell_of(N);
   std::vector<int> cx_of(N);
   start.assign(ncells + 1, 0);
@@ -226,7 +250,10 @@ void ReferenceSim::Impl::init(const Config& cfg, const Assembly& a, double cell_
     w[sl] = pi.fixed ? 0.0f : static_cast<float>(pi.omega);
     fy[sl] = -mg;
   }
+}
 
+// The contact history (K per particle, both steps) and the rebox work lists.
+void ReferenceSim::Impl::allocate_history() {
   hp_old.assign(static_cast<size_t>(N) * K, 0);
   hp_new.assign(static_cast<size_t>(N) * K, 0);
   hf_old.assign(static_cast<size_t>(N) * K, 0.0f);
@@ -473,93 +500,109 @@ void ReferenceSim::Impl::move_particle(uint32_t from, uint32_t to, uint32_t slot
   }
 }
 
+// The leapfrog update of the slots [b, e) of one column: Cundall damping (kDamp), velocities,
+// positions and angles, then the force sums reset to gravity alone.
+template <bool kDamp>
+[[gnu::always_inline]] inline void ReferenceSim::Impl::leapfrog_column(uint32_t b, uint32_t e) {
+  const float a = alpha, dtm = dt_m, dti = dt_I, h = dt, g = -mg;
+  const Eigen::Index n = static_cast<Eigen::Index>(e - b);
+  using Arr = Eigen::Map<Eigen::ArrayXf>;
+  Arr Fx(fx.data() + b, n), Fy(fy.data() + b, n), Mz(mz.data() + b, n);
+  Arr Vx(vx.data() + b, n), Vy(vy.data() + b, n), Wz(w.data() + b, n), Th(th.data() + b, n);
+  Arr Px(x.data() + b, n), Py(y.data() + b, n);
+  const Eigen::Map<const Eigen::ArrayXf> Fr(free_f.data() + b, n);
+  if constexpr (kDamp) {  // Cundall: F - alpha |F| sign(v), v of the previous half step
+    Fx -= a * Fx.abs() * Vx.sign();
+    Fy -= a * Fy.abs() * Vy.sign();
+    Mz -= a * Mz.abs() * Wz.sign();
+  }
+  Vx += Fx * dtm * Fr;  // v(t + dt/2); Fr = 0 keeps a fixed particle at v = 0
+  Vy += Fy * dtm * Fr;
+  Wz += Mz * dti * Fr;
+  Px += Vx * h;  // x(t + dt)
+  Py += Vy * h;
+  Th += Wz * h;
+  Fx.setZero();
+  Fy.setConstant(g);
+  Mz.setZero();
+}
+
+// Walls of kind `reflect` for the slots [b, e) of column cx: specular, about the plane at R (the
+// bottom and top, and the side walls when the column touches one); a fixed particle never moves.
+// Returns the reflections.
+[[gnu::always_inline]] inline uint32_t ReferenceSim::Impl::reflect_column(int cx, uint32_t b, uint32_t e) {
+  float* __restrict X = x.data();
+  float* __restrict Y = y.data();
+  float* __restrict VX = vx.data();
+  float* __restrict VY = vy.data();
+  const float* __restrict FREE = free_f.data();
+  const float twoR = 2.0f * R, twoHm = 2.0f * Hm, Rf = R, Hmf = Hm;
+  const float inf = std::numeric_limits<float>::infinity();
+  const bool left = cx == 0, right = col_right[cx] != 0;
+  const float xr = col_xr[cx], two_xr = 2.0f * xr;
+  uint32_t n_refl = 0;
+  for (uint32_t i = b; i < e; ++i) {
+    const bool mv = FREE[i] != 0.0f;
+    const float py = Y[i], vy = VY[i];
+    const bool bot = mv && py < Rf, top = mv && py > Hmf;
+    n_refl += static_cast<uint32_t>(bot) + static_cast<uint32_t>(top);
+    Y[i] = bot ? twoR - py : (top ? twoHm - py : py);
+    VY[i] = bot ? std::fabs(vy) : (top ? -std::fabs(vy) : vy);
+  }
+  if (left || right) {
+    const float lim_l = left ? Rf : -inf, lim_r = right ? xr : inf;
+    for (uint32_t i = b; i < e; ++i) {
+      const bool mv = FREE[i] != 0.0f;
+      const float px = X[i], vxi = VX[i];
+      const bool lw = mv && px < lim_l, rw = mv && px > lim_r;
+      n_refl += static_cast<uint32_t>(lw) + static_cast<uint32_t>(rw);
+      X[i] = lw ? twoR - px : (rw ? two_xr - px : px);
+      VX[i] = lw ? std::fabs(vxi) : (rw ? -std::fabs(vxi) : vxi);
+    }
+  }
+  return n_refl;
+}
+
+// Rebox test of the slots [b, e) of column cx: has a particle left its cell? (The edge cells
+// also hold what lies beyond.) Each one that has is queued by rebox_candidate.
+[[gnu::always_inline]] inline void ReferenceSim::Impl::rebox_column(int cx, uint32_t b, uint32_t e) {
+  const float* __restrict X = x.data();
+  const float* __restrict Y = y.data();
+  const int32_t* __restrict ROW = row_i.data();
+  const float isf = inv_sf;
+  const float ymax_row = static_cast<float>(ncy - 1);
+  const float inf = std::numeric_limits<float>::infinity();
+  const float xlo = cx == 0 ? -inf : 0.0f, xhi = cx == ncx - 1 ? inf : sf;
+  int bad = 0;
+  for (uint32_t i = b; i < e; ++i) {
+    float t = Y[i] * isf;
+    t = t > 0.0f ? t : 0.0f;  // NaN -> 0, as cell_coord
+    t = t < ymax_row ? t : ymax_row;
+    bad |= static_cast<int>(X[i] < xlo) | static_cast<int>(X[i] >= xhi) |
+           static_cast<int>(static_cast<int>(t) != ROW[i]);
+  }
+  if (!bad) return;
+  for (uint32_t i = b; i < e; ++i) {
+    const int cy = ROW[i];
+    const int ncyi = cell_coord(Y[i] * isf, ncy);
+    if (X[i] < xlo || X[i] >= xhi || ncyi != cy) rebox_candidate(i, cx, cy);
+  }
+}
+
 // Leapfrog update of every free particle, walls of kind `reflect`, then reboxing. The update of
 // one column is a flat, branch-free loop over its slots (fixed particles have v = 0 and a zero
 // velocity increment, so they stay exactly where they are); the rebox test follows per cell.
 template <bool kDamp, bool kReflect>
 void ReferenceSim::Impl::update_and_rebox() {
-  const float twoR = 2.0f * R, twoHm = 2.0f * Hm;
-  const float inf = std::numeric_limits<float>::infinity();
-  float* __restrict X = x.data();
-  float* __restrict Y = y.data();
-  float* __restrict VX = vx.data();
-  float* __restrict VY = vy.data();
-  float* __restrict WW = w.data();
-  float* __restrict TH = th.data();
-  float* __restrict FXp = fx.data();
-  float* __restrict FYp = fy.data();
-  float* __restrict MZp = mz.data();
-  const float* __restrict FREE = free_f.data();
-  const int32_t* __restrict ROW = row_i.data();
-  const float isf = inv_sf;
-  const float ymax_row = static_cast<float>(ncy - 1);
-  const uint32_t* __restrict ST = start.data();
-  const float a = alpha, dtm = dt_m, dti = dt_I, h = dt, g = -mg, s_f = sf, Rf = R, Hmf = Hm;
   uint32_t n_refl = 0;
   mv_pid.clear();
   mv_from.clear();
   mv_to.clear();
   for (int cx = 0; cx < ncx; ++cx) {
-    const bool left = cx == 0, right = col_right[cx] != 0;
-    const float xr = col_xr[cx], two_xr = 2.0f * xr;
-    const uint32_t b = ST[static_cast<uint32_t>(cx) * ncy], e = ST[static_cast<uint32_t>(cx + 1) * ncy];
-    const Eigen::Index n = static_cast<Eigen::Index>(e - b);
-    using Arr = Eigen::Map<Eigen::ArrayXf>;
-    Arr Fx(FXp + b, n), Fy(FYp + b, n), Mz(MZp + b, n);
-    Arr Vx(VX + b, n), Vy(VY + b, n), Wz(WW + b, n), Th(TH + b, n), Px(X + b, n), Py(Y + b, n);
-    const Eigen::Map<const Eigen::ArrayXf> Fr(FREE + b, n);
-    if constexpr (kDamp) {  // Cundall: F - alpha |F| sign(v), v of the previous half step
-      Fx -= a * Fx.abs() * Vx.sign();
-      Fy -= a * Fy.abs() * Vy.sign();
-      Mz -= a * Mz.abs() * Wz.sign();
-    }
-    Vx += Fx * dtm * Fr;  // v(t + dt/2); Fr = 0 keeps a fixed particle at v = 0
-    Vy += Fy * dtm * Fr;
-    Wz += Mz * dti * Fr;
-    Px += Vx * h;  // x(t + dt)
-    Py += Vy * h;
-    Th += Wz * h;
-    Fx.setZero();
-    Fy.setConstant(g);
-    Mz.setZero();
-    if constexpr (kReflect) {  // specular, about the plane at R; a fixed particle never moves
-      for (uint32_t i = b; i < e; ++i) {
-        const bool mv = FREE[i] != 0.0f;
-        const float py = Y[i], vy = VY[i];
-        const bool bot = mv && py < Rf, top = mv && py > Hmf;
-        n_refl += static_cast<uint32_t>(bot) + static_cast<uint32_t>(top);
-        Y[i] = bot ? twoR - py : (top ? twoHm - py : py);
-        VY[i] = bot ? std::fabs(vy) : (top ? -std::fabs(vy) : vy);
-      }
-      if (left || right) {
-        const float lim_l = left ? Rf : -inf, lim_r = right ? xr : inf;
-        for (uint32_t i = b; i < e; ++i) {
-          const bool mv = FREE[i] != 0.0f;
-          const float px = X[i], vxi = VX[i];
-          const bool lw = mv && px < lim_l, rw = mv && px > lim_r;
-          n_refl += static_cast<uint32_t>(lw) + static_cast<uint32_t>(rw);
-          X[i] = lw ? twoR - px : (rw ? two_xr - px : px);
-          VX[i] = lw ? std::fabs(vxi) : (rw ? -std::fabs(vxi) : vxi);
-        }
-      }
-    }
-    // Rebox test: has a particle left its cell? (The edge cells also hold what lies beyond.)
-    const float xlo = cx == 0 ? -inf : 0.0f, xhi = cx == ncx - 1 ? inf : s_f;
-    int bad = 0;
-    for (uint32_t i = b; i < e; ++i) {
-      float t = Y[i] * isf;
-      t = t > 0.0f ? t : 0.0f;  // NaN -> 0, as cell_coord
-      t = t < ymax_row ? t : ymax_row;
-      bad |= static_cast<int>(X[i] < xlo) | static_cast<int>(X[i] >= xhi) |
-             static_cast<int>(static_cast<int>(t) != ROW[i]);
-    }
-    if (bad) {
-      for (uint32_t i = b; i < e; ++i) {
-        const int cy = ROW[i];
-        const int ncyi = cell_coord(Y[i] * isf, ncy);
-        if (X[i] < xlo || X[i] >= xhi || ncyi != cy) rebox_candidate(i, cx, cy);
-      }
-    }
+    const uint32_t b = start[static_cast<uint32_t>(cx) * ncy], e = start[static_cast<uint32_t>(cx + 1) * ncy];
+    leapfrog_column<kDamp>(b, e);
+    if constexpr (kReflect) n_refl += reflect_column(cx, b, e);
+    rebox_column(cx, b, e);
   }
   counts.position_updates += N - n_fixed;
   counts.wall_contacts += n_refl;
