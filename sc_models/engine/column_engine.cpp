@@ -488,13 +488,11 @@ size_t ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* m
   return n_strip;
 }
 
-CcWork ColumnEngine::contact_check(int k) {
-  CcWork w;
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  // Speed only: the first cache line of each record of column k+3 (its fields but the slots;
-  // the check of column k+2 reads it first, in its boundary strip) is fetched meanwhile, and
-  // the slots of the records of column k+2 that have contacts (their first lines were fetched
-  // a column earlier), which the force update and this check's neighbour writes read.
+// Speed only: the first cache line of each record of column k+3 (its fields but the slots;
+// the check of column k+2 reads it first, in its boundary strip) is fetched meanwhile, and
+// the slots of the records of column k+2 that have contacts (their first lines were fetched
+// a column earlier), which the force update and this check's neighbour writes read.
+[[gnu::always_inline]] inline void ColumnEngine::prefetch_ahead(int k) const {
   if (k + 3 < columns())
     for (const Record& r : m_cols[static_cast<size_t>(k + 3)].p) __builtin_prefetch(&r);
   if (k + 2 < columns()) {
@@ -508,24 +506,19 @@ CcWork ColumnEngine::contact_check(int k) {
       if (third) __builtin_prefetch(b + (live ? third : 0));
     }
   }
+}
+
+// The pairs within column k, checked in the hardware's order. Bins of height 2R by y: a
+// functional shortcut that finds exactly the pairs the hardware's all-pairs scan finds (|dy| < 2R
+// needs the same or an adjacent bin), then visits them in the hardware's order (i ascending,
+// then j ascending) by sorting the candidate pairs. Returns the size of the column's right
+// strip (base + x >= the next boundary - 2R), listed in m_left on the way.
+[[gnu::always_inline]] inline size_t ColumnEngine::within_pairs(int k, CcWork& w) {
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
   const int64_t D = m_k.diameter;
   const size_t M = p.size();
-  w.particles = M;
-  // The pairs the unit steps through (section 4.3.2: "N^2" checks; docs/hardware-rules.md).
-  // Either way each particle's slots receive the same neighbours in the same order (ascending
-  // index), so only the time differs: the enumeration below is the unordered one.
-  w.pairs_within = m_cfg.fpga.cc_pairs == CcPairs::ordered ? M * M : M * (M - (M > 0 ? 1 : 0)) / 2;
-  // The first column of a board checks the pairs with the left neighbour board's edge copy
-  // first: on one board those pairs are written by the previous column's check, before this one.
-  if (k > 0 && board_of(k - 1) != board_of(k))
-    cross_check(m_halo[static_cast<size_t>(k - 1)].rec, m_bound[static_cast<size_t>(k - 1)], p,
-                m_bound[static_cast<size_t>(k)], false, true, w, w.pairs_halo);
   const size_t nb = m_nbins;
-  // Bins of height 2R by y: a functional shortcut that finds exactly the pairs the hardware's
-  // all-pairs scan finds (|dy| < 2R needs the same or an adjacent bin), then visits them in the
-  // hardware's order (i ascending, then j ascending) by sorting the candidate pairs.
   Binned& B = m_within;
-  // The right strip (base + x >= the next boundary - 2R) is listed in m_left on the way.
   const size_t right_strip =
       bin_members(p, nullptr, M, B, m_bound[static_cast<size_t>(k) + 1] - D - m_bound[static_cast<size_t>(k)]);
   // Every scanned pair is written to the next free entry, which only counts when the pair
@@ -557,16 +550,37 @@ CcWork ColumnEngine::contact_check(int k) {
     Record& b = p[c & 0xffffffffu];
     check_pair(&a, &b, a.id, b.id, b.x - a.x, b.y - a.y, w);
   }
-  // Boundary strips with the next column: particles within 2R of the shared boundary. When the
-  // next column belongs to another board, it is that board's edge copy, and only this board's
-  // records are written (the other board checks the same pairs for its own).
-  if (k + 1 < columns()) {
-    const bool foreign = board_of(k + 1) != board_of(k);
-    std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec
-                                     : m_cols[static_cast<size_t>(k + 1)].p;
-    cross_check(p, m_bound[static_cast<size_t>(k)], q, m_bound[static_cast<size_t>(k + 1)], true,
-                !foreign, w, w.pairs_cross, right_strip);
-  }
+  return right_strip;
+}
+
+// Boundary strips with the next column: particles within 2R of the shared boundary. When the
+// next column belongs to another board, it is that board's edge copy, and only this board's
+// records are written (the other board checks the same pairs for its own).
+[[gnu::always_inline]] inline void ColumnEngine::next_column_pairs(int k, CcWork& w, size_t right_strip) {
+  if (k + 1 >= columns()) return;
+  const bool foreign = board_of(k + 1) != board_of(k);
+  std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec : m_cols[static_cast<size_t>(k + 1)].p;
+  cross_check(m_cols[static_cast<size_t>(k)].p, m_bound[static_cast<size_t>(k)], q,
+              m_bound[static_cast<size_t>(k + 1)], true, !foreign, w, w.pairs_cross, right_strip);
+}
+
+CcWork ColumnEngine::contact_check(int k) {
+  CcWork w;
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  prefetch_ahead(k);
+  const size_t M = p.size();
+  w.particles = M;
+  // The pairs the unit steps through (section 4.3.2: "N^2" checks; docs/hardware-rules.md).
+  // Either way each particle's slots receive the same neighbours in the same order (ascending
+  // index), so only the time differs: the enumeration below is the unordered one.
+  w.pairs_within = m_cfg.fpga.cc_pairs == CcPairs::ordered ? M * M : M * (M - (M > 0 ? 1 : 0)) / 2;
+  // The first column of a board checks the pairs with the left neighbour board's edge copy
+  // first: on one board those pairs are written by the previous column's check, before this one.
+  if (k > 0 && board_of(k - 1) != board_of(k))
+    cross_check(m_halo[static_cast<size_t>(k - 1)].rec, m_bound[static_cast<size_t>(k - 1)], p,
+                m_bound[static_cast<size_t>(k)], false, true, w, w.pairs_halo);
+  const size_t right_strip = within_pairs(k, w);
+  next_column_pairs(k, w, right_strip);
   m_stats.pair_checks += w.pairs_within + w.pairs_cross;
   m_stats.halo_pair_checks += w.pairs_halo;
   m_stats.candidates += w.candidates;
@@ -856,103 +870,142 @@ FuWork ColumnEngine::force_update(int k) {
   return force_column(k, detail::modes_of(m_k));
 }
 
+// What force_column holds for one column: its left boundary, the boards' edge copies next to
+// it, the walls and the slots in use.
+struct ColumnEngine::ForceColumn {
+  int64_t base = 0;
+  int halo_l = -1, halo_r = -1;  // neighbours in another board's columns: that board's edge copy
+  int64_t radius = 0, width = 0, half_height = 0;
+  bool spring_walls = false, left_wall = false, right_wall = false;
+  int slots = 0;
+  unsigned slot_bits = 0;  // the live bits of the slots in use
+};
+
+// One particle's sums before saturation and what it evaluated (contacts and wall contacts).
+struct ColumnEngine::ForceSums {
+  int64_t sx = 0, sy = 0, sm = 0;
+  uint64_t contacts = 0, touching = 0, walls = 0;
+};
+
+// The neighbour a slot names: in a board's edge copy next to the column, else where m_where
+// has it (its column in jcol); null when an overflow dropped it.
+[[gnu::always_inline]] inline const Record* ColumnEngine::slot_neighbour(const ForceColumn& c, uint32_t id,
+                                                                          int& jcol) const {
+  const Record* jp = nullptr;
+  if (c.halo_l >= 0 && (jp = halo_find(c.halo_l, id))) jcol = c.halo_l;
+  else if (c.halo_r >= 0 && (jp = halo_find(c.halo_r, id))) jcol = c.halo_r;
+  if (jp) return jp;
+  const Where wj = m_where.get(id);
+  if (wj.col < 0) return nullptr;
+  jcol = wj.col;
+  return &m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
+}
+
+// The force update of record r's current slots (section 4.3.3): each contact evaluated, a slot
+// whose pair no longer touches (or whose neighbour is gone) emptied, a touching one kept as old
+// with its forces, and the forces and moment summed into f.
+template <class Modes>
+[[gnu::always_inline]] inline void ColumnEngine::contact_forces(const ForceColumn& c, const Modes& md, Record& r,
+                                                                int64_t xi, ForceSums& f, SatCounts& sat) {
+  unsigned live = r.live & ~c.slot_bits;  // the slots past `slots` (never filled) as they are
+  for (int s = 0; s < c.slots; ++s) {
+    Slot& sl = r.slots[static_cast<size_t>(s)];
+    if (sl.state == SlotState::old) sl = Slot{};
+    if (sl.state != SlotState::current) continue;
+    int jcol = -1;
+    const Record* const jp = slot_neighbour(c, sl.id, jcol);
+    if (!jp) {  // the neighbour was dropped by an overflow
+      sl = Slot{};
+      continue;
+    }
+    const Record& j = *jp;
+    ContactIn in;
+    in.dx = m_bound[static_cast<size_t>(jcol)] + j.x - xi;
+    in.dy = j.y - r.y;
+    in.dvx = j.vx - r.vx;
+    in.dvy = j.vy - r.vy;
+    in.wi = r.w;
+    in.wj = j.w;
+    in.fs_old = sl.fs;
+    ++f.contacts;
+    const ContactOut out = force_contact(m_k, md, in, sat);
+    if (!out.touching) {
+      sl = Slot{};
+      continue;
+    }
+    ++f.touching;
+    sl.fn = static_cast<int32_t>(out.fn);
+    sl.fs = static_cast<int32_t>(out.fs);
+    sl.state = SlotState::old;
+    live |= 1u << s;
+    f.sx += out.fx;
+    f.sy += out.fy;
+    f.sm += out.m;
+  }
+  r.live = static_cast<uint16_t>(live);
+}
+
+// The spring walls' forces on record r (at global x xi), added to f.
+template <class Modes>
+[[gnu::always_inline]] inline void ColumnEngine::wall_forces(const ForceColumn& c, const Modes& md, const Record& r,
+                                                             int64_t xi, ForceSums& f, SatCounts& sat) const {
+  // wall_force is 0 at h >= R; the test here only saves the call.
+  auto wall = [&](int64_t h, int64_t v_in) -> int64_t {
+    if (h >= c.radius) return 0;
+    const int64_t fw = wall_force(m_k, md, h, v_in, sat);
+    if (fw != 0) ++f.walls;
+    return fw;
+  };
+  if (c.left_wall) f.sx += wall(xi, -r.vx);
+  if (c.right_wall) f.sx -= wall(c.width - xi, r.vx);
+  f.sy += wall(r.y + c.half_height, -r.vy);
+  f.sy -= wall(c.half_height - r.y, r.vy);
+}
+
 template <class Modes>
 FuWork ColumnEngine::force_column(int k, const Modes& md) {
   FuWork w;
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
   w.particles = p.size();
-  const int64_t base = m_bound[static_cast<size_t>(k)];
-  const bool spring_walls = m_k.walls == WallKind::spring;
-  const bool left_wall = k == 0, right_wall = k + 1 == columns();
-  // Neighbours in another board's columns are read from that board's edge copy.
-  const int halo_l = k > 0 && board_of(k - 1) != board_of(k) ? k - 1 : -1;
-  const int halo_r = k + 1 < columns() && board_of(k + 1) != board_of(k) ? k + 1 : -1;
-  const int64_t radius = md.radius(m_k), width = m_k.width, half_height = m_k.half_height;
+  ForceColumn c;
+  c.base = m_bound[static_cast<size_t>(k)];
+  c.spring_walls = m_k.walls == WallKind::spring;
+  c.left_wall = k == 0;
+  c.right_wall = k + 1 == columns();
+  c.halo_l = k > 0 && board_of(k - 1) != board_of(k) ? k - 1 : -1;
+  c.halo_r = k + 1 < columns() && board_of(k + 1) != board_of(k) ? k + 1 : -1;
+  c.radius = md.radius(m_k);
+  c.width = m_k.width;
+  c.half_height = m_k.half_height;
+  c.slots = m_slots;
+  c.slot_bits = (1u << c.slots) - 1;
   const fx::Format V = md.vel(m_k);
-  const int slots = m_slots;
-  const unsigned slot_bits = (1u << slots) - 1;  // the live bits of the slots in use
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
   // A record without contacts (no bit in `live`) and at least R from every spring wall (the
   // centre in [x_lo, x_hi] x [y_lo, y_hi]: wall_force is 0 at h >= R) has nothing to evaluate:
   // zero sums (no saturation), one cycle (speed only: what the general path below gives).
-  const int64_t x_lo = spring_walls && left_wall ? radius : INT64_MIN;
-  const int64_t x_hi = spring_walls && right_wall ? width - radius : INT64_MAX;
-  const int64_t y_lo = spring_walls ? radius - half_height : INT64_MIN;
-  const int64_t y_hi = spring_walls ? half_height - radius : INT64_MAX;
+  const int64_t x_lo = c.spring_walls && c.left_wall ? c.radius : INT64_MIN;
+  const int64_t x_hi = c.spring_walls && c.right_wall ? c.width - c.radius : INT64_MAX;
+  const int64_t y_lo = c.spring_walls ? c.radius - c.half_height : INT64_MIN;
+  const int64_t y_hi = c.spring_walls ? c.half_height - c.radius : INT64_MAX;
   for (Record& r : p) {
-    const int64_t xi = base + r.x;
+    const int64_t xi = c.base + r.x;
     if (r.live == 0 && xi >= x_lo && xi <= x_hi && r.y >= y_lo && r.y <= y_hi) {
       r.fx = r.fy = r.m = 0;
       ++cycles;
       continue;
     }
-    int64_t sx = 0, sy = 0, sm = 0;
-    uint64_t evaluated = 0;  // contacts and wall contacts of this particle
-    // An all-empty record (no bit in `live`) has nothing to do.
-    if (r.live != 0) {
-      unsigned live = r.live & ~slot_bits;  // the slots past `slots` (never filled) as they are
-      for (int s = 0; s < slots; ++s) {
-        Slot& sl = r.slots[static_cast<size_t>(s)];
-        if (sl.state == SlotState::old) sl = Slot{};
-        if (sl.state != SlotState::current) continue;
-        const Record* jp = nullptr;
-        int jcol = -1;
-        if (halo_l >= 0 && (jp = halo_find(halo_l, sl.id))) jcol = halo_l;
-        else if (halo_r >= 0 && (jp = halo_find(halo_r, sl.id))) jcol = halo_r;
-        if (!jp) {
-          const Where wj = m_where.get(sl.id);
-          if (wj.col < 0) {  // the neighbour was dropped by an overflow
-            sl = Slot{};
-            continue;
-          }
-          jcol = wj.col;
-          jp = &m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
-        }
-        const Record& j = *jp;
-        ContactIn in;
-        in.dx = m_bound[static_cast<size_t>(jcol)] + j.x - xi;
-        in.dy = j.y - r.y;
-        in.dvx = j.vx - r.vx;
-        in.dvy = j.vy - r.vy;
-        in.wi = r.w;
-        in.wj = j.w;
-        in.fs_old = sl.fs;
-        ++contacts;
-        ++evaluated;
-        const ContactOut out = force_contact(m_k, md, in, sat);
-        if (!out.touching) {
-          sl = Slot{};
-          continue;
-        }
-        ++touching;
-        sl.fn = static_cast<int32_t>(out.fn);
-        sl.fs = static_cast<int32_t>(out.fs);
-        sl.state = SlotState::old;
-        live |= 1u << s;
-        sx += out.fx;
-        sy += out.fy;
-        sm += out.m;
-      }
-      r.live = static_cast<uint16_t>(live);
-    }
-    if (spring_walls) {
-      // wall_force is 0 at h >= R; the test here only saves the call.
-      auto wall = [&](int64_t h, int64_t v_in) -> int64_t {
-        if (h >= radius) return 0;
-        const int64_t f = wall_force(m_k, md, h, v_in, sat);
-        if (f != 0) ++evaluated, ++wall_contacts;
-        return f;
-      };
-      if (left_wall) sx += wall(xi, -r.vx);
-      if (right_wall) sx -= wall(width - xi, r.vx);
-      sy += wall(r.y + half_height, -r.vy);
-      sy -= wall(half_height - r.y, r.vy);
-    }
-    cycles += std::max<uint64_t>(1, evaluated);
-    r.fx = static_cast<int32_t>(fx::saturate(sx, V, sat[Sat::fu_fsum]));
-    r.fy = static_cast<int32_t>(fx::saturate(sy, V, sat[Sat::fu_fsum]));
-    r.m = static_cast<int32_t>(fx::saturate(sm, V, sat[Sat::fu_msum]));
+    ForceSums f;
+    if (r.live != 0) contact_forces(c, md, r, xi, f, sat);  // an all-empty record has nothing to do
+    if (c.spring_walls) wall_forces(c, md, r, xi, f, sat);
+    contacts += f.contacts;
+    touching += f.touching;
+    wall_contacts += f.walls;
+    cycles += std::max<uint64_t>(1, f.contacts + f.walls);
+    r.fx = static_cast<int32_t>(fx::saturate(f.sx, V, sat[Sat::fu_fsum]));
+    r.fy = static_cast<int32_t>(fx::saturate(f.sy, V, sat[Sat::fu_fsum]));
+    r.m = static_cast<int32_t>(fx::saturate(f.sm, V, sat[Sat::fu_msum]));
   }
   w.contacts = contacts;
   w.touching = touching;

@@ -311,6 +311,20 @@ class ColumnEngine final : public EngineView {
 
   template <class Modes>
   FuWork force_column(int k, const Modes& md);
+  // force_column's pieces (sc_models/engine/column_engine.cpp), inlined into it.
+  struct ForceColumn;
+  struct ForceSums;
+  const Record* slot_neighbour(const ForceColumn& c, uint32_t id, int& jcol) const;
+  template <class Modes>
+  void contact_forces(const ForceColumn& c, const Modes& md, Record& r, int64_t xi, ForceSums& f,
+                      SatCounts& sat);
+  template <class Modes>
+  void wall_forces(const ForceColumn& c, const Modes& md, const Record& r, int64_t xi, ForceSums& f,
+                   SatCounts& sat) const;
+  // contact_check's pieces, inlined into it.
+  void prefetch_ahead(int k) const;
+  size_t within_pairs(int k, CcWork& w);
+  void next_column_pairs(int k, CcWork& w, size_t right_strip);
   void insert_contact(Record& a, uint32_t b_id, bool touching, uint16_t dist);
   static void set_distance(Record& a, int s, bool touching, uint16_t dist);
   void check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx, int64_t dy,
