@@ -1,9 +1,11 @@
 #include "engine/sram_record.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace demvp::hw {
 
@@ -157,6 +159,7 @@ SramRecord::SramRecord(RecordLayout layout, const Formats& fmt, int slots, uint6
   }
   m_words64 = (m_bytes + 7) / 8;
   if (m_words64 + 1 > kBufWords) throw std::logic_error("SramRecord: record larger than its buffer");
+  m_shape = shape_of();
 }
 
 void SramRecord::gather(const Record& r, int64_t* v) const {
@@ -247,6 +250,227 @@ void SramRecord::pack_state(const Record& r, uint8_t* dst) const {
   }
   if (__builtin_expect(bad != 0, 0)) out_of_range(r);
   // The padding to the 32-bit word: zero (the last store's upper bytes).
+}
+
+namespace {
+
+// The state layout's positions at W-bit words, ID-byte ids and S slots, the constructor's
+// rules as compile-time constants (shape_of() checks them against the constructor's layout).
+template <int W, int ID, int S>
+struct StateShape {
+  static constexpr int kWordBytes = (W + 7) / 8;
+  static constexpr int kFnBytes = (W - 1 + 7) / 8;
+  static constexpr int kXBit = 1 + 2 * S;  // x's first bit in the shared group
+  static constexpr int kXBits = 8 * ((kXBit + W + 1 + 7) / 8) - kXBit;
+  static constexpr int kGroupBytes = (kXBit + kXBits) / 8;
+  static constexpr int kWords = ID + kGroupBytes;         // y, the first of the eight words
+  static constexpr int kSlots = kWords + 8 * kWordBytes;  // slot 0's reference
+  static constexpr int kSlotBytes = ID + kFnBytes + kWordBytes;
+  static constexpr int kEnd = kSlots + S * kSlotBytes;    // the padding from here
+  static constexpr int kBytes = (kEnd + 3) / 4 * 4;
+  static_assert(kGroupBytes <= 8 && kXBits < 32 && ID >= 1 && ID <= 4 && W <= kSlotForceBits,
+                "a shape the state layout does not have");
+};
+
+// An unsigned integer of 2, 4 or 8 bytes as little-endian bytes and back.
+template <class U>
+inline U le(U v) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  if constexpr (sizeof(U) == 2) return __builtin_bswap16(v);
+  if constexpr (sizeof(U) == 4) return __builtin_bswap32(v);
+  if constexpr (sizeof(U) == 8) return __builtin_bswap64(v);
+#endif
+  return v;
+}
+template <int N>
+using Uint = std::conditional_t<N == 2, uint16_t, std::conditional_t<N == 4, uint32_t, uint64_t>>;
+
+// N (1..8) little-endian bytes at p, and back, as loads and stores of 1, 2, 4 or 8 bytes (a
+// load of a value stored in smaller pieces would wait for them).
+template <int N>
+inline uint64_t load_le(const uint8_t* p) {
+  static_assert(N >= 1 && N <= 8, "1 to 8 bytes");
+  if constexpr (N == 1) {
+    return p[0];
+  } else if constexpr (N == 2 || N == 4 || N == 8) {
+    Uint<N> v;
+    std::memcpy(&v, p, N);
+    return le(v);
+  } else {
+    constexpr int lo = N > 4 ? 4 : 2;
+    return load_le<lo>(p) | load_le<N - lo>(p + lo) << (8 * lo);
+  }
+}
+template <int N>
+inline void store_le(uint8_t* p, uint64_t v) {
+  static_assert(N >= 1 && N <= 8, "1 to 8 bytes");
+  if constexpr (N == 1) {
+    p[0] = static_cast<uint8_t>(v);
+  } else if constexpr (N == 2 || N == 4 || N == 8) {
+    const Uint<N> u = le(static_cast<Uint<N>>(v));
+    std::memcpy(p, &u, N);
+  } else {
+    constexpr int lo = N > 4 ? 4 : 2;
+    store_le<lo>(p, v);
+    store_le<N - lo>(p + lo, v >> (8 * lo));
+  }
+}
+
+// The B-bit two's complement value in the low bits of u (the rest zero).
+template <int B>
+inline int32_t sext_bits(uint64_t u) {
+  if constexpr (B == 16) return static_cast<int16_t>(static_cast<uint16_t>(u));
+  constexpr int64_t sign = int64_t{1} << (B - 1);
+  return static_cast<int32_t>(static_cast<int64_t>(u ^ static_cast<uint64_t>(sign)) - sign);
+}
+
+}  // namespace
+
+namespace {
+// Slot keeps fn in the low 24 bits of its second 32-bit word and the state in the high 8 (the
+// bit-field layout of the x86-64 and AArch64 ABIs; unpack_shape writes that word whole).
+bool slot_word_is_fn_then_state() {
+  static_assert(sizeof(Slot) == 12 && offsetof(Slot, id) == 0 && offsetof(Slot, fs) == 8,
+                "Slot: id, the fn and state word, fs");
+  static_assert(offsetof(Record, dist) == offsetof(Record, slots) + kMaxSlots * sizeof(Slot),
+                "Record: the distance fields follow the slots");
+  const Slot probe(0, SlotState::current, 0x654321, 0);
+  uint32_t word[3];
+  std::memcpy(word, &probe, sizeof word);
+  const Slot none{};
+  uint32_t zero[3];
+  std::memcpy(zero, &none, sizeof zero);
+  return word[1] == (0x654321u | uint32_t{2} << 24) && zero[0] == 0 && zero[1] == 0 && zero[2] == 0;
+}
+}  // namespace
+
+SramRecord::Shape SramRecord::shape_of() const {
+  if (m_layout != RecordLayout::state || m_w != 16 || m_slots != 6) return Shape::none;
+  static const bool slot_word = slot_word_is_fn_then_state();
+  if (!slot_word) return Shape::none;
+  auto same = [&](auto shape) {
+    using L = decltype(shape);
+    return m_bytes == static_cast<size_t>(L::kBytes) && m_x_bits == L::kXBits &&
+           m_head_bytes == L::kGroupBytes && m_word_bytes == L::kWordBytes &&
+           m_fn_bytes == L::kFnBytes;
+  };
+  Shape s = Shape::none;
+  bool ok = true;
+  switch (m_id_bytes) {
+    case 2: s = Shape::w16_id2_s6, ok = same(StateShape<16, 2, 6>{}); break;
+    case 3: s = Shape::w16_id3_s6, ok = same(StateShape<16, 3, 6>{}); break;
+    case 4: s = Shape::w16_id4_s6, ok = same(StateShape<16, 4, 6>{}); break;
+  }
+  if (!ok) throw std::logic_error("SramRecord: a compiled shape disagrees with the layout");
+  return s;
+}
+
+void SramRecord::set_compiled_shapes(bool on) { m_shape = on ? shape_of() : Shape::none; }
+
+// The checks and stores of pack_state, at compile-time positions: exactly bytes() bytes.
+template <int W, int ID, int S>
+void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
+  using L = StateShape<W, ID, S>;
+  constexpr uint32_t wmask = (uint32_t{1} << W) - 1;
+  constexpr uint32_t half = uint32_t{1} << (W - 1);
+  constexpr uint32_t fn_max = half - 1;
+  // A slot's fn and state word (slot_word_is_fn_then_state): fn is in [0, fn_max] iff none
+  // of these bits (fn's 24-bit field above fn_max) is set.
+  constexpr uint32_t fn_bad = 0x00ffffffu & ~fn_max;
+  constexpr uint64_t idmask = (uint64_t{1} << (8 * ID)) - 1;
+  constexpr uint32_t xmask = (uint32_t{1} << L::kXBits) - 1;
+  // (v + half) & ~wmask, modulo 2^32, is non-zero iff v is outside [-half, half - 1]: the
+  // map v -> v + half takes that range, and only it, onto [0, 2 half).
+  for (size_t i = 0; i < n; ++i, dst += L::kBytes) {
+    const Record& r = rs[i];
+    uint64_t bad = r.id & ~idmask;
+    store_le<ID>(dst, r.id);
+    uint64_t h = r.type;
+    bad |= h & ~uint64_t{1};
+    {
+      const uint32_t u = static_cast<uint32_t>(r.x);
+      bad |= (u + (xmask >> 1) + 1) & ~xmask;
+      h |= static_cast<uint64_t>(u & xmask) << L::kXBit;
+    }
+    {
+      const uint32_t v[8] = {static_cast<uint32_t>(r.y),  static_cast<uint32_t>(r.theta),
+                             static_cast<uint32_t>(r.vx), static_cast<uint32_t>(r.vy),
+                             static_cast<uint32_t>(r.w),  static_cast<uint32_t>(r.fx),
+                             static_cast<uint32_t>(r.fy), static_cast<uint32_t>(r.m)};
+      uint32_t b = 0;
+      for (int k = 0; k < 8; ++k) b |= (v[k] + half) & ~wmask;
+      bad |= b;
+      for (int k = 0; k < 8; ++k)
+        store_le<L::kWordBytes>(dst + L::kWords + k * L::kWordBytes, v[k] & wmask);
+    }
+    uint32_t sbad = 0;
+#pragma GCC unroll 16
+    for (int s = 0; s < S; ++s) {
+      uint32_t sw[3];  // id, fn and state, fs
+      std::memcpy(sw, &r.slots[static_cast<size_t>(s)], sizeof sw);
+      const uint32_t st = sw[1] >> 24;
+      sbad |= (st + 1) & ~uint32_t{3};  // 0, 1, 2 are the states
+      h |= static_cast<uint64_t>(st) << (1 + 2 * s);
+      uint8_t* q = dst + L::kSlots + s * L::kSlotBytes;
+      bad |= sw[0] & ~idmask;
+      store_le<ID>(q, sw[0]);
+      sbad |= sw[1] & fn_bad;
+      store_le<L::kFnBytes>(q + ID, sw[1] & fn_max);
+      sbad |= (sw[2] + half) & ~wmask;
+      store_le<L::kWordBytes>(q + ID + L::kFnBytes, sw[2] & wmask);
+    }
+    store_le<L::kGroupBytes>(dst + ID, h);
+    if constexpr (L::kBytes > L::kEnd) std::memset(dst + L::kEnd, 0, L::kBytes - L::kEnd);
+    if (__builtin_expect((bad | sbad) != 0, 0)) out_of_range(r);
+  }
+}
+
+template <int W, int ID, int S>
+void SramRecord::unpack_shape(const uint8_t* src, size_t n, Record* out) const {
+  using L = StateShape<W, ID, S>;
+  constexpr uint64_t fn_max = (uint64_t{1} << (W - 1)) - 1;
+  constexpr uint64_t xmask = (uint64_t{1} << L::kXBits) - 1;
+  for (size_t i = 0; i < n; ++i, src += L::kBytes) {
+    Record& r = out[i];
+    r.id = static_cast<uint32_t>(load_le<ID>(src));
+    const uint64_t h = load_le<L::kGroupBytes>(src + ID);
+    r.type = static_cast<uint16_t>(h & 1);
+    r.touch = 0;
+    r.x = sext_bits<L::kXBits>((h >> L::kXBit) & xmask);
+    const uint8_t* o = src + L::kWords;
+    auto word = [](const uint8_t* p) { return sext_bits<W>(load_le<L::kWordBytes>(p)); };
+    r.y = word(o + 0 * L::kWordBytes);
+    r.theta = word(o + 1 * L::kWordBytes);
+    r.vx = word(o + 2 * L::kWordBytes);
+    r.vy = word(o + 3 * L::kWordBytes);
+    r.w = word(o + 4 * L::kWordBytes);
+    r.fx = word(o + 5 * L::kWordBytes);
+    r.fy = word(o + 6 * L::kWordBytes);
+    r.m = word(o + 7 * L::kWordBytes);
+    unsigned live = 0;
+#pragma GCC unroll 16
+    for (int s = 0; s < S; ++s) {
+      const uint8_t* q = src + L::kSlots + s * L::kSlotBytes;
+      const uint64_t st = (h >> (1 + 2 * s)) & 3;
+      live |= static_cast<unsigned>(st != 0) << s;
+      // The slot's three 32-bit words written whole (the fn and state bit-fields as the one
+      // word they share, fn in its low 24 bits: shape_of() checks that this is Slot's layout).
+      const uint32_t id = static_cast<uint32_t>(load_le<ID>(q));
+      const uint32_t fn_state = static_cast<uint32_t>(load_le<L::kFnBytes>(q + ID) & fn_max) |
+                                static_cast<uint32_t>(st) << 24;
+      const int32_t fs = word(q + ID + L::kFnBytes);
+      uint8_t* d = reinterpret_cast<uint8_t*>(&r.slots[static_cast<size_t>(s)]);
+      std::memcpy(d, &id, 4);
+      std::memcpy(d + 4, &fn_state, 4);
+      std::memcpy(d + 8, &fs, 4);
+    }
+    r.live = static_cast<decltype(r.live)>(live);
+    // The slots past S (Slot{} is all zero bytes: shape_of() checks the layout) and the
+    // distance fields, not in the record (fpga.slot_policy = nearest keeps them with the
+    // engine's copy), zero, to the record's end.
+    std::memset(reinterpret_cast<uint8_t*>(&r.slots[S]), 0,
+                sizeof(Record) - offsetof(Record, slots) - S * sizeof(Slot));
+  }
 }
 
 template <bool kInside>
@@ -342,8 +566,30 @@ void SramRecord::unpack_paper34(const uint8_t* src, Record& r) const {
   r.id = last >> 1;
 }
 
+// This layout's compiled shape on n records; false if it has none.
+bool SramRecord::pack_compiled(const Record* r, size_t n, uint8_t* dst) const {
+  switch (m_shape) {
+    case Shape::w16_id2_s6: pack_shape<16, 2, 6>(r, n, dst); return true;
+    case Shape::w16_id3_s6: pack_shape<16, 3, 6>(r, n, dst); return true;
+    case Shape::w16_id4_s6: pack_shape<16, 4, 6>(r, n, dst); return true;
+    case Shape::none: break;
+  }
+  return false;
+}
+
+bool SramRecord::unpack_compiled(const uint8_t* src, size_t n, Record* out) const {
+  switch (m_shape) {
+    case Shape::w16_id2_s6: unpack_shape<16, 2, 6>(src, n, out); return true;
+    case Shape::w16_id3_s6: unpack_shape<16, 3, 6>(src, n, out); return true;
+    case Shape::w16_id4_s6: unpack_shape<16, 4, 6>(src, n, out); return true;
+    case Shape::none: break;
+  }
+  return false;
+}
+
 void SramRecord::pack(const Record& r, uint8_t* dst) const {
   if (m_layout == RecordLayout::paper34) return pack_paper34(r, dst);
+  if (pack_compiled(&r, 1, dst)) return;
   uint8_t buf[8 * kBufWords + 8];
   pack_state(r, buf);
   std::memcpy(dst, buf, m_bytes);
@@ -364,12 +610,13 @@ void SramRecord::read_values(const uint8_t* src, int64_t* v) const {
 }
 
 void SramRecord::unpack(const uint8_t* src, Record& r) const {
+  if (unpack_compiled(src, 1, &r)) return;
   if (m_layout == RecordLayout::state) return unpack_state<false>(src, r);
   unpack_paper34(src, r);
 }
 
 void SramRecord::pack_column(const Record* r, size_t n, uint8_t* dst) const {
-  if (n == 0) return;
+  if (n == 0 || pack_compiled(r, n, dst)) return;
   if (m_layout == RecordLayout::state) {
     // Straight into dst, each record's stores spilling into the next one's bytes (which it
     // then overwrites); the last through pack's buffer.
@@ -382,7 +629,7 @@ void SramRecord::pack_column(const Record* r, size_t n, uint8_t* dst) const {
 
 void SramRecord::unpack_column(const uint8_t* src, size_t n, std::vector<Record>& out) const {
   out.resize(n);
-  if (n == 0) return;
+  if (n == 0 || unpack_compiled(src, n, out.data())) return;
   if (m_layout == RecordLayout::state) {
     // Straight from src, each record's last loads reaching into the next one's bytes.
     for (size_t i = 0; i + 1 < n; ++i, src += m_bytes) unpack_state<true>(src, out[i]);

@@ -70,6 +70,15 @@ class SramRecord {
   void pack_column(const Record* r, size_t n, uint8_t* dst) const;
   void unpack_column(const uint8_t* src, size_t n, std::vector<Record>& out) const;
 
+  // The state layout's common shapes, 16-bit words with 6 slots and 2, 3 or 4 id bytes (the
+  // paper's word and slot count, section 4.3.2), are packed and unpacked by code compiled for
+  // their field positions; every other shape by the run-time path. Both give the same bytes
+  // and records, bit for bit (tests/unit/test_sram_record.cpp compares them); false makes
+  // every call take the run-time path (for those tests).
+  void set_compiled_shapes(bool on);
+  // This layout is one of those shapes and takes its compiled code.
+  bool compiled_shape() const { return m_shape != Shape::none; }
+
   // The fields, by position. A field occupies bits [bit, bit + bits) counted from the least
   // significant bit of the byte at byte_offset (fields narrower than a byte share bytes); slot
   // fields are named slot0.ref, slot0.state, slot0.fn, slot0.fs, ...
@@ -133,6 +142,17 @@ class SramRecord {
   // kInside: the 7 bytes past the record are readable too (a column's next record).
   template <bool kInside>
   void unpack_state(const uint8_t* src, Record& r) const;
+  // The compiled shapes (W-bit words, ID id bytes, S slots): n records, exactly n * bytes()
+  // bytes written or read.
+  template <int W, int ID, int S>
+  void pack_shape(const Record* r, size_t n, uint8_t* dst) const;
+  template <int W, int ID, int S>
+  void unpack_shape(const uint8_t* src, size_t n, Record* out) const;
+  enum class Shape : uint8_t { none, w16_id2_s6, w16_id3_s6, w16_id4_s6 };
+  Shape shape_of() const;  // the compiled shape this layout is, or none
+  // This layout's compiled shape on n records; false (nothing done) if it takes none.
+  bool pack_compiled(const Record* r, size_t n, uint8_t* dst) const;
+  bool unpack_compiled(const uint8_t* src, size_t n, Record* out) const;
 
   RecordLayout m_layout;
   int m_w;
@@ -144,6 +164,7 @@ class SramRecord {
   int m_head_bytes = 0, m_word_bytes = 0, m_fn_bytes = 0, m_x_bits = 0;
   int m_id_bytes = 4;  // state: the identity's and each reference's bytes
   int64_t m_max_x = 0;
+  Shape m_shape = Shape::none;
   std::vector<Put> m_puts;       // by position
   std::vector<Field> m_fields;   // by position
 };

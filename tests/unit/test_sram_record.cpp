@@ -732,3 +732,113 @@ TEST(SramRecord, StoredXOfARecordMovingIntoAWideColumn) {
   EXPECT_EQ(widest, 67072);
   EXPECT_GT(widest, (1 << 16) - 1) << "within w + 1 bits: the case is not built";
 }
+
+// The state layout's compiled shapes (16-bit words, 6 slots, 2, 3 and 4 id bytes) against the
+// run-time path (set_compiled_shapes(false)): the same bytes from pack and pack_column, the same
+// records from unpack and unpack_column (of packed records, and of random bytes: slot states of
+// 3, every bit pattern), the same exceptions, on records at every field's extremes and random
+// ones.
+TEST(SramRecord, CompiledShapesEqualTheRunTimePath) {
+  const uint64_t max_ids[] = {0xffff, 0xffffff, 0xffffffff};
+  for (uint64_t max_id : max_ids) {
+    SCOPED_TRACE("max id " + std::to_string(max_id));
+    const SramRecord fast(RecordLayout::state, formats(16), 6, max_id);
+    SramRecord slow(RecordLayout::state, formats(16), 6, max_id);
+    slow.set_compiled_shapes(false);
+    ASSERT_TRUE(fast.compiled_shape());
+    ASSERT_FALSE(slow.compiled_shape());
+    ASSERT_EQ(fast.bytes(), slow.bytes());
+    ASSERT_EQ(fast.max_id(), max_id);
+    const size_t B = fast.bytes();
+    std::vector<Record> rs = extreme_records(16, 6, 4321 + max_id % 97, 2000);
+    for (Record& r : rs) {  // ids within the layout's bytes, the largest among them
+      r.id = static_cast<uint32_t>(r.id & max_id);
+      for (Slot& s : r.slots) s.id = static_cast<uint32_t>(s.id & max_id);
+    }
+    for (int64_t x : {-fast.max_x() - 1, -fast.max_x(), fast.max_x()}) {
+      Record r = rs[rs.size() % 7];
+      r.x = static_cast<int32_t>(x);
+      r.id = static_cast<uint32_t>(max_id);
+      r.slots[5] = Slot(static_cast<uint32_t>(max_id), SlotState::current, 32767, -32767);
+      r.live = live_of(r);
+      rs.push_back(r);
+    }
+    std::vector<uint8_t> a(rs.size() * B, 0x11), b(rs.size() * B, 0xee);
+    fast.pack_column(rs.data(), rs.size(), a.data());
+    slow.pack_column(rs.data(), rs.size(), b.data());
+    ASSERT_EQ(a, b) << "pack_column";
+    for (size_t i = 0; i < rs.size(); ++i) {
+      ASSERT_EQ(packed(fast, rs[i]), packed(slow, rs[i])) << "pack, record " << i;
+      ASSERT_EQ(packed(fast, rs[i]), by_table(fast, rs[i])) << "pack differs from fields()";
+    }
+    // Random bytes: whatever an SRAM holds comes back the same from both.
+    std::mt19937_64 rng(max_id);
+    std::vector<uint8_t> noise(300 * B);
+    for (uint8_t& c : noise) c = static_cast<uint8_t>(rng());
+    for (const std::vector<uint8_t>* src : {&a, &noise}) {
+      const size_t n = src->size() / B;
+      std::vector<Record> ra(n), rb(n);
+      for (size_t i = 0; i < n; ++i) {  // different stale contents for each to overwrite
+        ra[i].dist.fill(7);
+        ra[i].touch = 3;
+        ra[i].slots[8] = Slot(1, SlotState::old, 2, 3);
+        rb[i].theta = 12345;
+        rb[i].slots[9] = Slot(4, SlotState::current, 5, 6);
+      }
+      fast.unpack_column(src->data(), n, ra);
+      slow.unpack_column(src->data(), n, rb);
+      for (size_t i = 0; i < n; ++i) {
+        ASSERT_TRUE(same_record(ra[i], rb[i])) << "unpack_column, record " << i;
+        ASSERT_EQ(ra[i].dist, rb[i].dist);
+        ASSERT_EQ(ra[i].touch, rb[i].touch);
+        if (src == &a) {
+          ASSERT_TRUE(same_record(ra[i], rs[i])) << "round trip, record " << i;
+        }
+        Record one_fast, one_slow;
+        one_fast.fx = 9;
+        one_slow.slots[7] = Slot(8, SlotState::old, 9, 10);
+        fast.unpack(src->data() + i * B, one_fast);
+        slow.unpack(src->data() + i * B, one_slow);
+        ASSERT_TRUE(same_record(one_fast, one_slow)) << "unpack, record " << i;
+        ASSERT_TRUE(same_record(one_fast, ra[i]));
+      }
+    }
+    // A value outside its field: the same exception from both, naming the same field.
+    auto message = [&](const SramRecord& L, const Record& r) -> std::string {
+      std::vector<uint8_t> buf(2 * B);
+      try {
+        L.pack_column(&r, 1, buf.data());
+      } catch (const std::out_of_range& e) {
+        return e.what();
+      }
+      return "no exception";
+    };
+    std::vector<Record> bad;
+    auto with = [&](auto change) {
+      Record r = rs[bad.size() % rs.size()];
+      change(r);
+      r.live = live_of(r);
+      bad.push_back(r);
+    };
+    with([](Record& r) { r.x = static_cast<int32_t>((1 << 18)); });
+    with([](Record& r) { r.x = -(1 << 18) - 1; });
+    with([](Record& r) { r.y = 32768; });
+    with([](Record& r) { r.m = -32769; });
+    with([](Record& r) { r.theta = INT32_MIN; });
+    with([](Record& r) { r.type = 2; });
+    with([](Record& r) { r.slots[2].state = static_cast<SlotState>(3); });
+    with([](Record& r) { r.slots[4].state = static_cast<SlotState>(200); });
+    with([](Record& r) { r.slots[0].fn = -1; });
+    with([](Record& r) { r.slots[5].fn = 32768; });
+    with([](Record& r) { r.slots[3].fs = -32769; });
+    if (max_id < 0xffffffff) {
+      with([&](Record& r) { r.id = static_cast<uint32_t>(max_id + 1); });
+      with([&](Record& r) { r.slots[1].id = static_cast<uint32_t>(max_id + 1); });
+    }
+    for (const Record& r : bad) {
+      const std::string m = message(fast, r);
+      EXPECT_NE(m, "no exception");
+      EXPECT_EQ(m, message(slow, r));
+    }
+  }
+}
