@@ -132,28 +132,39 @@ sc_time SramBank::side_access(Owner side, uint64_t bytes, bool write) {
   return word_time(bytes);
 }
 
-bool SramBank::read(Owner side, uint64_t offset, void* dst, uint64_t bytes) const {
-  if (!valid_side(side, "read")) return false;
+bool SramBank::valid_access(Owner side, uint64_t offset, uint64_t bytes, const char* what) const {
+  if (!valid_side(side, what)) return false;
   if (m_owner != side || !m_mem.contains(offset, bytes)) {
-    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + to_string(side) + " read of " +
+    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + to_string(side) + " " + what + " of " +
                                std::to_string(bytes) + " bytes at " + std::to_string(offset) +
                                (m_owner != side ? " without owning the bank" : " out of range")).c_str());
     return false;
   }
+  return true;
+}
+
+bool SramBank::read(Owner side, uint64_t offset, void* dst, uint64_t bytes) const {
+  if (!valid_access(side, offset, bytes, "read")) return false;
   m_mem.read(offset, static_cast<uint8_t*>(dst), bytes);
   return true;
 }
 
 bool SramBank::write(Owner side, uint64_t offset, const void* src, uint64_t bytes) {
-  if (!valid_side(side, "write")) return false;
-  if (m_owner != side || !m_mem.contains(offset, bytes)) {
-    SC_REPORT_ERROR(msg_type, (std::string(name()) + ": " + to_string(side) + " write of " +
-                               std::to_string(bytes) + " bytes at " + std::to_string(offset) +
-                               (m_owner != side ? " without owning the bank" : " out of range")).c_str());
-    return false;
-  }
+  if (!valid_access(side, offset, bytes, "write")) return false;
   m_mem.write(offset, static_cast<const uint8_t*>(src), bytes);
   return true;
+}
+
+const uint8_t* SramBank::read_view(Owner side, uint64_t offset, uint64_t bytes,
+                                   std::vector<uint8_t>& buf) const {
+  if (valid_access(side, offset, bytes, "read")) {
+    if (SparseMemory::in_one_page(offset, bytes)) return m_mem.view(offset);
+    buf.resize(bytes);
+    m_mem.read(offset, buf.data(), bytes);
+    return buf.data();
+  }
+  buf.resize(bytes);
+  return buf.data();
 }
 
 bool SramBank::dbg_read(uint64_t offset, void* dst, uint64_t bytes) const {

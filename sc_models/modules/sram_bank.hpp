@@ -12,6 +12,8 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <utility>
+#include <vector>
 
 #include <systemc>
 #include <tlm>
@@ -82,6 +84,25 @@ class SramBank : public sc_core::sc_module {
   bool write(Owner side, uint64_t offset, const void* src, uint64_t bytes);
   bool fpga_read(uint64_t offset, void* dst, uint64_t bytes) const { return read(Owner::fpga, offset, dst, bytes); }
   bool fpga_write(uint64_t offset, const void* src, uint64_t bytes) { return write(Owner::fpga, offset, src, bytes); }
+  // The same without the copy where it can: read_view gives the bytes [offset, offset + bytes)
+  // in place when they lie in one 64 KiB page of the store, else copies them into `buf`
+  // (resized to `bytes`) and gives buf.data(). write_with calls fill(dst) to write the range's
+  // `bytes` bytes at dst, in place when the range lies in one page, else into `buf`, which it
+  // then writes. The bytes read and written are read()'s and write()'s. When `side` does not
+  // own the bank or the range is outside it: SC_ERROR as read() and write(), and read_view
+  // gives buf.data() (resized, its contents left), write_with fills `buf` and writes nothing.
+  // If fill throws, the range's bytes are unspecified. A view shows the bytes until the next
+  // write to the bank.
+  const uint8_t* read_view(Owner side, uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const;
+  template <class Fill>
+  bool write_with(Owner side, uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill&& fill);
+  const uint8_t* fpga_read_view(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const {
+    return read_view(Owner::fpga, offset, bytes, buf);
+  }
+  template <class Fill>
+  bool fpga_write_with(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill&& fill) {
+    return write_with(Owner::fpga, offset, bytes, buf, std::forward<Fill>(fill));
+  }
 
   // Debug access (tests, loaders, the validation debugger): no time, no ownership check.
   // False if the range is outside the bank.
@@ -109,6 +130,9 @@ class SramBank : public sc_core::sc_module {
   bool must_wait(Owner who) const;
   bool take_if_free(Owner who);
   bool valid_side(Owner who, const char* what) const;
+  // read() and write()'s checks: true if `side` owns the bank and the range lies inside it,
+  // else false and SC_ERROR.
+  bool valid_access(Owner side, uint64_t offset, uint64_t bytes, const char* what) const;
   uint64_t words_spanned(uint64_t offset, uint64_t bytes) const;
 
   const unsigned m_word_bytes;
@@ -121,5 +145,23 @@ class SramBank : public sc_core::sc_module {
   sc_core::sc_event m_owner_changed;  // wakes trace_owner()
   std::array<SideStats, 2> m_stats;   // [0] host, [1] fpga
 };
+
+template <class Fill>
+bool SramBank::write_with(Owner side, uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf,
+                          Fill&& fill) {
+  if (!valid_access(side, offset, bytes, "write")) {
+    buf.resize(bytes);
+    fill(buf.data());
+    return false;
+  }
+  if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) {
+    fill(m_mem.view_for_write(offset));
+    return true;
+  }
+  buf.resize(bytes);
+  fill(buf.data());
+  m_mem.write(offset, buf.data(), bytes);
+  return true;
+}
 
 }  // namespace demvp::sc

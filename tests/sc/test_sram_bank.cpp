@@ -1,11 +1,19 @@
 // SramBank: host data path, ownership protocol (errors, FIFO fairness, wait accounting),
-// address and byte-enable errors, and the word timing.
+// address and byte-enable errors, the word timing, in-place access, and the sparse store's
+// pages (SparseMemory).
 #include "sc_test_main.hpp"
 
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "modules/sparse_memory.hpp"
 #include "modules/sram_bank.hpp"
 
 using namespace sc_core;
 using demvp::sc::Owner;
+using demvp::sc::SparseMemory;
 using demvp::sc::SramBank;
 using demvp::test::TestInitiator;
 
@@ -118,6 +126,37 @@ void fpga_ownership(TestInitiator& host, SramBank& bank) {
   SC_CHECK_EQ(bank.stats(Owner::fpga).bytes_written, 256u);
   SC_CHECK_EQ(bank.stats(Owner::fpga).bytes_read, 3u);
 
+  // Without the copy: a range inside one 64 KiB page is read and written in place, one across
+  // a page boundary through the buffer; the bytes are read()'s and write()'s, nothing counted.
+  {
+    const uint64_t page = SparseMemory::page_bytes;
+    const auto a = demvp::test::pattern(300, 4);
+    auto fill = [&](uint8_t* d) { std::copy(a.begin(), a.end(), d); };
+    const SramBank::SideStats st0 = bank.stats(Owner::fpga);
+    std::vector<uint8_t> buf;
+    SC_CHECK(bank.fpga_write_with(3 * page + 100, a.size(), buf, fill));
+    SC_CHECK(buf.empty());  // in place
+    std::vector<unsigned char> back(a.size());
+    SC_CHECK(bank.fpga_read(3 * page + 100, back.data(), back.size()));
+    SC_CHECK(back == a);
+    const uint8_t* v = bank.fpga_read_view(3 * page + 100, a.size(), buf);
+    SC_CHECK(buf.empty());
+    SC_CHECK(std::equal(a.begin(), a.end(), v));
+    SC_CHECK(bank.fpga_write_with(6 * page - 150, a.size(), buf, fill));  // pages 5 and 6
+    SC_CHECK_EQ(buf.size(), a.size());
+    SC_CHECK(bank.dbg_read(6 * page - 150, back.data(), back.size()));
+    SC_CHECK(back == a);
+    buf.clear();
+    v = bank.fpga_read_view(6 * page - 150, a.size(), buf);
+    SC_CHECK(v == buf.data());
+    SC_CHECK(std::equal(a.begin(), a.end(), v));
+    v = bank.fpga_read_view(20 * page + 8, 64, buf);  // never written: zeros
+    SC_CHECK(std::all_of(v, v + 64, [](uint8_t c) { return c == 0; }));
+    SC_CHECK(bank.fpga_read_view(bank.size_bytes(), 0, buf) != nullptr);  // empty, at the end
+    SC_CHECK_EQ(bank.stats(Owner::fpga).bytes_read, st0.bytes_read);
+    SC_CHECK_EQ(bank.stats(Owner::fpga).bytes_written, st0.bytes_written);
+  }
+
   // A request for a bank already held returns at once.
   const sc_time t0 = sc_time_stamp();
   bank.request(Owner::fpga);
@@ -134,8 +173,19 @@ void fpga_ownership(TestInitiator& host, SramBank& bank) {
   SC_CHECK_EQ(bank.s_owner.read(), 0);
   bank.fpga_access(4, false);                // the FPGA no longer owns it
   SC_CHECK(!bank.fpga_read(0, got.data(), 4));
-  SC_CHECK_EQ(sc_report_handler::get_count(SramBank::msg_type) - errors0, 3);
-  demvp::test::tally().expected_errors += 3;
+  {
+    std::vector<uint8_t> buf(2, 0x77);
+    SC_CHECK(bank.fpga_read_view(0, 4, buf) == buf.data());  // the buffer, as it was
+    SC_CHECK_EQ(buf.size(), 4u);
+    SC_CHECK_EQ(buf[0], 0x77);
+    bool filled = false;
+    SC_CHECK(!bank.fpga_write_with(0, 4, buf, [&](uint8_t* d) { filled = d == buf.data(); }));
+    SC_CHECK(filled);
+    SC_CHECK(bank.dbg_read(0, got.data(), 4));
+    SC_CHECK(std::all_of(got.begin(), got.begin() + 4, [](unsigned char c) { return c == 0; }));
+  }
+  SC_CHECK_EQ(sc_report_handler::get_count(SramBank::msg_type) - errors0, 5);
+  demvp::test::tally().expected_errors += 5;
 
   // Free bank: host request granted at once (and counted as a grant).
   bank.request(Owner::host);
@@ -205,9 +255,42 @@ void contention(SramBank& bank) {
               measured_wait[0].to_string().c_str(), fpga_grants, measured_wait[1].to_string().c_str());
 }
 
+// The store under the bank: pages allocated on first write only, and threads that read and
+// write different pages of one memory at the same time (each allocating its pages as it goes)
+// each see their own bytes.
+void sparse_pages() {
+  const uint64_t page = SparseMemory::page_bytes;
+  SparseMemory mem(64 * page + 10);
+  SC_CHECK_EQ(mem.pages_allocated(), 0u);
+  uint8_t b[4] = {1, 2, 3, 4};
+  mem.write(65 * page / 2, b, 4);  // the middle of page 32
+  SC_CHECK_EQ(mem.pages_allocated(), 1u);
+  mem.write(64 * page + 6, b, 4);  // the last, partial page
+  SC_CHECK_EQ(mem.pages_allocated(), 2u);
+  SC_CHECK(std::equal(b, b + 4, mem.view(64 * page + 6)));
+  SC_CHECK(!SparseMemory::in_one_page(page - 2, 4));
+  SC_CHECK(SparseMemory::in_one_page(page, page));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&mem, t, page] {
+      for (uint64_t p = static_cast<uint64_t>(t); p < 32; p += 2) {
+        std::vector<uint8_t> v(page - 16, static_cast<uint8_t>(p));
+        mem.write(p * page + 8, v.data(), v.size());
+        std::vector<uint8_t> back(v.size());
+        mem.read(p * page + 8, back.data(), back.size());
+        if (back != v) throw std::runtime_error("page " + std::to_string(p));
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  SC_CHECK_EQ(mem.pages_allocated(), 34u);
+  for (uint64_t p = 0; p < 32; ++p) SC_CHECK_EQ(mem.view(p * page + 9)[0], static_cast<uint8_t>(p));
+  SC_CHECK_EQ(mem.view(33 * page)[0], 0);
+}
+
 }  // namespace
 
 int sc_main(int, char*[]) {
+  sparse_pages();
   demvp::test::count_errors_of(SramBank::msg_type);
   TestInitiator host("host");
   SramBank bank("bank");
