@@ -384,13 +384,32 @@ void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
   for (size_t i = 0; i < n; ++i, dst += L::kBytes) {
     const Record& r = rs[i];
     uint64_t bad = r.id & ~idmask;
-    store_le<ID>(dst, r.id);
     uint64_t h = r.type;
     bad |= h & ~uint64_t{1};
     {
       const uint32_t u = static_cast<uint32_t>(r.x);
       bad |= (u + (xmask >> 1) + 1) & ~xmask;
       h |= static_cast<uint64_t>(u & xmask) << L::kXBit;
+    }
+    uint32_t sw[S][3];  // each slot's id, fn and state, fs
+    std::memcpy(sw, r.slots.data(), sizeof sw);
+    uint32_t sbad = 0;
+#pragma GCC unroll 16
+    for (int s = 0; s < S; ++s) {
+      const uint32_t st = sw[s][1] >> 24;
+      sbad |= (st + 1) & ~uint32_t{3};  // 0, 1, 2 are the states
+      h |= static_cast<uint64_t>(st) << (1 + 2 * s);
+      bad |= sw[s][0] & ~idmask;
+      sbad |= sw[s][1] & fn_bad;
+      sbad |= (sw[s][2] + half) & ~wmask;
+    }
+    // The stores in ascending order, each 8-byte store's bytes past its fields overwritten by
+    // the next (the last ones' are the zero padding, or inside the record: static_asserts).
+    if constexpr (L::kWords <= 8) {
+      store_le<8>(dst, (r.id & idmask) | h << (8 * ID));
+    } else {
+      store_le<ID>(dst, r.id);
+      store_le<L::kGroupBytes>(dst + ID, h);
     }
     {
       const uint32_t v[8] = {static_cast<uint32_t>(r.y),  static_cast<uint32_t>(r.theta),
@@ -403,23 +422,19 @@ void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
       for (int k = 0; k < 8; ++k)
         store_le<L::kWordBytes>(dst + L::kWords + k * L::kWordBytes, v[k] & wmask);
     }
-    uint32_t sbad = 0;
+    constexpr bool kSlotWord = L::kSlotBytes <= 8 && L::kEnd - L::kSlotBytes + 8 <= L::kBytes;
 #pragma GCC unroll 16
     for (int s = 0; s < S; ++s) {
-      uint32_t sw[3];  // id, fn and state, fs
-      std::memcpy(sw, &r.slots[static_cast<size_t>(s)], sizeof sw);
-      const uint32_t st = sw[1] >> 24;
-      sbad |= (st + 1) & ~uint32_t{3};  // 0, 1, 2 are the states
-      h |= static_cast<uint64_t>(st) << (1 + 2 * s);
       uint8_t* q = dst + L::kSlots + s * L::kSlotBytes;
-      bad |= sw[0] & ~idmask;
-      store_le<ID>(q, sw[0]);
-      sbad |= sw[1] & fn_bad;
-      store_le<L::kFnBytes>(q + ID, sw[1] & fn_max);
-      sbad |= (sw[2] + half) & ~wmask;
-      store_le<L::kWordBytes>(q + ID + L::kFnBytes, sw[2] & wmask);
+      if constexpr (kSlotWord) {
+        store_le<8>(q, (sw[s][0] & idmask) | static_cast<uint64_t>(sw[s][1] & fn_max) << (8 * ID) |
+                           static_cast<uint64_t>(sw[s][2] & wmask) << (8 * (ID + L::kFnBytes)));
+      } else {
+        store_le<ID>(q, sw[s][0]);
+        store_le<L::kFnBytes>(q + ID, sw[s][1] & fn_max);
+        store_le<L::kWordBytes>(q + ID + L::kFnBytes, sw[s][2] & wmask);
+      }
     }
-    store_le<L::kGroupBytes>(dst + ID, h);
     if constexpr (L::kBytes > L::kEnd) std::memset(dst + L::kEnd, 0, L::kBytes - L::kEnd);
     if (__builtin_expect((bad | sbad) != 0, 0)) out_of_range(r);
   }
@@ -428,12 +443,22 @@ void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
 template <int W, int ID, int S>
 void SramRecord::unpack_shape(const uint8_t* src, size_t n, Record* out) const {
   using L = StateShape<W, ID, S>;
+  constexpr uint64_t wmask = (uint64_t{1} << W) - 1;
   constexpr uint64_t fn_max = (uint64_t{1} << (W - 1)) - 1;
+  constexpr uint64_t idmask = (uint64_t{1} << (8 * ID)) - 1;
   constexpr uint64_t xmask = (uint64_t{1} << L::kXBits) - 1;
+  constexpr bool kSlotWord = L::kSlotBytes <= 8 && L::kEnd - L::kSlotBytes + 8 <= L::kBytes;
   for (size_t i = 0; i < n; ++i, src += L::kBytes) {
     Record& r = out[i];
-    r.id = static_cast<uint32_t>(load_le<ID>(src));
-    const uint64_t h = load_le<L::kGroupBytes>(src + ID);
+    uint64_t h;
+    if constexpr (L::kWords <= 8) {  // one 8-byte load inside the record
+      const uint64_t v = load_le<8>(src);
+      r.id = static_cast<uint32_t>(v & idmask);
+      h = v >> (8 * ID);
+    } else {
+      r.id = static_cast<uint32_t>(load_le<ID>(src));
+      h = load_le<L::kGroupBytes>(src + ID);
+    }
     r.type = static_cast<uint16_t>(h & 1);
     r.touch = 0;
     r.x = sext_bits<L::kXBits>((h >> L::kXBit) & xmask);
@@ -453,16 +478,26 @@ void SramRecord::unpack_shape(const uint8_t* src, size_t n, Record* out) const {
       const uint8_t* q = src + L::kSlots + s * L::kSlotBytes;
       const uint64_t st = (h >> (1 + 2 * s)) & 3;
       live |= static_cast<unsigned>(st != 0) << s;
-      // The slot's three 32-bit words written whole (the fn and state bit-fields as the one
-      // word they share, fn in its low 24 bits: shape_of() checks that this is Slot's layout).
-      const uint32_t id = static_cast<uint32_t>(load_le<ID>(q));
-      const uint32_t fn_state = static_cast<uint32_t>(load_le<L::kFnBytes>(q + ID) & fn_max) |
-                                static_cast<uint32_t>(st) << 24;
-      const int32_t fs = word(q + ID + L::kFnBytes);
+      uint64_t id, fn, fs;
+      if constexpr (kSlotWord) {  // one 8-byte load inside the record
+        const uint64_t v = load_le<8>(q);
+        id = v & idmask;
+        fn = (v >> (8 * ID)) & fn_max;
+        fs = (v >> (8 * (ID + L::kFnBytes))) & wmask;
+      } else {
+        id = load_le<ID>(q);
+        fn = load_le<L::kFnBytes>(q + ID) & fn_max;
+        fs = load_le<L::kWordBytes>(q + ID + L::kFnBytes);
+      }
+      // The fn and state bit-fields as the one word they share, fn in its low 24 bits
+      // (shape_of() checks that this is Slot's layout).
+      const uint32_t sw[3] = {static_cast<uint32_t>(id),
+                              static_cast<uint32_t>(fn) | static_cast<uint32_t>(st) << 24,
+                              static_cast<uint32_t>(sext_bits<W>(fs))};
       uint8_t* d = reinterpret_cast<uint8_t*>(&r.slots[static_cast<size_t>(s)]);
-      std::memcpy(d, &id, 4);
-      std::memcpy(d + 4, &fn_state, 4);
-      std::memcpy(d + 8, &fs, 4);
+      std::memcpy(d, &sw[0], 4);
+      std::memcpy(d + 4, &sw[1], 4);
+      std::memcpy(d + 8, &sw[2], 4);
     }
     r.live = static_cast<decltype(r.live)>(live);
     // The slots past S (Slot{} is all zero bytes: shape_of() checks the layout) and the
