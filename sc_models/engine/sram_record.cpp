@@ -404,7 +404,7 @@ void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
       sbad |= (sw[s][2] + half) & ~wmask;
     }
     // The stores in ascending order, each 8-byte store's bytes past its fields overwritten by
-    // the next (the last ones' are the zero padding, or inside the record: static_asserts).
+    // the next; the last slot's are zero and, by kSlotWord, inside the record (its padding).
     if constexpr (L::kWords <= 8) {
       store_le<8>(dst, (r.id & idmask) | h << (8 * ID));
     } else {
