@@ -11,9 +11,11 @@ add_library(demvp_engine
   engine/column_engine.cpp
   engine/engine_set.cpp
   engine/sram_record.cpp
+  engine/work_ahead.cpp
 )
+find_package(Threads REQUIRED)
 target_include_directories(demvp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(demvp_engine PUBLIC demvp_datapath demvp_software)
+target_link_libraries(demvp_engine PUBLIC demvp_datapath demvp_software Threads::Threads)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/CMakeLists.txt)
   add_subdirectory(modules)

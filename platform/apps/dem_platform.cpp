@@ -18,6 +18,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include <boost/program_options.hpp>
 #include <systemc>
@@ -43,6 +44,7 @@ using namespace demvp;
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
+constexpr int kMaxThreads = 256;
 extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
@@ -55,6 +57,7 @@ struct Options {
   std::vector<std::string> sets, faults, dumps;
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false, verbose = false;
+  int threads = 0;  // 0: every core the machine has
   uint64_t vcd_max_bytes = 256ull << 20, timeline_max_bytes = 256ull << 20;
 };
 
@@ -100,25 +103,6 @@ class Progress : public sc_core::sc_module {
   std::chrono::steady_clock::time_point m_t0;
   double m_last = 0;
   bool m_printed = false;
-};
-
-// Calls `f` with the step count every time one board-0 step ends (one board: the engine's step
-// has ended then).
-class StepWatcher : public sc_core::sc_module {
- public:
-  SC_HAS_PROCESS(StepWatcher);
-  StepWatcher(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step,
-              std::function<void(int64_t)> f)
-      : sc_core::sc_module(n), m_step(step), m_f(std::move(f)) {
-    SC_METHOD(tick);
-    sensitive << m_step;
-    dont_initialize();
-  }
-
- private:
-  void tick() { m_f(m_step.read()); }
-  const sc_core::sc_signal<int>& m_step;
-  std::function<void(int64_t)> m_f;
 };
 
 // The paper's debugger (section 4.3.10): float reference and platform side by side, per step.
@@ -396,6 +380,7 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
   for (const PlatformTop::Fault& f : faults) top->add_fault(f);
+  top->use_threads(opt.threads);
   check_outputs(opt);
   // Before a restart's state is loaded: the engine holds the generated assembly, the run's start.
   info.energy_at_start = mechanical_energy(top->engine());
@@ -413,11 +398,9 @@ struct Outputs {
   std::unique_ptr<VcdTracer> vcd;
   std::unique_ptr<TimelineTracer> timeline;
   std::unique_ptr<VtkOutput> vtk;
-  std::unique_ptr<StepWatcher> vtk_watch;
   std::unique_ptr<Progress> progress;
   std::unique_ptr<Debugger> dbg;
   std::unique_ptr<PngOutput> png;
-  std::unique_ptr<StepWatcher> png_watch;
 };
 
 // Checkpoints: every N steps, and when a signal stops the run (into --checkpoint-dir, or the
@@ -457,7 +440,7 @@ void attach_traces(const Options& opt, const TraceWindow& w, PlatformTop& top, O
 }
 
 // Particles and contacts for ParaView every --vtk-every steps: after each step, through the
-// host's step hook (several boards) or board 0's step counter.
+// host's step hook (several boards) or the platform's boundary hook (one board).
 void attach_vtk(const Options& opt, const Config& cfg, int64_t start_step, PlatformTop& top, Outputs& out) {
   if (opt.vtk_every <= 0 && opt.vtk_dir.empty()) return;
   if (opt.vtk_every < 1 || opt.vtk_dir.empty())
@@ -475,7 +458,7 @@ void attach_vtk(const Options& opt, const Config& cfg, int64_t start_step, Platf
       if (vtk.due(s)) vtk.maybe_write(top.observed(), s);
     };
   } else {
-    out.vtk_watch = std::make_unique<StepWatcher>("vtk_watch", top.board(0).control().s_step, [&vtk, &top](int64_t s) {
+    top.set_boundary_hook([&vtk, &top](int64_t s, bool) {
       if (vtk.due(s)) vtk.maybe_write(top.observed(), s);
     });
   }
@@ -529,7 +512,7 @@ void attach_png(const Options& opt, const Config& cfg, int64_t start_step, Platf
       draw(s);
     };
   } else {
-    out.png_watch = std::make_unique<StepWatcher>("png_watch", top.board(0).control().s_step, draw);
+    top.set_boundary_hook([draw](int64_t s, bool) { draw(s); });
   }
 }
 
@@ -732,6 +715,9 @@ int sc_main(int argc, char* argv[]) {
        "exit 3 if the hardware would hide a failure that changes the physics: lost particles, true "
        "contacts refused for want of a slot, saturations, reference aliases, domain exits, position "
        "clamps, steps with overlaps but no contacts, a non-finite reference, energy gained with damping")
+      ("threads", po::value(&opt.threads),
+       "worker threads for the boards' functional work (1: none, the units compute it themselves; "
+       "default: every core); the simulated times, the physics and the report do not depend on it")
       ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   try {
@@ -742,6 +728,9 @@ int sc_main(int argc, char* argv[]) {
       return 0;
     }
     po::notify(vm);
+    if (!vm.count("threads")) opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (opt.threads < 1 || opt.threads > kMaxThreads)
+      throw ConfigError("--threads " + std::to_string(opt.threads) + ": allowed: 1 .. " + std::to_string(kMaxThreads));
     return run(opt);
   } catch (const po::error& e) {
     std::cerr << "dem_platform: " << option_error(e, desc) << "\n";

@@ -104,10 +104,26 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
 namespace demvp {
 
 void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
+  m_boundary_hooks.push_back(std::move(f));
+  if (m_boundary_hooks.size() > 1) return;
+  auto all = [this](int64_t steps, bool stopping) {
+    for (auto& h : m_boundary_hooks) h(steps, stopping);
+  };
   if (m_boards.size() == 1 && !m_per_step)
-    m_boards[0]->control().set_step_hook(std::move(f));
+    m_boards[0]->control().set_step_hook(std::move(all));
   else
-    m_host->on_boundary = std::move(f);
+    m_host->on_boundary = std::move(all);
+}
+
+int PlatformTop::use_threads(int threads) {
+  if (m_pool) throw std::logic_error("PlatformTop::use_threads: called twice");
+  if (threads < 2) return 0;
+  for (const Fault& f : m_faults)
+    if (f.bram >= 0) return 0;
+  m_pool = std::make_unique<hw::WorkPool>(threads);
+  const bool one = m_boards.size() == 1;
+  for (auto& b : m_boards) b->work_ahead(*m_pool, one ? std::function<void()>([this] { m_engine->end_step(); }) : nullptr, !one);
+  return threads;
 }
 
 // The step boundary's bytes: every board writes its columns' arrivals to SRAM and reads its
@@ -234,6 +250,7 @@ void PlatformTop::note_hit(Fault& f, int k, uint64_t in_area, int records) {
 }
 
 void PlatformTop::add_fault(const Fault& f) {
+  if (m_pool && f.bram >= 0) throw std::logic_error("PlatformTop::add_fault: a block-RAM fault after use_threads");
   if (f.side >= 0 && (f.board + (f.side == 0 ? -1 : 1) < 0 || f.board + (f.side == 0 ? -1 : 1) >= boards()))
     throw ConfigError("--inject-fault exchange=" + std::to_string(f.board) + (f.side == 0 ? ".left" : ".right") +
                       ": board " + std::to_string(f.board) + " has no neighbour on that side; allowed: " +

@@ -13,6 +13,7 @@
 #include "engine/column_engine.hpp"
 #include "engine/engine_set.hpp"
 #include "engine/sram_record.hpp"
+#include "engine/work_ahead.hpp"
 #include "modules/board.hpp"
 #include "modules/host_cpu.hpp"
 #include "modules/host_memory.hpp"
@@ -45,7 +46,15 @@ class PlatformTop : public sc_core::sc_module {
   // step boundary where the whole platform is quiescent, with the steps done and whether the
   // run stops there: inside the control unit's FSM with one board running all steps in one
   // start, else in the host's step loop.
+  // Several hooks are called in the order they were added.
   void set_boundary_hook(std::function<void(int64_t steps_done, bool stopping)> f);
+
+  // Each board's functional work on `threads` worker threads, ahead of its timed units
+  // (engine/work_ahead.hpp); the simulated times, the physics and every count stay those of
+  // one thread. Fewer than 2: none (the units call the engine). A run with a block-RAM fault
+  // stays on one thread: the fault's slot is the FSM's choice at its simulated time. After the
+  // faults are added, before the simulation starts. Returns the worker threads used.
+  int use_threads(int threads);
   // The state of every module and of the engine (not the simulated time: the caller's).
   void checkpoint(Archive& ar);
 
@@ -94,12 +103,14 @@ class PlatformTop : public sc_core::sc_module {
   std::unique_ptr<hw::SramRecord> m_record;  // before the boards, which refer to it
   std::unique_ptr<sc::HostMemory> m_hostmem;
   std::unique_ptr<sc::PciBus> m_bus;
+  std::unique_ptr<hw::WorkPool> m_pool;  // before the boards: destroyed after their work
   std::vector<std::unique_ptr<sc::Board>> m_boards;
   std::vector<std::unique_ptr<sc_core::sc_signal<bool>>> m_irq;
   std::unique_ptr<sc::HostCpu> m_host;
   uint64_t m_record_bytes = 0, m_column_bytes = 0;
   std::vector<hw::Record> m_halo_buf;
   std::vector<Fault> m_faults;
+  std::vector<std::function<void(int64_t, bool)>> m_boundary_hooks;
   void step_boundary();
   // The neighbours' edge columns, whole, into every board's halo areas and engine: from the
   // host's buffer for the first step (the host holds every column), from the owner's SRAM on

@@ -61,7 +61,7 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   rs.dma = m_dma.get();
   rs.banks = banks;
   rs.columns = columns;
-  rs.records = [this](int k) { return m_engine.population(m_first + k); };
+  rs.records = [this](int k) { return m_ahead ? m_ahead->population(m_first + k) : m_engine.population(m_first + k); };
   rs.stored_in_step = [this](int k) { return m_control->stored_in_step(k); };
   rs.stored_event = &m_control->stored_event();
   m_regs = std::make_unique<RegisterFile>("registers", f.fast_clock_hz, std::move(rs));
@@ -107,6 +107,36 @@ void Board::build_units(const Config& cfg, const std::vector<SramBank*>& banks) 
     }
   if (!m_fu || !m_mu || !m_ifu || !m_wb)
     throw std::logic_error("unit table: a unit of the FSM is missing");
+}
+
+void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool edge_bytes_at_store) {
+  hw::BoardWork::Io io;
+  // The interface unit's bytes (InterfaceUnit::read_column / write_column) on the debug path:
+  // the timed units charge the time when they replay the load or store. A buffer per thread:
+  // the board's columns are read and written from several.
+  io.read = [this](int k, size_t n, std::vector<hw::Record>& out) {
+    thread_local std::vector<uint8_t> bytes;
+    const auto [bank, offset] = column_location(k);
+    bytes.resize(n * m_record.bytes());
+    if (!m_banks[static_cast<size_t>(bank)]->dbg_read(offset, bytes.data(), bytes.size()))
+      throw std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
+                             std::to_string(bank));
+    m_record.unpack_column(bytes.data(), n, out);
+  };
+  io.write = [this](int k) {
+    thread_local std::vector<uint8_t> bytes;
+    const std::vector<hw::Record>& p = m_engine.column(k);
+    const auto [bank, offset] = column_location(k);
+    bytes.resize(p.size() * m_record.bytes());
+    m_record.pack_column(p.data(), p.size(), bytes.data());
+    if (!m_banks[static_cast<size_t>(bank)]->dbg_write(offset, bytes.data(), bytes.size()))
+      throw std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
+                             std::to_string(bank));
+  };
+  io.end_step = std::move(end_step);
+  m_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io), edge_bytes_at_store);
+  for (Unit& u : m_units) u.unit->set_ahead(m_ahead.get());
+  m_control->set_ahead(m_ahead.get());
 }
 
 void Board::enable_signals() {

@@ -11,6 +11,7 @@
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
 #include "engine/sram_record.hpp"
+#include "engine/work_ahead.hpp"
 #include "modules/block_ram.hpp"
 #include "modules/column_layout.hpp"
 #include "modules/compute_units.hpp"
@@ -88,6 +89,12 @@ class Board : public sc_core::sc_module {
   // The column whose area holds byte `offset` of bank `bank` (-1: none) and the byte's offset
   // in that area.
   int column_at(int bank, uint64_t offset, uint64_t& in_area) const;
+  // The board's functional work on the pool's threads, ahead of its units (engine/work_ahead.hpp):
+  // `end_step` is the step boundary when the board runs it (one board), and with
+  // `edge_bytes_at_store` a replayed store of an edge column waits for its bytes (the exchange
+  // reads them). Before the simulation starts.
+  void work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool edge_bytes_at_store);
+  hw::BoardWork* ahead() { return m_ahead.get(); }
   // Drive the units' and block RAMs' busy/column/port signals (for a VCD or a monitor).
   void enable_signals();
   // Every block's statistics and state for a checkpoint, between steps.
@@ -115,6 +122,8 @@ class Board : public sc_core::sc_module {
   MovementUpdateUnit* m_mu = nullptr;
   InterfaceUnit* m_ifu = nullptr;
   std::unique_ptr<ControlUnit> m_control;
+  // Last: destroyed first, it waits for its threads, which use the banks and the engine.
+  std::unique_ptr<hw::BoardWork> m_ahead;
 };
 
 }  // namespace demvp::sc

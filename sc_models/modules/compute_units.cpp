@@ -122,17 +122,19 @@ void InterfaceUnit::write_column(int k) {
 sc_core::sc_time InterfaceUnit::begin_job(int k) {
   const auto rb = static_cast<uint64_t>(p_record_bytes);
   const int load = m_load_column;
-  if (m_record && !m_store) read_column(k);
-  if (m_record && load >= 0) read_column(load);
-  const hw::IfWork w = m_store ? m_engine.store(k) : m_engine.load(k);
-  if (m_record && m_store) write_column(k);
+  // With the work computed ahead (m_ahead), the bytes were moved there, in the same order.
+  if (m_record && !m_ahead && !m_store) read_column(k);
+  if (m_record && !m_ahead && load >= 0) read_column(load);
+  const hw::IfWork w = m_ahead ? (m_store ? m_ahead->store(k) : m_ahead->load(k))
+                               : (m_store ? m_engine.store(k) : m_engine.load(k));
+  if (m_record && !m_ahead && m_store) write_column(k);
   const uint64_t bytes = w.records * rb;
   m_bytes += bytes;
   SramBank& bank = *m_banks[static_cast<size_t>(m_bank_of(k).first)];
   sc_core::sc_time sram = bank.fpga_access(bytes, m_store);
   uint64_t words = (bytes + 3) / 4;
   if (load >= 0) {  // the swap's second stream
-    const uint64_t lbytes = m_engine.load(load).records * rb;
+    const uint64_t lbytes = (m_ahead ? m_ahead->load(load) : m_engine.load(load)).records * rb;
     m_bytes += lbytes;
     SramBank& lbank = *m_banks[static_cast<size_t>(m_bank_of(load).first)];
     const sc_core::sc_time lsram = lbank.fpga_access(lbytes, false);

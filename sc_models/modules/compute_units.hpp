@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/column_engine.hpp"
+#include "engine/work_ahead.hpp"
 #include "engine/sram_record.hpp"
 #include "modules/block_ram.hpp"
 #include "modules/sram_bank.hpp"
@@ -227,7 +228,7 @@ class ForceUpdateUnit : public ColumnUnit {
 
  private:
   sc_core::sc_time begin_job(int k) override {
-    const hw::FuWork w = m_engine.force_update(k);
+    const hw::FuWork w = m_ahead ? m_ahead->force_update(k) : m_engine.force_update(k);
     m_contacts += w.contacts + w.wall_contacts;
     wait_for_write_back(m_wb, m_wb.post(w.particles * static_cast<uint64_t>(p_wb_entries), k));
     return cycles(static_cast<double>(w.cycles + (w.particles ? p_pipeline_depth : 0)));
@@ -260,7 +261,7 @@ class MovementUpdateUnit : public ColumnUnit {
 
  private:
   sc_core::sc_time begin_job(int k) override {
-    const hw::MuWork w = m_engine.movement_update(k);
+    const hw::MuWork w = m_ahead ? m_ahead->movement_update(k) : m_engine.movement_update(k);
     m_particles += w.particles;
     wait_for_write_back(m_wb, m_wb.post(w.particles, k));
     const double n = static_cast<double>(w.particles);

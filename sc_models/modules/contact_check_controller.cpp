@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/work_ahead.hpp"
+
 namespace demvp::sc {
 
 ContactCheckController::ContactCheckController(sc_core::sc_module_name name, hw::ColumnEngine& engine,
@@ -24,7 +26,7 @@ void ContactCheckController::start(int column, const RamSet& rams) {
 // (two slot entries per candidate) go to the write back unit when the check starts. The group
 // ends at the slowest unit's end: one timed event.
 void ContactCheckController::check(const sc_core::sc_time& now) {
-  const hw::CcWork w = m_engine.contact_check(m_column);
+  const hw::CcWork w = m_ahead ? m_ahead->contact_check(m_column) : m_engine.contact_check(m_column);
   const uint64_t n = m_units.size(), pairs = w.pairs();
   m_job = m_wb.post(w.inserts, m_column);
   sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;

@@ -29,6 +29,8 @@ class ContactCheckController : public sc_core::sc_module {
 
   // Starts the check of (global) column `column` on the block RAMs `rams` (columns k and k+1).
   void start(int column, const RamSet& rams);
+  // The board's work computed ahead (FpgaUnit::set_ahead).
+  void set_ahead(hw::BoardWork* a) { m_ahead = a; }
   bool idle() const { return m_phase == Phase::idle; }
   // From elaboration on, the group's end is notified on end_event() for the caller to take with
   // end_if_due(); done_event() is then notified only for an end the controller took itself
@@ -48,6 +50,7 @@ class ContactCheckController : public sc_core::sc_module {
   void check(const sc_core::sc_time& now);  // the engine's work and the group's time
 
   hw::ColumnEngine& m_engine;
+  hw::BoardWork* m_ahead = nullptr;
   std::vector<ContactCheckUnit*> m_units;
   WriteBackUnit& m_wb;
   bool m_observed = false;

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "modules/control_unit.hpp"
+
+#include "engine/work_ahead.hpp"
 #include "modules/unit_table.hpp"
 
 namespace demvp::sc {
@@ -128,7 +130,8 @@ void ControlUnit::fsm() {
     account_waits();  // the step is over
     m_u.wb->settle();  // its last job has ended: book it
     set_state(State::step_end);
-    if (m_owns_step_end) m_engine.end_step();
+    if (m_ahead) m_ahead->finish();  // the boundary ran there when the board owns it
+    else if (m_owns_step_end) m_engine.end_step();
     const sc_core::sc_time t = sim_now() - m_step_start;
     if (m_steps_done == 0 || t < m_step_time_min) m_step_time_min = t;
     if (t > m_step_time_max) m_step_time_max = t;
@@ -165,6 +168,7 @@ void ControlUnit::begin_step() {
   for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
+  if (m_ahead) m_ahead->start();
 }
 
 void ControlUnit::collect() {

@@ -73,6 +73,11 @@ class ControlUnit : public FpgaUnit {
   // whether the run stops there: the state is then quiescent (every unit idle, every slot
   // free) and can be checkpointed. The stop check is asked once per step.
   void set_step_hook(std::function<void(int64_t steps_done, bool stopping)> f) { m_step_hook = std::move(f); }
+  // The work computed ahead (FpgaUnit::set_ahead): each step starts it and ends when it is over.
+  void set_ahead(hw::BoardWork* a) override {
+    m_ahead = a;
+    m_ccc.set_ahead(a);
+  }
   // Restart from a checkpoint: starts the step loop for `steps` more steps without a register
   // write (the run's start register was written before the checkpoint was taken).
   void resume(uint32_t steps);

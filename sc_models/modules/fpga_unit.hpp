@@ -9,6 +9,10 @@
 
 #include "modules/archive_sc.hpp"
 
+namespace demvp::hw {
+class BoardWork;  // engine/work_ahead.hpp
+}
+
 namespace demvp::sc {
 
 // The kernel's current time, as sc_time_stamp() gives it, without the library call (the FPGA's
@@ -59,8 +63,13 @@ class FpgaUnit : public sc_core::sc_module {
   bool signals_enabled() const { return m_signals; }
   // Statistics for a checkpoint, taken between steps when the unit is idle.
   virtual void checkpoint(Archive& ar) { ar & m_busy & m_stalls & m_jobs; }
+  // The board's functional work computed on worker threads (engine/work_ahead.hpp): a unit
+  // that calls the engine takes the work of its call from there instead. Null: it calls the
+  // engine itself.
+  virtual void set_ahead(hw::BoardWork* a) { m_ahead = a; }
 
  protected:
+  hw::BoardWork* m_ahead = nullptr;
   FpgaUnit(sc_core::sc_module_name name, double clock_hz)
       : sc_core::sc_module(name),
         m_clock_hz(clock_hz),
