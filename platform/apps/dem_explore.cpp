@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,7 @@ struct Options {
   double kn = 0;
   std::vector<std::string> sweeps, sets;
   int jobs = 0;
+  int threads = 1;
   int steps = 0;
   int max_ccus = 16;
   bool binding = false;
@@ -85,6 +87,7 @@ Plan base_plan(const Options& o) {
     p.config = fs::absolute(o.config).lexically_normal().string();
   }
   p.sets = parse_sets(o.sets);
+  p.threads = o.threads;
   if (o.steps > 0) {
     KeyValues s{{"run.steps", std::to_string(o.steps)}};
     for (auto& kv : p.sets)
@@ -98,10 +101,11 @@ Plan base_plan(const Options& o) {
   return p;
 }
 
+// --jobs, by default as many simulations as the cores hold at --threads each.
 int jobs_of(const Options& o) {
   if (o.jobs > 0) return o.jobs;
-  const unsigned n = std::thread::hardware_concurrency();
-  return n ? static_cast<int>(n) : 1;
+  const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, n / o.threads);
 }
 
 bool progress_of(const Options& o) { return !o.quiet && isatty(STDERR_FILENO); }
@@ -545,7 +549,9 @@ int main(int argc, char** argv) {
       ("sweep", po::value(&o.sweeps)->composing(), "section.key=SPEC, SPEC a..b, a..b:step or v1,v2,... (repeatable)")
       ("set", po::value(&o.sets)->composing(), "override section.key=value in every point (repeatable)")
       ("out", po::value(&o.out), "output directory (points/<id>/report.json, results.csv, results.json)")
-      ("jobs,j", po::value(&o.jobs), "parallel simulations (default: the number of cores)")
+      ("jobs,j", po::value(&o.jobs), "parallel simulations (default: the cores / --threads)")
+      ("threads", po::value(&o.threads), "dem_platform --threads of each simulation (default 1: --jobs "
+                                          "simulations use --jobs cores; 1 .. 256)")
       ("steps", po::value(&o.steps), "shorthand for --set run.steps=N")
       ("emit-jobs", po::value(&o.emit_jobs), "write one shell command per point to this file instead of running")
       ("collect", po::value(&o.collect), "merge the reports of DIR (after --emit-jobs) into results.csv/json")
@@ -581,6 +587,8 @@ int main(int argc, char** argv) {
     }
     po::notify(vm);
     if (o.jobs < 0) throw BadInput("--jobs must be positive");
+    if (o.threads < 1 || o.threads > 256)
+      throw BadInput("--threads " + std::to_string(o.threads) + ": allowed: 1 .. 256");
     if ((!o.part.empty() || !o.grid.empty()) && o.study != "design")
       throw BadInput("--part and --grid belong to --study design");
     if (!o.collect.empty()) return cmd_collect(o);

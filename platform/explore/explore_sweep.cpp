@@ -237,6 +237,13 @@ std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
   return a;
 }
 
+std::vector<std::string> run_argv(const Plan& p, const Point& pt) {
+  std::vector<std::string> a = point_argv(p, pt);
+  a.push_back("--threads");
+  a.push_back(std::to_string(p.threads));
+  return a;
+}
+
 std::string report_sum_text(const std::string& report) {
   return std::to_string(posix_cksum(report)) + " " + std::to_string(report.size()) + " report.json\n";
 }
@@ -385,8 +392,8 @@ pid_t start_point(const Plan& p, const Point& pt) {
   fs::remove(d / "report.json", ec);
   fs::remove(d / "report.sum", ec);
   fs::remove(d / "exit_code", ec);
-  const std::vector<std::string> argv = point_argv(p, pt);
-  write_text(d / "args.txt", args_text(argv));
+  write_text(d / "args.txt", args_text(point_argv(p, pt)));
+  const std::vector<std::string> argv = run_argv(p, pt);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   const std::string o = (d / "stdout.txt").string(), e = (d / "stderr.txt").string();
@@ -613,8 +620,8 @@ void emit_jobs(const Plan& p, const fs::path& jobs_file) {
     if (point_done(p, pt, nullptr)) continue;  // resumable: done points are not emitted again
     const fs::path d = point_dir(p, pt);
     fs::create_directories(d);
-    const std::vector<std::string> argv = point_argv(p, pt);
-    write_text(d / "args.txt", args_text(argv));
+    write_text(d / "args.txt", args_text(point_argv(p, pt)));
+    const std::vector<std::string> argv = run_argv(p, pt);
     const std::string qd = shell_quote(d.string());
     std::string cmd;
     for (const std::string& a : argv) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);

@@ -41,10 +41,15 @@ struct Plan {
   std::vector<std::string> keys;  // the shown keys, in column order
   std::vector<Point> points;      // in row order
   fs::path out;          // absolute
+  // dem_platform --threads of every point (not part of a point's identity: its results do not
+  // depend on it). 1: each point on one core, so that --jobs points use --jobs cores.
+  int threads = 1;
 };
 
 fs::path point_dir(const Plan& p, const Point& pt);
 std::vector<std::string> point_argv(const Plan& p, const Point& pt);
+// point_argv with the plan's --threads: what is run.
+std::vector<std::string> run_argv(const Plan& p, const Point& pt);
 
 struct PointResult {
   std::string status = "missing";  // ok, failed, missing

@@ -18,3 +18,21 @@ strip "$WORK/gnu/results.csv" > "$WORK/b.csv"
 [ "$(wc -l < "$WORK/a.csv")" -eq 5 ] || fail "expected four rows"
 diff "$WORK/a.csv" "$WORK/b.csv" || fail "GNU parallel results differ from the built-in runner's"
 pass "GNU parallel + --collect equals the built-in runner"
+# Each point runs dem_platform --threads 1 unless told (so that --jobs points use --jobs cores);
+# the count is not part of a point's identity: a sweep run again with --threads 2 finds its
+# points done, and a fresh one gives the same results.
+grep -q -- "'--threads' '1'" "$WORK/gnu/jobs.txt" || grep -q -- "--threads 1" "$WORK/gnu/jobs.txt" ||
+  fail "jobs.txt does not run the points with --threads 1: $(head -1 "$WORK/gnu/jobs.txt")"
+sleep 1.1  # file times: a re-run point's report would be newer than the mark
+touch "$WORK/mark"
+"$EXPLORE" "${args[@]}" --out "$WORK/builtin" --jobs 1 --threads 2 -q || fail "--threads 2 run failed"
+[ -z "$(find "$WORK/builtin/points" -newer "$WORK/mark" -name report.json)" ] ||
+  fail "--threads 2 re-ran points that were done"
+"$EXPLORE" "${args[@]}" --out "$WORK/threads2" --jobs 1 --threads 2 -q || fail "fresh --threads 2 run failed"
+strip "$WORK/threads2/results.csv" > "$WORK/c.csv"
+diff "$WORK/a.csv" "$WORK/c.csv" || fail "--threads 2 results differ from --threads 1"
+for bad in 0 257; do
+  if "$EXPLORE" "${args[@]}" --out "$WORK/bad" --threads $bad -q 2>"$WORK/bad.err"; then fail "--threads $bad accepted"; fi
+  grep -q "allowed: 1 .. 256" "$WORK/bad.err" || fail "--threads $bad: $(cat "$WORK/bad.err")"
+done
+pass "points run with --threads 1 by default; --threads 2 gives the same results and keeps done points"
