@@ -11,14 +11,21 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
                          std::function<bool()> stop_requested)
     : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly), m_per_step(per_step) {
   // One engine per board, each on its contiguous column range (section 6.1).
-  const int B = cfg.platform.boards;
-  m_engine = std::make_unique<hw::EngineSet>(cfg, assembly, B);
-  const int C = m_engine->columns();
-  const std::vector<int>& first = m_engine->first();
-  // The host's particle buffer: room for a full column per column (column k at k x the
-  // column's bytes), each column's records packed in the SRAM record's layout; then, with
-  // several boards exchanging through host memory, one buffer per edge lane (two per board).
-  // The SRAM record, one for the platform (the boards, the host's buffer, the read-back).
+  m_engine = std::make_unique<hw::EngineSet>(cfg, assembly, cfg.platform.boards);
+  make_record();
+  make_host_memory();
+  make_bus();
+  sc::HostCpu::Params hp = host_params(software_on_host, stop_requested);
+  for (int b = 0; b < cfg.platform.boards; ++b) add_board(b, hp, stop_requested);
+  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp);
+  connect_engine();
+  m_host->i_pci.bind(m_bus->t_masters);
+  for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
+}
+
+// The SRAM record, one for the platform (the boards, the host's buffer, the read-back).
+void PlatformTop::make_record() {
+  const Config& cfg = m_cfg;
   m_record = std::make_unique<hw::SramRecord>(
       cfg.fpga.record_layout, m_engine->constants().fmt, std::min(cfg.fpga.slots, hw::kMaxSlots),
       static_cast<uint64_t>(std::max<int64_t>(cfg.scenario.particles - 1, 0)));
@@ -28,40 +35,55 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   if (m_engine->max_id() > m_record->max_id())
     throw ConfigError("particle id " + std::to_string(m_engine->max_id()) + " exceeds scenario.particles - 1 = " +
                       std::to_string(cfg.scenario.particles - 1) + ", the largest the SRAM record carries");
-  const hw::SramRecord& record = *m_record;
-  m_record_bytes = record.bytes();
+  m_record_bytes = m_record->bytes();
   m_column_bytes = static_cast<uint64_t>(cfg.fpga.bram_capacity) * m_record_bytes;
-  const uint64_t particle_bytes = static_cast<uint64_t>(C) * m_column_bytes;
-  const uint64_t slot_bytes = m_column_bytes;
-  const bool via_host = B > 1 && cfg.platform.exchange == ExchangePath::host;
-  const uint64_t host_bytes = particle_bytes + (via_host ? 2 * static_cast<uint64_t>(B) * slot_bytes : 0);
+}
+
+bool PlatformTop::exchange_via_host() const {
+  return m_cfg.platform.boards > 1 && m_cfg.platform.exchange == ExchangePath::host;
+}
+
+uint64_t PlatformTop::particle_bytes() const { return static_cast<uint64_t>(m_engine->columns()) * m_column_bytes; }
+
+// The host's particle buffer: room for a full column per column (column k at k x the column's
+// bytes), each column's records packed in the SRAM record's layout; then, with several boards
+// exchanging through host memory, one buffer per edge lane (two per board), a column's bytes each.
+void PlatformTop::make_host_memory() {
+  const uint64_t lanes = exchange_via_host() ? 2 * static_cast<uint64_t>(m_cfg.platform.boards) : 0;
+  const uint64_t host_bytes = particle_bytes() + lanes * m_column_bytes;
   m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
-  {
-    std::vector<uint8_t> buf;
-    for (int k = 0; k < C; ++k) {
-      const std::vector<hw::Record>& p = m_engine->column(k);
-      buf.resize(p.size() * m_record_bytes);
-      record.pack_column(p.data(), p.size(), buf.data());
-      m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, buf.data(), buf.size());
-    }
+  std::vector<uint8_t> buf;
+  for (int k = 0; k < m_engine->columns(); ++k) {
+    const std::vector<hw::Record>& p = m_engine->column(k);
+    buf.resize(p.size() * m_record_bytes);
+    m_record->pack_column(p.data(), p.size(), buf.data());
+    m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, buf.data(), buf.size());
   }
-  m_bus = std::make_unique<sc::PciBus>("pci_bus", cfg.pci.bus_bandwidth,
-                                       sc_core::sc_time(cfg.pci.transaction_overhead, sc_core::SC_SEC),
-                                       static_cast<unsigned>(cfg.pci.burst_bytes));
+}
+
+void PlatformTop::make_bus() {
+  const PciConfig& pci = m_cfg.pci;
+  m_bus = std::make_unique<sc::PciBus>("pci_bus", pci.bus_bandwidth, sc_core::sc_time(pci.transaction_overhead, sc_core::SC_SEC),
+                                       static_cast<unsigned>(pci.burst_bytes));
   m_bus->i_targets.bind(m_hostmem->t_pci);
   m_bus->map(0, 0, m_hostmem->size_bytes());
+}
+
+// The host driver's parameters but the boards' windows and layouts (add_board).
+sc::HostCpu::Params PlatformTop::host_params(bool software_on_host, const std::function<bool()>& stop_requested) {
+  const Config& cfg = m_cfg;
   sc::HostCpu::Params hp;
   hp.steps = cfg.run.steps;
-  hp.per_step = per_step;
+  hp.per_step = m_per_step;
   hp.interrupt_latency = sc_core::sc_time(cfg.host.interrupt_latency, sc_core::SC_SEC);
   hp.record_bytes = static_cast<int>(m_record_bytes);
   hp.host_column_bytes = m_column_bytes;
-  hp.exchange_via_host = via_host;
-  hp.exchange_buffer_base = particle_bytes;
-  hp.exchange_slot_bytes = slot_bytes;
+  hp.exchange_via_host = exchange_via_host();
+  hp.exchange_buffer_base = particle_bytes();
+  hp.exchange_slot_bytes = m_column_bytes;
   hp.board_clock_hz = cfg.fpga.fast_clock_hz;
   hp.pci_burst_bytes = static_cast<unsigned>(cfg.pci.burst_bytes);
-  for (int k = 0; k < C; ++k) hp.records.push_back(m_engine->population(k));  // the host's buffer
+  for (int k = 0; k < m_engine->columns(); ++k) hp.records.push_back(m_engine->population(k));  // the host's buffer
   hp.stop_requested = stop_requested;
   hp.step_barrier = [this] { m_engine->end_step(); };
   hp.delivered = [this](size_t board, int which, int64_t step) { in_flight(board, which, step); };
@@ -69,34 +91,41 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
     hp.software_config = &m_cfg;
     hp.software_assembly = &m_assembly;
   }
-  for (int b = 0; b < cfg.platform.boards; ++b) {
-    const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
-    m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), cfg,
-                                                   m_engine->part(b), record, f, n, B == 1));
-    sc::Board& bd = *m_boards.back();
-    uint64_t stride = kBoardWindowStride;
-    while (stride < bd.bridge().window_bytes()) stride *= 2;
-    const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * stride;
-    m_bus->i_targets.bind(bd.bridge().t_pci);
-    m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
-    bd.dma().i_pci.bind(m_bus->t_masters);
-    hp.board_base.push_back(base);
-    m_board_base.push_back(base);
-    hp.layout.emplace_back(cfg, m_record_bytes, f, n);  // the driver's own copy of the layout
-    m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
-    bd.irq_o(*m_irq.back());
-    if (stop_requested) bd.control().set_stop_check(stop_requested);
-    bd.interface_unit().set_load_hook([this, b](int k) { bram_loaded(b, k); });
-  }
-  m_host = std::make_unique<sc::HostCpu>("host_cpu", hp);
+  return hp;
+}
+
+// Board b on its columns, in its PCI window (16 MB apart, or the window rounded up to 2^k), with
+// its interrupt line; the host driver's copy of its window and layout.
+void PlatformTop::add_board(int b, sc::HostCpu::Params& hp, const std::function<bool()>& stop_requested) {
+  const std::vector<int>& first = m_engine->first();
+  const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
+  m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), m_cfg, m_engine->part(b),
+                                                 *m_record, f, n, m_cfg.platform.boards == 1));
+  sc::Board& bd = *m_boards.back();
+  uint64_t stride = kBoardWindowStride;
+  while (stride < bd.bridge().window_bytes()) stride *= 2;
+  const uint64_t base = kBoardWindowBase + static_cast<uint64_t>(b) * stride;
+  m_bus->i_targets.bind(bd.bridge().t_pci);
+  m_bus->map(static_cast<unsigned>(1 + b), base, bd.bridge().window_bytes());
+  bd.dma().i_pci.bind(m_bus->t_masters);
+  hp.board_base.push_back(base);
+  m_board_base.push_back(base);
+  hp.layout.emplace_back(m_cfg, m_record_bytes, f, n);  // the driver's own copy of the layout
+  m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
+  bd.irq_o(*m_irq.back());
+  if (stop_requested) bd.control().set_stop_check(stop_requested);
+  bd.interface_unit().set_load_hook([this, b](int k) { bram_loaded(b, k); });
+}
+
+// The engines' step boundary and movers go through the memories (step_boundary, carry_movers);
+// the first step's halo copies come from the host's buffer.
+void PlatformTop::connect_engine() {
   m_engine->set_step_end_hook([this] { step_boundary(); });
   m_engine->set_mover_path([this](int from, int to, int k, int side, std::vector<hw::Record>& recs) {
     carry_movers(from, to, k, side, recs);
   });
   m_engine->set_copy_halos(false);
-  if (B > 1) deliver_halos(true);
-  m_host->i_pci.bind(m_bus->t_masters);
-  for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
+  if (m_cfg.platform.boards > 1) deliver_halos(true);
 }
 
 }  // namespace demvp

@@ -111,6 +111,15 @@ class PlatformTop : public sc_core::sc_module {
   std::vector<hw::Record> m_halo_buf;
   std::vector<Fault> m_faults;
   std::vector<std::function<void(int64_t, bool)>> m_boundary_hooks;
+  // The constructor's steps, in order.
+  void make_record();
+  void make_host_memory();
+  void make_bus();
+  sc::HostCpu::Params host_params(bool software_on_host, const std::function<bool()>& stop_requested);
+  void add_board(int b, sc::HostCpu::Params& hp, const std::function<bool()>& stop_requested);
+  void connect_engine();
+  bool exchange_via_host() const;
+  uint64_t particle_bytes() const;  // the host buffer's particle part: a full column per column
   void step_boundary();
   // The neighbours' edge columns, whole, into every board's halo areas and engine: from the
   // host's buffer for the first step (the host holds every column), from the owner's SRAM on
