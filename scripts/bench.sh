@@ -22,4 +22,6 @@ echo "-- one process, interleaved step by step (both sides see the same load: th
 "$b/bench/bench_platform" configs/benchmark.ini --set scenario.particles=200000 $big
 echo "-- two processes, back to back (the 20 s goal; the ratio varies with the load)"
 /usr/bin/time -f "functional engine: %e s wall, %M KB peak" "$b/platform/dem_functional" --config configs/benchmark.ini --set scenario.particles=200000 $big
-/usr/bin/time -f "platform: %e s wall, %M KB peak" "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=200000 $big --no-software -q
+/usr/bin/time -f "platform: %e s wall, %M KB peak" "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=200000 $big --no-software -q --threads 1
+echo "== every core: the platform with --threads 2 against --threads 1, wall time (docs/performance.md, \"Every core\")"
+scripts/bench_threads.sh "$b" 2 3 1000
