@@ -117,19 +117,19 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool 
   io.read = [this](int k, size_t n, std::vector<hw::Record>& out) {
     thread_local std::vector<uint8_t> bytes;
     const auto [bank, offset] = column_location(k);
-    bytes.resize(n * m_record.bytes());
-    if (!m_banks[static_cast<size_t>(bank)]->dbg_read(offset, bytes.data(), bytes.size()))
+    const uint8_t* src = m_banks[static_cast<size_t>(bank)]->dbg_read_view(offset, n * m_record.bytes(), bytes);
+    if (!src)
       throw std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
                              std::to_string(bank));
-    m_record.unpack_column(bytes.data(), n, out);
+    m_record.unpack_column(src, n, out);
   };
   io.write = [this](int k) {
     thread_local std::vector<uint8_t> bytes;
     const std::vector<hw::Record>& p = m_engine.column(k);
     const auto [bank, offset] = column_location(k);
-    bytes.resize(p.size() * m_record.bytes());
-    m_record.pack_column(p.data(), p.size(), bytes.data());
-    if (!m_banks[static_cast<size_t>(bank)]->dbg_write(offset, bytes.data(), bytes.size()))
+    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(
+            offset, p.size() * m_record.bytes(), bytes,
+            [&](uint8_t* dst) { m_record.pack_column(p.data(), p.size(), dst); }))
       throw std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
                              std::to_string(bank));
   };

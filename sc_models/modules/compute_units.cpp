@@ -104,9 +104,8 @@ bool InterfaceUnit::acquire_resources(int k, bool in_process) {
 void InterfaceUnit::read_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
   const size_t n = static_cast<size_t>(m_engine.population(k));
-  m_bytes_buf.resize(n * m_record->bytes());
-  m_banks[static_cast<size_t>(bank)]->fpga_read(offset, m_bytes_buf.data(), m_bytes_buf.size());
-  m_record->unpack_column(m_bytes_buf.data(), n, m_scratch);
+  const uint8_t* src = m_banks[static_cast<size_t>(bank)]->fpga_read_view(offset, n * m_record->bytes(), m_bytes_buf);
+  m_record->unpack_column(src, n, m_scratch);
   m_engine.put_column(k, m_scratch);
   if (m_loaded) m_loaded(k);
 }
@@ -114,9 +113,8 @@ void InterfaceUnit::read_column(int k) {
 void InterfaceUnit::write_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
   const std::vector<hw::Record>& p = m_engine.column(k);
-  m_bytes_buf.resize(p.size() * m_record->bytes());
-  m_record->pack_column(p.data(), p.size(), m_bytes_buf.data());
-  m_banks[static_cast<size_t>(bank)]->fpga_write(offset, m_bytes_buf.data(), m_bytes_buf.size());
+  m_banks[static_cast<size_t>(bank)]->fpga_write_with(
+      offset, p.size() * m_record->bytes(), m_bytes_buf, [&](uint8_t* dst) { m_record->pack_column(p.data(), p.size(), dst); });
 }
 
 sc_core::sc_time InterfaceUnit::begin_job(int k) {

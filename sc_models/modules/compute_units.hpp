@@ -339,7 +339,7 @@ class InterfaceUnit : public ColumnUnit {
   bool holds(int bank) const { return bank >= 0 && (m_held[0] == bank || m_held[1] == bank); }
   const int p_record_bytes;  // SRAM record per particle (the layout's bytes)
   const hw::SramRecord* m_record = nullptr;  // null: a timing harness
-  std::vector<uint8_t> m_bytes_buf;          // one column's records as SRAM bytes
+  std::vector<uint8_t> m_bytes_buf;          // a column's SRAM bytes when they straddle a page
   std::vector<hw::Record> m_scratch;         // one column's records as read
   void read_column(int k);                   // SRAM -> engine
   std::function<void(int column)> m_loaded;

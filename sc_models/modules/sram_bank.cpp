@@ -167,6 +167,14 @@ const uint8_t* SramBank::read_view(Owner side, uint64_t offset, uint64_t bytes,
   return buf.data();
 }
 
+const uint8_t* SramBank::dbg_read_view(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const {
+  if (!m_mem.contains(offset, bytes)) return nullptr;
+  if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) return m_mem.view(offset);
+  buf.resize(bytes);
+  m_mem.read(offset, buf.data(), bytes);
+  return buf.data();
+}
+
 bool SramBank::dbg_read(uint64_t offset, void* dst, uint64_t bytes) const {
   return m_mem.read_checked(offset, dst, bytes);
 }

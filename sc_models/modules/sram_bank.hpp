@@ -108,6 +108,11 @@ class SramBank : public sc_core::sc_module {
   // False if the range is outside the bank.
   bool dbg_read(uint64_t offset, void* dst, uint64_t bytes) const;
   bool dbg_write(uint64_t offset, const void* src, uint64_t bytes);
+  // read_view and write_with on the debug path (the functional work on worker threads,
+  // engine/work_ahead.hpp): null and false, nothing moved, when the range is outside the bank.
+  const uint8_t* dbg_read_view(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const;
+  template <class Fill>
+  bool dbg_write_with(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill&& fill);
 
   // --- parameters and statistics -----------------------------------------------------------------
   uint64_t size_bytes() const { return m_mem.size(); }
@@ -154,6 +159,19 @@ bool SramBank::write_with(Owner side, uint64_t offset, uint64_t bytes, std::vect
     fill(buf.data());
     return false;
   }
+  if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) {
+    fill(m_mem.view_for_write(offset));
+    return true;
+  }
+  buf.resize(bytes);
+  fill(buf.data());
+  m_mem.write(offset, buf.data(), bytes);
+  return true;
+}
+
+template <class Fill>
+bool SramBank::dbg_write_with(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill&& fill) {
+  if (!m_mem.contains(offset, bytes)) return false;
   if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) {
     fill(m_mem.view_for_write(offset));
     return true;
