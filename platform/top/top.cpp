@@ -151,7 +151,7 @@ int PlatformTop::use_threads(int threads) {
     if (f.bram >= 0) return 0;
   m_pool = std::make_unique<hw::WorkPool>(threads);
   const bool one = m_boards.size() == 1;
-  for (auto& b : m_boards) b->work_ahead(*m_pool, one ? std::function<void()>([this] { m_engine->end_step(); }) : nullptr, !one);
+  for (auto& b : m_boards) b->work_ahead(*m_pool, one ? std::function<void()>([this] { m_engine->end_step(); }) : nullptr);
   return threads;
 }
 

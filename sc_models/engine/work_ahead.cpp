@@ -8,12 +8,12 @@ namespace demvp::hw {
 
 namespace {
 
-constexpr int kAhead = 64;  // columns the unpacking may run ahead of the engine's loads
 // A replaying side that waits for a call sleeps until this many more calls are done (about 16
 // columns): one wake-up per batch, not per call.
 constexpr int kWakeBatch = 80;
 
-// The calls of one board's step on local columns 0..n-1, in ColumnEngine::run_columns' order.
+// The calls of one board's step on local columns 0..n-1, in ColumnEngine::run_columns' order
+// (op: 0 load, 1 contact check, 2 force update, 3 movement update, 4 store).
 template <class F>
 void for_each_call(int n, F&& f) {
   if (n <= 0) return;
@@ -32,47 +32,26 @@ void for_each_call(int n, F&& f) {
   f(n - 1, 4);
 }
 
-// An idle thread: yields a few times, then sleeps (the other threads need the cores).
-void backoff(int& round) {
-  ++round;
-  if (round < 4) std::this_thread::yield();
-  else std::this_thread::sleep_for(std::chrono::microseconds(50));
-}
-
 }  // namespace
 
-BoardWork::BoardWork(WorkPool& pool, ColumnEngine& engine, int first, int columns, Io io, bool edge_bytes_at_store)
+BoardWork::BoardWork(WorkPool& pool, ColumnEngine& engine, int first, int columns, Io io)
     : m_pool(pool),
       m_engine(engine),
       m_first(first),
       m_n(columns),
       m_io(std::move(io)),
-      m_edge_bytes_at_store(edge_bytes_at_store),
       m_seq(static_cast<size_t>(columns) * kOps, -1),
       m_work(static_cast<size_t>(columns)),
       m_pop_before(static_cast<size_t>(columns)),
       m_pop_after(static_cast<size_t>(columns)),
-      m_store_replayed(static_cast<size_t>(columns)),
-      m_buf(static_cast<size_t>(std::min(columns, kAhead) > 0 ? std::min(columns, kAhead) : 1)),
-      m_unpack_state(new std::atomic<uint8_t>[static_cast<size_t>(columns)]),
-      m_pack_state(new std::atomic<uint8_t>[static_cast<size_t>(columns)]) {
-  int c = 0;
-  for_each_call(m_n, [&](int i, int op) { m_seq[static_cast<size_t>(i) * kOps + static_cast<size_t>(op)] = c++; });
-  m_calls = c;
+      m_store_replayed(static_cast<size_t>(columns)) {
+  for_each_call(m_n, [&](int i, int op) { m_seq[static_cast<size_t>(i) * kOps + static_cast<size_t>(op)] = m_calls++; });
 }
 
 BoardWork::~BoardWork() {
   m_cancel = true;
-  int r = 0;
-  while (m_active.load(std::memory_order_seq_cst) > 0) backoff(r);
-  std::lock_guard<std::mutex> g(m_wait_lock);  // the last task_returned() has let it go
-}
-
-// The pool's last touch of the board for a task: under the lock, so that the board outlives it.
-void BoardWork::task_returned() {
-  std::lock_guard<std::mutex> g(m_wait_lock);
-  m_active.fetch_sub(1, std::memory_order_seq_cst);
-  m_wait_cv.notify_all();
+  std::unique_lock<std::mutex> lk(m_lock);
+  m_cv.wait(lk, [&] { return m_active.load() == 0; });
 }
 
 void BoardWork::start() {
@@ -80,112 +59,71 @@ void BoardWork::start() {
   for (int i = 0; i < m_n; ++i) {
     m_pop_before[static_cast<size_t>(i)] = m_engine.population(m_first + i);
     m_store_replayed[static_cast<size_t>(i)] = 0;
-    m_unpack_state[static_cast<size_t>(i)].store(0, std::memory_order_relaxed);
-    m_pack_state[static_cast<size_t>(i)].store(0, std::memory_order_relaxed);
   }
-  m_ops_done.store(0, std::memory_order_relaxed);
-  m_loads_done.store(0, std::memory_order_relaxed);
-  m_stores_done.store(0, std::memory_order_relaxed);
-  m_packs_done.store(0, std::memory_order_relaxed);
-  m_chain_done.store(false, std::memory_order_relaxed);
-  m_next_unpack = m_next_pack = 0;
+  m_ops_done.store(0);
+  m_done.store(false);
   m_running = true;
-  m_active.store(2, std::memory_order_release);
+  m_active.store(1);
   m_pool.submit(*this);
 }
 
 void BoardWork::check_failed() const {
-  if (m_failed.load(std::memory_order_acquire)) std::rethrow_exception(m_error);
+  if (m_failed.load()) std::rethrow_exception(m_error);
 }
 
-void BoardWork::fail(std::exception_ptr e) {
-  {
-    std::lock_guard<std::mutex> g(m_error_lock);
-    if (!m_error) m_error = e;
-  }
-  m_failed.store(true, std::memory_order_seq_cst);
-  wake();
-}
-
-void BoardWork::wait_for(const std::function<bool()>& ready, bool io) const {
-  auto over = [&] { return ready() || m_failed.load(std::memory_order_seq_cst); };
-  for (int i = 0; i < 256; ++i)
-    if (over()) return check_failed();
-  std::atomic<int>& waiting = io ? m_waiting_io : m_waiting;
-  std::unique_lock<std::mutex> lk(m_wait_lock);
-  waiting.fetch_add(1, std::memory_order_seq_cst);
-  // The timeout only bounds a lost wake-up; notify() is what ends the wait.
-  while (!over()) m_wait_cv.wait_for(lk, std::chrono::milliseconds(2));
-  waiting.fetch_sub(1, std::memory_order_seq_cst);
+void BoardWork::wait_op(int i, Op op) {
+  const int s = m_seq[static_cast<size_t>(i) * kOps + op];
+  for (int r = 0; r < 256; ++r)
+    if (m_ops_done.load() > s) return;
+  std::unique_lock<std::mutex> lk(m_lock);
+  m_wake_at.store(std::min(s + kWakeBatch, m_calls - 1));
+  m_waiting.store(1);
+  // The timeout only bounds a lost wake-up; the worker's notify is what ends the wait.
+  while (m_ops_done.load() <= s && !m_failed.load()) m_cv.wait_for(lk, std::chrono::milliseconds(2));
+  m_waiting.store(0);
+  m_wake_at.store(-1);
   lk.unlock();
   check_failed();
 }
 
-// After every step of progress (a call, an unpack, a pack, the end, a failure): wakes waiters.
-// The progress itself was stored with seq_cst before m_waiting is read (no lost wake-up).
-void BoardWork::notify() {
-  if (m_waiting.load(std::memory_order_seq_cst) == 0) return;
-  wake();
-}
-
-void BoardWork::notify_io() {
-  if (m_waiting_io.load(std::memory_order_seq_cst) == 0) return;
-  wake();
-}
-
-void BoardWork::wake() {
-  { std::lock_guard<std::mutex> g(m_wait_lock); }
-  m_wait_cv.notify_all();
-}
-
-void BoardWork::wait_op(int i, Op op) const {
-  const int s = m_seq[static_cast<size_t>(i) * kOps + op];
-  if (m_ops_done.load(std::memory_order_acquire) > s) return;
-  m_wake_at.store(std::min(s + kWakeBatch, m_calls - 1), std::memory_order_seq_cst);
-  wait_for([&] { return m_ops_done.load(std::memory_order_seq_cst) > s; });
-  m_wake_at.store(-1, std::memory_order_seq_cst);
+void BoardWork::wait_done() {
+  std::unique_lock<std::mutex> lk(m_lock);
+  m_waiting.store(1);
+  while (!(m_done.load() && m_active.load() == 0)) m_cv.wait_for(lk, std::chrono::milliseconds(2));
+  m_waiting.store(0);
 }
 
 const IfWork& BoardWork::load(int k) {
-  const int i = k - m_first;
-  wait_op(i, kLoad);
-  return m_work[static_cast<size_t>(i)].load;
+  wait_op(k - m_first, kLoad);
+  return m_work[static_cast<size_t>(k - m_first)].load;
 }
 
 const CcWork& BoardWork::contact_check(int k) {
-  const int i = k - m_first;
-  wait_op(i, kCc);
-  return m_work[static_cast<size_t>(i)].cc;
+  wait_op(k - m_first, kCc);
+  return m_work[static_cast<size_t>(k - m_first)].cc;
 }
 
 const FuWork& BoardWork::force_update(int k) {
-  const int i = k - m_first;
-  wait_op(i, kFu);
-  return m_work[static_cast<size_t>(i)].fu;
+  wait_op(k - m_first, kFu);
+  return m_work[static_cast<size_t>(k - m_first)].fu;
 }
 
 const MuWork& BoardWork::movement_update(int k) {
-  const int i = k - m_first;
-  wait_op(i, kMu);
-  return m_work[static_cast<size_t>(i)].mu;
+  wait_op(k - m_first, kMu);
+  return m_work[static_cast<size_t>(k - m_first)].mu;
 }
 
 const IfWork& BoardWork::store(int k) {
-  const int i = k - m_first;
-  wait_op(i, kStore);
-  m_store_replayed[static_cast<size_t>(i)] = 1;
-  if (m_edge_bytes_at_store && (i == 0 || i == m_n - 1)) {
-    if (claim_pack(i)) pack(i);
-    wait_for([&] { return m_pack_state[static_cast<size_t>(i)].load(std::memory_order_seq_cst) == 3; }, true);
-  }
-  return m_work[static_cast<size_t>(i)].store;
+  const size_t i = static_cast<size_t>(k - m_first);
+  wait_op(k - m_first, kStore);
+  m_store_replayed[i] = 1;
+  return m_work[i].store;
 }
 
 void BoardWork::finish() {
-  wait_for([&] {
-    return m_chain_done.load(std::memory_order_acquire) && m_active.load(std::memory_order_acquire) == 0;
-  });
+  wait_done();
   m_running = false;
+  check_failed();
 }
 
 int BoardWork::population(int k) const {
@@ -194,105 +132,50 @@ int BoardWork::population(int k) const {
   return m_store_replayed[i] ? m_pop_after[i] : m_pop_before[i];
 }
 
-void BoardWork::unpack(int i) {
-  try {
-    m_io.read(m_first + i, static_cast<size_t>(m_pop_before[static_cast<size_t>(i)]), m_buf[slot(i)]);
-  } catch (...) {
-    fail(std::current_exception());
-    throw;
-  }
-  m_unpack_state[static_cast<size_t>(i)].store(2, std::memory_order_seq_cst);
-  notify_io();
-}
-
-bool BoardWork::claim_pack(int i) {
-  uint8_t stored = 1;
-  return m_pack_state[static_cast<size_t>(i)].compare_exchange_strong(stored, 2, std::memory_order_acq_rel);
-}
-
-void BoardWork::pack(int i) {
-  try {
-    m_io.write(m_first + i);
-  } catch (...) {
-    fail(std::current_exception());
-    throw;
-  }
-  m_pack_state[static_cast<size_t>(i)].store(3, std::memory_order_seq_cst);
-  m_packs_done.fetch_add(1, std::memory_order_seq_cst);
-  notify_io();
-}
-
-void BoardWork::run_chain() {
-  auto published = [this] {
-    const int done = m_ops_done.load(std::memory_order_relaxed) + 1;
-    m_ops_done.store(done, std::memory_order_seq_cst);
-    if (done > m_wake_at.load(std::memory_order_seq_cst)) notify();
-  };
+// On a worker. Each call's work is published (m_ops_done, seq_cst) before the waiting flag is
+// read, and the waiting side sets the flag before it reads the count: no lost wake-up.
+void BoardWork::run() {
   try {
     for_each_call(m_n, [&](int i, int op) {
-      if (m_cancel.load(std::memory_order_relaxed)) throw std::runtime_error("the step's work was cancelled");
+      if (m_cancel.load()) throw std::runtime_error("the step's work was cancelled");
       const int k = m_first + i;
       ColumnWork& w = m_work[static_cast<size_t>(i)];
       switch (op) {
-        case kLoad: {
-          uint8_t todo = 0;
-          if (m_unpack_state[static_cast<size_t>(i)].compare_exchange_strong(todo, 1, std::memory_order_acq_rel)) unpack(i);
-          else wait_for([&] { return m_unpack_state[static_cast<size_t>(i)].load(std::memory_order_seq_cst) == 2; }, true);
-          m_engine.put_column(k, m_buf[slot(i)]);
+        case kLoad:
+          m_io.read(k, static_cast<size_t>(m_pop_before[static_cast<size_t>(i)]), m_scratch);
+          m_engine.put_column(k, m_scratch);
           if (m_io.loaded) m_io.loaded(k);
           w.load = m_engine.load(k);
-          m_loads_done.store(i + 1, std::memory_order_release);
           break;
-        }
         case kCc: w.cc = m_engine.contact_check(k); break;
         case kFu: w.fu = m_engine.force_update(k); break;
         case kMu: w.mu = m_engine.movement_update(k); break;
         case kStore:
           w.store = m_engine.store(k);
           m_pop_after[static_cast<size_t>(i)] = m_engine.population(k);
-          // Packed here, while the records are in this core's cache (packing them on another
-          // core costs about twice as much).
-          m_pack_state[static_cast<size_t>(i)].store(1, std::memory_order_release);
-          m_stores_done.store(i + 1, std::memory_order_release);
-          if (claim_pack(i)) pack(i);
+          m_io.write(k);  // before the store is published: the exchange reads the bytes then
           break;
         default: break;
       }
-      published();
+      const int done = m_ops_done.load(std::memory_order_relaxed) + 1;
+      m_ops_done.store(done);
+      if (m_waiting.load() && done > m_wake_at.load()) {
+        { std::lock_guard<std::mutex> g(m_lock); }
+        m_cv.notify_all();
+      }
     });
-    for (int i = 0; i < m_n; ++i)
-      if (claim_pack(i)) pack(i);
-    wait_for([&] { return m_packs_done.load(std::memory_order_seq_cst) == m_n; }, true);
     if (m_io.end_step) m_io.end_step();
   } catch (...) {
-    fail(std::current_exception());
+    m_error = std::current_exception();
+    m_failed.store(true);
   }
-  m_chain_done.store(true, std::memory_order_seq_cst);
-  wake();
+  m_done.store(true);
 }
 
-// True when the board needs no more slices (every pack claimed, or the step failed).
-bool BoardWork::run_io_slice() {
-  if (m_failed.load(std::memory_order_acquire) || m_cancel.load(std::memory_order_relaxed)) return true;
-  try {
-    for (;;) {
-      const int i = m_next_unpack;
-      if (i >= m_n || i >= m_loads_done.load(std::memory_order_acquire) + static_cast<int>(m_buf.size())) break;
-      m_next_unpack = i + 1;
-      uint8_t todo = 0;
-      if (m_unpack_state[static_cast<size_t>(i)].compare_exchange_strong(todo, 1, std::memory_order_acq_rel)) unpack(i);
-    }
-    for (;;) {
-      const int i = m_next_pack;
-      if (i >= m_stores_done.load(std::memory_order_acquire)) break;
-      m_next_pack = i + 1;
-      if (claim_pack(i)) pack(i);
-    }
-  } catch (...) {
-    fail(std::current_exception());
-    return true;
-  }
-  return m_next_pack >= m_n || m_chain_done.load(std::memory_order_acquire);
+void BoardWork::returned() {
+  std::lock_guard<std::mutex> g(m_lock);
+  m_active.store(0);
+  m_cv.notify_all();
 }
 
 WorkPool::WorkPool(int threads) {
@@ -312,47 +195,22 @@ WorkPool::~WorkPool() {
 void WorkPool::submit(BoardWork& b) {
   {
     std::lock_guard<std::mutex> g(m_lock);
-    m_chains.push_back({&b, true});
-    m_io.push_back({&b, false});
+    m_queue.push_back(&b);
   }
-  m_wake.notify_all();
+  m_wake.notify_one();
 }
 
 void WorkPool::worker() {
   std::unique_lock<std::mutex> lk(m_lock);
-  int idle = 0;  // io slices in a row that found nothing to do
   for (;;) {
-    if (m_stop) return;
-    if (!m_chains.empty()) {
-      BoardWork* b = m_chains.front().board;
-      m_chains.pop_front();
-      lk.unlock();
-      b->run_chain();
-      b->task_returned();
-      lk.lock();
-      idle = 0;
-      continue;
-    }
-    if (!m_io.empty()) {
-      BoardWork* b = m_io.front().board;
-      m_io.pop_front();
-      lk.unlock();
-      const int packs = b->m_next_pack, unpacks = b->m_next_unpack;
-      const bool finished = b->run_io_slice();
-      const bool progressed = b->m_next_pack != packs || b->m_next_unpack != unpacks;
-      if (finished) b->task_returned();
-      lk.lock();
-      if (!finished) m_io.push_back({b, false});
-      idle = progressed ? 0 : idle + 1;
-      if (idle > 0) {
-        lk.unlock();
-        backoff(idle);
-        lk.lock();
-      }
-      continue;
-    }
-    idle = 0;
-    m_wake.wait(lk);
+    m_wake.wait(lk, [&] { return m_stop || !m_queue.empty(); });
+    if (m_queue.empty()) return;  // stopping, nothing left
+    BoardWork* b = m_queue.front();
+    m_queue.pop_front();
+    lk.unlock();
+    b->run();
+    b->returned();
+    lk.lock();
   }
 }
 

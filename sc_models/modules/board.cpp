@@ -109,11 +109,11 @@ void Board::build_units(const Config& cfg, const std::vector<SramBank*>& banks) 
     throw std::logic_error("unit table: a unit of the FSM is missing");
 }
 
-void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool edge_bytes_at_store) {
+void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
   hw::BoardWork::Io io;
   // The interface unit's bytes (InterfaceUnit::read_column / write_column) on the debug path:
   // the timed units charge the time when they replay the load or store. A buffer per thread:
-  // the board's columns are read and written from several.
+  // the pool's threads take the board's steps in turn.
   io.read = [this](int k, size_t n, std::vector<hw::Record>& out) {
     thread_local std::vector<uint8_t> bytes;
     const auto [bank, offset] = column_location(k);
@@ -134,7 +134,7 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool 
                              std::to_string(bank));
   };
   io.end_step = std::move(end_step);
-  m_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io), edge_bytes_at_store);
+  m_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io));
   for (Unit& u : m_units) u.unit->set_ahead(m_ahead.get());
   m_control->set_ahead(m_ahead.get());
 }
