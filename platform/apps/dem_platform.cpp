@@ -28,7 +28,9 @@
 #include "top/checkpoint.hpp"
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
+#include "outputs/debugger.hpp"
 #include "outputs/png_output.hpp"
+#include "outputs/progress.hpp"
 #include "top/report.hpp"
 #include "outputs/signal_tracer.hpp"
 #include "outputs/state_dump.hpp"
@@ -70,108 +72,6 @@ int64_t count_nonfinite(const Snapshot& s) {
       ++n;
   return n;
 }
-
-// Progress on a terminal: steps done, simulated time, wall time, estimated time left.
-class Progress : public sc_core::sc_module {
- public:
-  SC_HAS_PROCESS(Progress);
-  Progress(sc_core::sc_module_name n, const sc_core::sc_signal<int>& step, int64_t first, int64_t steps)
-      : sc_core::sc_module(n), m_step(step), m_first(first), m_steps(steps),
-        m_t0(std::chrono::steady_clock::now()) {
-    SC_METHOD(tick);
-    sensitive << m_step;
-    dont_initialize();
-  }
-  ~Progress() override {
-    if (m_printed) std::fprintf(stderr, "\r%78s\r", "");
-  }
-
- private:
-  void tick() {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
-    if (wall - m_last < 0.5) return;
-    m_last = wall;
-    const int64_t s = m_step.read();
-    const double left = s > m_first ? wall * static_cast<double>(m_steps - s) / static_cast<double>(s - m_first) : 0;
-    std::fprintf(stderr, "\rstep %lld/%lld  simulated %.4g s  wall %.1f s  left ~%.0f s   ",
-                 static_cast<long long>(s), static_cast<long long>(m_steps),
-                 sc_core::sc_time_stamp().to_seconds(), wall, left);
-    m_printed = true;
-  }
-  const sc_core::sc_signal<int>& m_step;
-  int64_t m_first, m_steps;  // a restarted run begins at m_first
-  std::chrono::steady_clock::time_point m_t0;
-  double m_last = 0;
-  bool m_printed = false;
-};
-
-// The paper's debugger (section 4.3.10): float reference and platform side by side, per step.
-class Debugger {
- public:
-  Debugger(const Config& cfg, const Assembly& a, const std::string& csv)
-      : m_ref(cfg, a), m_out(open_tmp_for_writing(csv)), m_path(csv) {
-    write("step,mean_position_diff_m,max_position_diff_m,mean_velocity_diff_mps,"
-          "centroid_diff_m,hw_mean_speed_mps,sw_mean_speed_mps,hw_particles,sw_particles,"
-          "hw_kinetic_energy_J,sw_kinetic_energy_J,hw_gyration_radius_m,sw_gyration_radius_m,"
-          "hw_centroid_y_m,sw_centroid_y_m,hw_contacts,sw_contacts\n");
-  }
-  ~Debugger() {
-    if (m_out) std::fclose(m_out);
-  }
-  Debugger(const Debugger&) = delete;
-  Debugger& operator=(const Debugger&) = delete;
-  bool ok() const { return m_out != nullptr; }
-  // Flushes and closes the CSV; false if any write failed (a full disk).
-  bool close() {
-    if (!m_out) return false;
-    const bool good = std::fflush(m_out) == 0 && !std::ferror(m_out) && m_good;
-    const bool closed = std::fclose(m_out) == 0;
-    m_out = nullptr;
-    return good && closed;
-  }
-  const std::string& path() const { return m_path; }
-  void step(int64_t steps_done, const hw::EngineView& e) {
-    while (m_ref.steps_done() < steps_done) m_ref.step();
-    const Snapshot h = e.snapshot(), s = m_ref.snapshot();
-    double sum = 0, mx = 0, vsum = 0, hcx = 0, hcy = 0, scx = 0, scy = 0, hs = 0, ss = 0;
-    size_t i = 0, j = 0, n = 0;
-    const double m = e.physics().mass;
-    BulkSums hb, sb;  // platform / reference, over the particles both hold (platform/top/bulk_measures.hpp)
-    while (i < h.size() && j < s.size()) {  // both ordered by id; lost particles drop out
-      if (h.id[i] < s.id[j]) { ++i; continue; }
-      if (s.id[j] < h.id[i]) { ++j; continue; }
-      const double d = std::hypot(h.x[i] - s.x[j], h.y[i] - s.y[j]);
-      sum += d;
-      mx = std::max(mx, d);
-      vsum += std::hypot(h.vx[i] - s.vx[j], h.vy[i] - s.vy[j]);
-      hcx += h.x[i]; hcy += h.y[i]; scx += s.x[j]; scy += s.y[j];
-      hs += std::hypot(h.vx[i], h.vy[i]);
-      ss += std::hypot(s.vx[j], s.vy[j]);
-      hb.add(m, h.x[i], h.y[i], h.vx[i], h.vy[i]);
-      sb.add(m, s.x[j], s.y[j], s.vx[j], s.vy[j]);
-      ++n; ++i; ++j;
-    }
-    const double dn = n ? static_cast<double>(n) : 1.0;
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n",
-                  static_cast<long long>(steps_done), sum / dn, mx, vsum / dn,
-                  std::hypot(hcx / dn - scx / dn, hcy / dn - scy / dn), hs / dn, ss / dn, h.size(),
-                  s.size(), hb.ke, sb.ke, hb.gyration_radius(), sb.gyration_radius(), hb.centroid_y(),
-                  sb.centroid_y(), engine_contacts(e), m_ref.contacts().size());
-    write(buf);
-  }
-  const ReferenceSim& reference() const { return m_ref; }
-
- private:
-  void write(const std::string& text) {
-    if (m_out && std::fwrite(text.data(), 1, text.size(), m_out) != text.size()) m_good = false;
-  }
-  ReferenceSim m_ref;
-  std::FILE* m_out;
-  bool m_good = true;
-  std::string m_path;
-};
 
 // Every output path, checked before the simulation starts (docs/robustness.md): a file output
 // must be a regular file or a new name (never a symlink, FIFO, device or directory: the output is
