@@ -114,24 +114,25 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
   // The interface unit's bytes (InterfaceUnit::read_column / write_column) on the debug path:
   // the timed units charge the time when they replay the load or store. A buffer per thread:
   // the pool's threads take the board's steps in turn.
-  io.read = [this](int k, size_t n, std::vector<hw::Record>& out) {
+  auto outside = [this](int k, int bank) {
+    return std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
+                            std::to_string(bank));
+  };
+  io.read = [this, outside](int k, size_t n, std::vector<hw::Record>& out) {
     thread_local std::vector<uint8_t> bytes;
     const auto [bank, offset] = column_location(k);
     const uint8_t* src = m_banks[static_cast<size_t>(bank)]->dbg_read_view(offset, n * m_record.bytes(), bytes);
-    if (!src)
-      throw std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
-                             std::to_string(bank));
+    if (!src) throw outside(k, bank);
     m_record.unpack_column(src, n, out);
   };
-  io.write = [this](int k) {
+  io.write = [this, outside](int k) {
     thread_local std::vector<uint8_t> bytes;
     const std::vector<hw::Record>& p = m_engine.column(k);
     const auto [bank, offset] = column_location(k);
-    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(
-            offset, p.size() * m_record.bytes(), bytes,
-            [&](uint8_t* dst) { m_record.pack_column(p.data(), p.size(), dst); }))
-      throw std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
-                             std::to_string(bank));
+    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, p.size() * m_record.bytes(), bytes, [&](uint8_t* dst) {
+          m_record.pack_column(p.data(), p.size(), dst);
+        }))
+      throw outside(k, bank);
   };
   io.end_step = std::move(end_step);
   m_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io));

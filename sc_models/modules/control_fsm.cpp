@@ -8,9 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "modules/control_unit.hpp"
-
 #include "engine/work_ahead.hpp"
+#include "modules/control_unit.hpp"
 #include "modules/unit_table.hpp"
 
 namespace demvp::sc {

@@ -157,22 +157,21 @@ bool SramBank::write(Owner side, uint64_t offset, const void* src, uint64_t byte
 
 const uint8_t* SramBank::read_view(Owner side, uint64_t offset, uint64_t bytes,
                                    std::vector<uint8_t>& buf) const {
-  if (valid_access(side, offset, bytes, "read")) {
-    if (SparseMemory::in_one_page(offset, bytes)) return m_mem.view(offset);
-    buf.resize(bytes);
-    m_mem.read(offset, buf.data(), bytes);
-    return buf.data();
-  }
+  if (valid_access(side, offset, bytes, "read")) return view_range(offset, bytes, buf);
   buf.resize(bytes);
+  return buf.data();
+}
+
+const uint8_t* SramBank::view_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const {
+  if (SparseMemory::in_one_page(offset, bytes)) return m_mem.view(offset);
+  buf.resize(bytes);
+  m_mem.read(offset, buf.data(), bytes);
   return buf.data();
 }
 
 const uint8_t* SramBank::dbg_read_view(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const {
   if (!m_mem.contains(offset, bytes)) return nullptr;
-  if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) return m_mem.view(offset);
-  buf.resize(bytes);
-  m_mem.read(offset, buf.data(), bytes);
-  return buf.data();
+  return view_range(offset, bytes, buf);
 }
 
 bool SramBank::dbg_read(uint64_t offset, void* dst, uint64_t bytes) const {

@@ -142,6 +142,10 @@ class SramBank : public sc_core::sc_module {
 
   const unsigned m_word_bytes;
   const sc_core::sc_time m_access_time;
+  // The range's bytes, in place when they lie in one page, else through `buf` (checked before).
+  const uint8_t* view_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const;
+  template <class Fill>
+  void fill_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill& fill);
   SparseMemory m_mem;
   Owner m_owner = Owner::host;        // start-up owner: the host loads the particles
   std::deque<Owner> m_waiting;        // sides waiting for a grant, in request order
@@ -159,26 +163,25 @@ bool SramBank::write_with(Owner side, uint64_t offset, uint64_t bytes, std::vect
     fill(buf.data());
     return false;
   }
+  fill_range(offset, bytes, buf, fill);
+  return true;
+}
+
+template <class Fill>
+void SramBank::fill_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill& fill) {
   if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) {
     fill(m_mem.view_for_write(offset));
-    return true;
+    return;
   }
   buf.resize(bytes);
   fill(buf.data());
   m_mem.write(offset, buf.data(), bytes);
-  return true;
 }
 
 template <class Fill>
 bool SramBank::dbg_write_with(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill&& fill) {
   if (!m_mem.contains(offset, bytes)) return false;
-  if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) {
-    fill(m_mem.view_for_write(offset));
-    return true;
-  }
-  buf.resize(bytes);
-  fill(buf.data());
-  m_mem.write(offset, buf.data(), bytes);
+  fill_range(offset, bytes, buf, fill);
   return true;
 }
 
