@@ -144,15 +144,14 @@ void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
     m_host->on_boundary = std::move(all);
 }
 
-int PlatformTop::use_threads(int threads) {
+void PlatformTop::use_threads(int threads) {
   if (m_pool) throw std::logic_error("PlatformTop::use_threads: called twice");
-  if (threads < 2) return 0;
+  if (threads < 2) return;
   for (const Fault& f : m_faults)
-    if (f.bram >= 0) return 0;
+    if (f.bram >= 0) return;
   m_pool = std::make_unique<hw::WorkPool>(threads);
   const bool one = m_boards.size() == 1;
   for (auto& b : m_boards) b->work_ahead(*m_pool, one ? std::function<void()>([this] { m_engine->end_step(); }) : nullptr);
-  return threads;
 }
 
 // The step boundary's bytes: every board writes its columns' arrivals to SRAM and reads its

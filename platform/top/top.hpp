@@ -53,8 +53,8 @@ class PlatformTop : public sc_core::sc_module {
   // (engine/work_ahead.hpp); the simulated times, the physics and every count stay those of
   // one thread. Fewer than 2: none (the units call the engine). A run with a block-RAM fault
   // stays on one thread: the fault's slot is the FSM's choice at its simulated time. After the
-  // faults are added, before the simulation starts. Returns the worker threads used.
-  int use_threads(int threads);
+  // faults are added, before the simulation starts.
+  void use_threads(int threads);
   // The state of every module and of the engine (not the simulated time: the caller's).
   void checkpoint(Archive& ar);
 

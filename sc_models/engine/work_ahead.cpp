@@ -144,7 +144,6 @@ void BoardWork::run() {
         case kLoad:
           m_io.read(k, static_cast<size_t>(m_pop_before[static_cast<size_t>(i)]), m_scratch);
           m_engine.put_column(k, m_scratch);
-          if (m_io.loaded) m_io.loaded(k);
           w.load = m_engine.load(k);
           break;
         case kCc: w.cc = m_engine.contact_check(k); break;

@@ -1,7 +1,7 @@
 // Each board's functional work of a step on worker threads (dem_platform --threads N, N >= 2),
 // ahead of the timed units that replay it. A board's step is the same engine calls in the
 // sequential order of ColumnEngine::run_columns, with the interface unit's bytes around them:
-// a load unpacks the column's records from its SRAM area into the engine (then the load hook),
+// a load unpacks the column's records from its SRAM area into the engine,
 // a store packs the kept records back. The work each call returned is kept per column; the
 // board's SystemC units then take those records at their simulated times instead of calling the
 // engine. The engine's ordering rules (engine/column_engine.hpp) make every call's result
@@ -45,7 +45,6 @@ class BoardWork {
   struct Io {
     // Column k's `n` records from its SRAM area, unpacked into `out` (resized to n).
     std::function<void(int k, size_t n, std::vector<Record>& out)> read;
-    std::function<void(int k)> loaded;  // after the load put column k into the engine
     std::function<void(int k)> write;   // column k's records (engine.column(k)) into its SRAM area
     // The step boundary when this board runs it (one board); empty: the caller's (several
     // boards: the host's barrier, EngineSet::end_step, after finish()).
@@ -70,7 +69,6 @@ class BoardWork {
   // The step is over: every call computed, the boundary run when this board runs it. The engine
   // is the caller's again.
   void finish();
-  bool running() const { return m_running; }
   // Column k's records as the replaying units see them now (the board's column-count register):
   // the step's start count until its store has been replayed, then the stored count.
   int population(int k) const;
@@ -110,7 +108,6 @@ class WorkPool {
  public:
   explicit WorkPool(int threads);
   ~WorkPool();
-  int threads() const { return static_cast<int>(m_threads.size()); }
 
  private:
   friend class BoardWork;

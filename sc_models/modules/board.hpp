@@ -93,7 +93,6 @@ class Board : public sc_core::sc_module {
   // `end_step` is the step boundary when the board runs it (one board). Before the simulation
   // starts.
   void work_ahead(hw::WorkPool& pool, std::function<void()> end_step);
-  hw::BoardWork* ahead() { return m_ahead.get(); }
   // Drive the units' and block RAMs' busy/column/port signals (for a VCD or a monitor).
   void enable_signals();
   // Every block's statistics and state for a checkpoint, between steps.
