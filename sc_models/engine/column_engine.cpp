@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -725,14 +724,15 @@ void ColumnEngine::index_halo(Halo& h) {
 // The slots of a record read from SRAM: a reference outside the particle ids, or a state the
 // layout does not define, empties the slot (counted).
 namespace {
+// r.live names the slots that are not empty (as unpack derives it).
 void check_slots(Record& r, size_t ids, uint64_t& bad) {
-  for (size_t s = 0; s < r.slots.size(); ++s) {
+  for (unsigned m = r.live; m != 0; m &= m - 1) {
+    const unsigned s = static_cast<unsigned>(__builtin_ctz(m));
     Slot& sl = r.slots[s];
-    if (sl.state == SlotState::empty) continue;
     if (sl.id < ids && static_cast<uint8_t>(sl.state) <= static_cast<uint8_t>(SlotState::current)) continue;
     ++bad;
     sl = Slot{};
-    r.live = static_cast<uint8_t>(r.live & ~(1u << s));
+    r.live = static_cast<uint16_t>(r.live & ~(1u << s));
   }
 }
 }  // namespace
@@ -756,8 +756,21 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
       r.dist = p[i].dist;
       r.touch = p[i].touch;
     }
+    note_clean(r);
   }
   p.swap(recs);
+}
+
+void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layout) {
+  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  // Speed only: the first cache line of each record of the column the interface unit loads next.
+  if (k + 1 < columns())
+    for (const Record& r : m_cols[static_cast<size_t>(k + 1)].p) __builtin_prefetch(&r, 1);
+  const SramRecord::OverResult res = layout.unpack_over(src, p.size(), p.data(), m_clean);
+  m_stats.sram_bad_ids += res.other_ids;
+  if (res.unclean) m_clean = false;
+  for (Record& r : p)
+    if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
 }
 
 void ColumnEngine::put_halo(int k, std::vector<Record>& recs) {
@@ -1196,6 +1209,7 @@ void ColumnEngine::give_movers(int k, int side, const std::vector<Record>& in, c
   for (size_t i = 0; i < in.size(); ++i) {
     if (in[i].id >= m_where.ids()) throw std::logic_error("ColumnEngine::give_movers: particle id beyond the assembly's");
     to.push_back(in[i]);
+    note_clean(in[i]);
     m_where.flags(in[i].id) = i < flags.size() ? flags[i] : 0;
   }
 }
@@ -1315,6 +1329,9 @@ void ColumnEngine::checkpoint(Archive& ar) {
     m_kept[static_cast<size_t>(k)] = population(k);
   }
   m_where.set_all_flags(flags);
+  m_clean = true;
+  for (const Column& c : m_cols)
+    for (const Record& r : c.p) note_clean(r);
   if (!is_part()) take_halos();  // a part's edge copies are delivered again (put_halo)
   save_step_start();  // the positions the next contact check starts from
 }

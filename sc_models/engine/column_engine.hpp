@@ -27,6 +27,7 @@
 #include "engine/archive.hpp"
 #include "datapath/formats.hpp"
 #include "engine/record.hpp"
+#include "engine/sram_record.hpp"
 #include "scenario/scenario.hpp"
 
 namespace demvp::hw {
@@ -231,6 +232,14 @@ class ColumnEngine final : public EngineView {
   // was stored (the kept records, then the arrivals of the step boundary); it replaces the
   // engine's copy and `recs` gets the old one (for reuse). The count must be population(k).
   void put_column(int k, std::vector<Record>& recs);
+  // The same from the column's bytes in `layout` (population(k) records back to back), decoded
+  // over the engine's copy in place (SramRecord::unpack_over): put_column's result without a
+  // second copy of the column.
+  void load_column(int k, const uint8_t* src, const SramRecord& layout);
+  // Every record the engine holds is clean (SramRecord::clean_record): true until a record
+  // read from bytes had an empty slot with non-zero fields (changed bits), false from then on.
+  // The interface unit's pack and load read and write less of clean records.
+  bool records_clean() const { return m_clean; }
   // Records of column k its last store kept in place; the arrivals of the step boundary
   // follow them in the column (and in its SRAM area).
   int kept(int k) const { return m_kept[static_cast<size_t>(k)]; }
@@ -372,6 +381,10 @@ class ColumnEngine final : public EngineView {
   bool m_nearest = false;  // fpga.slot_policy = nearest
   int m_dist_shift = 0;    // |dx| + |dy| >> m_dist_shift: the slots' distance field
   bool m_fixed_formats = true;
+  bool m_clean = true;  // records_clean()
+  void note_clean(const Record& r) {
+    if (m_clean && !SramRecord::clean_record(r, m_nearest)) m_clean = false;
+  }
   EngineStats m_stats;
   std::vector<Insert>* m_insert_log = nullptr;
   // Scratch for the contact check (kept across calls: no allocation in the step loop). The

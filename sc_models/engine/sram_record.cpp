@@ -368,7 +368,7 @@ SramRecord::Shape SramRecord::shape_of() const {
 void SramRecord::set_compiled_shapes(bool on) { m_shape = on ? shape_of() : Shape::none; }
 
 // The checks and stores of pack_state, at compile-time positions: exactly bytes() bytes.
-template <int W, int ID, int S>
+template <int W, int ID, int S, bool kClean>
 void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
   using L = StateShape<W, ID, S>;
   constexpr uint32_t wmask = (uint32_t{1} << W) - 1;
@@ -392,7 +392,15 @@ void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
       h |= static_cast<uint64_t>(u & xmask) << L::kXBit;
     }
     uint32_t sw[S][3];  // each slot's id, fn and state, fs
-    std::memcpy(sw, r.slots.data(), sizeof sw);
+    if constexpr (kClean) {
+      // Slot 0 lies in the record's first cache line; the others are read only if one of them
+      // is live (a clean record's other slots are zero).
+      std::memcpy(sw[0], &r.slots[0], sizeof sw[0]);
+      if (r.live >> 1) std::memcpy(sw[1], &r.slots[1], sizeof sw - sizeof sw[0]);
+      else std::memset(sw[1], 0, sizeof sw - sizeof sw[0]);
+    } else {
+      std::memcpy(sw, r.slots.data(), sizeof sw);
+    }
     uint32_t sbad = 0;
 #pragma GCC unroll 16
     for (int s = 0; s < S; ++s) {
@@ -440,27 +448,41 @@ void SramRecord::pack_shape(const Record* rs, size_t n, uint8_t* dst) const {
   }
 }
 
-template <int W, int ID, int S>
-void SramRecord::unpack_shape(const uint8_t* src, size_t n, Record* out) const {
+template <int W, int ID, int S, bool kOver>
+void SramRecord::unpack_shape(const uint8_t* src, size_t n, Record* out, bool clean, OverResult* res) const {
   using L = StateShape<W, ID, S>;
   constexpr uint64_t wmask = (uint64_t{1} << W) - 1;
   constexpr uint64_t fn_max = (uint64_t{1} << (W - 1)) - 1;
   constexpr uint64_t idmask = (uint64_t{1} << (8 * ID)) - 1;
   constexpr uint64_t xmask = (uint64_t{1} << L::kXBits) - 1;
   constexpr bool kSlotWord = L::kSlotBytes <= 8 && L::kEnd - L::kSlotBytes + 8 <= L::kBytes;
+  constexpr size_t kAhead = 8;  // records: the cache misses of the engine's copy overlap
   for (size_t i = 0; i < n; ++i, src += L::kBytes) {
     Record& r = out[i];
+    if constexpr (kOver) {
+      if (i + kAhead < n) {
+        __builtin_prefetch(&out[i + kAhead], 1);
+        __builtin_prefetch(src + kAhead * L::kBytes);
+      }
+    }
     uint64_t h;
+    uint32_t id;
     if constexpr (L::kWords <= 8) {  // one 8-byte load inside the record
       const uint64_t v = load_le<8>(src);
-      r.id = static_cast<uint32_t>(v & idmask);
+      id = static_cast<uint32_t>(v & idmask);
       h = v >> (8 * ID);
     } else {
-      r.id = static_cast<uint32_t>(load_le<ID>(src));
+      id = static_cast<uint32_t>(load_le<ID>(src));
       h = load_le<L::kGroupBytes>(src + ID);
     }
+    const unsigned old_live = r.live;
+    if constexpr (kOver) {
+      res->other_ids += id != r.id;
+    } else {
+      r.id = id;
+      r.touch = 0;
+    }
     r.type = static_cast<uint16_t>(h & 1);
-    r.touch = 0;
     r.x = sext_bits<L::kXBits>((h >> L::kXBit) & xmask);
     const uint8_t* o = src + L::kWords;
     auto word = [](const uint8_t* p) { return sext_bits<W>(load_le<L::kWordBytes>(p)); };
@@ -473,38 +495,51 @@ void SramRecord::unpack_shape(const uint8_t* src, size_t n, Record* out) const {
     r.fy = word(o + 6 * L::kWordBytes);
     r.m = word(o + 7 * L::kWordBytes);
     unsigned live = 0;
+    // Each slot's three words as Slot holds them: the reference, the fn and state bit-fields as
+    // the one word they share (fn in its low 24 bits; shape_of() checks that this is Slot's
+    // layout), fs.
+    uint32_t sw[S][3];
+    uint32_t others = 0;   // any bit of slots 1..S-1
+    bool unclean = false;  // an empty slot with a non-zero field
 #pragma GCC unroll 16
     for (int s = 0; s < S; ++s) {
       const uint8_t* q = src + L::kSlots + s * L::kSlotBytes;
       const uint64_t st = (h >> (1 + 2 * s)) & 3;
       live |= static_cast<unsigned>(st != 0) << s;
-      uint64_t id, fn, fs;
+      uint64_t ref, fn, fs;
       if constexpr (kSlotWord) {  // one 8-byte load inside the record
         const uint64_t v = load_le<8>(q);
-        id = v & idmask;
+        ref = v & idmask;
         fn = (v >> (8 * ID)) & fn_max;
         fs = (v >> (8 * (ID + L::kFnBytes))) & wmask;
       } else {
-        id = load_le<ID>(q);
+        ref = load_le<ID>(q);
         fn = load_le<L::kFnBytes>(q + ID) & fn_max;
         fs = load_le<L::kWordBytes>(q + ID + L::kFnBytes);
       }
-      // The fn and state bit-fields as the one word they share, fn in its low 24 bits
-      // (shape_of() checks that this is Slot's layout).
-      const uint32_t sw[3] = {static_cast<uint32_t>(id),
-                              static_cast<uint32_t>(fn) | static_cast<uint32_t>(st) << 24,
-                              static_cast<uint32_t>(sext_bits<W>(fs))};
-      uint8_t* d = reinterpret_cast<uint8_t*>(&r.slots[static_cast<size_t>(s)]);
-      std::memcpy(d, &sw[0], 4);
-      std::memcpy(d + 4, &sw[1], 4);
-      std::memcpy(d + 8, &sw[2], 4);
+      sw[s][0] = static_cast<uint32_t>(ref);
+      sw[s][1] = static_cast<uint32_t>(fn) | static_cast<uint32_t>(st) << 24;
+      sw[s][2] = static_cast<uint32_t>(sext_bits<W>(fs));
+      if (s > 0) others |= sw[s][0] | sw[s][1] | sw[s][2];
+      if constexpr (kOver) unclean |= st == 0 && (ref | fn | fs) != 0;
     }
+    std::memcpy(&r.slots[0], sw[0], sizeof sw[0]);
+    // Slots 1..S-1 reach into the record's second cache line: over a clean record whose
+    // slots there are zero (no live bit), zero slots are not written.
+    if (!kOver || !clean || others != 0 || (old_live >> 1) != 0)
+      std::memcpy(&r.slots[1], sw[1], sizeof sw - sizeof sw[0]);
     r.live = static_cast<decltype(r.live)>(live);
-    // The slots past S (Slot{} is all zero bytes: shape_of() checks the layout) and the
-    // distance fields, not in the record (fpga.slot_policy = nearest keeps them with the
-    // engine's copy), zero, to the record's end.
-    std::memset(reinterpret_cast<uint8_t*>(&r.slots[S]), 0,
-                sizeof(Record) - offsetof(Record, slots) - S * sizeof(Slot));
+    if constexpr (kOver) {
+      res->unclean |= unclean;
+      if (!clean) std::memset(static_cast<void*>(&r.slots[S]), 0, (kMaxSlots - S) * sizeof(Slot));
+    } else {
+      // The slots past S (Slot{} is all zero bytes: shape_of() checks the layout) and the
+      // distance fields, not in the record (fpga.slot_policy = nearest keeps them with the
+      // engine's copy), zero, to the record's end. unpack_over keeps them: a clean record's
+      // slots past S are zero, and its distance fields are out's.
+      std::memset(reinterpret_cast<uint8_t*>(&r.slots[S]), 0,
+                  sizeof(Record) - offsetof(Record, slots) - S * sizeof(Slot));
+    }
   }
 }
 
@@ -602,11 +637,11 @@ void SramRecord::unpack_paper34(const uint8_t* src, Record& r) const {
 }
 
 // This layout's compiled shape on n records; false if it has none.
-bool SramRecord::pack_compiled(const Record* r, size_t n, uint8_t* dst) const {
+bool SramRecord::pack_compiled(const Record* r, size_t n, uint8_t* dst, bool clean) const {
   switch (m_shape) {
-    case Shape::w16_id2_s6: pack_shape<16, 2, 6>(r, n, dst); return true;
-    case Shape::w16_id3_s6: pack_shape<16, 3, 6>(r, n, dst); return true;
-    case Shape::w16_id4_s6: pack_shape<16, 4, 6>(r, n, dst); return true;
+    case Shape::w16_id2_s6: clean ? pack_shape<16, 2, 6, true>(r, n, dst) : pack_shape<16, 2, 6, false>(r, n, dst); return true;
+    case Shape::w16_id3_s6: clean ? pack_shape<16, 3, 6, true>(r, n, dst) : pack_shape<16, 3, 6, false>(r, n, dst); return true;
+    case Shape::w16_id4_s6: clean ? pack_shape<16, 4, 6, true>(r, n, dst) : pack_shape<16, 4, 6, false>(r, n, dst); return true;
     case Shape::none: break;
   }
   return false;
@@ -614,9 +649,19 @@ bool SramRecord::pack_compiled(const Record* r, size_t n, uint8_t* dst) const {
 
 bool SramRecord::unpack_compiled(const uint8_t* src, size_t n, Record* out) const {
   switch (m_shape) {
-    case Shape::w16_id2_s6: unpack_shape<16, 2, 6>(src, n, out); return true;
-    case Shape::w16_id3_s6: unpack_shape<16, 3, 6>(src, n, out); return true;
-    case Shape::w16_id4_s6: unpack_shape<16, 4, 6>(src, n, out); return true;
+    case Shape::w16_id2_s6: unpack_shape<16, 2, 6, false>(src, n, out); return true;
+    case Shape::w16_id3_s6: unpack_shape<16, 3, 6, false>(src, n, out); return true;
+    case Shape::w16_id4_s6: unpack_shape<16, 4, 6, false>(src, n, out); return true;
+    case Shape::none: break;
+  }
+  return false;
+}
+
+bool SramRecord::unpack_over_compiled(const uint8_t* src, size_t n, Record* out, bool clean, OverResult& res) const {
+  switch (m_shape) {
+    case Shape::w16_id2_s6: unpack_shape<16, 2, 6, true>(src, n, out, clean, &res); return true;
+    case Shape::w16_id3_s6: unpack_shape<16, 3, 6, true>(src, n, out, clean, &res); return true;
+    case Shape::w16_id4_s6: unpack_shape<16, 4, 6, true>(src, n, out, clean, &res); return true;
     case Shape::none: break;
   }
   return false;
@@ -660,6 +705,39 @@ void SramRecord::pack_column(const Record* r, size_t n, uint8_t* dst) const {
     return;
   }
   for (size_t i = 0; i < n; ++i, dst += m_bytes) pack(r[i], dst);
+}
+
+bool SramRecord::clean_record(const Record& r, bool keep_distances) {
+  static const Slot zero{};
+  for (size_t s = 0; s < r.slots.size(); ++s)
+    if (!(r.live >> s & 1u) && std::memcmp(&r.slots[s], &zero, sizeof zero) != 0) return false;
+  if (keep_distances) return true;
+  if (r.touch != 0) return false;
+  for (uint16_t d : r.dist)
+    if (d != 0) return false;
+  return true;
+}
+
+void SramRecord::pack_column(const Record* r, size_t n, uint8_t* dst, bool clean) const {
+  if (n == 0 || pack_compiled(r, n, dst, clean)) return;
+  pack_column(r, n, dst);
+}
+
+SramRecord::OverResult SramRecord::unpack_over(const uint8_t* src, size_t n, Record* out, bool clean) const {
+  OverResult res;
+  if (n == 0 || unpack_over_compiled(src, n, out, clean, res)) return res;
+  for (size_t i = 0; i < n; ++i, src += m_bytes) {
+    Record t;
+    unpack(src, t);
+    Record& r = out[i];
+    res.other_ids += t.id != r.id;
+    t.id = r.id;
+    t.dist = r.dist;
+    t.touch = r.touch;
+    res.unclean |= !clean_record(t, true);
+    r = t;
+  }
+  return res;
 }
 
 void SramRecord::unpack_column(const uint8_t* src, size_t n, std::vector<Record>& out) const {

@@ -70,6 +70,28 @@ class SramRecord {
   void pack_column(const Record* r, size_t n, uint8_t* dst) const;
   void unpack_column(const uint8_t* src, size_t n, std::vector<Record>& out) const;
 
+  // A record is clean (clean_record) when each slot whose Record::live bit is clear is all zero
+  // bytes (Slot{}), and, unless keep_distances, its distance fields and touch bits are zero:
+  // what the engine's own writes leave (it empties a slot as Slot{}), and what a record read
+  // from bytes whose empty slots hold zeros is. The two calls below read and write less of a
+  // clean record (speed only: the bytes and records are the same).
+  static bool clean_record(const Record& r, bool keep_distances);
+  // pack_column, with `clean`: every r[i] is clean, so a slot whose live bit is clear is taken
+  // as zero without being read.
+  void pack_column(const Record* r, size_t n, uint8_t* dst, bool clean) const;
+  // The engine's side of a load (ColumnEngine::load_column): n records decoded over `out`, the
+  // engine's copy of the column, without a second copy. Each out[i] ends as unpack gives it,
+  // except its identity, distance fields and touch bits, which keep out[i]'s values (the
+  // identity is the simulator's, kept by the count and order; the others are not in the
+  // record). `clean`: every out[i] is clean, and a slot that decodes as all zero is then not
+  // written where out[i]'s is zero already.
+  struct OverResult {
+    uint64_t other_ids = 0;  // records whose bytes name another identity than out[i].id
+    bool unclean = false;    // some decoded record is not clean (an empty slot with non-zero
+                             // fields: changed bits), so out is no longer all clean
+  };
+  OverResult unpack_over(const uint8_t* src, size_t n, Record* out, bool clean) const;
+
   // The state layout's common shapes, 16-bit words with 6 slots and 2, 3 or 4 id bytes (the
   // paper's word and slot count, section 4.3.2), are packed and unpacked by code compiled for
   // their field positions; every other shape by the run-time path. Both give the same bytes
@@ -144,15 +166,17 @@ class SramRecord {
   void unpack_state(const uint8_t* src, Record& r) const;
   // The compiled shapes (W-bit words, ID id bytes, S slots): n records, exactly n * bytes()
   // bytes written or read.
-  template <int W, int ID, int S>
+  // kClean: pack_column's `clean`. kOver: unpack_over (its `clean` in `clean`, the result in *res).
+  template <int W, int ID, int S, bool kClean>
   void pack_shape(const Record* r, size_t n, uint8_t* dst) const;
-  template <int W, int ID, int S>
-  void unpack_shape(const uint8_t* src, size_t n, Record* out) const;
+  template <int W, int ID, int S, bool kOver>
+  void unpack_shape(const uint8_t* src, size_t n, Record* out, bool clean = false, OverResult* res = nullptr) const;
   enum class Shape : uint8_t { none, w16_id2_s6, w16_id3_s6, w16_id4_s6 };
   Shape shape_of() const;  // the compiled shape this layout is, or none
   // This layout's compiled shape on n records; false (nothing done) if it takes none.
-  bool pack_compiled(const Record* r, size_t n, uint8_t* dst) const;
+  bool pack_compiled(const Record* r, size_t n, uint8_t* dst, bool clean = false) const;
   bool unpack_compiled(const uint8_t* src, size_t n, Record* out) const;
+  bool unpack_over_compiled(const uint8_t* src, size_t n, Record* out, bool clean, OverResult& res) const;
 
   RecordLayout m_layout;
   int m_w;

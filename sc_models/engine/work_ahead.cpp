@@ -142,8 +142,7 @@ void BoardWork::run() {
       ColumnWork& w = m_work[static_cast<size_t>(i)];
       switch (op) {
         case kLoad:
-          m_io.read(k, static_cast<size_t>(m_pop_before[static_cast<size_t>(i)]), m_scratch);
-          m_engine.put_column(k, m_scratch);
+          m_io.read(k);
           w.load = m_engine.load(k);
           break;
         case kCc: w.cc = m_engine.contact_check(k); break;

@@ -43,8 +43,8 @@ struct ColumnWork {
 class BoardWork {
  public:
   struct Io {
-    // Column k's `n` records from its SRAM area, unpacked into `out` (resized to n).
-    std::function<void(int k, size_t n, std::vector<Record>& out)> read;
+    // Column k's records from its SRAM area into the engine (ColumnEngine::load_column).
+    std::function<void(int k)> read;
     std::function<void(int k)> write;   // column k's records (engine.column(k)) into its SRAM area
     // The step boundary when this board runs it (one board); empty: the caller's (several
     // boards: the host's barrier, EngineSet::end_step, after finish()).
@@ -91,7 +91,6 @@ class BoardWork {
   std::vector<ColumnWork> m_work;
   std::vector<int> m_pop_before, m_pop_after;
   std::vector<uint8_t> m_store_replayed;
-  std::vector<Record> m_scratch;  // a column as read, before the engine takes it
   std::atomic<int> m_ops_done{0};  // calls completed, in the step's order
   std::atomic<bool> m_done{false}, m_failed{false}, m_cancel{false};
   std::atomic<int> m_active{0};    // 1 while the pool holds the step

@@ -118,19 +118,20 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
     return std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
                             std::to_string(bank));
   };
-  io.read = [this, outside](int k, size_t n, std::vector<hw::Record>& out) {
+  io.read = [this, outside](int k) {
     thread_local std::vector<uint8_t> bytes;
+    const size_t n = static_cast<size_t>(m_engine.population(k));
     const auto [bank, offset] = column_location(k);
     const uint8_t* src = m_banks[static_cast<size_t>(bank)]->dbg_read_view(offset, n * m_record.bytes(), bytes);
     if (!src) throw outside(k, bank);
-    m_record.unpack_column(src, n, out);
+    m_engine.load_column(k, src, m_record);
   };
   io.write = [this, outside](int k) {
     thread_local std::vector<uint8_t> bytes;
     const std::vector<hw::Record>& p = m_engine.column(k);
     const auto [bank, offset] = column_location(k);
     if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, p.size() * m_record.bytes(), bytes, [&](uint8_t* dst) {
-          m_record.pack_column(p.data(), p.size(), dst);
+          m_record.pack_column(p.data(), p.size(), dst, m_engine.records_clean());
         }))
       throw outside(k, bank);
   };

@@ -105,8 +105,7 @@ void InterfaceUnit::read_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
   const size_t n = static_cast<size_t>(m_engine.population(k));
   const uint8_t* src = m_banks[static_cast<size_t>(bank)]->fpga_read_view(offset, n * m_record->bytes(), m_bytes_buf);
-  m_record->unpack_column(src, n, m_scratch);
-  m_engine.put_column(k, m_scratch);
+  m_engine.load_column(k, src, *m_record);
   if (m_loaded) m_loaded(k);
 }
 
@@ -114,7 +113,7 @@ void InterfaceUnit::write_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
   const std::vector<hw::Record>& p = m_engine.column(k);
   m_banks[static_cast<size_t>(bank)]->fpga_write_with(
-      offset, p.size() * m_record->bytes(), m_bytes_buf, [&](uint8_t* dst) { m_record->pack_column(p.data(), p.size(), dst); });
+      offset, p.size() * m_record->bytes(), m_bytes_buf, [&](uint8_t* dst) { m_record->pack_column(p.data(), p.size(), dst, m_engine.records_clean()); });
 }
 
 sc_core::sc_time InterfaceUnit::begin_job(int k) {

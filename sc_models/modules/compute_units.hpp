@@ -340,7 +340,6 @@ class InterfaceUnit : public ColumnUnit {
   const int p_record_bytes;  // SRAM record per particle (the layout's bytes)
   const hw::SramRecord* m_record = nullptr;  // null: a timing harness
   std::vector<uint8_t> m_bytes_buf;          // a column's SRAM bytes when they straddle a page
-  std::vector<hw::Record> m_scratch;         // one column's records as read
   void read_column(int k);                   // SRAM -> engine
   std::function<void(int column)> m_loaded;
   void write_column(int k);                  // engine -> SRAM (the kept records)

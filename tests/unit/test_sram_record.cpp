@@ -604,6 +604,31 @@ TEST(SramRecord, DecodeLine) {
             "slot4=empty slot5=empty");
 }
 
+// 96 discs on a slightly disturbed 12 x 8 lattice with random velocities, which collide within a
+// few steps; `fixed_first`: the first one fixed.
+namespace {
+Assembly colliding_cluster(uint64_t seed, bool fixed_first) {
+  Assembly a;
+  a.domain = {30, 20};
+  std::mt19937_64 rng(seed);
+  auto u = [&] { return (rng() >> 11) * 0x1.0p-53; };
+  uint32_t id = 0;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 8; ++j) {
+      ParticleInit p{};
+      p.id = id++;
+      p.x = 8.4 + i * 1.02 + 0.02 * u();
+      p.y = 6 + j * 1.02 + 0.02 * u();
+      p.vx = u() - 0.5;
+      p.vy = u() - 0.5;
+      p.omega = u() - 0.5;
+      p.fixed = fixed_first && i == 0 && j == 0;
+      a.particles.push_back(p);
+    }
+  return a;
+}
+}  // namespace
+
 // A real engine state: every column's records after 50 steps of a colliding cluster go through
 // the bytes bit for bit, their contact slots included.
 TEST(SramRecord, EngineStateRoundTrip) {
@@ -611,23 +636,7 @@ TEST(SramRecord, EngineStateRoundTrip) {
     Config c = test::engine_config();
     c.fpga.col_target = 20;
     c.fpga.slots = slots;
-    Assembly a;
-    a.domain = {30, 20};
-    std::mt19937_64 rng(5);
-    auto u = [&] { return (rng() >> 11) * 0x1.0p-53; };
-    uint32_t id = 0;
-    for (int i = 0; i < 12; ++i)
-      for (int j = 0; j < 8; ++j) {
-        ParticleInit p{};
-        p.id = id++;
-        p.x = 8.4 + i * 1.02 + 0.02 * u();
-        p.y = 6 + j * 1.02 + 0.02 * u();
-        p.vx = u() - 0.5;
-        p.vy = u() - 0.5;
-        p.omega = u() - 0.5;
-        p.fixed = (i == 0 && j == 0);
-        a.particles.push_back(p);
-      }
+    const Assembly a = colliding_cluster(5, true);
     ColumnEngine e(c, a);
     e.run(50);
     const SramRecord L(RecordLayout::state, e.constants().fmt, slots);
@@ -840,5 +849,217 @@ TEST(SramRecord, CompiledShapesEqualTheRunTimePath) {
       EXPECT_NE(m, "no exception");
       EXPECT_EQ(m, message(slow, r));
     }
+  }
+}
+
+namespace {
+
+// r with what a clean record (SramRecord::clean_record) may not hold cleared: the empty slots
+// and the slots past the layout's all zero, no distance fields or touch bits.
+Record cleaned(Record r, int slots) {
+  for (int s = 0; s < kMaxSlots; ++s) {
+    Slot& sl = r.slots[static_cast<size_t>(s)];
+    if (s >= slots || sl.state == SlotState::empty) sl = Slot{};
+  }
+  r.live = live_of(r);
+  r.dist.fill(0);
+  r.touch = 0;
+  return r;
+}
+
+// What ColumnEngine::put_column makes of unpack_column's records over the engine's copy `old`:
+// the identity, the distance fields and the touch bits kept.
+std::vector<Record> put_column_result(const SramRecord& L, const std::vector<uint8_t>& src,
+                                      const std::vector<Record>& old, uint64_t& other_ids) {
+  std::vector<Record> out;
+  L.unpack_column(src.data(), old.size(), out);
+  other_ids = 0;
+  for (size_t i = 0; i < old.size(); ++i) {
+    other_ids += out[i].id != old[i].id;
+    out[i].id = old[i].id;
+    out[i].dist = old[i].dist;
+    out[i].touch = old[i].touch;
+  }
+  return out;
+}
+
+}  // namespace
+
+// unpack_over, the engine's in-place load, gives exactly unpack_column's records with the
+// engine's identities, distance fields and touch bits: over clean records (where it leaves
+// zero slots unwritten) and over unclean ones, from packed records, from packed records with a
+// flipped bit each, and from random bytes; `unclean` says whether a decoded record has an empty
+// slot with non-zero fields. pack_column of clean records (which reads only their live slots)
+// writes the same bytes as without `clean`. For the compiled shapes, the run-time path, another
+// word length and the paper's 34-byte record.
+TEST(SramRecord, UnpackOverIsPutColumnInPlace) {
+  struct Case {
+    const char* name;
+    RecordLayout layout;
+    int w, slots;
+    uint64_t max_id;
+    bool compiled;
+  };
+  const Case cases[] = {{"state w16 s6 id2", RecordLayout::state, 16, 6, 0xffff, true},
+                        {"state w16 s6 id3", RecordLayout::state, 16, 6, 0xffffff, true},
+                        {"state w16 s6 id4", RecordLayout::state, 16, 6, 0xffffffff, true},
+                        {"state w16 s6 id3, run-time path", RecordLayout::state, 16, 6, 0xffffff, false},
+                        {"state w12 s4", RecordLayout::state, 12, 4, 0xffffff, true},
+                        {"paper34", RecordLayout::paper34, 16, 6, 0x7fff, true}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    SramRecord L(c.layout, formats(c.w), c.slots, c.max_id);
+    if (!c.compiled) L.set_compiled_shapes(false);
+    const size_t B = L.bytes();
+    std::vector<Record> rs;
+    for (Record r : extreme_records(c.w, c.slots, 77 + static_cast<uint64_t>(c.w), 1500)) {
+      r.id = static_cast<uint32_t>(r.id & c.max_id);
+      for (Slot& s : r.slots) s.id = static_cast<uint32_t>(s.id & c.max_id);
+      if (c.layout == RecordLayout::paper34) r.x = std::clamp(r.x, -32767, 32767);
+      if (rs.size() % 3 == 0) r.slots.fill(Slot{});                  // no contacts
+      if (rs.size() % 3 == 1) std::fill(r.slots.begin() + 1, r.slots.end(), Slot{});  // slot 0 only
+      rs.push_back(cleaned(r, c.slots));
+    }
+    ASSERT_GT(std::count_if(rs.begin(), rs.end(), [](const Record& r) { return r.live == 0; }), 10);
+    ASSERT_GT(std::count_if(rs.begin(), rs.end(), [](const Record& r) { return (r.live >> 1) != 0; }), 10);
+    std::vector<uint8_t> a(rs.size() * B + 8, 0x5a), b(rs.size() * B + 8, 0xa5);
+    L.pack_column(rs.data(), rs.size(), a.data());
+    L.pack_column(rs.data(), rs.size(), b.data(), true);
+    ASSERT_EQ(std::vector<uint8_t>(a.begin(), a.end() - 8), std::vector<uint8_t>(b.begin(), b.end() - 8))
+        << "pack_column of clean records";
+    a.resize(rs.size() * B);
+    std::mt19937_64 rng(c.max_id + static_cast<uint64_t>(c.w));
+    std::vector<uint8_t> flipped = a, noise(a.size());
+    for (size_t i = 0; i < rs.size(); ++i) flipped[i * B + rng() % B] ^= static_cast<uint8_t>(1u << (rng() % 8));
+    for (uint8_t& v : noise) v = static_cast<uint8_t>(rng());
+    // The records with their contacts past slot 0 gone (bytes that differ from the engine's
+    // copy only where it has contacts).
+    std::vector<Record> fewer = rs;
+    for (Record& r : fewer) {
+      std::fill(r.slots.begin() + 1, r.slots.end(), Slot{});
+      r.live = live_of(r);
+    }
+    std::vector<uint8_t> gone(a.size() + 8);
+    L.pack_column(fewer.data(), fewer.size(), gone.data());
+    gone.resize(a.size());
+    for (const std::vector<uint8_t>* src : {&a, &gone, &flipped, &noise}) {
+      SCOPED_TRACE(src == &a ? "packed" : src == &gone ? "contacts past slot 0 gone" : src == &flipped ? "a bit flipped in each" : "random bytes");
+      // The engine's copy: the records themselves (clean), some with other identities, and
+      // distance fields and touch bits of their own (kept, as under fpga.slot_policy = nearest).
+      std::vector<Record> engine = rs;
+      for (size_t i = 0; i < engine.size(); i += 5) engine[i].id ^= 1;
+      for (size_t i = 0; i < engine.size(); i += 3) {
+        engine[i].dist.fill(static_cast<uint16_t>(i));
+        engine[i].touch = static_cast<uint16_t>(i & 0x3f);
+      }
+      uint64_t want_other = 0;
+      const std::vector<Record> want = put_column_result(L, *src, engine, want_other);
+      bool want_unclean = false;
+      for (const Record& r : want) want_unclean |= !SramRecord::clean_record(r, true);
+      EXPECT_EQ(want_unclean, src != &a && src != &gone && c.layout == RecordLayout::state);  // paper34: no slots
+      // Over the clean copy, then over an unclean one (junk in empty slots and past the layout).
+      for (bool clean : {true, false}) {
+        std::vector<Record> got = engine;
+        if (!clean)
+          for (size_t i = 0; i < got.size(); ++i) {
+            got[i].slots[static_cast<size_t>(kMaxSlots - 1)] = Slot(3, SlotState::empty, 4, 5);
+            if (got[i].live == 0) got[i].slots[1] = Slot(6, SlotState::empty, 7, 8);
+          }
+        const SramRecord::OverResult res = L.unpack_over(src->data(), got.size(), got.data(), clean);
+        EXPECT_EQ(res.other_ids, want_other) << (clean ? "clean" : "unclean");
+        EXPECT_EQ(res.unclean, want_unclean) << (clean ? "clean" : "unclean");
+        for (size_t i = 0; i < got.size(); ++i) {
+          ASSERT_TRUE(same_record(got[i], want[i])) << "record " << i << (clean ? ", clean" : ", unclean");
+          ASSERT_EQ(got[i].dist, want[i].dist) << "record " << i;
+          ASSERT_EQ(got[i].touch, want[i].touch) << "record " << i;
+        }
+      }
+    }
+  }
+}
+
+// The engine's in-place load (ColumnEngine::load_column) against put_column, on twin engines
+// whose every column goes through its bytes before every step, 60 steps of a colliding
+// cluster, under both slot policies: the same records and counts at every step, with bits
+// flipped in the bytes at three steps (an empty slot's reference, which makes the records
+// unclean; an identity; a live slot's reference). Until the first flip every record the
+// engine's own writes leave is clean.
+TEST(SramRecord, LoadColumnIsPutColumn) {
+  // Identities of two bytes (a compiled shape) and of one (the run's largest id: the run-time path).
+  for (const auto& [policy, id_bytes] : {std::pair{SlotPolicy::first, 2}, std::pair{SlotPolicy::nearest, 2},
+                                         std::pair{SlotPolicy::first, 1}}) {
+    SCOPED_TRACE(std::string(policy == SlotPolicy::first ? "first" : "nearest") + ", " +
+                 std::to_string(id_bytes) + " id bytes");
+    Config c = test::engine_config();
+    c.fpga.col_target = 20;
+    c.fpga.slot_policy = policy;
+    const Assembly as = colliding_cluster(11, false);
+    ColumnEngine in_place(c, as), swapped(c, as);
+    const SramRecord L(RecordLayout::state, in_place.constants().fmt, c.fpga.slots,
+                       id_bytes == 2 ? 0xffff : in_place.max_id());
+    ASSERT_EQ(L.compiled_shape(), id_bytes == 2);
+    const size_t B = L.bytes();
+    int flips = 0;
+    for (int step = 0; step < 60; ++step) {
+      for (int k = 0; k < in_place.columns(); ++k) {
+        const std::vector<Record>& col = in_place.column(k);
+        if (in_place.records_clean()) {
+          for (const Record& r : col)
+            ASSERT_TRUE(SramRecord::clean_record(r, policy == SlotPolicy::nearest)) << "step " << step;
+        }
+        std::vector<uint8_t> bytes(col.size() * B + 8), twin(col.size() * B + 8);
+        L.pack_column(col.data(), col.size(), bytes.data(), in_place.records_clean());
+        L.pack_column(swapped.column(k).data(), col.size(), twin.data());
+        ASSERT_EQ(bytes, twin) << "step " << step << ", column " << k;
+        // Bit flips in the first record of column 1 that has what the flip needs.
+        if (k == 1) {
+          for (size_t i = 0; i < col.size(); ++i) {
+            const Record& r = col[i];
+            const int empty = __builtin_ctz(~static_cast<unsigned>(r.live));
+            const int live = r.live ? __builtin_ctz(r.live) : -1;
+            const auto& f = L.fields();
+            // The byte of the field's most significant bit (the fields named are whole bytes).
+            auto offset_of = [&](const std::string& name) {
+              for (const auto& fl : f)
+                if (fl.name == name) return static_cast<size_t>(fl.byte_offset + fl.bits / 8 - 1);
+              ADD_FAILURE() << "no field " << name;
+              return size_t{0};
+            };
+            size_t at = SIZE_MAX;
+            if (step == 20 && empty < c.fpga.slots) at = offset_of("slot" + std::to_string(empty) + ".ref");
+            if (step == 30) at = offset_of("id");
+            if (step == 40 && live >= 0) at = offset_of("slot" + std::to_string(live) + ".ref");
+            if (at == SIZE_MAX) continue;
+            bytes[i * B + at] ^= 0x80;
+            ++flips;
+            break;
+          }
+        }
+        in_place.load_column(k, bytes.data(), L);
+        std::vector<Record> recs;
+        L.unpack_column(bytes.data(), col.size(), recs);
+        swapped.put_column(k, recs);
+      }
+      EXPECT_EQ(in_place.records_clean(), step < 20) << "step " << step;
+      in_place.run_step();
+      swapped.run_step();
+      ASSERT_EQ(in_place.columns(), swapped.columns());
+      for (int k = 0; k < in_place.columns(); ++k) {
+        ASSERT_EQ(in_place.population(k), swapped.population(k));
+        for (int i = 0; i < in_place.population(k); ++i) {
+          const Record& x = in_place.column(k)[static_cast<size_t>(i)];
+          const Record& y = swapped.column(k)[static_cast<size_t>(i)];
+          ASSERT_TRUE(same_record(x, y)) << "step " << step << ", column " << k;
+          ASSERT_EQ(x.dist, y.dist);
+          ASSERT_EQ(x.touch, y.touch);
+        }
+      }
+      ASSERT_EQ(in_place.stats().sram_bad_ids, swapped.stats().sram_bad_ids);
+      ASSERT_EQ(in_place.stats().sram_bad_refs, swapped.stats().sram_bad_refs);
+      ASSERT_EQ(in_place.stats().touching, swapped.stats().touching);
+    }
+    EXPECT_EQ(flips, 3);
+    EXPECT_EQ(in_place.stats().sram_bad_ids, 1u);
+    EXPECT_EQ(in_place.stats().sram_bad_refs, 1u);
   }
 }
