@@ -6,8 +6,11 @@
 // on a shared machine whose speed changes by 20 % from minute to minute, the ratio of two
 // separate runs says little, this one does.
 //
-// Usage: bench_platform [config.ini] [--set section.key=value]...
+// Usage: bench_platform [config.ini] [--set section.key=value]... [--no-bytes]
 //   e.g. bench_platform configs/benchmark.ini --set scenario.particles=200000
+// --no-bytes: the interface unit moves no bytes between the SRAM and the engine (InterfaceUnit::
+// set_moves_bytes), the engine keeping its columns: the same timing and physics without the data
+// path's work, to measure what that work costs (docs/performance.md). Not a way to run the platform.
 //
 // Prints, per side, the time of steps 2..N (the steady state; step 1 of the platform also holds
 // the host's download) and of the whole run (the platform: elaboration, download, all steps,
@@ -59,8 +62,10 @@ int sc_main(int argc, char* argv[]) {
   try {
     std::string config;
     std::vector<std::string> sets;
+    bool bytes = true;
     for (int i = 1; i < argc; ++i) {
       if (!std::strcmp(argv[i], "--set") && i + 1 < argc) sets.push_back(argv[++i]);
+      else if (!std::strcmp(argv[i], "--no-bytes")) bytes = false;
       else if (argv[i][0] != '-' && config.empty()) config = argv[i];
       else throw std::runtime_error(std::string("unknown argument '") + argv[i] + "'");
     }
@@ -77,6 +82,7 @@ int sc_main(int argc, char* argv[]) {
 
     const Clock p0 = Clock::now();
     PlatformTop top("top", cfg, a, false);
+    for (int b = 0; b < top.boards(); ++b) top.board(b).interface_unit().set_moves_bytes(bytes);
     Clock last_exit = p0;
     int64_t hooks = 0;
     top.set_boundary_hook([&](int64_t, bool) {
@@ -95,9 +101,9 @@ int sc_main(int argc, char* argv[]) {
       throw std::runtime_error("the platform ran " + std::to_string(hooks) + " of " +
                                std::to_string(cfg.run.steps) + " steps");
 
-    std::printf("bench_platform: %lld particles, %lld steps, %d columns, one process, interleaved by step\n",
+    std::printf("bench_platform: %lld particles, %lld steps, %d columns, one process, interleaved by step%s\n",
                 static_cast<long long>(functional.particles()), static_cast<long long>(cfg.run.steps),
-                functional.columns());
+                functional.columns(), bytes ? "" : " (--no-bytes: the interface unit moved no bytes)");
     std::printf("steps 2..%lld    functional %8.3f s wall %8.3f s cpu | platform %8.3f s wall %8.3f s cpu | ratio %.3f wall %.3f cpu\n",
                 static_cast<long long>(cfg.run.steps), f_steps.wall, f_steps.cpu, p_steps.wall, p_steps.cpu,
                 p_steps.wall / f_steps.wall, p_steps.cpu / f_steps.cpu);

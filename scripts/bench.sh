@@ -20,6 +20,8 @@ echo "== float reference, its own workload (docs/reference.md)"
 echo "== platform vs functional engine, 200,000 particles x 1000 steps"
 echo "-- one process, interleaved step by step (both sides see the same load: the ratio to quote)"
 "$b/bench/bench_platform" configs/benchmark.ini --set scenario.particles=200000 $big
+echo "-- the same without the data path's work (--no-bytes: what the timed simulation alone costs)"
+"$b/bench/bench_platform" configs/benchmark.ini --set scenario.particles=200000 $big --no-bytes
 echo "-- two processes, back to back (the 20 s goal; the ratio varies with the load)"
 /usr/bin/time -f "functional engine: %e s wall, %M KB peak" "$b/platform/dem_functional" --config configs/benchmark.ini --set scenario.particles=200000 $big
 /usr/bin/time -f "platform: %e s wall, %M KB peak" "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=200000 $big --no-software -q --threads 1

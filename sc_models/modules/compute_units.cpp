@@ -120,11 +120,12 @@ sc_core::sc_time InterfaceUnit::begin_job(int k) {
   const auto rb = static_cast<uint64_t>(p_record_bytes);
   const int load = m_load_column;
   // With the work computed ahead (m_ahead), the bytes were moved there, in the same order.
-  if (m_record && !m_ahead && !m_store) read_column(k);
-  if (m_record && !m_ahead && load >= 0) read_column(load);
+  const bool moves = m_record && m_moves_bytes && !m_ahead;
+  if (moves && !m_store) read_column(k);
+  if (moves && load >= 0) read_column(load);
   const hw::IfWork w = m_ahead ? (m_store ? m_ahead->store(k) : m_ahead->load(k))
                                : (m_store ? m_engine.store(k) : m_engine.load(k));
-  if (m_record && !m_ahead && m_store) write_column(k);
+  if (moves && m_store) write_column(k);
   const uint64_t bytes = w.records * rb;
   m_bytes += bytes;
   SramBank& bank = *m_banks[static_cast<size_t>(m_bank_of(k).first)];

@@ -318,6 +318,10 @@ class InterfaceUnit : public ColumnUnit {
     m_load_column = load_column;
   }
   uint64_t bytes() const { return m_bytes; }
+  // For the benchmark of what the bytes cost (bench/bench_platform --no-bytes) only: false makes
+  // the unit move no bytes, as the timing harness does, the engine keeping the columns (the
+  // SRAM then holds the download's bytes, not the run's). The timing is the same.
+  void set_moves_bytes(bool on) { m_moves_bytes = on; }
   // Called after each load has put column k's records into its block-RAM slot (a fault
   // injected into the slot's contents, --inject-fault bram=...).
   void set_load_hook(std::function<void(int column)> f) { m_loaded = std::move(f); }
@@ -339,6 +343,7 @@ class InterfaceUnit : public ColumnUnit {
   bool holds(int bank) const { return bank >= 0 && (m_held[0] == bank || m_held[1] == bank); }
   const int p_record_bytes;  // SRAM record per particle (the layout's bytes)
   const hw::SramRecord* m_record = nullptr;  // null: a timing harness
+  bool m_moves_bytes = true;                 // set_moves_bytes
   std::vector<uint8_t> m_bytes_buf;          // a column's SRAM bytes when they straddle a page
   void read_column(int k);                   // SRAM -> engine
   std::function<void(int column)> m_loaded;
