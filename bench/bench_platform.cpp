@@ -15,7 +15,8 @@
 // Prints, per side, the time of steps 2..N (the steady state; step 1 of the platform also holds
 // the host's download) and of the whole run (the platform: elaboration, download, all steps,
 // read-back; the functional engine: its construction and all steps), the two ratios, and the
-// SystemC kernel's delta cycles (a measure of the scheduling work). Exits 1
+// SystemC kernel's delta cycles (a measure of the scheduling work), and whether the board's SRAM
+// holds the final state in the record's bytes (it does unless --no-bytes). Exits 1
 // if the final particle states differ in any bit (the platform's physics must be the engine's).
 #include <chrono>
 #include <cstdio>
@@ -112,6 +113,22 @@ int sc_main(int argc, char* argv[]) {
     std::printf("SystemC delta cycles: %llu\n", static_cast<unsigned long long>(sc_core::sc_delta_count()));
     const bool same = dump_state(top.engine()) == dump_state(functional);
     std::printf("final states: %s\n", same ? "bit-identical" : "DIFFERENT");
+    // Whether the board's SRAM holds the final state (every column's records in the record's
+    // bytes at its area): it does when the interface unit moved the bytes, not with --no-bytes.
+    sc::Board& board = top.board(0);
+    const hw::SramRecord& layout = board.record();
+    bool in_sram = true;
+    std::vector<uint8_t> want, got;
+    for (int k = 0; k < top.engine().columns() && in_sram; ++k) {
+      const std::vector<hw::Record>& p = top.engine().column(k);
+      want.assign(p.size() * layout.bytes() + 8, 0);
+      layout.pack_column(p.data(), p.size(), want.data());
+      want.resize(p.size() * layout.bytes());
+      got.assign(want.size(), 0);
+      const auto [bank, offset] = board.column_location(k);
+      in_sram = board.bank(bank).dbg_read(offset, got.data(), got.size()) && got == want;
+    }
+    std::printf("SRAM holds the final state: %s\n", in_sram ? "yes" : "no");
     return same ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "bench_platform: " << e.what() << "\n";

@@ -1,8 +1,10 @@
 # bench/bench_platform (docs/performance.md, "Platform against the functional engine") on a small
 # workload: it runs every step on both sides, reports the ratios and finds the final states
 # bit-identical, with the data path and without it (--no-bytes, the measure of what the data
-# path costs), with the same SystemC delta cycles (the timing does not depend on the bytes);
-# a configuration it does not compare (several boards) and an unknown argument are refused.
+# path costs), with the same SystemC delta cycles (the timing does not depend on the bytes); the
+# board's SRAM holds the final state in the record's bytes with the data path and not without it
+# (no bytes moved); a configuration it does not compare (several boards) and an unknown argument
+# are refused.
 source "$(dirname "$0")/lib.sh"
 bench="$BUILD/bench/bench_platform"
 [ -x "$bench" ] || fail "no $bench"
@@ -17,7 +19,9 @@ grep -q -- '--no-bytes: the interface unit moved no bytes' "$WORK/without.txt" |
 ! grep -q -- '--no-bytes' "$WORK/with.txt" || fail "--no-bytes said without it"
 [ "$(grep '^SystemC delta cycles' "$WORK/with.txt")" = "$(grep '^SystemC delta cycles' "$WORK/without.txt")" ] ||
   fail "the delta cycles differ without the bytes"
-pass "bench_platform: bit-identical states and the same delta cycles with and without the bytes"
+grep -q '^SRAM holds the final state: yes$' "$WORK/with.txt" || fail "with the bytes, the SRAM does not hold the final state"
+grep -q '^SRAM holds the final state: no$' "$WORK/without.txt" || fail "--no-bytes: the SRAM holds the final state (bytes moved)"
+pass "bench_platform: bit-identical states and the same delta cycles with and without the bytes, which --no-bytes does not move"
 set +e
 "$bench" "${args[@]}" --set platform.boards=2 > /dev/null 2> "$WORK/err.txt"; rc=$?
 set -e
