@@ -1,4 +1,5 @@
 #include "engine/column_engine.hpp"
+#include "engine/sram_record.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -762,6 +763,10 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
   p.swap(recs);
 }
 
+void ColumnEngine::note_clean(const Record& r) {
+  if (m_clean && !SramRecord::clean_record(r, m_nearest)) m_clean = false;
+}
+
 void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layout) {
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
   // Speed only: the first cache line of each record of the column the interface unit loads next.
@@ -1323,9 +1328,20 @@ void ColumnEngine::checkpoint(Archive& ar) {
     throw ArchiveError("the checkpoint is corrupted (boundary or arrival lists of the wrong length)");
   m_where.clear_where();
   for (int k = 0; k < columns(); ++k) {
-    for (const Record& r : m_cols[static_cast<size_t>(k)].p)
+    for (const Record& r : m_cols[static_cast<size_t>(k)].p) {
       if (r.id >= m_where.ids())
         throw ArchiveError("the checkpoint is corrupted (particle id " + std::to_string(r.id) + " out of range)");
+      // What the engine never writes: a slot past fpga.slots, and the distance fields or touch
+      // bits under fpga.slot_policy = first.
+      for (int s = m_slots; s < kMaxSlots; ++s)
+        if (r.slots[static_cast<size_t>(s)].state != SlotState::empty || r.slots[static_cast<size_t>(s)].id != 0 ||
+            r.slots[static_cast<size_t>(s)].fn != 0 || r.slots[static_cast<size_t>(s)].fs != 0)
+          throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) + ": contact slot " +
+                             std::to_string(s) + " is past fpga.slots = " + std::to_string(m_slots) + ")");
+      if (!m_nearest && (r.touch != 0 || std::any_of(r.dist.begin(), r.dist.end(), [](uint16_t d) { return d != 0; })))
+        throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) +
+                           ": slot distances under fpga.slot_policy = first)");
+    }
     reindex(k);
     m_kept[static_cast<size_t>(k)] = population(k);
   }

@@ -27,10 +27,11 @@
 #include "engine/archive.hpp"
 #include "datapath/formats.hpp"
 #include "engine/record.hpp"
-#include "engine/sram_record.hpp"
 #include "scenario/scenario.hpp"
 
 namespace demvp::hw {
+
+class SramRecord;  // engine/sram_record.hpp
 
 // Work of one unit on one column: what its cycle model charges time for.
 struct CcWork {
@@ -236,8 +237,9 @@ class ColumnEngine final : public EngineView {
   // over the engine's copy in place (SramRecord::unpack_over): put_column's result without a
   // second copy of the column.
   void load_column(int k, const uint8_t* src, const SramRecord& layout);
-  // Every record the engine holds is clean (SramRecord::clean_record): true until a record
-  // read from bytes had an empty slot with non-zero fields (changed bits), false from then on.
+  // Every record the engine holds is clean (SramRecord::clean_record). False once a record that
+  // is not came in (load_column, put_column, give_movers: an empty slot with non-zero fields
+  // from changed bits), and from then on; a checkpoint load sets it from the records it loads.
   // The interface unit's pack and load read and write less of clean records.
   bool records_clean() const { return m_clean; }
   // Records of column k its last store kept in place; the arrivals of the step boundary
@@ -382,9 +384,7 @@ class ColumnEngine final : public EngineView {
   int m_dist_shift = 0;    // |dx| + |dy| >> m_dist_shift: the slots' distance field
   bool m_fixed_formats = true;
   bool m_clean = true;  // records_clean()
-  void note_clean(const Record& r) {
-    if (m_clean && !SramRecord::clean_record(r, m_nearest)) m_clean = false;
-  }
+  void note_clean(const Record& r);
   EngineStats m_stats;
   std::vector<Insert>* m_insert_log = nullptr;
   // Scratch for the contact check (kept across calls: no allocation in the step loop). The

@@ -84,7 +84,10 @@ class SramRecord {
   // except its identity, distance fields and touch bits, which keep out[i]'s values (the
   // identity is the simulator's, kept by the count and order; the others are not in the
   // record). `clean`: every out[i] is clean, and a slot that decodes as all zero is then not
-  // written where out[i]'s is zero already.
+  // written where out[i]'s is zero already; the slots past slots() are then left as they are
+  // (zero in a clean record; without `clean` they are zeroed, as unpack does). The engine keeps
+  // the distance fields and touch bits zero under fpga.slot_policy = first (a checkpoint with
+  // others is refused), so that this is put_column's result under either policy.
   struct OverResult {
     uint64_t other_ids = 0;  // records whose bytes name another identity than out[i].id
     bool unclean = false;    // some decoded record is not clean (an empty slot with non-zero

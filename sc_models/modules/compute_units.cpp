@@ -106,7 +106,7 @@ void InterfaceUnit::read_column(int k) {
   const size_t n = static_cast<size_t>(m_engine.population(k));
   const uint8_t* src = m_banks[static_cast<size_t>(bank)]->fpga_read_view(offset, n * m_record->bytes(), m_bytes_buf);
   m_engine.load_column(k, src, *m_record);
-  if (m_loaded) m_loaded(k);
+  loaded(k);
 }
 
 void InterfaceUnit::write_column(int k) {
@@ -121,8 +121,11 @@ sc_core::sc_time InterfaceUnit::begin_job(int k) {
   const int load = m_load_column;
   // With the work computed ahead (m_ahead), the bytes were moved there, in the same order.
   const bool moves = m_record && m_moves_bytes && !m_ahead;
-  if (moves && !m_store) read_column(k);
-  if (moves && load >= 0) read_column(load);
+  for (const int c : {m_store ? -1 : k, load}) {  // the columns this job loads
+    if (c < 0 || !m_record || m_ahead) continue;
+    if (moves) read_column(c);
+    else loaded(c);
+  }
   const hw::IfWork w = m_ahead ? (m_store ? m_ahead->store(k) : m_ahead->load(k))
                                : (m_store ? m_engine.store(k) : m_engine.load(k));
   if (moves && m_store) write_column(k);

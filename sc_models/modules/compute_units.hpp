@@ -321,6 +321,8 @@ class InterfaceUnit : public ColumnUnit {
   // For the benchmark of what the bytes cost (bench/bench_platform --no-bytes) only: false makes
   // the unit move no bytes, as the timing harness does, the engine keeping the columns (the
   // SRAM then holds the download's bytes, not the run's). The timing is the same.
+  // The load hook is still called after each load (a block-RAM fault changes the engine's
+  // records); the host's read-back then reads the download's bytes.
   void set_moves_bytes(bool on) { m_moves_bytes = on; }
   // Called after each load has put column k's records into its block-RAM slot (a fault
   // injected into the slot's contents, --inject-fault bram=...).
@@ -346,6 +348,9 @@ class InterfaceUnit : public ColumnUnit {
   bool m_moves_bytes = true;                 // set_moves_bytes
   std::vector<uint8_t> m_bytes_buf;          // a column's SRAM bytes when they straddle a page
   void read_column(int k);                   // SRAM -> engine
+  void loaded(int k) {                       // the load hook, after column k's load
+    if (m_loaded) m_loaded(k);
+  }
   std::function<void(int column)> m_loaded;
   void write_column(int k);                  // engine -> SRAM (the kept records)
   hw::ColumnEngine& m_engine;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -856,7 +857,8 @@ namespace {
 
 // r with what a clean record (SramRecord::clean_record) may not hold cleared: the empty slots
 // and the slots past the layout's all zero, no distance fields or touch bits.
-Record cleaned(Record r, int slots) {
+Record cleaned(const Record& in, int slots) {
+  Record r = in;
   for (int s = 0; s < kMaxSlots; ++s) {
     Slot& sl = r.slots[static_cast<size_t>(s)];
     if (s >= slots || sl.state == SlotState::empty) sl = Slot{};
@@ -867,8 +869,9 @@ Record cleaned(Record r, int slots) {
   return r;
 }
 
-// What ColumnEngine::put_column makes of unpack_column's records over the engine's copy `old`:
-// the identity, the distance fields and the touch bits kept.
+// What ColumnEngine::put_column makes of unpack_column's records over the engine's copy `old`
+// under fpga.slot_policy = nearest: the identity, the distance fields and the touch bits kept
+// (under `first` the engine's are zero, and unpack's too).
 std::vector<Record> put_column_result(const SramRecord& L, const std::vector<uint8_t>& src,
                                       const std::vector<Record>& old, uint64_t& other_ids) {
   std::vector<Record> out;
@@ -904,12 +907,13 @@ TEST(SramRecord, UnpackOverIsPutColumnInPlace) {
                         {"state w16 s6 id3", RecordLayout::state, 16, 6, 0xffffff, true},
                         {"state w16 s6 id4", RecordLayout::state, 16, 6, 0xffffffff, true},
                         {"state w16 s6 id3, run-time path", RecordLayout::state, 16, 6, 0xffffff, false},
-                        {"state w12 s4", RecordLayout::state, 12, 4, 0xffffff, true},
-                        {"paper34", RecordLayout::paper34, 16, 6, 0x7fff, true}};
+                        {"state w12 s4, run-time path", RecordLayout::state, 12, 4, 0xffffff, false},
+                        {"paper34", RecordLayout::paper34, 16, 6, 0x7fff, false}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     SramRecord L(c.layout, formats(c.w), c.slots, c.max_id);
     if (!c.compiled) L.set_compiled_shapes(false);
+    ASSERT_EQ(L.compiled_shape(), c.compiled);
     const size_t B = L.bytes();
     std::vector<Record> rs;
     for (Record r : extreme_records(c.w, c.slots, 77 + static_cast<uint64_t>(c.w), 1500)) {
@@ -981,8 +985,9 @@ TEST(SramRecord, UnpackOverIsPutColumnInPlace) {
 // The engine's in-place load (ColumnEngine::load_column) against put_column, on twin engines
 // whose every column goes through its bytes before every step, 60 steps of a colliding
 // cluster, under both slot policies: the same records and counts at every step, with bits
-// flipped in the bytes at three steps (an empty slot's reference, which makes the records
-// unclean; an identity; a live slot's reference). Until the first flip every record the
+// flipped in the bytes at three steps (the reference of an empty slot 1 in a record with no
+// contact past slot 0, which makes the records unclean and which the clean load must write; an
+// identity; a live slot's reference). Until the first flip every record the
 // engine's own writes leave is clean.
 TEST(SramRecord, LoadColumnIsPutColumn) {
   // Identities of two bytes (a compiled shape) and of one (the run's largest id: the run-time path).
@@ -1015,7 +1020,6 @@ TEST(SramRecord, LoadColumnIsPutColumn) {
         if (k == 1) {
           for (size_t i = 0; i < col.size(); ++i) {
             const Record& r = col[i];
-            const int empty = __builtin_ctz(~static_cast<unsigned>(r.live));
             const int live = r.live ? __builtin_ctz(r.live) : -1;
             const auto& f = L.fields();
             // The byte of the field's most significant bit (the fields named are whole bytes).
@@ -1026,7 +1030,7 @@ TEST(SramRecord, LoadColumnIsPutColumn) {
               return size_t{0};
             };
             size_t at = SIZE_MAX;
-            if (step == 20 && empty < c.fpga.slots) at = offset_of("slot" + std::to_string(empty) + ".ref");
+            if (step == 20 && (r.live >> 1) == 0) at = offset_of("slot1.ref");  // junk past slot 0
             if (step == 30) at = offset_of("id");
             if (step == 40 && live >= 0) at = offset_of("slot" + std::to_string(live) + ".ref");
             if (at == SIZE_MAX) continue;
@@ -1061,5 +1065,109 @@ TEST(SramRecord, LoadColumnIsPutColumn) {
     EXPECT_EQ(flips, 3);
     EXPECT_EQ(in_place.stats().sram_bad_ids, 1u);
     EXPECT_EQ(in_place.stats().sram_bad_refs, 1u);
+  }
+}
+
+// The engine's clean flag follows what comes into its columns: a record with junk in an empty
+// slot given by put_column or give_movers makes it false; a checkpoint load sets it from the
+// records loaded (false from an unclean engine's checkpoint, true from a clean one's). A
+// checkpoint holding what the engine never writes (a slot past fpga.slots, slot distances under
+// fpga.slot_policy = first) is refused as corrupted.
+TEST(SramRecord, EngineCleanFlagFollowsWhatComesIn) {
+  Config c = test::engine_config();
+  c.fpga.col_target = 20;
+  const Assembly as = colliding_cluster(3, false);
+  auto saved = [](ColumnEngine& e) {
+    Archive out = Archive::saving();
+    e.checkpoint(out);
+    return out.data();
+  };
+  auto load = [&](const std::string& data) {
+    auto e = std::make_unique<ColumnEngine>(c, as);
+    Archive in = Archive::loading(data);
+    e->checkpoint(in);
+    return e;
+  };
+  // Column 0's records, the first changed by `change`, through put_column.
+  auto put_changed = [](ColumnEngine& e, auto change) {
+    std::vector<Record> recs = e.column(0);
+    change(recs[0]);
+    e.put_column(0, recs);
+  };
+  ColumnEngine clean(c, as);
+  clean.run(10);
+  EXPECT_TRUE(clean.records_clean());
+  const std::string clean_data = saved(clean);
+
+  ColumnEngine junk(c, as);
+  junk.run(10);
+  put_changed(junk, [](Record& r) {
+    r.slots[1] = Slot{};
+    r.slots[1].fn = 5;  // an empty slot with a non-zero field
+    r.live = static_cast<uint16_t>(r.live & ~2u);
+  });
+  EXPECT_FALSE(junk.records_clean()) << "put_column";
+  EXPECT_FALSE(load(saved(junk))->records_clean()) << "checkpoint of an unclean engine";
+  {
+    std::unique_ptr<ColumnEngine> e = load(saved(junk));
+    Archive in = Archive::loading(clean_data);
+    e->checkpoint(in);
+    EXPECT_TRUE(e->records_clean()) << "a clean checkpoint over an unclean engine";
+  }
+
+  ColumnEngine movers(c, as);
+  movers.run(10);
+  Record mover = movers.column(1)[0];
+  mover.slots[4].fs = -3;  // empty, non-zero
+  movers.give_movers(0, 1, {mover}, {0});
+  EXPECT_FALSE(movers.records_clean()) << "give_movers";
+
+  ColumnEngine past(c, as);
+  past.run(10);
+  put_changed(past, [](Record& r) {
+    r.slots[7] = Slot(1, SlotState::old, 2, 3);  // fpga.slots = 6
+    r.live = static_cast<uint16_t>(r.live | 1u << 7);
+  });
+  EXPECT_THROW(load(saved(past)), ArchiveError) << "a slot past fpga.slots";
+  ColumnEngine dist(c, as);
+  dist.run(10);
+  put_changed(dist, [](Record& r) { r.dist[0] = 9; });
+  try {
+    load(saved(dist));
+    ADD_FAILURE() << "slot distances under `first` were loaded";
+  } catch (const ArchiveError& e) {
+    EXPECT_NE(std::string(e.what()).find("slot distances under fpga.slot_policy = first"), std::string::npos) << e.what();
+  }
+}
+
+// A bad reference emptied at fpga.slots = 10 keeps the other slots' live bits, 8 and 9
+// included, on both load paths.
+TEST(SramRecord, BadReferenceKeepsTheHighLiveBits) {
+  Config c = test::engine_config();
+  c.fpga.col_target = 20;
+  c.fpga.slots = kMaxSlots;
+  const Assembly as = colliding_cluster(4, false);
+  ColumnEngine in_place(c, as), swapped(c, as);
+  const SramRecord L(RecordLayout::state, in_place.constants().fmt, c.fpga.slots, 0xffff);
+  std::vector<Record> recs = in_place.column(0);
+  ASSERT_FALSE(recs.empty());
+  Record& r = recs[0];
+  r.slots[0] = Slot(0xfff0, SlotState::current, 1, 1);  // no such particle
+  r.slots[8] = Slot(1, SlotState::old, 2, 3);
+  r.slots[9] = Slot(2, SlotState::current, 4, 5);
+  r.live = live_of(r);
+  std::vector<uint8_t> bytes(recs.size() * L.bytes() + 8);
+  L.pack_column(recs.data(), recs.size(), bytes.data());
+  in_place.load_column(0, bytes.data(), L);
+  std::vector<Record> back;
+  L.unpack_column(bytes.data(), recs.size(), back);
+  swapped.put_column(0, back);
+  for (const ColumnEngine* e : {&in_place, &swapped}) {
+    const Record& got = e->column(0)[0];
+    EXPECT_EQ(got.slots[0].state, SlotState::empty);
+    EXPECT_EQ(got.slots[9].id, 2u);
+    EXPECT_EQ(got.live & (1u << 8 | 1u << 9), 1u << 8 | 1u << 9) << "live " << got.live;
+    EXPECT_EQ(got.live & 1u, 0u);
+    EXPECT_EQ(e->stats().sram_bad_refs, 1u);
   }
 }
