@@ -1334,11 +1334,10 @@ void ColumnEngine::checkpoint(Archive& ar) {
       // What the engine never writes: a slot past fpga.slots, and the distance fields or touch
       // bits under fpga.slot_policy = first.
       for (int s = m_slots; s < kMaxSlots; ++s)
-        if (r.slots[static_cast<size_t>(s)].state != SlotState::empty || r.slots[static_cast<size_t>(s)].id != 0 ||
-            r.slots[static_cast<size_t>(s)].fn != 0 || r.slots[static_cast<size_t>(s)].fs != 0)
+        if (!r.slots[static_cast<size_t>(s)].zero())
           throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) + ": contact slot " +
                              std::to_string(s) + " is past fpga.slots = " + std::to_string(m_slots) + ")");
-      if (!m_nearest && (r.touch != 0 || std::any_of(r.dist.begin(), r.dist.end(), [](uint16_t d) { return d != 0; })))
+      if (!m_nearest && !r.no_distances())
         throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) +
                            ": slot distances under fpga.slot_policy = first)");
     }

@@ -34,6 +34,7 @@ struct Slot {
   Slot(uint32_t id_, SlotState state_, int32_t fn_, int32_t fs_)
       : id(id_), fn(fn_), state(state_), fs(fs_) {}
   uint16_t tag() const { return static_cast<uint16_t>(id & 0xffffu); }
+  bool zero() const { return id == 0 && fn == 0 && state == SlotState::empty && fs == 0; }  // Slot{}
 };
 static_assert(sizeof(Slot) == 12, "Slot is packed into three 32-bit words");
 constexpr int kSlotForceBits = 24;  // fn: the widest datapath word (fpga.word_bits <= 24)
@@ -70,6 +71,12 @@ struct alignas(64) Record {
   // last wrote it, shifted right to its slot_distance_bits bits. Zero under `first`.
   std::array<uint16_t, kMaxSlots> dist{};
   bool fixed() const { return type & 1u; }
+  // No distance field and no touch bit set (what fpga.slot_policy = first leaves).
+  bool no_distances() const {
+    for (uint16_t d : dist)
+      if (d != 0) return false;
+    return touch == 0;
+  }
 };
 static_assert(sizeof(Record) == 192 && alignof(Record) == 64, "a record takes three cache lines");
 

@@ -708,14 +708,9 @@ void SramRecord::pack_column(const Record* r, size_t n, uint8_t* dst) const {
 }
 
 bool SramRecord::clean_record(const Record& r, bool keep_distances) {
-  static const Slot zero{};
   for (size_t s = 0; s < r.slots.size(); ++s)
-    if (!(r.live >> s & 1u) && std::memcmp(&r.slots[s], &zero, sizeof zero) != 0) return false;
-  if (keep_distances) return true;
-  if (r.touch != 0) return false;
-  for (uint16_t d : r.dist)
-    if (d != 0) return false;
-  return true;
+    if (!(r.live >> s & 1u) && !r.slots[s].zero()) return false;
+  return keep_distances || r.no_distances();
 }
 
 void SramRecord::pack_column(const Record* r, size_t n, uint8_t* dst, bool clean) const {
