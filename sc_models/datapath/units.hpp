@@ -88,6 +88,21 @@ inline bool bbox_candidate(int64_t dx, int64_t dy, int64_t diameter) {
          (static_cast<uint64_t>(dy + diameter - 1) <= span);
 }
 
+// The direction sector of a candidate pair (fpga.slot_policy = sector; docs/hardware-rules.md):
+// (dx, dy) = neighbour minus self, pos raw. Six 60-degree sectors centred on 0, 60, ..., 300
+// degrees, the slot index of the contact: with equal discs each of up to six neighbours lies in
+// its own sector unless the discs overlap deeply. The 30-degree boundaries |dy| = |dx| tan 30
+// are tested as 443 |dy| < 256 |dx| (443 / 256 = 1.7305 for sqrt(3): a constant-coefficient
+// multiplier and a comparator), the others by signs alone. The rule is odd: the two records of a
+// pair get opposite sectors, s and s + 3 (mod 6), except for coincident centres (both 4).
+constexpr int kSectors = 6;
+inline int contact_sector(int64_t dx, int64_t dy) {
+  const int64_t ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+  if (443 * ay < 256 * ax) return dx > 0 ? 0 : 3;
+  if (dy > 0) return dx >= 0 ? 1 : 2;
+  return dx <= 0 ? 4 : 5;
+}
+
 // Force update unit (section 4.3.3, Fig. 5), one contact from particle i's side.
 struct ContactIn {
   int64_t dx, dy;    // xj - xi, yj - yi, pos raw
