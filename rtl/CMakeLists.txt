@@ -1,0 +1,57 @@
+# The RTL of the three datapath units (rtl/*.v) and its equivalence harnesses: each unit is
+# Verilated (Verilator, C++ output) at build time with the parameters of tests/configs/dense.ini
+# (rtl_params: formats and KCM constants from hw::make_constants), and a harness drives the
+# Verilated unit and the model's functions (sc_models/datapath/units.hpp) with the same
+# operands (ctest -R rtl). `make synth` (ctest -L synth) runs Yosys on each unit (rtl/synth.sh).
+find_program(DEMVP_VERILATOR verilator REQUIRED)
+find_program(DEMVP_YOSYS yosys REQUIRED)
+execute_process(COMMAND ${DEMVP_VERILATOR} --getenv VERILATOR_ROOT
+                OUTPUT_VARIABLE DEMVP_VERILATOR_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(DEMVP_VERILATOR_INC ${DEMVP_VERILATOR_ROOT}/include)
+
+# Verilator's run-time library, compiled once (third-party code: its warnings are not ours).
+add_library(demvp_verilated STATIC ${DEMVP_VERILATOR_INC}/verilated.cpp
+                                   ${DEMVP_VERILATOR_INC}/verilated_threads.cpp)
+target_include_directories(demvp_verilated SYSTEM PUBLIC ${DEMVP_VERILATOR_INC} ${DEMVP_VERILATOR_INC}/vltstd)
+target_compile_options(demvp_verilated PRIVATE -w)
+target_link_libraries(demvp_verilated PUBLIC Threads::Threads)
+
+add_executable(rtl_params harness/rtl_params.cpp)
+target_link_libraries(rtl_params PRIVATE demvp_software demvp_datapath)
+
+set(DEMVP_RTL_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(DEMVP_RTL_CONFIG ${PROJECT_SOURCE_DIR}/tests/configs/dense.ini)
+file(GLOB DEMVP_RTL_SOURCES CONFIGURE_DEPENDS ${DEMVP_RTL_DIR}/*.v)
+set(DEMVP_VERILATOR_MAKEFLAGS "CXX=${CMAKE_CXX_COMPILER}")
+find_program(DEMVP_CCACHE ccache)
+if(DEMVP_CCACHE)
+  list(APPEND DEMVP_VERILATOR_MAKEFLAGS "OBJCACHE=${DEMVP_CCACHE}")
+endif()
+string(JOIN " " DEMVP_VERILATOR_MAKEFLAGS ${DEMVP_VERILATOR_MAKEFLAGS})
+
+# demvp_rtl_unit(TOP UNIT): Verilates rtl/TOP.v with UNIT's parameters (ccu, fu, mu) into the
+# library V<TOP> and builds the harness rtl/harness/test_TOP.cpp, test rtl.TOP.
+function(demvp_rtl_unit top unit)
+  set(params ${CMAKE_CURRENT_BINARY_DIR}/${top}.vc)
+  add_custom_command(OUTPUT ${params}
+    COMMAND rtl_params --config ${DEMVP_RTL_CONFIG} --unit ${unit} --out ${params}
+    DEPENDS rtl_params ${DEMVP_RTL_CONFIG}
+    COMMENT "RTL parameters of ${top}")
+  set(mdir ${CMAKE_CURRENT_BINARY_DIR}/obj_${top})
+  add_custom_command(OUTPUT ${mdir}/V${top}__ALL.a ${mdir}/V${top}.h
+    COMMAND ${DEMVP_RTL_DIR}/verilate.sh ${DEMVP_VERILATOR} ${mdir} ${top} ${params}
+            "${DEMVP_VERILATOR_MAKEFLAGS}" ${DEMVP_RTL_DIR}/${top}.v
+    DEPENDS ${DEMVP_RTL_SOURCES} ${params} ${DEMVP_RTL_DIR}/verilate.sh
+    COMMENT "Verilating ${top}"
+    VERBATIM)
+  add_custom_target(verilate_${top} DEPENDS ${mdir}/V${top}__ALL.a)
+  add_executable(rtl_test_${top} harness/test_${top}.cpp)
+  target_include_directories(rtl_test_${top} PRIVATE ${mdir} ${DEMVP_RTL_DIR}/harness)
+  target_link_libraries(rtl_test_${top} PRIVATE ${mdir}/V${top}__ALL.a demvp_verilated
+                        demvp_software demvp_datapath)
+  add_dependencies(rtl_test_${top} verilate_${top})
+  add_test(NAME rtl.${top} COMMAND rtl_test_${top} ${DEMVP_RTL_CONFIG})
+  set_tests_properties(rtl.${top} PROPERTIES TIMEOUT 300)
+endfunction()
+
+demvp_rtl_unit(contact_check_unit ccu)
