@@ -55,3 +55,4 @@ function(demvp_rtl_unit top unit)
 endfunction()
 
 demvp_rtl_unit(contact_check_unit ccu)
+demvp_rtl_unit(movement_update_unit mu)
