@@ -56,3 +56,4 @@ endfunction()
 
 demvp_rtl_unit(contact_check_unit ccu)
 demvp_rtl_unit(movement_update_unit mu)
+demvp_rtl_unit(force_update_unit fu)

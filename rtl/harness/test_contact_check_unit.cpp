@@ -1,5 +1,6 @@
 // rtl/contact_check_unit.v against the model, bit for bit: the bounding-box test
-// (hw::bbox_candidate, sc_models/datapath/units.hpp), the direction sector and the L1 distance,
+// (hw::bbox_candidate, sc_models/datapath/units.hpp), the direction sector (hw::contact_sector)
+// and the L1 distance |dx| + |dy| of a candidate,
 // for random pairs (any words; pairs in one column; pairs across a boundary), every combination
 // of the extremes of dx and dy (0, +-1, +-(2R-1), +-2R, +-(2R+1)), the sector boundaries and the
 // extremes of the boundary registers and words. One pair per clock.
@@ -16,15 +17,6 @@ using namespace demvp;
 
 namespace {
 
-// The direction sector of j seen from i: six 60-degree sectors centred on 0, 60, ..., 300
-// degrees, the 30-degree boundary at 443 |dy| = 256 |dx| (443/256 for sqrt(3)).
-int sector_spec(int64_t dx, int64_t dy) {
-  const int64_t ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
-  if (443 * ay < 256 * ax) return dx > 0 ? 0 : 3;
-  if (dy > 0) return dx >= 0 ? 1 : 2;
-  return dx <= 0 ? 4 : 5;
-}
-
 struct In {
   int64_t bi, bj, xi, yi, xj, yj;
 };
@@ -39,7 +31,7 @@ Out model(const hw::Constants& k, const In& in) {
   const int64_t dy = in.yj - in.yi;
   Out o{hw::bbox_candidate(dx, dy, k.diameter), 0, 0};
   if (o.candidate) {
-    o.sector = sector_spec(dx, dy);
+    o.sector = hw::contact_sector(dx, dy);
     o.l1 = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
   }
   return o;
