@@ -1,5 +1,5 @@
 # The RTL of the three datapath units (rtl/*.v) and its equivalence harnesses: each unit is
-# Verilated (Verilator, C++ output) at build time with the parameters of tests/configs/dense.ini
+# Verilated (Verilator, C++ output) at build time with the parameters of a configuration
 # (rtl_params: formats and KCM constants from hw::make_constants), and a harness drives the
 # Verilated unit and the model's functions (sc_models/datapath/units.hpp) with the same
 # operands (ctest -R rtl). `make synth` (ctest -L synth) runs Yosys on each unit (rtl/synth.sh).
@@ -29,31 +29,38 @@ if(DEMVP_CCACHE)
 endif()
 string(JOIN " " DEMVP_VERILATOR_MAKEFLAGS ${DEMVP_VERILATOR_MAKEFLAGS})
 
-# demvp_rtl_unit(TOP UNIT): Verilates rtl/TOP.v with UNIT's parameters (ccu, fu, mu) into the
-# library V<TOP> and builds the harness rtl/harness/test_TOP.cpp, test rtl.TOP.
-function(demvp_rtl_unit top unit)
-  set(params ${CMAKE_CURRENT_BINARY_DIR}/${top}.vc)
+# demvp_rtl_unit(TOP UNIT CONFIG VARIANT): Verilates rtl/TOP.v with UNIT's parameters (ccu, fu,
+# mu) at CONFIG into the library V<TOP> of obj_TOP_VARIANT and builds the harness
+# rtl/harness/test_TOP.cpp as rtl_test_TOP_VARIANT, test rtl.TOP.VARIANT.
+function(demvp_rtl_unit top unit config variant)
+  set(params ${CMAKE_CURRENT_BINARY_DIR}/${top}_${variant}.vc)
   add_custom_command(OUTPUT ${params}
-    COMMAND rtl_params --config ${DEMVP_RTL_CONFIG} --unit ${unit} --out ${params}
-    DEPENDS rtl_params ${DEMVP_RTL_CONFIG}
-    COMMENT "RTL parameters of ${top}")
-  set(mdir ${CMAKE_CURRENT_BINARY_DIR}/obj_${top})
+    COMMAND rtl_params --config ${config} --unit ${unit} --out ${params}
+    DEPENDS rtl_params ${config}
+    COMMENT "RTL parameters of ${top} (${variant})")
+  set(mdir ${CMAKE_CURRENT_BINARY_DIR}/obj_${top}_${variant})
   add_custom_command(OUTPUT ${mdir}/V${top}__ALL.a ${mdir}/V${top}.h
     COMMAND ${DEMVP_RTL_DIR}/verilate.sh ${DEMVP_VERILATOR} ${mdir} ${top} ${params}
             "${DEMVP_VERILATOR_MAKEFLAGS}" ${DEMVP_RTL_DIR}/${top}.v
     DEPENDS ${DEMVP_RTL_SOURCES} ${params} ${DEMVP_RTL_DIR}/verilate.sh
     COMMENT "Verilating ${top}"
     VERBATIM)
-  add_custom_target(verilate_${top} DEPENDS ${mdir}/V${top}__ALL.a)
-  add_executable(rtl_test_${top} harness/test_${top}.cpp)
-  target_include_directories(rtl_test_${top} PRIVATE ${mdir} ${DEMVP_RTL_DIR}/harness)
-  target_link_libraries(rtl_test_${top} PRIVATE ${mdir}/V${top}__ALL.a demvp_verilated
-                        demvp_software demvp_datapath)
-  add_dependencies(rtl_test_${top} verilate_${top})
-  add_test(NAME rtl.${top} COMMAND rtl_test_${top} ${DEMVP_RTL_CONFIG})
-  set_tests_properties(rtl.${top} PROPERTIES TIMEOUT 300)
+  set(exe rtl_test_${top}_${variant})
+  add_custom_target(verilate_${top}_${variant} DEPENDS ${mdir}/V${top}__ALL.a)
+  add_executable(${exe} harness/test_${top}.cpp)
+  target_include_directories(${exe} PRIVATE ${mdir} ${DEMVP_RTL_DIR}/harness)
+  target_link_libraries(${exe} PRIVATE ${mdir}/V${top}__ALL.a demvp_verilated demvp_software
+                        demvp_datapath)
+  add_dependencies(${exe} verilate_${top}_${variant})
+  add_test(NAME rtl.${top}.${variant} COMMAND ${exe} ${config})
+  set_tests_properties(rtl.${top}.${variant} PROPERTIES TIMEOUT 300)
 endfunction()
 
-demvp_rtl_unit(contact_check_unit ccu)
-demvp_rtl_unit(movement_update_unit mu)
-demvp_rtl_unit(force_update_unit fu)
+# dense: the constants of tests/configs/dense.ini (the platform test's); stress: those of
+# tests/configs/rtl_stress.ini, where the saturating paths dense.ini cannot reach saturate.
+set(DEMVP_RTL_STRESS ${PROJECT_SOURCE_DIR}/tests/configs/rtl_stress.ini)
+demvp_rtl_unit(contact_check_unit ccu ${DEMVP_RTL_CONFIG} dense)
+demvp_rtl_unit(movement_update_unit mu ${DEMVP_RTL_CONFIG} dense)
+demvp_rtl_unit(movement_update_unit mu ${DEMVP_RTL_STRESS} stress)
+demvp_rtl_unit(force_update_unit fu ${DEMVP_RTL_CONFIG} dense)
+demvp_rtl_unit(force_update_unit fu ${DEMVP_RTL_STRESS} stress)
