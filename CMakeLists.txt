@@ -26,7 +26,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(GTest REQUIRED)
+find_package(GTest)  # the tests' only: `make test` installs it (scripts/setup.sh test)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # the reports and sweep files (platform/outputs/json.hpp)
 
@@ -35,6 +35,15 @@ enable_testing()
 add_subdirectory(software)
 add_subdirectory(sc_models)
 add_subdirectory(platform)
-add_subdirectory(rtl)
-add_subdirectory(tests)
+# The tests and the RTL need the test tier's packages (GoogleTest, Verilator, Yosys; clang for the
+# fuzzers): configured when they are there, and `make test` configures again once it has
+# installed them.
+if(GTest_FOUND)
+  add_subdirectory(rtl)
+  add_subdirectory(tests)
+  set(DEMVP_TESTS ON CACHE INTERNAL "the tests are configured")
+else()
+  message(STATUS "GoogleTest not found: the tests and the RTL are not configured (make test installs the test tier)")
+  set(DEMVP_TESTS OFF CACHE INTERNAL "the tests are configured")
+endif()
 add_subdirectory(bench)
