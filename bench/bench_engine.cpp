@@ -1,10 +1,10 @@
 // Benchmark (not a test): ns per particle-step of the untimed 16-bit functional engine on the
 // paper's section-5 implosion, one core.
 //
-// Usage: bench_engine [particles] [steps] [config.ini] [--set section.key=value]... [--hash]
-//                     [--shuffle-ids] [--repeat N] [--reference]
-//   config.ini  an INI file (software/config); "-" or absent: the defaults. The scenario kind is
-//               the config's (default implosion); scenario.particles is always `particles`.
+// Usage: bench_engine [--particles N] [--steps S] [--config FILE] [--set section.key=value]...
+//                     [--hash] [--shuffle-ids] [--repeat N] [--reference]
+//   --config    an INI file (software/config); absent: the defaults. The scenario kind is the
+//               config's (default implosion); scenario.particles is always --particles.
 //   --set       an override applied after the file (as the main program's --set).
 //   --hash      also print a 64-bit FNV-1a hash of the final state: every field of every record
 //               (records(), by id), each column's population and id order, the boundaries, the
@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/front_end.hpp"
 #include "engine/column_engine.hpp"
 #include "reference/reference.hpp"
 
@@ -127,28 +128,34 @@ uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
 
 int main(int argc, char** argv) {
   using namespace demvp;
-  std::vector<std::string> pos, sets;
+  namespace po = boost::program_options;
+  std::string config;
+  std::vector<std::string> sets;
   bool want_hash = false, shuffle_ids = false, with_reference = false;
   int repeat = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--hash")) {
-      want_hash = true;
-    } else if (!std::strcmp(argv[i], "--reference")) {
-      with_reference = true;
-    } else if (!std::strcmp(argv[i], "--shuffle-ids")) {
-      shuffle_ids = true;
-    } else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) {
-      sets.emplace_back(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else {
-      pos.emplace_back(argv[i]);
-    }
-  }
-  const int64_t n = pos.size() > 0 ? std::atoll(pos[0].c_str()) : 200000;
-  const int64_t steps = pos.size() > 1 ? std::atoll(pos[1].c_str()) : 1000;
-  try {
-    Config cfg = pos.size() > 2 && pos[2] != "-" ? load_config_file(pos[2]) : Config{};
+  int64_t n = 200000, steps = 1000;
+  const cli::Program program{
+      "bench_engine", "[--particles N] [--steps S] [--config FILE] [--set SECTION.KEY=VALUE]... [OPTION]...",
+      "Benchmark: ns per particle-step of the untimed 16-bit functional engine on the section-5\n"
+      "implosion, one core; with --reference the float reference beside it and their ratio\n"
+      "(docs/performance.md).",
+      {"bench_engine --particles 200000 --steps 1000 --config configs/benchmark.ini --reference --repeat 3",
+       "bench_engine --particles 2000 --steps 20 --hash"},
+      {}};
+  po::options_description desc("options");
+  desc.add_options()
+      ("particles", po::value(&n), "scenario.particles (default 200000)")
+      ("steps", po::value(&steps), "steps per run (default 1000)")
+      ("config", po::value(&config), "initialisation file (INI); defaults if omitted")
+      ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
+      ("hash", po::bool_switch(&want_hash), "print a 64-bit FNV-1a hash of the final state (every field)")
+      ("shuffle-ids", po::bool_switch(&shuffle_ids), "permute the particle ids (fixed seed)")
+      ("repeat", po::value(&repeat), "run the whole case N times; best and median (default 1)")
+      ("reference", po::bool_switch(&with_reference), "run the float reference after each engine run; the ratio");
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
+    if (n < 1 || steps < 0 || repeat < 1)
+      throw cli::UsageError("--particles >= 1, --steps >= 0 and --repeat >= 1 are allowed");
+    Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const std::string& s : sets) apply_override(cfg, s);
     cfg.scenario.particles = n;
     validate(cfg);
@@ -237,9 +244,6 @@ int main(int argc, char** argv) {
                   "CPU time: median %.2f\n",
                   median(ratios), *rlo, *rhi, repeat, median(cpu_ratios));
     }
-  } catch (const std::exception& ex) {
-    std::fprintf(stderr, "bench_engine: %s\n", ex.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -6,8 +6,8 @@
 // on a shared machine whose speed changes by 20 % from minute to minute, the ratio of two
 // separate runs says little, this one does.
 //
-// Usage: bench_platform [config.ini] [--set section.key=value]... [--no-bytes]
-//   e.g. bench_platform configs/benchmark.ini --set scenario.particles=200000
+// Usage: bench_platform [--config FILE] [--set section.key=value]... [--no-bytes]
+//   e.g. bench_platform --config configs/benchmark.ini --set scenario.particles=200000
 // --no-bytes: the interface unit moves no bytes between the SRAM and the engine (InterfaceUnit::
 // set_moves_bytes), the engine keeping its columns: the same timing and physics without the data
 // path's work, to measure what that work costs (docs/performance.md). Not a way to run the platform.
@@ -20,6 +20,7 @@
 // if the final particle states differ in any bit (the platform's physics must be the engine's).
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <iostream>
@@ -29,6 +30,7 @@
 
 #include <systemc>
 
+#include "cli/front_end.hpp"
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
 #include "scenario/scenario.hpp"
@@ -57,24 +59,40 @@ struct Clock {
 
 }  // namespace
 
+// The program's own main: without it the SystemC library's main prints the kernel's banner first.
+int main(int argc, char* argv[]) {
+  setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  return sc_core::sc_elab_and_sim(argc, argv);
+}
+
 int sc_main(int argc, char* argv[]) {
   using namespace demvp;
+  namespace po = boost::program_options;
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  try {
-    std::string config;
-    std::vector<std::string> sets;
-    bool bytes = true;
-    for (int i = 1; i < argc; ++i) {
-      if (!std::strcmp(argv[i], "--set") && i + 1 < argc) sets.push_back(argv[++i]);
-      else if (!std::strcmp(argv[i], "--no-bytes")) bytes = false;
-      else if (argv[i][0] != '-' && config.empty()) config = argv[i];
-      else throw std::runtime_error(std::string("unknown argument '") + argv[i] + "'");
-    }
+  std::string config;
+  std::vector<std::string> sets;
+  bool no_bytes = false;
+  const cli::Program program{
+      "bench_platform", "[--config FILE] [--set SECTION.KEY=VALUE]... [--no-bytes]",
+      "Benchmark: the platform against the untimed functional engine, in one process, interleaved\n"
+      "step by step; the time of each side, their ratio, the SystemC delta cycles, and whether the\n"
+      "final states are bit-identical (exit 1 if not; docs/performance.md).",
+      {"bench_platform --config configs/benchmark.ini --set scenario.particles=200000",
+       "bench_platform --config configs/small.ini --set run.steps=3 --no-bytes"},
+      {{1, "the final states differ, or a run-time failure"}}};
+  po::options_description desc("options");
+  desc.add_options()
+      ("config", po::value(&config), "initialisation file (INI); defaults if omitted")
+      ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
+      ("no-bytes", po::bool_switch(&no_bytes),
+       "the interface unit moves no bytes between the SRAM and the engine (what the data path costs)");
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
+    const bool bytes = !no_bytes;
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);
     if (cfg.platform.boards != 1)
-      throw std::runtime_error("bench_platform compares one board (platform.boards = 1) with the engine");
+      throw cli::UsageError("bench_platform compares one board (platform.boards = 1) with the engine");
     const Assembly a = generate(cfg);
 
     const Clock f0 = Clock::now();
@@ -130,8 +148,5 @@ int sc_main(int argc, char* argv[]) {
     }
     std::printf("SRAM holds the final state: %s\n", in_sram ? "yes" : "no");
     return same ? 0 : 1;
-  } catch (const std::exception& e) {
-    std::cerr << "bench_platform: " << e.what() << "\n";
-    return 2;
-  }
+  });
 }

@@ -3,7 +3,7 @@
 // N/50 columns, initial speed 5 towards the box centre, kn = 1e5, kt = 2/7 kn, gamma_n = 50
 // (gamma_t = 25), friction 0.5, no local damping, dt = 0.05 sqrt(m/kn), reflecting walls.
 //
-//   bench_reference [N ...] [--steps S] [--cell C]
+//   bench_reference [--particles N]... [--steps S] [--cell C]
 // N defaults to 50000 and 200000, S to 1000; C is the cell edge in diameters (default: the
 // reference's own choice). One core, no threads.
 #include <chrono>
@@ -14,6 +14,7 @@
 #include <ctime>
 #include <vector>
 
+#include "cli/front_end.hpp"
 #include "config/config.hpp"
 #include "reference/reference.hpp"
 #include "scenario/scenario.hpp"
@@ -72,21 +73,26 @@ double cpu_seconds() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace po = boost::program_options;
   std::vector<long> sizes;
   long steps = 1000;
   double cell = 0;
-  for (int k = 1; k < argc; ++k) {
-    if (!std::strcmp(argv[k], "--steps") && k + 1 < argc) {
-      steps = std::atol(argv[++k]);
-    } else if (!std::strcmp(argv[k], "--cell") && k + 1 < argc) {
-      cell = std::atof(argv[++k]);
-    } else if (argv[k][0] >= '0' && argv[k][0] <= '9') {
-      sizes.push_back(std::atol(argv[k]));
-    } else {
-      std::fprintf(stderr, "usage: %s [N ...] [--steps S] [--cell C]\n", argv[0]);
-      return 2;
-    }
-  }
+  const demvp::cli::Program program{
+      "bench_reference", "[--particles N]... [--steps S] [--cell C]",
+      "Benchmark of the float reference on the implosion workload that can be held against\n"
+      "established DEM codes (d = 1, m = 1, kn = 1e5; docs/reference.md, \"Performance\"), one core.",
+      {"bench_reference", "bench_reference --particles 20000 --steps 100", "bench_reference --particles 50000 --cell 1.25"},
+      {},
+      false};
+  po::options_description desc("options");
+  desc.add_options()
+      ("particles", po::value(&sizes)->composing(), "discs of one run (repeatable; default 50000 and 200000)")
+      ("steps", po::value(&steps), "steps per run (default 1000)")
+      ("cell", po::value(&cell), "the cell edge in diameters (default: the reference's own choice)");
+  return demvp::cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
+  for (long n : sizes)
+    if (n < 50) throw demvp::cli::UsageError("--particles " + std::to_string(n) + ": allowed: N >= 50 (50 rows)");
+  if (steps < 0 || !(cell >= 0)) throw demvp::cli::UsageError("--steps >= 0 and --cell >= 0 are allowed");
   if (sizes.empty()) sizes = {50000, 200000};
   // ns/part-step is wall time; cpu_ns the thread's CPU time (the same on an idle machine, and
   // the better figure when other processes share the cores).
@@ -111,4 +117,5 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+});
 }

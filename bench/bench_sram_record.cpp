@@ -2,8 +2,8 @@
 // sram_record.hpp) over a real engine state, beside the engine's own ns per particle-step on
 // that state, one core, in one run (the ratio is the figure to quote).
 //
-// Usage: bench_sram_record [particles] [steps] [--set section.key=value]... [--repeat N]
-//   The default scenario (the section-5 implosion) with `particles` particles, run for `steps`
+// Usage: bench_sram_record [--particles N] [--steps S] [--set section.key=value]... [--repeat N]
+//   The default scenario (the section-5 implosion) with N particles, run for S
 //   steps so that the records carry contacts; then every column is packed into and unpacked from
 //   one buffer, N times (best and median reported), for the state layout at the configuration's
 //   formats and, at 16-bit words and 6 slots, the paper34 layout. The engine's time for 20 more
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/front_end.hpp"
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
 #include "engine/sram_record.hpp"
@@ -36,17 +37,26 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   using namespace demvp;
-  std::vector<std::string> pos, sets;
+  namespace po = boost::program_options;
+  std::vector<std::string> sets;
   int repeat = 5;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--set" && i + 1 < argc) sets.emplace_back(argv[++i]);
-    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else pos.push_back(a);
-  }
-  const int64_t n = pos.size() > 0 ? std::atoll(pos[0].c_str()) : 20000;
-  const int64_t steps = pos.size() > 1 ? std::atoll(pos[1].c_str()) : 200;
-  try {
+  int64_t n = 20000, steps = 200;
+  const cli::Program program{
+      "bench_sram_record", "[--particles N] [--steps S] [--set SECTION.KEY=VALUE]... [--repeat N]",
+      "Benchmark: ns per record of the SRAM record's pack and unpack over a real engine state, beside\n"
+      "the engine's ns per particle-step on that state, one core (docs/record-layout.md).",
+      {"bench_sram_record --particles 20000 --steps 200 --repeat 9"},
+      {},
+      false};
+  po::options_description desc("options");
+  desc.add_options()
+      ("particles", po::value(&n), "scenario.particles (default 20000)")
+      ("steps", po::value(&steps), "steps run before the timing, so that records carry contacts (default 200)")
+      ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
+      ("repeat", po::value(&repeat), "pack and unpack N times; best and median (default 5)");
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
+    if (n < 1 || steps < 0 || repeat < 1)
+      throw cli::UsageError("--particles >= 1, --steps >= 0 and --repeat >= 1 are allowed");
     Config cfg;
     for (const std::string& s : sets) apply_override(cfg, s);
     cfg.scenario.particles = n;
@@ -117,9 +127,6 @@ int main(int argc, char** argv) {
                   100.0 * (median(tp) + median(tu)) / engine_ns,
                   static_cast<unsigned long long>(check % 1000));
     }
-  } catch (const std::exception& ex) {
-    std::fprintf(stderr, "bench_sram_record: %s\n", ex.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -15,22 +15,22 @@ target_link_libraries(demvp_platform_lib PUBLIC demvp_sc_models demvp_engine dem
 target_link_libraries(demvp_platform_lib PRIVATE PkgConfig::CAIRO)  # outputs/png_output.cpp
 
 add_executable(dem_platform apps/dem_platform.cpp)
-target_link_libraries(dem_platform PRIVATE demvp_platform_lib Boost::program_options)
+target_link_libraries(dem_platform PRIVATE demvp_platform_lib demvp_cli)
 
 add_executable(dem_fit_host apps/dem_fit_host.cpp)
-target_link_libraries(dem_fit_host PRIVATE demvp_software Boost::program_options)
+target_link_libraries(dem_fit_host PRIVATE demvp_software demvp_cli)
 
 add_executable(dem_functional apps/dem_functional.cpp outputs/state_dump.cpp)
-target_link_libraries(dem_functional PRIVATE demvp_engine demvp_software Boost::program_options)
+target_link_libraries(dem_functional PRIVATE demvp_engine demvp_software demvp_cli)
 
 # The float reference alone, and the same run as a LAMMPS deck (docs/reference.md).
 add_executable(dem_reference apps/dem_reference.cpp)
-target_link_libraries(dem_reference PRIVATE demvp_software Boost::program_options)
+target_link_libraries(dem_reference PRIVATE demvp_software demvp_cli)
 
 # Architecture exploration: sweeps, the CCU study, resource fit. No SystemC: it runs
 # dem_platform as subprocesses.
 add_executable(dem_explore apps/dem_explore.cpp explore/explore_sweep.cpp explore/explore_study.cpp outputs/json.cpp)
-target_link_libraries(dem_explore PRIVATE demvp_resources demvp_software Boost::program_options
+target_link_libraries(dem_explore PRIVATE demvp_resources demvp_software demvp_cli
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(dem_explore PRIVATE DEMVP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The section-5 reproduction (dem_explore --reproduce section5, docs/results.md).

@@ -23,8 +23,21 @@ target_link_libraries(demvp_software PUBLIC demvp_config Eigen3::Eigen)
 
 # docs/configuration.md is generated from the parser's own key table.
 add_executable(gen_config_doc tools/gen_config_doc.cpp)
-target_link_libraries(gen_config_doc PRIVATE demvp_config)
+target_link_libraries(gen_config_doc PRIVATE demvp_cli)
 
 # docs/record-layout.md's tables are this tool's output (the record format is in sc_models/engine).
 add_executable(sram_record_table tools/sram_record_table.cpp)
-target_link_libraries(sram_record_table PRIVATE demvp_engine)
+target_link_libraries(sram_record_table PRIVATE demvp_engine demvp_cli)
+
+# The command-line front end of every executable (--help, --version, argument checks; cli/).
+# version.cpp is written at every build (cli/version.cmake): the git commit of the tree built.
+set(DEMVP_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/cli/version.cpp)
+add_custom_target(demvp_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${DEMVP_VERSION_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/version.cmake
+  BYPRODUCTS ${DEMVP_VERSION_CPP}
+  COMMENT "" VERBATIM)
+add_library(demvp_cli cli/front_end.cpp ${DEMVP_VERSION_CPP})
+add_dependencies(demvp_cli demvp_version)
+target_include_directories(demvp_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demvp_cli PUBLIC demvp_config Boost::program_options)

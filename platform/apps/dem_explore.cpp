@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/front_end.hpp"
 #include "config/config.hpp"
 #include "explore/explore_design.hpp"
 #include "explore/explore_reproduce.hpp"
@@ -53,9 +54,7 @@ struct Options {
   bool quiet = false;
 };
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using BadInput = demvp::cli::UsageError;
 
 KeyValues parse_sets(const std::vector<std::string>& sets) {
   KeyValues kv;
@@ -128,6 +127,44 @@ int finish(const Plan& p, const std::vector<PointResult>& res, const RunCounts& 
   return bad ? 1 : 0;
 }
 
+// Every point's configuration, resolved and validated as dem_platform would (the file, the --set
+// overrides, the point's swept values) before any point runs: an unknown key or a value out of
+// range is one error naming the point, not a failure of every point.
+void check_points(const Plan& p) {
+  demvp::Config base;
+  try {
+    if (!p.config.empty()) base = demvp::load_config_file(p.config);
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(e.what());
+  }
+  for (const Point& pt : p.points) {
+    demvp::Config cfg = base;
+    try {
+      for (const auto& [k, v] : p.sets) demvp::apply_override(cfg, k + "=" + v);
+    } catch (const demvp::ConfigError& e) {
+      throw BadInput(std::string(e.what()) + " (nothing was run)");
+    }
+    std::string point;
+    for (const auto& [k, v] : pt.shown) point += (point.empty() ? "" : " ") + k + "=" + v;
+    try {
+      for (const auto& [k, v] : pt.sets) {
+        try {
+          demvp::apply_override(cfg, k + "=" + v);
+        } catch (const demvp::ConfigError& e) {
+          // apply_override names its argument as "--set 'K=V': "; here it is a swept value.
+          std::string why = e.what();
+          const std::string prefix = "--set '" + k + "=" + v + "': ";
+          if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+          throw demvp::ConfigError(why);
+        }
+      }
+      demvp::validate(cfg);
+    } catch (const demvp::ConfigError& e) {
+      throw BadInput("--sweep point " + point + ": " + e.what() + " (nothing was run)");
+    }
+  }
+}
+
 int cmd_sweep(const Options& o) {
   Plan p = base_plan(o);
   std::vector<std::pair<std::string, std::vector<std::string>>> sw;
@@ -139,6 +176,7 @@ int cmd_sweep(const Options& o) {
   }
   for (const auto& s : sw) p.keys.push_back(s.first);
   if (p.points.size() > 100000) throw BadInput("more than 100000 points");
+  check_points(p);
   write_plan(p);
   if (!o.emit_jobs.empty()) {
     emit_jobs(p, fs::absolute(o.emit_jobs));
@@ -543,8 +581,24 @@ int cmd_binding(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  po::options_description desc("dem_explore: sweeps and studies over dem_platform runs (docs/exploration.md)");
-  desc.add_options()("help,h", "this help")
+  const demvp::cli::Program program{
+      "dem_explore",
+      "--config FILE --out DIR [--sweep SECTION.KEY=SPEC]... [--set SECTION.KEY=VALUE]... [OPTION]...\n"
+      "       dem_explore --study ccu|wordlength|slots|design --out DIR [OPTION]...\n"
+      "       dem_explore --reproduce section5 --out DIR [--particles LIST]\n"
+      "       dem_explore --collect DIR",
+      "Architecture exploration over dem_platform runs (docs/exploration.md): parameter sweeps run in\n"
+      "parallel subprocesses (resumable; every point's configuration checked before any runs), job\n"
+      "lists for GNU parallel or Slurm and their collection, the contact-check-unit, word-length,\n"
+      "slot and design studies, and the section-5 reproduction (docs/results.md).",
+      {"dem_explore --config configs/small.ini --sweep fpga.ccus=1..4 --steps 3 --out sweep",
+       "dem_explore --config configs/small.ini --sweep fpga.ccus=1,2 --emit-jobs jobs.txt --out sweep",
+       "dem_explore --collect sweep",
+       "dem_explore --reproduce section5 --out section5"},
+      {{1, "a run-time failure, or a point that failed (results.csv says which)"},
+       {-1, "stopped by signal N: run the same command again to resume"}}};
+  po::options_description desc("options");
+  desc.add_options()
       ("config", po::value(&o.config), "initialisation file (INI) of every point")
       ("sweep", po::value(&o.sweeps)->composing(), "section.key=SPEC, SPEC a..b, a..b:step or v1,v2,... (repeatable)")
       ("set", po::value(&o.sets)->composing(), "override section.key=value in every point (repeatable)")
@@ -578,14 +632,7 @@ int main(int argc, char** argv) {
       ("platform", po::value(&o.platform), "dem_platform to run (default: next to dem_explore)")
       ("gnuplot-script", po::value(&o.gnuplot_script), "the Fig. 9 gnuplot script (default scripts/fig9.gnuplot)")
       ("quiet,q", po::bool_switch(&o.quiet), "no progress or summary");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("help")) {
-      std::cout << desc << "\n";
-      return 0;
-    }
-    po::notify(vm);
+  return demvp::cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (o.jobs < 0) throw BadInput("--jobs must be positive");
     if (o.threads < 1 || o.threads > 256)
       throw BadInput("--threads " + std::to_string(o.threads) + ": allowed: 1 .. 256");
@@ -601,14 +648,5 @@ int main(int argc, char** argv) {
     }
     if (o.binding) return cmd_binding(o);
     return cmd_sweep(o);
-  } catch (const po::error& e) {
-    std::cerr << "dem_explore: " << e.what() << " (see --help)\n";
-    return 2;
-  } catch (const BadInput& e) {
-    std::cerr << "dem_explore: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dem_explore: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -7,6 +7,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "cli/front_end.hpp"
 #include "host/cost_model.hpp"
 #include "reference/reference.hpp"
 
@@ -16,20 +17,17 @@ using namespace demvp;
 int main(int argc, char** argv) {
   std::string config;
   std::vector<std::string> sets;
-  po::options_description desc(
-      "dem_fit_host: fits host.software_scale to the paper's software figure (3120 s for 100,000\n"
-      "particles and 1000 steps, section 5) by running the float reference and counting its work");
-  desc.add_options()("help,h", "this help")(
+  const cli::Program program{
+      "dem_fit_host", "[--config FILE] [--set SECTION.KEY=VALUE]...",
+      "Fits host.software_scale to the paper's software figure (3120 s for 100,000 particles and\n"
+      "1000 steps, section 5) by running the float reference and counting its work.",
+      {"dem_fit_host --config configs/benchmark.ini"},
+      {}};
+  po::options_description desc("options");
+  desc.add_options()(
       "config", po::value(&config), "benchmark configuration (defaults if omitted)")(
       "set", po::value(&sets)->composing(), "override section.key=value (repeatable)");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("help")) {
-      std::cout << desc << "\n";
-      return 0;
-    }
-    po::notify(vm);
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     // The figure is for the benchmark's size: a different size given explicitly is refused, not
@@ -62,14 +60,5 @@ int main(int argc, char** argv) {
     std::printf("fitted host.software_scale = %.9g (for %.0f s)\n", model.fit(c, kCalibrationSeconds),
                 kCalibrationSeconds);
     return 0;
-  } catch (const po::error& e) {
-    std::cerr << "dem_fit_host: " << e.what() << " (see --help)\n";
-    return 2;
-  } catch (const ConfigError& e) {
-    std::cerr << "dem_fit_host: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dem_fit_host: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

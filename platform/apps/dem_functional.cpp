@@ -12,6 +12,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "cli/front_end.hpp"
 #include "engine/column_engine.hpp"
 #include "outputs/state_dump.hpp"
 
@@ -38,21 +39,19 @@ void check_state_out(const std::string& path) {
 int main(int argc, char** argv) {
   std::string config, state_out;
   std::vector<std::string> sets;
-  po::options_description desc(
-      "dem_functional: the untimed 16-bit column engine alone (no SystemC, no timing); prints the\n"
-      "particles and steps it ran and the wall time");
-  desc.add_options()("help,h", "this help")(
+  const cli::Program program{
+      "dem_functional", "[--config FILE] [--set SECTION.KEY=VALUE]... [--state-out FILE]",
+      "Runs the untimed 16-bit column engine alone (no SystemC, no timing) and prints the particles\n"
+      "and steps it ran and the wall time.",
+      {"dem_functional --config configs/small.ini --set run.steps=3",
+       "dem_functional --config configs/small.ini --state-out final.txt"},
+      {}};
+  po::options_description desc("options");
+  desc.add_options()(
       "config", po::value(&config), "initialisation file (INI); defaults if omitted")(
       "set", po::value(&sets)->composing(), "override section.key=value (repeatable)")(
       "state-out", po::value(&state_out), "write the final particle state (text) to this file");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("help")) {
-      std::cout << desc << "\n";
-      return 0;
-    }
-    po::notify(vm);
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);
@@ -85,14 +84,5 @@ int main(int argc, char** argv) {
       std::printf("final state written to %s\n", state_out.c_str());
     }
     return 0;
-  } catch (const po::error& e) {
-    std::cerr << "dem_functional: " << e.what() << " (see --help)\n";
-    return 2;
-  } catch (const ConfigError& e) {
-    std::cerr << "dem_functional: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dem_functional: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

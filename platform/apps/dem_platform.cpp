@@ -24,6 +24,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "cli/front_end.hpp"
 #include "top/bulk_measures.hpp"
 #include "top/checkpoint.hpp"
 #include "host/cost_model.hpp"
@@ -530,36 +531,6 @@ int run(const Options& opt) {
   return exit_code(opt, cfg, info, out, report);
 }
 
-// One line for a command-line error: an unknown option with the nearest known one, else the
-// parser's reason; never the whole help.
-std::string option_error(const po::error& e, const po::options_description& desc) {
-  const auto* unknown = dynamic_cast<const po::unknown_option*>(&e);
-  if (!unknown) return std::string(e.what()) + " (see --help)";
-  std::string name = unknown->get_option_name();
-  std::string bare = name;
-  bare.erase(0, bare.find_first_not_of('-'));
-  bare = bare.substr(0, bare.find('='));
-  std::string best;
-  size_t best_d = SIZE_MAX;
-  for (const auto& o : desc.options()) {
-    const std::string& cand = o->long_name();
-    std::vector<size_t> prev(cand.size() + 1), cur(cand.size() + 1);
-    for (size_t j = 0; j <= cand.size(); ++j) prev[j] = j;
-    for (size_t i = 1; i <= bare.size(); ++i) {
-      cur[0] = i;
-      for (size_t j = 1; j <= cand.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (bare[i - 1] != cand[j - 1])});
-      std::swap(prev, cur);
-    }
-    const bool prefix = !bare.empty() && cand.compare(0, bare.size(), bare) == 0;
-    const size_t d = prefix ? 0 : prev[cand.size()];
-    if (d < best_d) best_d = d, best = cand;
-  }
-  std::string msg = "unknown option '" + echo_value(name) + "'";
-  if (!best.empty() && best_d <= std::max<size_t>(2, bare.size() / 3)) msg += " (did you mean '--" + best + "'?)";
-  return msg + "; see --help";
-}
-
 }  // namespace
 
 // The program's own main: the SystemC library's main would let the kernel print its copyright
@@ -569,10 +540,24 @@ int main(int argc, char* argv[]) {
   return sc_core::sc_elab_and_sim(argc, argv);
 }
 
+const cli::Program kProgram{
+    "dem_platform",
+    "[--config FILE] [--set SECTION.KEY=VALUE]... [OPTION]...",
+    "Simulates the DEM accelerator platform (the boards, the PCI bus and the host) on the\n"
+    "configuration (configs/*.ini and --set; docs/configuration.md), prints the summary and writes\n"
+    "the JSON report (docs/user-guide.md).",
+    {"dem_platform --config configs/small.ini",
+     "dem_platform --config configs/small.ini --set scenario.particles=400 --set run.steps=3 --report r.json",
+     "dem_platform --config configs/benchmark.ini --set platform.boards=2 --strict",
+     "dem_platform --config configs/small.ini --vcd first.vcd --trace-steps 0:0"},
+    {{0, "the run completed"},
+     {3, "--strict: the hardware would have hidden a failure that changes the physics"},
+     {-1, "stopped by signal N (SIGINT 2, SIGTERM 15): the report is marked incomplete"}}};
+
 int sc_main(int argc, char* argv[]) {
   Options opt;
-  po::options_description desc("dem_platform: simulate the DEM accelerator platform");
-  desc.add_options()("help,h", "this help")
+  po::options_description desc("options");
+  desc.add_options()
       ("config", po::value(&opt.config), "initialisation file (INI); defaults if omitted")
       ("set", po::value(&opt.sets)->composing(), "override section.key=value (repeatable)")
       ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
@@ -620,26 +605,10 @@ int sc_main(int argc, char* argv[]) {
        "default: every core); the simulated times, the physics and the report do not depend on it")
       ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    if (vm.count("help")) {
-      std::cout << desc << "\n";
-      return 0;
-    }
-    po::notify(vm);
+  return cli::run(kProgram, desc, argc, argv, [&](const po::variables_map& vm) {
     if (!vm.count("threads")) opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (opt.threads < 1 || opt.threads > kMaxThreads)
       throw ConfigError("--threads " + std::to_string(opt.threads) + ": allowed: 1 .. " + std::to_string(kMaxThreads));
     return run(opt);
-  } catch (const po::error& e) {
-    std::cerr << "dem_platform: " << option_error(e, desc) << "\n";
-    return 2;
-  } catch (const ConfigError& e) {
-    std::cerr << "dem_platform: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dem_platform: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -32,6 +32,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "cli/front_end.hpp"
 #include "reference/reference.hpp"
 
 namespace po = boost::program_options;
@@ -144,8 +145,18 @@ int main(int argc, char** argv) {
   int64_t steps = -1, every = 50;
   double kn_factor = 1, jitter = 0;
   uint64_t jitter_seed = 1;
-  po::options_description desc("dem_reference");
-  desc.add_options()("config", po::value(&config), "initialisation file")(
+  const cli::Program program{
+      "dem_reference",
+      "--config FILE [--set SECTION.KEY=VALUE]... [--steps N] [--every K] [--measures FILE]\n"
+      "                     [--lammps-data FILE --lammps-in FILE [--lammps-out FILE] [--lammps-kn-factor F]]\n"
+      "                     [--jitter A [--jitter-seed S]]",
+      "Runs the 32-bit float reference (software/reference) alone, with per-step measures, and writes\n"
+      "the same run as a LAMMPS input deck (docs/reference.md, \"Against LAMMPS\").",
+      {"dem_reference --config tests/configs/lammps.ini --steps 50 --measures m.csv",
+       "dem_reference --config tests/configs/lammps.ini --measures m.csv --lammps-data a.data --lammps-in in.lammps"},
+      {}};
+  po::options_description desc("options");
+  desc.add_options()("config", po::value(&config), "initialisation file (INI; required)")(
       "set", po::value(&sets)->composing(), "override section.key=value")(
       "steps", po::value(&steps), "steps (default run.steps)")(
       "every", po::value(&every), "measure every this many steps (default 50)")(
@@ -156,10 +167,7 @@ int main(int argc, char** argv) {
       "lammps-kn-factor", po::value(&kn_factor), "scale kn and kt in the deck only")(
       "jitter", po::value(&jitter), "move each initial position by up to this many m per axis")(
       "jitter-seed", po::value(&jitter_seed), "seed of --jitter (std::mt19937_64)");
-  try {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, desc), vm);
-    po::notify(vm);
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (config.empty()) throw ConfigError("--config FILE is required");
     Config cfg = load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
@@ -211,11 +219,5 @@ int main(int argc, char** argv) {
     std::printf("float reference: %zu particles, %lld steps, kn = %.9g N/m, dt = %.9g s\n",
                 a.particles.size(), static_cast<long long>(steps), p.kn, p.dt);
     return 0;
-  } catch (const ConfigError& e) {
-    std::cerr << "dem_reference: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dem_reference: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -7,28 +7,31 @@
 #include <string>
 #include <vector>
 
+#include "cli/front_end.hpp"
 #include "config/config.hpp"
 #include "datapath/formats.hpp"
 #include "engine/sram_record.hpp"
 
 int main(int argc, char** argv) {
   using namespace demvp;
+  namespace po = boost::program_options;
   std::vector<std::string> sets;
   std::string layout;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--set" && i + 1 < argc) {
-      sets.emplace_back(argv[++i]);
-    } else if (a == "--layout" && i + 1 < argc && (std::string(argv[i + 1]) == "state" ||
-                                                   std::string(argv[i + 1]) == "paper34")) {
-      layout = argv[++i];
-    } else {
-      std::cerr << "usage: sram_record_table [--set section.key=value]... "
-                   "[--layout state|paper34]\n";
-      return 2;
-    }
-  }
-  try {
+  const cli::Program program{
+      "sram_record_table", "[--set SECTION.KEY=VALUE]... [--layout state|paper34]",
+      "Prints the SRAM record's byte tables (sc_models/engine/sram_record.hpp) as Markdown: without\n"
+      "--layout the tables of docs/record-layout.md at the configuration's formats and fpga.slots,\n"
+      "with it that layout's byte table only.",
+      {"sram_record_table", "sram_record_table --layout paper34", "sram_record_table --set fpga.slots=10 --layout state"},
+      {},
+      false};
+  po::options_description desc("options");
+  desc.add_options()
+      ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
+      ("layout", po::value(&layout), "state or paper34: that layout's byte table only");
+  return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
+    if (!layout.empty() && layout != "state" && layout != "paper34")
+      throw cli::UsageError("--layout '" + echo_value(layout) + "': allowed: state, paper34");
     Config cfg;
     for (const std::string& s : sets) apply_override(cfg, s);
     validate(cfg);
@@ -39,9 +42,6 @@ int main(int argc, char** argv) {
       std::cout << hw::markdown_table(hw::SramRecord(
           layout == "state" ? hw::RecordLayout::state : hw::RecordLayout::paper34, fmt,
           cfg.fpga.slots));
-  } catch (const std::exception& e) {
-    std::cerr << "sram_record_table: " << e.what() << "\n";
-    return 1;
-  }
-  return std::cout ? 0 : 1;
+    return std::cout.flush() ? 0 : 1;
+  });
 }

@@ -4,11 +4,11 @@
 # path costs), with the same SystemC delta cycles (the timing does not depend on the bytes); the
 # board's SRAM holds the final state in the record's bytes with the data path and not without it
 # (no bytes moved); a configuration it does not compare (several boards) and an unknown argument
-# are refused.
+# are refused (bench_platform --help and the common conventions: tests/cli/test_conventions.sh).
 source "$(dirname "$0")/lib.sh"
 bench="$BUILD/bench/bench_platform"
 [ -x "$bench" ] || fail "no $bench"
-args=("$SRC/configs/benchmark.ini" --set scenario.particles=5000 --set run.steps=30)
+args=(--config "$SRC/configs/benchmark.ini" --set scenario.particles=5000 --set run.steps=30)
 "$bench" "${args[@]}" > "$WORK/with.txt" 2>/dev/null || fail "bench_platform failed (exit $?)"
 "$bench" "${args[@]}" --no-bytes > "$WORK/without.txt" 2>/dev/null || fail "bench_platform --no-bytes failed (exit $?)"
 for f in with without; do
@@ -29,5 +29,5 @@ set -e
 set +e
 "$bench" "${args[@]}" --bytes > /dev/null 2> "$WORK/err.txt"; rc=$?
 set -e
-[ $rc -eq 2 ] && grep -q "unknown argument '--bytes'" "$WORK/err.txt" || fail "unknown argument: exit $rc"
+[ $rc -eq 2 ] && grep -q "unknown option '--bytes'" "$WORK/err.txt" || fail "unknown argument: exit $rc"
 pass "bench_platform refuses several boards and unknown arguments"

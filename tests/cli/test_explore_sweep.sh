@@ -29,12 +29,21 @@ head -c 500 "$victim" > "$WORK/t" && cp "$WORK/t" "$victim"
 log=$(run) || fail "run after truncation failed"
 echo "$log" | grep -q "1 run, 3 skipped, 0 failed" || fail "truncated report not redone alone: $log"
 tail -c 3 "$victim" | grep -q '}' || fail "redone report incomplete"
-# A failing point: recorded, others run, exit code non-zero.
+# A failing point: recorded, others run, exit code non-zero. (A key or value dem_platform would
+# refuse is refused before any point runs, tests/cli/test_conventions.sh; here a stand-in
+# dem_platform fails the fpga.ccus=2 point at run time.)
+cat > "$WORK/failing_platform" <<SH
+#!/bin/bash
+case " \$* " in *" fpga.ccus=2 "*) echo "dem_platform: error: a failure of fpga.ccus=2" >&2; exit 1 ;; esac
+exec "$BUILD/platform/dem_platform" "\$@"
+SH
+chmod +x "$WORK/failing_platform"
 set +e
-"$EXPLORE" --config "$SRC/configs/small.ini" --set scenario.particles=400 --steps 2 --sweep fpga.ccus=1,0 --out "$WORK/bad" -q
+"$EXPLORE" --config "$SRC/configs/small.ini" --set scenario.particles=400 --steps 2 --sweep fpga.ccus=1,2 --out "$WORK/bad" -q \
+  --platform "$WORK/failing_platform"
 rc=$?
 set -e
 [ "$rc" -ne 0 ] || fail "a failed point must make the exit code non-zero"
 grep -q '^fpga.ccus-1,1,ok,0,' "$WORK/bad/results.csv" || fail "the good point did not run"
-grep -q '^fpga.ccus-0,0,failed,2,.*fpga.ccus' "$WORK/bad/results.csv" || fail "failed point not recorded with its error: $(cat "$WORK/bad/results.csv")"
+grep -q '^fpga.ccus-2,2,failed,1,.*fpga.ccus=2' "$WORK/bad/results.csv" || fail "failed point not recorded with its error: $(cat "$WORK/bad/results.csv")"
 pass "2 x 2 sweep, resume, redo of a truncated point, failed point recorded"
