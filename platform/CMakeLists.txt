@@ -8,7 +8,8 @@
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_library(demvp_platform_lib top/top.cpp top/sram_faults.cpp top/report.cpp top/checkpoint.cpp
             outputs/json.cpp outputs/vcd_tracer.cpp outputs/signal_tracer.cpp outputs/timeline_tracer.cpp
-            outputs/state_dump.cpp outputs/vtk_output.cpp outputs/png_output.cpp outputs/debugger.cpp)
+            outputs/state_dump.cpp outputs/vtk_output.cpp outputs/png_output.cpp outputs/debugger.cpp
+            outputs/run_record.cpp)
 target_include_directories(demvp_platform_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demvp_platform_lib PUBLIC demvp_sc_models demvp_engine demvp_software
                       SystemC::systemc SystemC::tlm nlohmann_json::nlohmann_json)

@@ -3,6 +3,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <ctime>
+
 #include <csignal>
 
 #include <algorithm>
@@ -32,6 +34,7 @@
 #include "outputs/debugger.hpp"
 #include "outputs/png_output.hpp"
 #include "outputs/progress.hpp"
+#include "outputs/run_record.hpp"
 #include "top/report.hpp"
 #include "outputs/signal_tracer.hpp"
 #include "outputs/state_dump.hpp"
@@ -53,6 +56,9 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 struct Options {
   std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
   std::string checkpoint_dir, restart, timeline, png_dir;
+  std::string outdir, command_line;  // the run's folder (RunRecord), the command line for the report
+  bool force = false;
+  int64_t log_every = 10;
   int64_t vtk_every = 0, checkpoint_every = 0;
   static constexpr int64_t kUnset = INT64_MIN;
   int64_t png_every = kUnset, png_size = 1024;
@@ -216,6 +222,27 @@ RunInfo begin_info(const Options& opt, const Config& cfg, const Assembly& assemb
   return info;
 }
 
+// The report's "run" object: what ran, where and when (docs/user-guide.md, "The report").
+Json run_object(const Options& opt, const std::string& folder) {
+  Json r = Json::object();
+  r["program"] = "dem_platform";
+  r["version"] = cli::project_version();
+  r["git_commit"] = cli::git_commit();
+  r["command_line"] = opt.command_line;
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  r["date_utc"] = date;
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+  r["host"] = host;
+  r["threads"] = opt.threads;
+  r["folder"] = folder;
+  return r;
+}
+
 // The steps the VCD and the timeline trace (--trace-steps), first to last.
 struct TraceWindow {
   int64_t first = 0, last = 0;
@@ -260,6 +287,8 @@ bool check_output_options(const Options& opt) {
     throw ConfigError("--software-on-host and --debugger exclude each other");
   if (opt.software_on_host && (!opt.faults.empty() || !opt.dumps.empty()))
     throw ConfigError("--software-on-host runs no board: --inject-fault and --dump-sram need the boards");
+  if (opt.log_every < 1) throw ConfigError("--log-every " + std::to_string(opt.log_every) + ": allowed: N >= 1 (steps between rows)");
+  RunRecord::check(opt.outdir, opt.force);
   return png_on;
 }
 
@@ -302,7 +331,33 @@ struct Outputs {
   std::unique_ptr<Progress> progress;
   std::unique_ptr<Debugger> dbg;
   std::unique_ptr<PngOutput> png;
+  std::unique_ptr<StepLog> log;
 };
+
+// The step log (log.txt of the run's folder): a row at the start, every --log-every steps and at
+// the last step done, from the engine at each step boundary.
+void attach_step_log(const Options& opt, const Config& cfg, int64_t start_step, const RunRecord& rec,
+                     PlatformTop& top, Outputs& out, std::chrono::steady_clock::time_point wall0) {
+  std::string header = "# dem_platform step log: " + cfg.source + ", " + std::to_string(cfg.run.steps) +
+                       " steps, a row every " + std::to_string(opt.log_every) + " (--log-every)\n";
+  if (opt.software_on_host) header += "# --software-on-host: the boards run no steps\n";
+  out.log = std::make_unique<StepLog>(rec.path("log.txt"), opt.log_every, header);
+  if (opt.software_on_host) return;
+  StepLog& log = *out.log;
+  auto wall = [wall0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  const hw::EngineStats& st0 = top.engine().stats();
+  log.row(start_step, 0.0, mechanical_energy(top.engine()).kinetic, 0, st0.lost.size(), wall());
+  auto touching = std::make_shared<uint64_t>(st0.touching);
+  const int64_t last = cfg.run.steps;
+  top.set_boundary_hook([&log, &top, touching, last, wall](int64_t s, bool stopping) {
+    const hw::EngineStats& st = top.engine().stats();
+    const uint64_t step_contacts = st.touching - *touching;
+    *touching = st.touching;
+    if (s % log.every() != 0 && s != last && !stopping) return;
+    log.row(s, sc_core::sc_time_stamp().to_seconds(), mechanical_energy(top.engine()).kinetic, step_contacts,
+            st.lost.size(), wall());
+  });
+}
 
 // Checkpoints: every N steps, and when a signal stops the run (into --checkpoint-dir, or the
 // current directory). A write error stops the simulation with a clear error.
@@ -505,7 +560,12 @@ int run(const Options& opt) {
 
   const std::unique_ptr<PlatformTop> top = build_platform(opt, cfg, assembly, ckpt, info);
   const int64_t start_step = opt.restart.empty() ? 0 : ckpt.step;
+  // The run's folder, once every input and output is checked: the configuration first.
+  const RunRecord rec = RunRecord::create(opt.outdir);
+  rec.write("config.ini", info.config_text);
+  info.run = run_object(opt, rec.dir());
   Outputs out;
+  attach_step_log(opt, cfg, start_step, rec, *top, out, wall0);
   attach_checkpoints(opt, cfg, *top, out);
   attach_traces(opt, window, *top, out);
   attach_vtk(opt, cfg, start_step, *top, out);
@@ -520,14 +580,18 @@ int run(const Options& opt) {
   software_figures(opt, cfg, assembly, *top, info);
   info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const Json report = make_report(*top, info);
-  if (!opt.quiet) {
-    std::cout << summary_text(report);
-    for (const PlatformTop::Fault& f : top->faults()) std::cout << "fault: " << describe_fault(*top, f) << "\n";
-    for (const std::string& d : opt.dumps) std::cout << dump_sram(*top, parse_dump(d, cfg));
-  }
+  std::string summary = summary_text(report);
+  for (const PlatformTop::Fault& f : top->faults()) summary += "fault: " + describe_fault(*top, f) + "\n";
+  for (const std::string& d : opt.dumps) summary += dump_sram(*top, parse_dump(d, cfg));
+  if (!opt.quiet) std::cout << summary;
   std::string err;
-  if (!opt.report.empty() && !write_file_atomic(opt.report, dump_json(report), err))
+  if (!out.log->finish(err)) throw std::runtime_error(err);
+  const std::string json = dump_json(report);
+  rec.write("report.json", json);
+  rec.write("summary.txt", summary);
+  if (!opt.report.empty() && !write_file_atomic(opt.report, json, err))
     throw std::runtime_error(err);
+  if (!opt.quiet) std::cout << "run folder: " << rec.dir() << " (report.json, config.ini, log.txt, summary.txt)\n";
   return exit_code(opt, cfg, info, out, report);
 }
 
@@ -561,7 +625,12 @@ int sc_main(int argc, char* argv[]) {
       ("config", po::value(&opt.config), "initialisation file (INI); defaults if omitted")
       ("set", po::value(&opt.sets)->composing(), "override section.key=value (repeatable)")
       ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
-      ("report", po::value(&opt.report), "write the JSON report to this file")
+      ("outdir", po::value(&opt.outdir),
+       "the run's folder: report.json, config.ini (re-runs the run), log.txt (step log), summary.txt "
+       "(default: a new numbered folder under runs/)")
+      ("force", po::bool_switch(&opt.force), "allow an --outdir that already holds a run (its files are replaced)")
+      ("log-every", po::value(&opt.log_every), "a row of the step log (log.txt) every N steps (default 10)")
+      ("report", po::value(&opt.report), "write the JSON report to this file too")
       ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
       ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps A to B to trace, or A, step A alone (default 0:0, the first)")
       ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
@@ -605,6 +674,7 @@ int sc_main(int argc, char* argv[]) {
        "default: every core); the simulated times, the physics and the report do not depend on it")
       ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
+  opt.command_line = cli::command_line(argc, argv);
   return cli::run(kProgram, desc, argc, argv, [&](const po::variables_map& vm) {
     if (!vm.count("threads")) opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (opt.threads < 1 || opt.threads > kMaxThreads)

@@ -230,8 +230,11 @@ std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
   if (!p.config.empty()) { a.push_back("--config"); a.push_back(p.config); }
   for (const auto& [k, v] : sets) { a.push_back("--set"); a.push_back(k + "=" + v); }
   for (const std::string& x : pt.extra_args) a.push_back(x);
-  a.push_back("--report");
-  a.push_back((point_dir(p, pt) / "report.json").string());
+  // The point's directory is its run folder (report.json, config.ini, log.txt, summary.txt);
+  // --force: a point run again replaces its own earlier files.
+  a.push_back("--outdir");
+  a.push_back(point_dir(p, pt).string());
+  a.push_back("--force");
   if (!pt.software) a.push_back("--no-software");
   a.push_back("-q");
   return a;

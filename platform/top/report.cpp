@@ -234,6 +234,12 @@ void add_exchange(Json& r, PlatformTop& top, int64_t steps, double compute) {
   }
   // Eq. 6 for the same column capacity, as an independent bound on what was moved.
   ex["eq6_bytes_per_step"] = static_cast<double>(top.record_bytes()) * c.fpga.bram_capacity * 4.0 * top.boards();
+  // The share of the compute phase the bus spent moving edge columns (its bandwidth and
+  // per-transaction overhead applied to what was moved): above 10 % the bus binds, through
+  // exposed transfers and through SRAM banks the FPGAs wait for while the host holds them.
+  const double bus_s = static_cast<double>(x.bus_bytes) / c.pci.bus_bandwidth +
+                       static_cast<double>(x.transfers) * c.pci.transaction_overhead;
+  ex["bus_share_of_compute"] = compute > 0 ? bus_s / compute : 0.0;
   r["exchange"] = ex;
   // Per step: the step's length, the slowest board, the longest barrier wait, the
   // bytes moved and the share hidden behind computation.
@@ -248,12 +254,6 @@ void add_exchange(Json& r, PlatformTop& top, int64_t steps, double compute) {
     rows.push_back(j);
   }
   r["per_step"] = rows;
-  // The share of the compute phase the bus spent moving edge columns (its bandwidth and
-  // per-transaction overhead applied to what was moved): above 10 % the bus binds, through
-  // exposed transfers and through SRAM banks the FPGAs wait for while the host holds them.
-  const double bus_s = static_cast<double>(x.bus_bytes) / c.pci.bus_bandwidth +
-                       static_cast<double>(x.transfers) * c.pci.transaction_overhead;
-  ex["bus_share_of_compute"] = compute > 0 ? bus_s / compute : 0.0;
   r["binding_resource"] = compute > 0 && bus_s > 0.1 * compute ? "pci_bus" : "board_compute";
 }
 
@@ -371,6 +371,7 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   const int64_t steps = info.software_on_host && top.host().software() ? top.host().software()->steps_done()
                                                                        : top.board(0).control().steps_done();
   Json r = Json::object();
+  if (!info.run.is_null()) r["run"] = info.run;
   add_run(r, top, info, steps);
   add_units(r, top.board(0), compute);
   add_binding(r, top.board(0));
@@ -383,6 +384,8 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   r["pci"] = pci;
   add_failures_and_work(r, top.engine());
   add_software_and_energy(r, top, info);
+  // Every warning the summary prints: the generator's, then the failures that change the physics.
+  for (const std::string& f : physics_failures(r)) r["warnings"].push_back(f);
   return r;
 }
 
@@ -442,7 +445,6 @@ class Summary {
   static long long ll(const Json& j) { return static_cast<long long>(integer(j)); }
   void warnings() {
     for (const Json& w : elements(field(r, "warnings"))) o << "warning: " << text(w) << "\n";
-    for (const std::string& f : physics_failures(r)) o << "warning: " << f << "\n";
   }
   const Json& r;
   std::ostringstream o;

@@ -32,6 +32,7 @@ struct RunInfo {
   // Particles whose float-reference state (position, velocity, spin) is not finite at the end;
   // -1 when the reference did not run.
   int64_t reference_nonfinite = -1;
+  Json run;  // the report's "run" object (program, version, commit, command line, date, host, threads)
 };
 
 // Failures that change the physics (docs/robustness.md): lost particles, true contacts refused

@@ -1,12 +1,14 @@
 # Shared helpers for the command-line tests. Each test script gets the build dir and the source
 # dir as arguments and exits non-zero on the first failure, saying why.
 set -euo pipefail
-BUILD=${1:?build dir}
-SRC=${2:?source dir}
+BUILD=$(cd "${1:?build dir}" && pwd)
+SRC=$(cd "${2:?source dir}" && pwd)
 PLATFORM="$BUILD/platform/dem_platform"
 FUNCTIONAL="$BUILD/platform/dem_functional"
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/demvp-test.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
+# dem_platform's default run folders (runs/NNNN) go under the current directory: the test's own.
+cd "$WORK"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { echo "ok: $*"; }
 # First top-level-looking occurrence of a numeric JSON key in a report.

@@ -1,6 +1,6 @@
 # Checkpoint and restart. A run of 2K steps and a run of K steps, checkpoint,
 # restart, K more steps give bit-identical final states and identical reports (times included;
-# only wall_time_s may differ), for one board (one start for all steps), two boards (one start
+# only wall_time_s and the run object may differ), for one board (one start for all steps), two boards (one start
 # per step, the host's barrier) and the debugger's per-step mode; a run of K steps extended by a
 # restart with --set run.steps=2K too. SIGINT stops at a step boundary with a checkpoint that
 # continues the run exactly. Truncated, corrupted and foreign checkpoints and forbidden
@@ -10,7 +10,9 @@ cd "$WORK"
 CFG="$SRC/configs/small.ini"
 same_run() {  # name, reference prefix, restarted prefix
   cmp -s "$2.state" "$3.state" || fail "$1: final states differ"
-  diff <(grep -v '"wall_time_s"' "$2.json") <(grep -v '"wall_time_s"' "$3.json") >"$WORK/diff" ||
+  # The report's "run" object (command line, date, folder) is the run's own.
+  diff <(sed '/^  "run": {/,/^  },/d' "$2.json" | grep -v '"wall_time_s"') \
+       <(sed '/^  "run": {/,/^  },/d' "$3.json" | grep -v '"wall_time_s"') >"$WORK/diff" ||
     fail "$1: reports differ: $(head -5 "$WORK/diff")"
 }
 run() { "$PLATFORM" -q "$@" 2>>"$WORK/stderr"; }

@@ -175,18 +175,26 @@ strip "$WORK/slurm/results.csv" >"$WORK/c.csv"
 diff "$WORK/a.csv" "$WORK/c.csv" || fail "results after the resumed point differ from the built-in runner's"
 pass "a lost point is re-emitted alone, rerun through Slurm, and the results are equal again"
 
-# A point that fails (fpga.ccus = 0 is out of range): sbatch --wait returns the highest exit code
-# of the array's tasks, the point records it, and --collect reports it as the built-in runner does.
-bad=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --steps 2 --sweep fpga.ccus=0,1)
-if "$EXPLORE" "${bad[@]}" --out "$WORK/bad-builtin" --jobs 2 -q 2>/dev/null; then fail "the built-in runner accepted fpga.ccus=0"; fi
+# A point that fails (a stand-in dem_platform fails fpga.ccus = 2 at run time; a value out of
+# range is refused before any point runs): sbatch --wait returns the highest exit code of the
+# array's tasks, the point records it, and --collect reports it as the built-in runner does.
+cat > "$WORK/failing_platform" <<SH
+#!/bin/bash
+case " \$* " in *" fpga.ccus=2 "*) echo "dem_platform: error: a failure of fpga.ccus=2" >&2; exit 1 ;; esac
+exec "$BUILD/platform/dem_platform" "\$@"
+SH
+chmod +x "$WORK/failing_platform"
+bad=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --steps 2 --sweep fpga.ccus=2,1
+     --platform "$WORK/failing_platform")
+if "$EXPLORE" "${bad[@]}" --out "$WORK/bad-builtin" --jobs 2 -q 2>/dev/null; then fail "the built-in runner did not fail fpga.ccus=2"; fi
 "$EXPLORE" "${bad[@]}" --out "$WORK/bad" --emit-jobs "$WORK/bad/jobs.txt" -q || fail "--emit-jobs of the failing sweep failed"
 set +e
 submit "$WORK/bad/jobs.txt" 2>/dev/null
 rc=$?
 set -e
 [ "$rc" -ne 0 ] || fail "sbatch --wait returned 0 for an array with a failing task"
-[ "$(cat "$WORK/bad/points/fpga.ccus-0/exit_code")" = "$rc" ] ||
-  fail "sbatch --wait returned $rc, the failing point recorded $(cat "$WORK/bad/points/fpga.ccus-0/exit_code")"
+[ "$(cat "$WORK/bad/points/fpga.ccus-2/exit_code")" = "$rc" ] ||
+  fail "sbatch --wait returned $rc, the failing point recorded $(cat "$WORK/bad/points/fpga.ccus-2/exit_code")"
 if "$EXPLORE" --collect "$WORK/bad" -q 2>/dev/null; then fail "--collect of a failed sweep returned 0"; fi
 strip "$WORK/bad-builtin/results.csv" >"$WORK/d.csv"
 strip "$WORK/bad/results.csv" >"$WORK/e.csv"
