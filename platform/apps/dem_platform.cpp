@@ -63,7 +63,8 @@ struct Options {
   static constexpr int64_t kUnset = INT64_MIN;
   int64_t png_every = kUnset, png_size = 1024;
   double png_speed_max = 0;  // 0: default_speed_max
-  std::vector<std::string> sets, faults, dumps;
+  std::vector<std::string> sets, faults, dumps, column_dumps;
+  int checkpoint_keep = 0;  // 0: every checkpoint written stays
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false, verbose = false;
   int threads = 0;  // 0: every core the machine has
@@ -201,9 +202,12 @@ Config load_run_config(const Options& opt, Checkpoint& ckpt) {
 void check_checkpoint_options(const Options& opt) {
   if (opt.checkpoint_every < 0)
     throw ConfigError("--checkpoint-every " + std::to_string(opt.checkpoint_every) + ": allowed: N >= 1");
-  if (opt.checkpoint_every == 0 && !opt.checkpoint_dir.empty())
-    throw ConfigError("--checkpoint-dir needs --checkpoint-every N (N >= 1)");
-  if (opt.software_on_host && (opt.checkpoint_every > 0 || !opt.restart.empty()))
+  if (opt.checkpoint_keep < 0)
+    throw ConfigError("--checkpoint-keep " + std::to_string(opt.checkpoint_keep) +
+                      ": allowed: N >= 1 (the newest N of the run's checkpoints stay), or 0 (all)");
+  if (opt.checkpoint_keep > 0 && opt.checkpoint_dir.empty())
+    throw ConfigError("--checkpoint-keep needs --checkpoint-dir DIR");
+  if (opt.software_on_host && (opt.checkpoint_every > 0 || !opt.checkpoint_dir.empty() || !opt.restart.empty()))
     throw ConfigError("--software-on-host cannot checkpoint or restart (the host's float reference is not "
                       "part of the platform state)");
 }
@@ -285,8 +289,8 @@ bool check_output_options(const Options& opt) {
   }
   if (opt.software_on_host && !opt.debugger.empty())
     throw ConfigError("--software-on-host and --debugger exclude each other");
-  if (opt.software_on_host && (!opt.faults.empty() || !opt.dumps.empty()))
-    throw ConfigError("--software-on-host runs no board: --inject-fault and --dump-sram need the boards");
+  if (opt.software_on_host && (!opt.faults.empty() || !opt.dumps.empty() || !opt.column_dumps.empty()))
+    throw ConfigError("--software-on-host runs no board: --inject-fault, --dump-sram and --dump-column need the boards");
   if (opt.log_every < 1) throw ConfigError("--log-every " + std::to_string(opt.log_every) + ": allowed: N >= 1 (steps between rows)");
   RunRecord::check(opt.outdir, opt.force);
   return png_on;
@@ -303,6 +307,7 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   std::vector<PlatformTop::Fault> faults;
   for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg));
   for (const std::string& d : opt.dumps) parse_dump(d, cfg);
+  for (const std::string& d : opt.column_dumps) parse_column_dump(d, cfg);
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   std::signal(SIGINT, on_signal);
@@ -310,6 +315,7 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
   for (const PlatformTop::Fault& f : faults) top->add_fault(f);
+  for (const std::string& d : opt.column_dumps) check_column_dump(*top, parse_column_dump(d, cfg));
   top->use_threads(opt.threads);
   check_outputs(opt);
   // Before a restart's state is loaded: the engine holds the generated assembly, the run's start.
@@ -325,6 +331,7 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
 // (the members in the order they are made).
 struct Outputs {
   std::string ckpt_error, ckpt_last;
+  std::vector<std::string> ckpt_written;  // this run's checkpoints, oldest first
   std::unique_ptr<VcdTracer> vcd;
   std::unique_ptr<TimelineTracer> timeline;
   std::unique_ptr<VtkOutput> vtk;
@@ -371,7 +378,8 @@ void attach_checkpoints(const Options& opt, const Config& cfg, PlatformTop& top,
   if (opt.software_on_host) return;
   top.set_boundary_hook([&opt, &cfg, &top, &out, ckpt_dir](int64_t steps, bool stopping) {
     const bool periodic = opt.checkpoint_every > 0 && steps % opt.checkpoint_every == 0;
-    if (!periodic && !stopping) return;
+    const bool last = !opt.checkpoint_dir.empty() && steps == cfg.run.steps;
+    if (!periodic && !stopping && !last) return;
     const std::string path = ckpt_dir + "/" + checkpoint_name(steps);
     std::string err;
     if (!write_file_atomic(path, make_checkpoint(top, cfg, steps), err)) {
@@ -380,14 +388,20 @@ void attach_checkpoints(const Options& opt, const Config& cfg, PlatformTop& top,
       return;
     }
     out.ckpt_last = path;
+    // --checkpoint-keep N: only the newest N of this run's checkpoints stay.
+    out.ckpt_written.push_back(path);
+    while (opt.checkpoint_keep > 0 && out.ckpt_written.size() > static_cast<size_t>(opt.checkpoint_keep)) {
+      std::remove(out.ckpt_written.front().c_str());
+      out.ckpt_written.erase(out.ckpt_written.begin());
+    }
   });
 }
 
-// The VCD (board 0) and the timeline (every board) of the trace window.
+// The VCD and the timeline of the trace window, every board (scopes top.board0, top.board1, ...).
 void attach_traces(const Options& opt, const TraceWindow& w, PlatformTop& top, Outputs& out) {
   if (!opt.vcd.empty()) {
     out.vcd = std::make_unique<VcdTracer>("vcd", opt.vcd, w.first, w.last, opt.vcd_max_bytes);
-    trace_platform(top, *out.vcd, 1);  // board 0, as before the timeline existed
+    trace_platform(top, *out.vcd, top.boards());
   }
   if (!opt.timeline.empty()) {
     out.timeline = std::make_unique<TimelineTracer>("timeline", opt.timeline, w.first, w.last, opt.timeline_max_bytes);
@@ -582,8 +596,13 @@ int run(const Options& opt) {
   const Json report = make_report(*top, info);
   std::string summary = summary_text(report);
   for (const PlatformTop::Fault& f : top->faults()) summary += "fault: " + describe_fault(*top, f) + "\n";
-  for (const std::string& d : opt.dumps) summary += dump_sram(*top, parse_dump(d, cfg));
   if (!opt.quiet) std::cout << summary;
+  // The dumps were asked for: printed under -q too.
+  std::string dumps;
+  for (const std::string& d : opt.dumps) dumps += dump_sram(*top, parse_dump(d, cfg));
+  for (const std::string& d : opt.column_dumps) dumps += dump_column(*top, parse_column_dump(d, cfg));
+  std::cout << dumps;
+  summary += dumps;
   std::string err;
   if (!out.log->finish(err)) throw std::runtime_error(err);
   const std::string json = dump_json(report);
@@ -647,7 +666,10 @@ int sc_main(int argc, char* argv[]) {
       ("checkpoint-every", po::value(&opt.checkpoint_every),
        "write a checkpoint every N steps (into --checkpoint-dir)")
       ("checkpoint-dir", po::value(&opt.checkpoint_dir),
-       "directory of the checkpoints (created; default: the current directory, for a signal's)")
+       "directory of the checkpoints (created): a checkpoint there when a signal stops the run and at "
+       "the end, and every --checkpoint-every N steps (default: a signal's in the current directory)")
+      ("checkpoint-keep", po::value(&opt.checkpoint_keep),
+       "keep only the newest N checkpoints this run wrote into --checkpoint-dir (default 0: all)")
       ("restart", po::value(&opt.restart),
        "continue the run saved in this checkpoint (its configuration; --set run.steps=N to go further)")
       ("png-every", po::value(&opt.png_every), "draw the assembly to PNG every N steps and at step 0 (with --png-dir)")
@@ -661,7 +683,11 @@ int sc_main(int argc, char* argv[]) {
        "bram=S,offset=O,bit=K,step=N[,board=N]: of block-RAM slot S's contents when a column is loaded "
        "into it in step N (repeatable; docs/robustness.md)")
       ("dump-sram", po::value(&opt.dumps)->composing(),
-       "[N.]B:OFFSET:LEN: after the run, print LEN bytes of bank B (board N) and the records in them, decoded")
+       "[N.]B:OFFSET:LEN: after the run, print LEN bytes of bank B (board N) and the records in them, decoded "
+       "(repeatable; printed under -q too)")
+      ("dump-column", po::value(&opt.column_dumps)->composing(),
+       "B:K: after the run, print the records of column K in board B's SRAM, decoded, with their bank and "
+       "offset (repeatable; printed under -q too)")
       ("no-software", po::bool_switch(&opt.no_software), "skip the software reference (no speedup)")
       ("software-on-host", po::bool_switch(&opt.software_on_host),
        "the host runs the float reference instead of the boards (simulated time = cost model)")
@@ -676,6 +702,17 @@ int sc_main(int argc, char* argv[]) {
       ("quiet,q", po::bool_switch(&opt.quiet), "print nothing but errors");
   opt.command_line = cli::command_line(argc, argv);
   return cli::run(kProgram, desc, argc, argv, [&](const po::variables_map& vm) {
+    // Options that shape an output need that output.
+    const std::pair<const char*, bool> needs[] = {
+        {"trace-steps", opt.vcd.empty() && opt.timeline.empty()}, {"vcd-max-bytes", opt.vcd.empty()},
+        {"timeline-max-bytes", opt.timeline.empty()}, {"png-size", opt.png_dir.empty()},
+        {"png-speed-max", opt.png_dir.empty()}, {"checkpoint-keep", opt.checkpoint_dir.empty()}};
+    const char* output_of[] = {"--vcd FILE or --timeline FILE", "--vcd FILE", "--timeline FILE",
+                               "--png-every N --png-dir DIR", "--png-every N --png-dir DIR", "--checkpoint-dir DIR"};
+    for (size_t i = 0; i < std::size(needs); ++i)
+      if (vm.count(needs[i].first) && needs[i].second)
+        throw ConfigError(std::string("--") + needs[i].first + " shapes an output that is not asked for; it needs " +
+                          output_of[i]);
     if (!vm.count("threads")) opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (opt.threads < 1 || opt.threads > kMaxThreads)
       throw ConfigError("--threads " + std::to_string(opt.threads) + ": allowed: 1 .. " + std::to_string(kMaxThreads));

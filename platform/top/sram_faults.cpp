@@ -113,6 +113,47 @@ SramDump parse_dump(const std::string& text, const Config& cfg) {
   return d;
 }
 
+ColumnDump parse_column_dump(const std::string& text, const Config& cfg) {
+  const std::string opt = "--dump-column '" + echo_value(text) + "':";
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) throw ConfigError(opt + " allowed: BOARD:COLUMN");
+  ColumnDump d;
+  d.board = static_cast<int>(number(opt, "board", text.substr(0, colon), 0,
+                                    static_cast<uint64_t>(cfg.platform.boards - 1)));
+  d.column = static_cast<int>(number(opt, "column", text.substr(colon + 1), 0, 1u << 20));
+  return d;
+}
+
+void check_column_dump(PlatformTop& top, const ColumnDump& d) {
+  const std::string opt = "--dump-column '" + std::to_string(d.board) + ":" + std::to_string(d.column) + "': ";
+  if (d.column >= top.engine().columns())
+    throw ConfigError(opt + "allowed: a column 0 .. " + std::to_string(top.engine().columns() - 1));
+  const int owner = top.engine().owner(d.column);
+  if (owner != d.board)
+    throw ConfigError(opt + "board " + std::to_string(d.board) + " does not compute column " +
+                      std::to_string(d.column) + "; allowed: board " + std::to_string(owner));
+}
+
+std::string dump_column(PlatformTop& top, const ColumnDump& d) {
+  check_column_dump(top, d);
+  sc::Board& b = top.board(d.board);
+  const auto [bank, offset] = b.column_location(d.column);
+  const size_t rb = b.record().bytes();
+  const int64_t n = top.engine().population(d.column);
+  std::ostringstream o;
+  o << "SRAM board " << d.board << " column " << d.column << ": " << n << " records at bank " << bank << " bytes "
+    << offset << " .. " << offset + n * rb - (n > 0 ? 1 : 0) << " (" << hw::to_string(b.record().layout())
+    << " record, " << rb << " bytes; --dump-sram " << d.board << "." << bank << ":" << offset << ":" << rb
+    << " shows the first in hex)\n";
+  std::vector<uint8_t> rec(rb);
+  for (int64_t r = 0; r < n; ++r) {
+    const uint64_t start = offset + static_cast<uint64_t>(r) * rb;
+    b.bank(bank).dbg_read(start, rec.data(), rb);
+    o << "  column " << d.column << " record " << r << " @" << start << ": " << b.record().decode(rec.data()) << "\n";
+  }
+  return o.str();
+}
+
 std::string dump_sram(PlatformTop& top, const SramDump& d) {
   sc::Board& b = top.board(d.board);
   std::vector<uint8_t> bytes(d.bytes);

@@ -25,6 +25,16 @@ struct SramDump {
   uint64_t offset = 0, bytes = 0;
 };
 SramDump parse_dump(const std::string& text, const Config& cfg);
+// "B:K" (--dump-column): column K of board B (the board that computes it), read after the run.
+struct ColumnDump {
+  int board = 0, column = 0;
+};
+ColumnDump parse_column_dump(const std::string& text, const Config& cfg);
+// Throws ConfigError unless the built platform has column K and board B computes it.
+void check_column_dump(PlatformTop& top, const ColumnDump& d);
+// Column K's records in board B's SRAM, decoded in the run's record layout, with the bank and
+// byte offset of its area (throws ConfigError when board B does not compute column K).
+std::string dump_column(PlatformTop& top, const ColumnDump& d);
 // The bytes in hex, 16 a line, then every whole record of the column area the range lies in
 // that the range covers, decoded in the run's record layout; after the run (the host holds the
 // banks again).

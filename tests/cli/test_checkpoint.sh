@@ -11,8 +11,7 @@ CFG="$SRC/configs/small.ini"
 same_run() {  # name, reference prefix, restarted prefix
   cmp -s "$2.state" "$3.state" || fail "$1: final states differ"
   # The report's "run" object (command line, date, folder) is the run's own.
-  diff <(sed '/^  "run": {/,/^  },/d' "$2.json" | grep -v '"wall_time_s"') \
-       <(sed '/^  "run": {/,/^  },/d' "$3.json" | grep -v '"wall_time_s"') >"$WORK/diff" ||
+  diff <(report_body "$2.json") <(report_body "$3.json") >"$WORK/diff" ||
     fail "$1: reports differ: $(head -5 "$WORK/diff")"
 }
 run() { "$PLATFORM" -q "$@" 2>>"$WORK/stderr"; }

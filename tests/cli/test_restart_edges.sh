@@ -9,7 +9,7 @@ for boards in 1 2; do
     --report "full$boards.json" || fail "$boards board(s): the first run"
   set +e; "$PLATFORM" --restart "c$boards/checkpoint-000000004.ckpt" --no-software -q --report "again$boards.json" 2>err; rc=$?; set -e
   [ $rc -eq 0 ] || fail "$boards board(s): restart from the final checkpoint: exit $rc: $(cat err)"
-  diff <(grep -v wall_time_s "full$boards.json") <(grep -v wall_time_s "again$boards.json") >/dev/null ||
+  diff <(report_body "full$boards.json") <(report_body "again$boards.json") >/dev/null ||
     fail "$boards board(s): the restarted report differs from the uninterrupted run's"
   pass "$boards board(s): restart from the final checkpoint, same report"
 done

@@ -6,8 +6,8 @@
 source "$(dirname "$0")/lib.sh"
 cfg="$SRC/tests/configs/dense.ini"
 same() {  # name, run a, run b: reports without the wall time, states, printed fault lines
-  cmp -s <(grep -v '"wall_time_s"' "$WORK/$2.json") <(grep -v '"wall_time_s"' "$WORK/$3.json") ||
-    { diff <(grep -v '"wall_time_s"' "$WORK/$2.json") <(grep -v '"wall_time_s"' "$WORK/$3.json") | head -20 >&2
+  cmp -s <(report_body "$WORK/$2.json") <(report_body "$WORK/$3.json") ||
+    { diff <(report_body "$WORK/$2.json") <(report_body "$WORK/$3.json") | head -20 >&2
       fail "$1: the reports of $2 and $3 differ"; }
   cmp -s "$WORK/$2.state" "$WORK/$3.state" || fail "$1: the final states of $2 and $3 differ"
   cmp -s <(grep '^fault' "$WORK/$2.out" || true) <(grep '^fault' "$WORK/$3.out" || true) ||
