@@ -15,7 +15,7 @@ TARGETS =
 run: TARGETS = --target dem_platform
 test: TIER = test
 
-.PHONY: setup configure build run test bench clean
+.PHONY: setup configure build run test bench synth clean
 setup:
 	@scripts/setup.sh $(TIER)
 
@@ -41,6 +41,10 @@ test: build
 
 bench: build
 	@scripts/bench.sh $(BUILD)
+
+# Yosys on the three datapath units for the Virtex-E (rtl/synth.sh; docs/rtl.md).
+synth: build
+	@rtl/synth.sh $(BUILD)
 
 clean:
 	rm -rf build

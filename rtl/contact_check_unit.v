@@ -37,19 +37,19 @@ module contact_check_unit #(
   localparam signed [DW-1:0] D = 1 <<< PF;
 
   // Stage 1.
-  reg v1 = 1'b0;
-  reg signed [GW-1:0] gi1, gj1;
-  reg signed [W:0] dy1;
+  reg v_s1 = 1'b0;
+  reg signed [GW-1:0] gi_s1, gj_s1;
+  reg signed [W:0] dy_s1;
   always @(posedge clk) begin
-    v1 <= in_valid;
-    gi1 <= $signed(bnd_i) + $signed(xi);
-    gj1 <= $signed(bnd_j) + $signed(xj);
-    dy1 <= $signed(yj) - $signed(yi);
+    v_s1 <= in_valid;
+    gi_s1 <= $signed(bnd_i) + $signed(xi);
+    gj_s1 <= $signed(bnd_j) + $signed(xj);
+    dy_s1 <= $signed(yj) - $signed(yi);
   end
 
   // Stage 2.
-  wire signed [DW-1:0] dx = $signed(gj1) - $signed(gi1);
-  wire signed [DW-1:0] dy = $signed(dy1);
+  wire signed [DW-1:0] dx = $signed(gj_s1) - $signed(gi_s1);
+  wire signed [DW-1:0] dy = $signed(dy_s1);
   wire in_x = (dx > -D) && (dx < D);
   wire in_y = (dy > -D) && (dy < D);
   // A candidate's |dx|, |dy| < 2^PF: only their low PF bits go on.
@@ -57,33 +57,33 @@ module contact_check_unit #(
   wire [DW-1:0] adx = dx[DW-1] ? -dx : dx;
   wire [DW-1:0] ady = dy[DW-1] ? -dy : dy;
   /* verilator lint_on UNUSEDSIGNAL */
-  reg v2 = 1'b0;
-  reg c2, dx_pos2, dx_neg2, dy_pos2;
-  reg [PF-1:0] ax2, ay2;
+  reg v_s2 = 1'b0;
+  reg c_s2, dx_pos_s2, dx_neg_s2, dy_pos_s2;
+  reg [PF-1:0] ax_s2, ay_s2;
   always @(posedge clk) begin
-    v2 <= v1;
-    c2 <= in_x & in_y;
-    dx_pos2 <= !dx[DW-1] && dx != 0;
-    dx_neg2 <= dx[DW-1];
-    dy_pos2 <= !dy[DW-1] && dy != 0;
-    ax2 <= adx[PF-1:0];
-    ay2 <= ady[PF-1:0];
+    v_s2 <= v_s1;
+    c_s2 <= in_x & in_y;
+    dx_pos_s2 <= !dx[DW-1] && dx != 0;
+    dx_neg_s2 <= dx[DW-1];
+    dy_pos_s2 <= !dy[DW-1] && dy != 0;
+    ax_s2 <= adx[PF-1:0];
+    ay_s2 <= ady[PF-1:0];
   end
 
   // Stage 3.
-  wire [PF+9:0] ay443 = ay2 * 10'd443;  // the KCM: 443 = 256 + 128 + 32 + 16 + 8 + 2 + 1
-  wire [PF+9:0] ax256 = {2'b00, ax2, 8'd0};
+  wire [PF+9:0] ay443 = ay_s2 * 10'd443;  // the KCM: 443 = 256 + 128 + 32 + 16 + 8 + 2 + 1
+  wire [PF+9:0] ax256 = {2'b00, ax_s2, 8'd0};
   wire flat = ay443 < ax256;  // within 30 degrees of the x axis
   reg [2:0] sec;
   always @* begin
-    if (flat) sec = dx_pos2 ? 3'd0 : 3'd3;
-    else if (dy_pos2) sec = !dx_neg2 ? 3'd1 : 3'd2;
-    else sec = !dx_pos2 ? 3'd4 : 3'd5;
+    if (flat) sec = dx_pos_s2 ? 3'd0 : 3'd3;
+    else if (dy_pos_s2) sec = !dx_neg_s2 ? 3'd1 : 3'd2;
+    else sec = !dx_pos_s2 ? 3'd4 : 3'd5;
   end
   always @(posedge clk) begin
-    out_valid <= v2;
-    candidate <= c2;
-    sector <= c2 ? sec : 3'd0;
-    l1 <= c2 ? {1'b0, ax2} + {1'b0, ay2} : {(PF+1){1'b0}};
+    out_valid <= v_s2;
+    candidate <= c_s2;
+    sector <= c_s2 ? sec : 3'd0;
+    l1 <= c_s2 ? {1'b0, ax_s2} + {1'b0, ay_s2} : {(PF+1){1'b0}};
   end
 endmodule

@@ -98,9 +98,43 @@ module dp_quant #(
   endgenerate
 endmodule
 
+// Signed array multiplier, p = a * b: one (AW+1)-bit carry-chain adder per bit of b (the last,
+// b's sign bit, subtracting), the low bit of each partial sum a bit of the product; on a
+// Virtex-E each adder bit is one LUT (the AND of the partial product and the sum) on the carry
+// chain: AW x BW LUTs. The partial sums are kept (keep) so that synthesis maps each row onto
+// a carry chain instead of merging the rows into generic logic. With a constant b the rows of its
+// zero bits vanish: a KCM of popcount(b) adders.
+module dp_arraymul #(parameter AW = 16, parameter BW = 16) (
+  input  wire signed [AW-1:0] a,
+  input  wire signed [BW-1:0] b,
+  output wire signed [AW+BW-1:0] p
+);
+  genvar j;
+  generate
+    for (j = 0; j < BW; j = j + 1) begin : g
+      (* keep *) wire signed [AW:0] s;  // the partial sum after row j, divided by 2^j
+      wire signed [AW:0] row = b[j] ? {a[AW-1], a} : {(AW + 1){1'b0}};
+      if (j == 0) begin : g_first
+        assign s = row;
+      end else begin : g_next
+        wire signed [AW:0] prev = {g[j-1].s[AW], g[j-1].s[AW:1]};  // its low bit is p[j-1]
+        if (j == BW - 1) begin : g_sign
+          assign s = prev - row;
+        end else begin : g_row
+          assign s = prev + row;
+        end
+      end
+      if (j < BW - 1) begin : g_bit
+        assign p[j] = s[0];
+      end
+    end
+  endgenerate
+  assign p[AW+BW-1:BW-1] = g[BW-1].s;
+endmodule
+
 // Constant-coefficient multiplier (fx::Kcm::apply): v (VF fraction bits) times RAW / 2^KF,
 // rounded per MODE to OF fraction bits, saturated to OW bits. RAW is a synthesis-time
-// constant, so the product is shifts and adds of v.
+// constant, so the product is shifts and adds of v (dp_arraymul with a constant b).
 module dp_kcm #(
   parameter IW = 16, parameter VF = 18, parameter RAWW = 16, parameter signed [RAWW-1:0] RAW = 0,
   parameter KF = 0, parameter OF = 18, parameter OW = 16, parameter MODE = `DP_RND_INF
@@ -110,11 +144,12 @@ module dp_kcm #(
   output wire sat
 );
   localparam PW = IW + RAWW;
-  wire signed [PW-1:0] p = $signed(v) * $signed(RAW);
+  wire signed [PW-1:0] p;
+  dp_arraymul #(.AW(IW), .BW(RAWW)) u_m (.a(v), .b(RAW), .p(p));
   dp_quant #(.IW(PW), .SHIFT(VF + KF - OF), .MODE(MODE), .OW(OW)) u_q (.v(p), .q(q), .sat(sat));
 endmodule
 
-// Signed multiplier and fx::mul's quantisation: a (AF fraction bits) times b (BF), to OW bits
+// Signed multiplier (dp_arraymul) and fx::mul's quantisation: a (AF fraction bits) times b (BF), to OW bits
 // with OF fraction bits.
 module dp_mul #(
   parameter AW = 16, parameter BW = 16, parameter AF = 18, parameter BF = 14,
@@ -125,7 +160,8 @@ module dp_mul #(
   output wire signed [OW-1:0] q,
   output wire sat
 );
-  wire signed [AW+BW-1:0] p = a * b;
+  wire signed [AW+BW-1:0] p;
+  dp_arraymul #(.AW(AW), .BW(BW)) u_m (.a(a), .b(b), .p(p));
   dp_quant #(.IW(AW + BW), .SHIFT(AF + BF - OF), .MODE(MODE), .OW(OW)) u_q (.v(p), .q(q), .sat(sat));
 endmodule
 `endif

@@ -10,17 +10,19 @@
 //   s1  |dx|, |dy| < 2R (the bounding box again), their squares; dv saturated; R (wi + wj)
 //   s2  d^2, touching = d^2 < (2R)^2, the table's address d^2 >> (2 PF - LUT_BITS)
 //   s3  the table (a ROM with a registered read): the distance d
-//   s4 .. s3+DIV_STAGES  (DIV_STAGES = ceil(NB / DIV_BITS), NB = PF + NF + 1) two dividers, |dx| 2^(NF+1) / d and |dy| 2^(NF+1) / d, DIV_BITS
-//       quotient bits per stage
-//   +1  the unit normal rounded, saturated, signed; kn delta
-//   +2  the four products of dv and n
-//   +3  vn, and (dvy nx - dvx ny)
-//   +4  vt = (dvy nx - dvx ny) - R (wi + wj); cn vn
-//   +5  fn = kn delta - cn vn, at least 0; kt vt, ct vt
-//   +6  the limit mu fn; fs_old + kt vt; fn nx, fn ny
-//   +7  fs and ft = fs + ct vt, each within the limit
-//   +8  ft ny, ft nx, and the force on i: -fn n + ft t (t = (-ny, nx)), registered
-// With DIV_STAGES = 5 (25 quotient bits at 5 per stage, the default formats) the +8 stage is s16.
+//   s4 .. s8  two dividers, |dx| 2^(NF+1) / d and |dy| 2^(NF+1) / d: NB = PF + NF + 1
+//       quotient bits, DIV_BITS per stage, DIV_STAGES = ceil(NB / DIV_BITS) stages
+//   s9  the unit normal rounded, saturated, signed; kn delta
+//   s10 the four products of dv and n
+//   s11 vn, and (dvy nx - dvx ny)
+//   s12 vt = (dvy nx - dvx ny) - R (wi + wj); cn vn
+//   s13 fn = kn delta - cn vn, at least 0; kt vt, ct vt
+//   s14 the limit mu fn; fs_old + kt vt; fn nx, fn ny
+//   s15 fs and ft = fs + ct vt, each within the limit
+//   s16 ft ny, ft nx, and the force on i: -fn n + ft t (t = (-ny, nx)), registered
+// The stage numbers are those of DIV_STAGES = 5 (25 quotient bits at DIV_BITS = 5, the default
+// formats); registers are named NAME_sN after their stage.
+// fx::div's rounding is built for PROD_MODE = rnd_inf (the only one hw::Formats uses).
 // Outputs are 0 for a pair that does not touch (the model's ContactOut{}), with no saturations.
 // sat_*: this contact's saturations, counted as hw::Sat::fu_dv, fu_normal, fu_fn, fu_fs,
 // fu_ft and fu_fsum count them.
@@ -162,180 +164,180 @@ module force_update_unit #(
   wire s_knd;
   dp_kcm #(.IW(PF + 2), .VF(PF), .RAWW(RAWW), .RAW(KN_RAW), .KF(KN_F), .OF(VF), .OW(W), .MODE(PROD_MODE))
     u_kn (.v(delta), .q(knd_q), .sat(s_knd));
-  reg v_n = 1'b0;
-  reg t_n;
-  reg signed [W-1:0] nx_n, ny_n, knd_n, dvx_n, dvy_n, spin_n, fso_n;
-  reg [1:0] sdv_n, snorm_n;
-  reg sfn_n;
+  reg v_s9 = 1'b0;
+  reg t_s9;
+  reg signed [W-1:0] nx_s9, ny_s9, knd_s9, dvx_s9, dvy_s9, spin_s9, fso_s9;
+  reg [1:0] sdv_s9, snorm_s9;
+  reg sfn_s9;
   always @(posedge clk) begin
-    v_n <= v_div;
-    t_n <= t_d;
-    {nx_n, ny_n, knd_n} <= {nx_q, ny_q, knd_q};
-    {dvx_n, dvy_n, spin_n, fso_n, sdv_n} <= {dvx_d, dvy_d, spin_d, fso_d, sdv_d};
-    snorm_n <= {1'b0, s_nx} + {1'b0, s_ny};
-    sfn_n <= s_knd;
+    v_s9 <= v_div;
+    t_s9 <= t_d;
+    {nx_s9, ny_s9, knd_s9} <= {nx_q, ny_q, knd_q};
+    {dvx_s9, dvy_s9, spin_s9, fso_s9, sdv_s9} <= {dvx_d, dvy_d, spin_d, fso_d, sdv_d};
+    snorm_s9 <= {1'b0, s_nx} + {1'b0, s_ny};
+    sfn_s9 <= s_knd;
   end
 
   // ---- p: dv . n products
   wire signed [W-1:0] p_xx, p_yy, p_yx, p_xy;  // dvx nx, dvy ny, dvy nx, dvx ny
   wire s_xx, s_yy, s_yx, s_xy;
   dp_mul #(.AW(W), .BW(W), .AF(VF), .BF(NF), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_pxx (.a(dvx_n), .b(nx_n), .q(p_xx), .sat(s_xx)),
-    u_pyy (.a(dvy_n), .b(ny_n), .q(p_yy), .sat(s_yy)),
-    u_pyx (.a(dvy_n), .b(nx_n), .q(p_yx), .sat(s_yx)),
-    u_pxy (.a(dvx_n), .b(ny_n), .q(p_xy), .sat(s_xy));
-  reg v_p = 1'b0;
-  reg t_p;
-  reg signed [W-1:0] pxx_p, pyy_p, pyx_p, pxy_p, nx_p, ny_p, knd_p, spin_p, fso_p;
-  reg [3:0] sdv_p;
-  reg [1:0] snorm_p;
-  reg sfn_p;
+    u_pxx (.a(dvx_s9), .b(nx_s9), .q(p_xx), .sat(s_xx)),
+    u_pyy (.a(dvy_s9), .b(ny_s9), .q(p_yy), .sat(s_yy)),
+    u_pyx (.a(dvy_s9), .b(nx_s9), .q(p_yx), .sat(s_yx)),
+    u_pxy (.a(dvx_s9), .b(ny_s9), .q(p_xy), .sat(s_xy));
+  reg v_s10 = 1'b0;
+  reg t_s10;
+  reg signed [W-1:0] pxx_s10, pyy_s10, pyx_s10, pxy_s10, nx_s10, ny_s10, knd_s10, spin_s10, fso_s10;
+  reg [3:0] sdv_s10;
+  reg [1:0] snorm_s10;
+  reg sfn_s10;
   always @(posedge clk) begin
-    v_p <= v_n;
-    t_p <= t_n;
-    {pxx_p, pyy_p, pyx_p, pxy_p} <= {p_xx, p_yy, p_yx, p_xy};
-    {nx_p, ny_p, knd_p, spin_p, fso_p} <= {nx_n, ny_n, knd_n, spin_n, fso_n};
-    sdv_p <= {2'b00, sdv_n} + {3'b000, s_xx} + {3'b000, s_yy} + {3'b000, s_yx} + {3'b000, s_xy};
-    {snorm_p, sfn_p} <= {snorm_n, sfn_n};
+    v_s10 <= v_s9;
+    t_s10 <= t_s9;
+    {pxx_s10, pyy_s10, pyx_s10, pxy_s10} <= {p_xx, p_yy, p_yx, p_xy};
+    {nx_s10, ny_s10, knd_s10, spin_s10, fso_s10} <= {nx_s9, ny_s9, knd_s9, spin_s9, fso_s9};
+    sdv_s10 <= {2'b00, sdv_s9} + {3'b000, s_xx} + {3'b000, s_yy} + {3'b000, s_yx} + {3'b000, s_xy};
+    {snorm_s10, sfn_s10} <= {snorm_s9, sfn_s9};
   end
 
   // ---- v: vn = dvx nx + dvy ny; vt1 = dvy nx - dvx ny
   wire signed [W-1:0] vn_q, vt1_q;
   wire s_vn, s_vt1;
-  dp_sat #(.IW(W + 1), .OW(W)) u_vn (.v($signed(pxx_p) + $signed(pyy_p)), .q(vn_q), .sat(s_vn));
-  dp_sat #(.IW(W + 1), .OW(W)) u_vt1 (.v($signed(pyx_p) - $signed(pxy_p)), .q(vt1_q), .sat(s_vt1));
-  reg v_v = 1'b0;
-  reg t_v;
-  reg signed [W-1:0] vn_v, vt1_v, nx_v, ny_v, knd_v, spin_v, fso_v;
-  reg [3:0] sdv_v;
-  reg [1:0] snorm_v;
-  reg sfn_v;
+  dp_sat #(.IW(W + 1), .OW(W)) u_vn (.v($signed(pxx_s10) + $signed(pyy_s10)), .q(vn_q), .sat(s_vn));
+  dp_sat #(.IW(W + 1), .OW(W)) u_vt1 (.v($signed(pyx_s10) - $signed(pxy_s10)), .q(vt1_q), .sat(s_vt1));
+  reg v_s11 = 1'b0;
+  reg t_s11;
+  reg signed [W-1:0] vn_s11, vt1_s11, nx_s11, ny_s11, knd_s11, spin_s11, fso_s11;
+  reg [3:0] sdv_s11;
+  reg [1:0] snorm_s11;
+  reg sfn_s11;
   always @(posedge clk) begin
-    v_v <= v_p;
-    t_v <= t_p;
-    {vn_v, vt1_v} <= {vn_q, vt1_q};
-    {nx_v, ny_v, knd_v, spin_v, fso_v} <= {nx_p, ny_p, knd_p, spin_p, fso_p};
-    sdv_v <= sdv_p + {3'b000, s_vn} + {3'b000, s_vt1};
-    {snorm_v, sfn_v} <= {snorm_p, sfn_p};
+    v_s11 <= v_s10;
+    t_s11 <= t_s10;
+    {vn_s11, vt1_s11} <= {vn_q, vt1_q};
+    {nx_s11, ny_s11, knd_s11, spin_s11, fso_s11} <= {nx_s10, ny_s10, knd_s10, spin_s10, fso_s10};
+    sdv_s11 <= sdv_s10 + {3'b000, s_vn} + {3'b000, s_vt1};
+    {snorm_s11, sfn_s11} <= {snorm_s10, sfn_s10};
   end
 
   // ---- t: vt = vt1 - R (wi + wj); cn vn
   wire signed [W-1:0] vt_q, cnv_q;
   wire s_vt, s_cnv;
-  dp_sat #(.IW(W + 1), .OW(W)) u_vt (.v($signed(vt1_v) - $signed(spin_v)), .q(vt_q), .sat(s_vt));
+  dp_sat #(.IW(W + 1), .OW(W)) u_vt (.v($signed(vt1_s11) - $signed(spin_s11)), .q(vt_q), .sat(s_vt));
   dp_kcm #(.IW(W), .VF(VF), .RAWW(RAWW), .RAW(CN_RAW), .KF(CN_F), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_cn (.v(vn_v), .q(cnv_q), .sat(s_cnv));
-  reg v_t = 1'b0;
-  reg t_t;
-  reg signed [W-1:0] vt_t, cnv_t, nx_t, ny_t, knd_t, fso_t;
-  reg [3:0] sdv_t;
-  reg [1:0] snorm_t, sfn_t;
+    u_cn (.v(vn_s11), .q(cnv_q), .sat(s_cnv));
+  reg v_s12 = 1'b0;
+  reg t_s12;
+  reg signed [W-1:0] vt_s12, cnv_s12, nx_s12, ny_s12, knd_s12, fso_s12;
+  reg [3:0] sdv_s12;
+  reg [1:0] snorm_s12, sfn_s12;
   always @(posedge clk) begin
-    v_t <= v_v;
-    t_t <= t_v;
-    {vt_t, cnv_t} <= {vt_q, cnv_q};
-    {nx_t, ny_t, knd_t, fso_t} <= {nx_v, ny_v, knd_v, fso_v};
-    sdv_t <= sdv_v + {3'b000, s_vt};
-    snorm_t <= snorm_v;
-    sfn_t <= {1'b0, sfn_v} + {1'b0, s_cnv};
+    v_s12 <= v_s11;
+    t_s12 <= t_s11;
+    {vt_s12, cnv_s12} <= {vt_q, cnv_q};
+    {nx_s12, ny_s12, knd_s12, fso_s12} <= {nx_s11, ny_s11, knd_s11, fso_s11};
+    sdv_s12 <= sdv_s11 + {3'b000, s_vt};
+    snorm_s12 <= snorm_s11;
+    sfn_s12 <= {1'b0, sfn_s11} + {1'b0, s_cnv};
   end
 
   // ---- f: fn = max(0, kn delta - cn vn); kt vt, ct vt
   wire signed [W-1:0] fn_q, ktv_q, ctv_q;
   wire s_fn, s_ktv, s_ctv;
-  dp_sat #(.IW(W + 1), .OW(W)) u_fn (.v($signed(knd_t) - $signed(cnv_t)), .q(fn_q), .sat(s_fn));
+  dp_sat #(.IW(W + 1), .OW(W)) u_fn (.v($signed(knd_s12) - $signed(cnv_s12)), .q(fn_q), .sat(s_fn));
   dp_kcm #(.IW(W), .VF(VF), .RAWW(RAWW), .RAW(KT_RAW), .KF(KT_F), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_kt (.v(vt_t), .q(ktv_q), .sat(s_ktv));
+    u_kt (.v(vt_s12), .q(ktv_q), .sat(s_ktv));
   dp_kcm #(.IW(W), .VF(VF), .RAWW(RAWW), .RAW(CT_RAW), .KF(CT_F), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_ct (.v(vt_t), .q(ctv_q), .sat(s_ctv));
-  reg v_f = 1'b0;
-  reg t_f;
-  reg signed [W-1:0] fn_f, ktv_f, ctv_f, nx_f, ny_f, fso_f;
-  reg [3:0] sdv_f;
-  reg [1:0] snorm_f, sfn_f, sfs_f;
-  reg sft_f;
+    u_ct (.v(vt_s12), .q(ctv_q), .sat(s_ctv));
+  reg v_s13 = 1'b0;
+  reg t_s13;
+  reg signed [W-1:0] fn_s13, ktv_s13, ctv_s13, nx_s13, ny_s13, fso_s13;
+  reg [3:0] sdv_s13;
+  reg [1:0] snorm_s13, sfn_s13, sfs_s13;
+  reg sft_s13;
   always @(posedge clk) begin
-    v_f <= v_t;
-    t_f <= t_t;
-    fn_f <= fn_q[W-1] ? {W{1'b0}} : fn_q;
-    {ktv_f, ctv_f} <= {ktv_q, ctv_q};
-    {nx_f, ny_f, fso_f} <= {nx_t, ny_t, fso_t};
-    {sdv_f, snorm_f} <= {sdv_t, snorm_t};
-    sfn_f <= sfn_t + {1'b0, s_fn};
-    sfs_f <= {1'b0, s_ktv};
-    sft_f <= s_ctv;
+    v_s13 <= v_s12;
+    t_s13 <= t_s12;
+    fn_s13 <= fn_q[W-1] ? {W{1'b0}} : fn_q;
+    {ktv_s13, ctv_s13} <= {ktv_q, ctv_q};
+    {nx_s13, ny_s13, fso_s13} <= {nx_s12, ny_s12, fso_s12};
+    {sdv_s13, snorm_s13} <= {sdv_s12, snorm_s12};
+    sfn_s13 <= sfn_s12 + {1'b0, s_fn};
+    sfs_s13 <= {1'b0, s_ktv};
+    sft_s13 <= s_ctv;
   end
 
   // ---- l: the Coulomb limit mu fn; fs_old + kt vt; fn nx, fn ny
   wire signed [W-1:0] lim_q, fsr_q, fnx_q, fny_q;
   wire s_lim, s_fsr, s_fnx, s_fny;
   dp_kcm #(.IW(W), .VF(VF), .RAWW(RAWW), .RAW(MU_RAW), .KF(MU_F), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_mu (.v(fn_f), .q(lim_q), .sat(s_lim));
-  dp_sat #(.IW(W + 1), .OW(W)) u_fsr (.v($signed(fso_f) + $signed(ktv_f)), .q(fsr_q), .sat(s_fsr));
+    u_mu (.v(fn_s13), .q(lim_q), .sat(s_lim));
+  dp_sat #(.IW(W + 1), .OW(W)) u_fsr (.v($signed(fso_s13) + $signed(ktv_s13)), .q(fsr_q), .sat(s_fsr));
   dp_mul #(.AW(W), .BW(W), .AF(VF), .BF(NF), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_fnx (.a(fn_f), .b(nx_f), .q(fnx_q), .sat(s_fnx)),
-    u_fny (.a(fn_f), .b(ny_f), .q(fny_q), .sat(s_fny));
-  reg v_l = 1'b0;
-  reg t_l;
-  reg signed [W-1:0] lim_l, fsr_l, fnx_l, fny_l, fn_l, ctv_l, nx_l, ny_l;
-  reg [3:0] sdv_l;
-  reg [1:0] snorm_l, sfn_l, sfs_l, sfsum_l;
-  reg sft_l;
+    u_fnx (.a(fn_s13), .b(nx_s13), .q(fnx_q), .sat(s_fnx)),
+    u_fny (.a(fn_s13), .b(ny_s13), .q(fny_q), .sat(s_fny));
+  reg v_s14 = 1'b0;
+  reg t_s14;
+  reg signed [W-1:0] lim_s14, fsr_s14, fnx_s14, fny_s14, fn_s14, ctv_s14, nx_s14, ny_s14;
+  reg [3:0] sdv_s14;
+  reg [1:0] snorm_s14, sfn_s14, sfs_s14, sfsum_s14;
+  reg sft_s14;
   always @(posedge clk) begin
-    v_l <= v_f;
-    t_l <= t_f;
-    {lim_l, fsr_l, fnx_l, fny_l} <= {lim_q, fsr_q, fnx_q, fny_q};
-    {fn_l, ctv_l, nx_l, ny_l} <= {fn_f, ctv_f, nx_f, ny_f};
-    {sdv_l, snorm_l, sfn_l, sft_l} <= {sdv_f, snorm_f, sfn_f, sft_f};
-    sfs_l <= sfs_f + {1'b0, s_lim} + {1'b0, s_fsr};
-    sfsum_l <= {1'b0, s_fnx} + {1'b0, s_fny};
+    v_s14 <= v_s13;
+    t_s14 <= t_s13;
+    {lim_s14, fsr_s14, fnx_s14, fny_s14} <= {lim_q, fsr_q, fnx_q, fny_q};
+    {fn_s14, ctv_s14, nx_s14, ny_s14} <= {fn_s13, ctv_s13, nx_s13, ny_s13};
+    {sdv_s14, snorm_s14, sfn_s14, sft_s14} <= {sdv_s13, snorm_s13, sfn_s13, sft_s13};
+    sfs_s14 <= sfs_s13 + {1'b0, s_lim} + {1'b0, s_fsr};
+    sfsum_s14 <= {1'b0, s_fnx} + {1'b0, s_fny};
   end
 
   // ---- c: fs and ft = fs + ct vt, each clamped to [-limit, limit]
-  wire signed [W-1:0] nlim = -lim_l;
-  wire signed [W-1:0] fs_c = (fsr_l > lim_l) ? lim_l : ((fsr_l < nlim) ? nlim : fsr_l);
+  wire signed [W-1:0] nlim = -lim_s14;
+  wire signed [W-1:0] fs_c = (fsr_s14 > lim_s14) ? lim_s14 : ((fsr_s14 < nlim) ? nlim : fsr_s14);
   wire signed [W-1:0] ftr_q;
   wire s_ftr;
-  dp_sat #(.IW(W + 1), .OW(W)) u_ftr (.v($signed(fs_c) + $signed(ctv_l)), .q(ftr_q), .sat(s_ftr));
-  wire signed [W-1:0] ft_c = (ftr_q > lim_l) ? lim_l : ((ftr_q < nlim) ? nlim : ftr_q);
-  reg v_c = 1'b0;
-  reg t_c;
-  reg signed [W-1:0] fs_cr, ft_cr, fnx_c, fny_c, fn_c, nx_c, ny_c;
-  reg [3:0] sdv_c;
-  reg [1:0] snorm_c, sfn_c, sfs_c, sft_c;
-  reg [2:0] sfsum_c;
+  dp_sat #(.IW(W + 1), .OW(W)) u_ftr (.v($signed(fs_c) + $signed(ctv_s14)), .q(ftr_q), .sat(s_ftr));
+  wire signed [W-1:0] ft_c = (ftr_q > lim_s14) ? lim_s14 : ((ftr_q < nlim) ? nlim : ftr_q);
+  reg v_s15 = 1'b0;
+  reg t_s15;
+  reg signed [W-1:0] fs_s15, ft_s15, fnx_s15, fny_s15, fn_s15, nx_s15, ny_s15;
+  reg [3:0] sdv_s15;
+  reg [1:0] snorm_s15, sfn_s15, sfs_s15, sft_s15;
+  reg [2:0] sfsum_s15;
   always @(posedge clk) begin
-    v_c <= v_l;
-    t_c <= t_l;
-    {fs_cr, ft_cr} <= {fs_c, ft_c};
-    {fnx_c, fny_c, fn_c, nx_c, ny_c} <= {fnx_l, fny_l, fn_l, nx_l, ny_l};
-    {sdv_c, snorm_c, sfn_c, sfs_c} <= {sdv_l, snorm_l, sfn_l, sfs_l};
-    sft_c <= {1'b0, sft_l} + {1'b0, s_ftr};
-    sfsum_c <= {1'b0, sfsum_l};
+    v_s15 <= v_s14;
+    t_s15 <= t_s14;
+    {fs_s15, ft_s15} <= {fs_c, ft_c};
+    {fnx_s15, fny_s15, fn_s15, nx_s15, ny_s15} <= {fnx_s14, fny_s14, fn_s14, nx_s14, ny_s14};
+    {sdv_s15, snorm_s15, sfn_s15, sfs_s15} <= {sdv_s14, snorm_s14, sfn_s14, sfs_s14};
+    sft_s15 <= {1'b0, sft_s14} + {1'b0, s_ftr};
+    sfsum_s15 <= {1'b0, sfsum_s14};
   end
 
   // ---- o: ft ny, ft nx; fx = -fn nx - ft ny, fy = -fn ny + ft nx
   wire signed [W-1:0] fty_q, ftx_q, fx_q, fy_q;
   wire s_fty, s_ftx, s_fx, s_fy;
   dp_mul #(.AW(W), .BW(W), .AF(VF), .BF(NF), .OF(VF), .OW(W), .MODE(PROD_MODE))
-    u_fty (.a(ft_cr), .b(ny_c), .q(fty_q), .sat(s_fty)),
-    u_ftx (.a(ft_cr), .b(nx_c), .q(ftx_q), .sat(s_ftx));
-  dp_sat #(.IW(W + 1), .OW(W)) u_fx (.v(-$signed(fnx_c) - $signed(fty_q)), .q(fx_q), .sat(s_fx));
-  dp_sat #(.IW(W + 1), .OW(W)) u_fy (.v(-$signed(fny_c) + $signed(ftx_q)), .q(fy_q), .sat(s_fy));
+    u_fty (.a(ft_s15), .b(ny_s15), .q(fty_q), .sat(s_fty)),
+    u_ftx (.a(ft_s15), .b(nx_s15), .q(ftx_q), .sat(s_ftx));
+  dp_sat #(.IW(W + 1), .OW(W)) u_fx (.v(-$signed(fnx_s15) - $signed(fty_q)), .q(fx_q), .sat(s_fx));
+  dp_sat #(.IW(W + 1), .OW(W)) u_fy (.v(-$signed(fny_s15) + $signed(ftx_q)), .q(fy_q), .sat(s_fy));
   always @(posedge clk) begin
-    out_valid <= v_c;
-    touching <= t_c;
-    fn <= t_c ? fn_c : {W{1'b0}};
-    fs <= t_c ? fs_cr : {W{1'b0}};
-    fx <= t_c ? fx_q : {W{1'b0}};
-    fy <= t_c ? fy_q : {W{1'b0}};
-    m <= t_c ? ft_cr : {W{1'b0}};
-    sat_dv <= t_c ? sdv_c : 4'd0;
-    sat_normal <= t_c ? snorm_c : 2'd0;
-    sat_fn <= t_c ? sfn_c : 2'd0;
-    sat_fs <= t_c ? sfs_c : 2'd0;
-    sat_ft <= t_c ? sft_c : 2'd0;
-    sat_fsum <= t_c ? sfsum_c + {2'b00, s_fty} + {2'b00, s_ftx} + {2'b00, s_fx} + {2'b00, s_fy} : 3'd0;
+    out_valid <= v_s15;
+    touching <= t_s15;
+    fn <= t_s15 ? fn_s15 : {W{1'b0}};
+    fs <= t_s15 ? fs_s15 : {W{1'b0}};
+    fx <= t_s15 ? fx_q : {W{1'b0}};
+    fy <= t_s15 ? fy_q : {W{1'b0}};
+    m <= t_s15 ? ft_s15 : {W{1'b0}};
+    sat_dv <= t_s15 ? sdv_s15 : 4'd0;
+    sat_normal <= t_s15 ? snorm_s15 : 2'd0;
+    sat_fn <= t_s15 ? sfn_s15 : 2'd0;
+    sat_fs <= t_s15 ? sfs_s15 : 2'd0;
+    sat_ft <= t_s15 ? sft_s15 : 2'd0;
+    sat_fsum <= t_s15 ? sfsum_s15 + {2'b00, s_fty} + {2'b00, s_ftx} + {2'b00, s_fx} + {2'b00, s_fy} : 3'd0;
   end
 endmodule
 

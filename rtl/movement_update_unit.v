@@ -44,19 +44,19 @@ module movement_update_unit #(
   wire signed [W-1:0] fyg;
   wire s_fyg;
   dp_sat #(.IW(W + 1), .OW(W)) u_fyg (.v(fyg_wide), .q(fyg), .sat(s_fyg));
-  reg v1 = 1'b0;
-  reg signed [W-1:0] x1, y1, th1, vx1, vy1, w1, fx1, fy1, m1;
-  reg s1_fyg;
-  reg signed [XW-1:0] xb1, wd1, hh1;
-  reg rf1;
+  reg v_s1 = 1'b0;
+  reg signed [W-1:0] x_s1, y_s1, th_s1, vx_s1, vy_s1, w_s1, fx_s1, fy_s1, m_s1;
+  reg sfyg_s1;
+  reg signed [XW-1:0] xb_s1, wd_s1, hh_s1;
+  reg rf_s1;
   always @(posedge clk) begin
-    v1 <= in_valid;
-    {x1, y1, th1, vx1, vy1, w1} <= {x, y, theta, vx, vy, w};
-    fx1 <= fx;
-    fy1 <= fyg;
-    m1 <= m;
-    s1_fyg <= s_fyg;
-    {xb1, wd1, hh1, rf1} <= {x_base, width, half_height, reflect};
+    v_s1 <= in_valid;
+    {x_s1, y_s1, th_s1, vx_s1, vy_s1, w_s1} <= {x, y, theta, vx, vy, w};
+    fx_s1 <= fx;
+    fy_s1 <= fyg;
+    m_s1 <= m;
+    sfyg_s1 <= s_fyg;
+    {xb_s1, wd_s1, hh_s1, rf_s1} <= {x_base, width, half_height, reflect};
   end
 
   // Stage 2: detail::damp for fx (sign of vx), fy - g (vy), m (w): f when v = 0 or f = 0 or
@@ -64,43 +64,43 @@ module movement_update_unit #(
   wire signed [W-1:0] fxd, fyd, md;
   wire sx_a, sx_s, sy_a, sy_s, sm_a, sm_s;
   mu_damp #(.W(W), .VF(VF), .RAWW(RAWW), .RAW(ALPHA_RAW), .KF(ALPHA_F), .MODE(PROD_MODE))
-    u_dx (.f(fx1), .v(vx1), .q(fxd), .sat_kcm(sx_a), .sat_sum(sx_s)),
-    u_dy (.f(fy1), .v(vy1), .q(fyd), .sat_kcm(sy_a), .sat_sum(sy_s)),
-    u_dm (.f(m1), .v(w1), .q(md), .sat_kcm(sm_a), .sat_sum(sm_s));
-  reg v2 = 1'b0;
-  reg signed [W-1:0] x2, y2, th2, vx2, vy2, w2, fxd2, fyd2, md2;
-  reg [2:0] sv2;
-  reg [1:0] sw2;
-  reg signed [XW-1:0] xb2, wd2, hh2;
-  reg rf2;
+    u_dx (.f(fx_s1), .v(vx_s1), .q(fxd), .sat_kcm(sx_a), .sat_sum(sx_s)),
+    u_dy (.f(fy_s1), .v(vy_s1), .q(fyd), .sat_kcm(sy_a), .sat_sum(sy_s)),
+    u_dm (.f(m_s1), .v(w_s1), .q(md), .sat_kcm(sm_a), .sat_sum(sm_s));
+  reg v_s2 = 1'b0;
+  reg signed [W-1:0] x_s2, y_s2, th_s2, vx_s2, vy_s2, w_s2, fxd_s2, fyd_s2, md_s2;
+  reg [2:0] sv_s2;
+  reg [1:0] sw_s2;
+  reg signed [XW-1:0] xb_s2, wd_s2, hh_s2;
+  reg rf_s2;
   always @(posedge clk) begin
-    v2 <= v1;
-    {x2, y2, th2, vx2, vy2, w2} <= {x1, y1, th1, vx1, vy1, w1};
-    {fxd2, fyd2, md2} <= {fxd, fyd, md};
-    sv2 <= {2'b00, s1_fyg} + {2'b00, sx_a} + {2'b00, sx_s} + {2'b00, sy_a} + {2'b00, sy_s};
-    sw2 <= {1'b0, sm_a} + {1'b0, sm_s};
-    {xb2, wd2, hh2, rf2} <= {xb1, wd1, hh1, rf1};
+    v_s2 <= v_s1;
+    {x_s2, y_s2, th_s2, vx_s2, vy_s2, w_s2} <= {x_s1, y_s1, th_s1, vx_s1, vy_s1, w_s1};
+    {fxd_s2, fyd_s2, md_s2} <= {fxd, fyd, md};
+    sv_s2 <= {2'b00, sfyg_s1} + {2'b00, sx_a} + {2'b00, sx_s} + {2'b00, sy_a} + {2'b00, sy_s};
+    sw_s2 <= {1'b0, sm_a} + {1'b0, sm_s};
+    {xb_s2, wd_s2, hh_s2, rf_s2} <= {xb_s1, wd_s1, hh_s1, rf_s1};
   end
 
   // Stage 3: v + damped force (mu_v), w + 4 M (mu_omega).
   wire signed [W-1:0] vxn, vyn, wn;
   wire s_vx, s_vy, s_w;
-  dp_sat #(.IW(W + 1), .OW(W)) u_vx (.v($signed(vx2) + $signed(fxd2)), .q(vxn), .sat(s_vx));
-  dp_sat #(.IW(W + 1), .OW(W)) u_vy (.v($signed(vy2) + $signed(fyd2)), .q(vyn), .sat(s_vy));
-  dp_sat #(.IW(W + 3), .OW(W)) u_w (.v($signed(w2) + ($signed(md2) <<< 2)), .q(wn), .sat(s_w));
-  reg v3 = 1'b0;
-  reg signed [W-1:0] x3, y3, th3, vx3, vy3, w3;
-  reg [2:0] sv3;
-  reg [1:0] sw3;
-  reg signed [XW-1:0] xb3, wd3, hh3;
-  reg rf3;
+  dp_sat #(.IW(W + 1), .OW(W)) u_vx (.v($signed(vx_s2) + $signed(fxd_s2)), .q(vxn), .sat(s_vx));
+  dp_sat #(.IW(W + 1), .OW(W)) u_vy (.v($signed(vy_s2) + $signed(fyd_s2)), .q(vyn), .sat(s_vy));
+  dp_sat #(.IW(W + 3), .OW(W)) u_w (.v($signed(w_s2) + ($signed(md_s2) <<< 2)), .q(wn), .sat(s_w));
+  reg v_s3 = 1'b0;
+  reg signed [W-1:0] x_s3, y_s3, th_s3, vx_s3, vy_s3, w_s3;
+  reg [2:0] sv_s3;
+  reg [1:0] sw_s3;
+  reg signed [XW-1:0] xb_s3, wd_s3, hh_s3;
+  reg rf_s3;
   always @(posedge clk) begin
-    v3 <= v2;
-    {x3, y3, th3} <= {x2, y2, th2};
-    {vx3, vy3, w3} <= {vxn, vyn, wn};
-    sv3 <= sv2 + {2'b00, s_vx} + {2'b00, s_vy};
-    sw3 <= sw2 + {1'b0, s_w};
-    {xb3, wd3, hh3, rf3} <= {xb2, wd2, hh2, rf2};
+    v_s3 <= v_s2;
+    {x_s3, y_s3, th_s3} <= {x_s2, y_s2, th_s2};
+    {vx_s3, vy_s3, w_s3} <= {vxn, vyn, wn};
+    sv_s3 <= sv_s2 + {2'b00, s_vx} + {2'b00, s_vy};
+    sw_s3 <= sw_s2 + {1'b0, s_w};
+    {xb_s3, wd_s3, hh_s3, rf_s3} <= {xb_s2, wd_s2, hh_s2, rf_s2};
   end
 
   // Stage 4: x + v re-quantised to the position format (mu_pos); theta + w omega_to_angle,
@@ -108,75 +108,75 @@ module movement_update_unit #(
   localparam SH = VF - PF;
   localparam DW = (SH > 0) ? W + 1 - SH : W - SH;  // the position increment
   wire signed [DW-1:0] dxp, dyp;
-  dp_requant #(.IW(W), .SHIFT(SH), .MODE(MOVE_MODE), .OW(DW)) u_dxp (.v(vx3), .q(dxp));
-  dp_requant #(.IW(W), .SHIFT(SH), .MODE(MOVE_MODE), .OW(DW)) u_dyp (.v(vy3), .q(dyp));
+  dp_requant #(.IW(W), .SHIFT(SH), .MODE(MOVE_MODE), .OW(DW)) u_dxp (.v(vx_s3), .q(dxp));
+  dp_requant #(.IW(W), .SHIFT(SH), .MODE(MOVE_MODE), .OW(DW)) u_dyp (.v(vy_s3), .q(dyp));
   localparam SW = (DW > W ? DW : W) + 1;
   wire signed [W-1:0] xn, yn;
   wire s_x, s_y;
-  dp_sat #(.IW(SW), .OW(W)) u_x (.v($signed(x3) + $signed(dxp)), .q(xn), .sat(s_x));
-  dp_sat #(.IW(SW), .OW(W)) u_y (.v($signed(y3) + $signed(dyp)), .q(yn), .sat(s_y));
+  dp_sat #(.IW(SW), .OW(W)) u_x (.v($signed(x_s3) + $signed(dxp)), .q(xn), .sat(s_x));
+  dp_sat #(.IW(SW), .OW(W)) u_y (.v($signed(y_s3) + $signed(dyp)), .q(yn), .sat(s_y));
   localparam signed [RAWW-1:0] O2A_K = O2A_RAW;
-  wire signed [W+RAWW-1:0] wp = $signed(w3) * O2A_K;
+  wire signed [W+RAWW-1:0] wp = $signed(w_s3) * O2A_K;
   localparam TW = (O2A_F > 0) ? W + RAWW + 1 - O2A_F : W + RAWW - O2A_F;
   wire signed [TW-1:0] dth;
   dp_requant #(.IW(W + RAWW), .SHIFT(O2A_F), .MODE(PROD_MODE), .OW(TW)) u_dth (.v(wp), .q(dth));
   /* verilator lint_off UNUSEDSIGNAL */
   localparam THW = (TW > W ? TW : W) + 1;
-  wire signed [THW-1:0] thn = $signed(th3) + $signed(dth);  // only the low W bits stay (fx::wrap)
+  wire signed [THW-1:0] thn = $signed(th_s3) + $signed(dth);  // only the low W bits stay (fx::wrap)
   /* verilator lint_on UNUSEDSIGNAL */
-  reg v4 = 1'b0;
-  reg signed [W-1:0] x4, y4, th4, vx4, vy4, w4;
-  reg [2:0] sv4;
-  reg [1:0] sw4, sp4;
-  reg signed [XW-1:0] xb4, wd4, hh4;
-  reg rf4;
+  reg v_s4 = 1'b0;
+  reg signed [W-1:0] x_s4, y_s4, th_s4, vx_s4, vy_s4, w_s4;
+  reg [2:0] sv_s4;
+  reg [1:0] sw_s4, sp_s4;
+  reg signed [XW-1:0] xb_s4, wd_s4, hh_s4;
+  reg rf_s4;
   always @(posedge clk) begin
-    v4 <= v3;
-    {x4, y4, th4} <= {xn, yn, thn[W-1:0]};
-    {vx4, vy4, w4} <= {vx3, vy3, w3};
-    sv4 <= sv3;
-    sw4 <= sw3;
-    sp4 <= {1'b0, s_x} + {1'b0, s_y};
-    {xb4, wd4, hh4, rf4} <= {xb3, wd3, hh3, rf3};
+    v_s4 <= v_s3;
+    {x_s4, y_s4, th_s4} <= {xn, yn, thn[W-1:0]};
+    {vx_s4, vy_s4, w_s4} <= {vx_s3, vy_s3, w_s3};
+    sv_s4 <= sv_s3;
+    sw_s4 <= sw_s3;
+    sp_s4 <= {1'b0, s_x} + {1'b0, s_y};
+    {xb_s4, wd_s4, hh_s4, rf_s4} <= {xb_s3, wd_s3, hh_s3, rf_s3};
   end
 
   // Stage 5: the reflecting walls (detail::reflect_low, reflect_high): the centre mirrored
   // back inside [R, width - R] (x in the domain, x_base + x) and [R - h/2, h/2 - R], the
   // velocity turned inwards.
   localparam EW = XW + 4;
-  wire signed [EW-1:0] xg0 = $signed(xb4) + $signed(x4);
-  wire signed [EW-1:0] x_hi = $signed(wd4) - R;
-  wire signed [EW-1:0] y_lo = R - $signed(hh4);
-  wire signed [EW-1:0] y_hi = $signed(hh4) - R;
+  wire signed [EW-1:0] xg0 = $signed(xb_s4) + $signed(x_s4);
+  wire signed [EW-1:0] x_hi = $signed(wd_s4) - R;
+  wire signed [EW-1:0] y_lo = R - $signed(hh_s4);
+  wire signed [EW-1:0] y_hi = $signed(hh_s4) - R;
   wire lo_x = xg0 < R;
   wire signed [EW-1:0] xg1 = lo_x ? (R <<< 1) - xg0 : xg0;
-  wire signed [W-1:0] vx_l = (lo_x && vx4[W-1]) ? -vx4 : vx4;
+  wire signed [W-1:0] vx_l = (lo_x && vx_s4[W-1]) ? -vx_s4 : vx_s4;
   wire hi_x = xg1 > x_hi;
   wire signed [EW-1:0] xg2 = hi_x ? (x_hi <<< 1) - xg1 : xg1;
   wire signed [W-1:0] vx_h = (hi_x && !vx_l[W-1] && vx_l != 0) ? -vx_l : vx_l;
-  wire signed [EW-1:0] y0 = $signed(y4);
+  wire signed [EW-1:0] y0 = $signed(y_s4);
   wire lo_y = y0 < y_lo;
   wire signed [EW-1:0] y1r = lo_y ? (y_lo <<< 1) - y0 : y0;
-  wire signed [W-1:0] vy_l = (lo_y && vy4[W-1]) ? -vy4 : vy4;
+  wire signed [W-1:0] vy_l = (lo_y && vy_s4[W-1]) ? -vy_s4 : vy_s4;
   wire hi_y = y1r > y_hi;
   /* verilator lint_off UNUSEDSIGNAL */
   wire signed [EW-1:0] y2r = hi_y ? (y_hi <<< 1) - y1r : y1r;
   /* verilator lint_on UNUSEDSIGNAL */
   wire signed [W-1:0] vy_h = (hi_y && !vy_l[W-1] && vy_l != 0) ? -vy_l : vy_l;
   /* verilator lint_off UNUSEDSIGNAL */
-  wire signed [EW-1:0] xr = xg2 - $signed(xb4);  // within XW bits for x_base in [0, width]
+  wire signed [EW-1:0] xr = xg2 - $signed(xb_s4);  // within XW bits for x_base in [0, width]
   /* verilator lint_on UNUSEDSIGNAL */
   always @(posedge clk) begin
-    out_valid <= v4;
-    x_o <= rf4 ? xr[XW-1:0] : {{(XW - W){x4[W-1]}}, x4};
-    y_o <= rf4 ? y2r[XW-1:0] : {{(XW - W){y4[W-1]}}, y4};
-    vx_o <= rf4 ? vx_h : vx4;
-    vy_o <= rf4 ? vy_h : vy4;
-    theta_o <= th4;
-    w_o <= w4;
-    sat_v <= sv4;
-    sat_w <= sw4;
-    sat_pos <= sp4;
+    out_valid <= v_s4;
+    x_o <= rf_s4 ? xr[XW-1:0] : {{(XW - W){x_s4[W-1]}}, x_s4};
+    y_o <= rf_s4 ? y2r[XW-1:0] : {{(XW - W){y_s4[W-1]}}, y_s4};
+    vx_o <= rf_s4 ? vx_h : vx_s4;
+    vy_o <= rf_s4 ? vy_h : vy_s4;
+    theta_o <= th_s4;
+    w_o <= w_s4;
+    sat_v <= sv_s4;
+    sat_w <= sw_s4;
+    sat_pos <= sp_s4;
   end
 endmodule
 
