@@ -372,7 +372,7 @@ module fu_divider #(
       localparam NBITS = (k == ST - 1) ? NB - BITS * (ST - 1) : BITS;
       reg [DBW:0] rem_o;
       reg [NB-1:0] num_o, q_o;
-      reg [DBW+1:0] t;
+      reg [DBW+1:0] t, diff;
       integer b;
       always @* begin
         rem_o = rem_i;
@@ -381,12 +381,9 @@ module fu_divider #(
         for (b = 0; b < NBITS; b = b + 1) begin
           t = {rem_o, num_o[NB-1]};  // bring down the next dividend bit
           num_o = num_o << 1;
-          if (t >= {1'b0, den_i}) begin
-            t = t - {1'b0, den_i};
-            q_o = {q_o[NB-2:0], 1'b1};
-          end else begin
-            q_o = {q_o[NB-2:0], 1'b0};
-          end
+          diff = t - {1'b0, den_i};  // one subtractor: its borrow is the comparison
+          q_o = {q_o[NB-2:0], ~diff[DBW+1]};
+          if (!diff[DBW+1]) t = diff;
           rem_o = t[DBW:0];  // t < 2 den: fits DBW + 1 bits
         end
       end
