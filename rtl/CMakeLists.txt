@@ -67,7 +67,7 @@ demvp_rtl_unit(force_update_unit fu ${DEMVP_RTL_STRESS} stress)
 
 # Synthesis (rtl/synth.sh): Yosys for the Virtex-E on each unit, and synth_report's table.
 add_executable(synth_report harness/synth_report.cpp)
-target_link_libraries(synth_report PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(synth_report PRIVATE nlohmann_json::nlohmann_json demvp_resources)
 add_test(NAME rtl.synth COMMAND ${DEMVP_RTL_DIR}/synth.sh ${PROJECT_BINARY_DIR}
                                 ${PROJECT_SOURCE_DIR}/configs/benchmark.ini ${CMAKE_CURRENT_BINARY_DIR}/synth_test)
 set_tests_properties(rtl.synth PROPERTIES LABELS synth TIMEOUT 900)

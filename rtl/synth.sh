@@ -7,13 +7,15 @@
 # F5/F6 multiplexers, block RAMs and the longest combinational path in LUT levels into each
 # pipeline stage (synth_report). `make synth` runs it; ctest -L synth too.
 #   rtl/synth.sh BUILD_DIR [CONFIG] [OUT_DIR]
-# CONFIG: configs/benchmark.ini (the paper's section-5 design point) unless given.
+# CONFIG: configs/benchmark.ini (the paper's section-5 design point) unless given; there the
+# LUT counts must equal the resource model's calibration (sc_models/resources/resources.hpp).
 # OUT_DIR: BUILD_DIR/synth; it gets each unit's netlist (UNIT.json), Yosys log and the table
 # (synth.tsv, one unit a line).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:?usage: rtl/synth.sh BUILD_DIR [CONFIG] [OUT_DIR]}
-config=${2:-$here/../configs/benchmark.ini}
+default_config=$here/../configs/benchmark.ini
+config=${2:-$default_config}
 out=${3:-$build/synth}
 for tool in "$build/rtl/rtl_params" "$build/rtl/synth_report"; do
   [ -x "$tool" ] || { echo "synth.sh: $tool missing (build first: make build)" >&2; exit 1; }
@@ -35,8 +37,12 @@ for spec in "ccu contact_check_unit 3 -1" "fu force_update_unit 16 4" "mu moveme
     echo "synth.sh: yosys failed on $top (log: $out/$unit.log)" >&2
     exit 1
   fi
+  # At the default configuration the LUT counts must be those the resource model is calibrated
+  # with (sc_models/resources/resources.hpp, Synthesised).
+  check=()
+  [ "$(realpath "$config")" = "$(realpath "$default_config")" ] && check=(--calibrated "$unit")
   "$build/rtl/synth_report" --json "$out/$unit.json" --top "$top" --last "$last" --div-first "$div" \
-    --tsv "$out/$unit.tsv"
+    --tsv "$out/$unit.tsv" "${check[@]}"
   cat "$out/$unit.tsv" >> "$out/synth.tsv.tmp"
 done
 mv "$out/synth.tsv.tmp" "$out/synth.tsv"

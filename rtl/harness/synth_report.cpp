@@ -4,8 +4,9 @@
 // combinational path in LUT levels (with the carry cells on it) into each pipeline stage's
 // registers. A register belongs to stage N when its name ends in _sN (rtl/*.v), to stage
 // DIV_FIRST + k when it is the k-th register of a divider (fu_divider's NAME_r[k]), and to the
-// last stage when it drives an output port.
-//   synth_report --json FILE --top NAME --last N [--div-first N] [--tsv FILE]
+// last stage when it drives an output port. With --calibrated UNIT (ccu, fu, mu) it fails unless
+// the LUT count is the one sc_models/resources/resources.hpp's Synthesised holds for the unit.
+//   synth_report --json FILE --top NAME --last N [--div-first N] [--tsv FILE] [--calibrated UNIT]
 #include <algorithm>
 #include <fstream>
 #include <functional>
@@ -17,6 +18,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "resources/resources.hpp"
 
 using json = nlohmann::json;
 
@@ -36,7 +39,7 @@ bool is_carry(const std::string& t) { return t == "MUXCY" || t == "XORCY" || t =
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string file, top, tsv;
+  std::string file, top, tsv, calibrated;
   int last = 0, div_first = -1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
     else if (a == "--last") last = std::stoi(v);
     else if (a == "--div-first") div_first = std::stoi(v);
     else if (a == "--tsv") tsv = v;
+    else if (a == "--calibrated") calibrated = v;
     else {
       std::cerr << "synth_report: unknown argument '" << a << "'\n";
       return 2;
@@ -171,6 +175,22 @@ int main(int argc, char** argv) {
   std::cout << "\n  cells:";
   for (auto& [t, n] : count) std::cout << " " << t << " " << n;
   std::cout << "\n";
+  if (!calibrated.empty()) {
+    using S = demvp::resources::Synthesised;
+    const int64_t want = calibrated == "ccu" ? S::contact_check_luts
+                         : calibrated == "fu" ? S::force_update_luts
+                         : calibrated == "mu" ? S::movement_update_luts : -1;
+    if (want < 0) {
+      std::cerr << "synth_report: --calibrated takes ccu, fu or mu, not '" << calibrated << "'\n";
+      return 2;
+    }
+    if (want != luts) {
+      std::cerr << "synth_report: " << top << " synthesises to " << luts
+                << " LUTs, but sc_models/resources/resources.hpp's Synthesised holds " << want
+                << ": update the calibration (and docs/rtl.md, docs/exploration.md)\n";
+      return 1;
+    }
+  }
   if (!tsv.empty()) {
     std::ofstream f(tsv, std::ios::trunc);
     f << top << "\t" << luts << "\t" << ffs << "\t" << carry << "\t" << muxf << "\t" << rams << "\t"
