@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A GTKWave save file for one VCD of dem_platform: traces/demvp.gtkw with the dump file set to
 # the VCD and the view's start at the VCD's first time stamp (the start of its --trace-steps
-# window; traces/demvp.gtkw opens on 570.3 ms, step 0 of configs/benchmark.ini, which another
+# window; traces/demvp.gtkw opens at its own [timestart], in step 0 of configs/benchmark.ini, which another
 # run's window need not contain). Written beside the VCD as VCD.gtkw; open with
 #   gtkwave VCD VCD.gtkw            (from the repository root: the filter files are traces/...)
 # Usage: scripts/gtkw_for_vcd.sh out/first-step.vcd

@@ -641,6 +641,7 @@ void emit_jobs(const Plan& p, const fs::path& jobs_file) {
 std::string scalar_text(const Json& j) {
   if (j.is_null()) return "";
   if (j.is_string()) return text(j);
+  if (j.is_boolean()) return j.get<bool>() ? "1" : "0";  // as every study CSV writes a flag
   return trim(dump_json(j, 0));
 }
 
@@ -717,6 +718,13 @@ Row make_row(const Plan& p, const Point& pt, const PointResult& r) {
   get("lost_particles", field(rep, "lost_particles"));
   get("slot_overflows", field(rep, "slot_overflows"));
   get("saturations", field(rep, "saturations", "total"));
+  // Several boards (docs/multiboard.md): empty for one board.
+  get("boards", field(rep, "boards"));
+  get("binding_resource", field(rep, "binding_resource"));
+  get("exchange_bytes_per_step", field(rep, "exchange", "bytes_per_step"));
+  get("exchange_hidden_share", field(rep, "exchange", "hidden_share"));
+  get("exchange_exposed_s", field(rep, "exchange", "exposed_s"));
+  get("bus_share_of_compute", field(rep, "exchange", "bus_share_of_compute"));
   if (ok) {
     const std::string& c = text(rep, "config");
     resources::Design d;

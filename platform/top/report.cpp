@@ -15,7 +15,19 @@ namespace demvp {
 
 namespace {
 
-double secs(const sc_core::sc_time& t) { return t.to_seconds(); }
+// Seconds of a simulated time: its count of resolution steps divided by the steps in a second
+// (both exact), so that the figure is the double nearest the decimal time (0.0067923608347 s,
+// not sc_time::to_seconds()'s product 0.006792360834700001).
+double secs(const sc_core::sc_time& t) {
+  static const double per_second = std::round(1.0 / sc_core::sc_get_time_resolution().to_seconds());
+  return static_cast<double>(t.value()) / per_second;
+}
+
+// A simulated time over n, in seconds, rounded once (the exact quotient's nearest double).
+double secs_per(const sc_core::sc_time& t, int64_t n) {
+  static const double per_second = std::round(1.0 / sc_core::sc_get_time_resolution().to_seconds());
+  return static_cast<double>(t.value()) / (per_second * static_cast<double>(n));
+}
 
 Json stalls_json(const sc::StallLedger& own, const sc::StallLedger* starve) {
   Json j = Json::object();
@@ -75,7 +87,7 @@ void add_run(Json& r, PlatformTop& top, const RunInfo& info, int64_t steps) {
   for (const std::string& s : info.warnings) w.push_back(s);
   r["warnings"] = w;
   r["simulated_time_s"] = secs(ph.total);
-  r["time_per_step_s"] = steps > 0 ? compute / static_cast<double>(steps) : 0.0;
+  r["time_per_step_s"] = steps > 0 ? secs_per(ph.compute, steps) : 0.0;
   Json p = Json::object();
   p["download_s"] = secs(ph.download);
   p["compute_s"] = compute;
