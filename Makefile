@@ -14,6 +14,7 @@ TIER = run
 TARGETS =
 run: TARGETS = --target dem_platform
 test: TIER = test
+synth: TIER = test  # Yosys and the RTL are the test tier's
 
 .PHONY: setup configure build run test bench synth clean
 setup:

@@ -15,11 +15,13 @@ out=${2:?usage: timing_fingerprint.sh BUILD_DIR OUT_DIR}
 mkdir -p "$out"
 p="$b/platform/dem_platform"
 read -r -a extra <<< "${FP_SET:-}"
+runs=$(mktemp -d "${TMPDIR:-/tmp}/fingerprint.XXXXXX")
+trap 'rm -rf "$runs"' EXIT
 run() {
   local name=$1; shift
-  "$p" -q --report "$out/$name.json.tmp" "$@" "${extra[@]}"
-  grep -v -e '"wall_time_s"' -e '^  "config": ' "$out/$name.json.tmp" > "$out/$name.json"
-  rm -f "$out/$name.json.tmp"
+  # The run's folder outside OUT (its report holds the run object: command line, date, host).
+  "$p" -q --outdir "$runs/$name" --force "$@" "${extra[@]}"
+  sed '/^  "run": {/,/^  },/d' "$runs/$name/report.json" | grep -v -e '"wall_time_s"' -e '^  "config": ' > "$out/$name.json"
 }
 bm=(--config configs/benchmark.ini --set scenario.particles=20000 --set run.steps=20)
 run small-1 --config configs/small.ini --set fpga.ccus=1
