@@ -10,6 +10,7 @@
 //  - checkpoint: board 0's state saved at the first step boundary and loaded after the run gives
 //    back the probe's count of then (the run went on, so the count had grown);
 // and that every unit booked only the stall causes its row lists.
+#include <cmath>
 #include "sc_test_main.hpp"
 
 #include <fstream>
@@ -144,7 +145,9 @@ int sc_main(int, char*[]) {
   SC_CHECK(probe->held() > 3);
   SC_CHECK_EQ(static_cast<uint64_t>(integer(u, "columns_held")), probe->held());
   SC_CHECK_EQ(static_cast<uint64_t>(integer(u, "jobs")), probe->jobs());
-  SC_CHECK(num(u, "busy_s") > 0 && num(u, "busy_s") == probe->busy_time().to_seconds());
+  // The report's seconds: the time's count of resolution steps over the steps in a second.
+  const double per_second = std::round(1.0 / sc_core::sc_get_time_resolution().to_seconds());
+  SC_CHECK(num(u, "busy_s") > 0 && num(u, "busy_s") == static_cast<double>(probe->busy_time().value()) / per_second);
   SC_CHECK_EQ(num(u, "clock_hz"), cfg.fpga.fast_clock_hz);
   std::vector<std::string> order;
   for (const auto& [name, j] : members(field(r, "units")).items()) order.push_back(name);
