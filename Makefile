@@ -14,7 +14,8 @@ TIER = run
 TARGETS =
 run: TARGETS = --target dem_platform
 test: TIER = test
-synth: TIER = test  # Yosys and the RTL are the test tier's
+# Yosys and the RTL are the test tier's.
+synth: TIER = test
 
 .PHONY: setup configure build run test bench synth clean
 setup:
