@@ -213,9 +213,13 @@ struct Estimate {
 inline Estimate estimate(const Design& d, const Device& dev = Device{}) {
   Estimate e;
   const int w = d.word_bits;
-  const int64_t ccu = op_luts(contact_check_ops(), w) + Costs::ccu_glue(w) + nearest_policy_luts(d);
-  const int64_t fu = op_luts(force_update_ops(), w);
-  const int64_t mu = op_luts(movement_update_ops(), w);
+  // The units at their synthesised sizes (Synthesised, calibrated_luts); the contact check
+  // unit's pair counters and slot-index logic (ccu_glue) and the slot policy's comparators
+  // (nearest_policy_luts) are not in rtl/contact_check_unit.v and stay priced by operator.
+  const int64_t ccu = calibrated_luts(Synthesised::contact_check_luts, contact_check_ops(), w) +
+                      Costs::ccu_glue(w) + nearest_policy_luts(d);
+  const int64_t fu = calibrated_luts(Synthesised::force_update_luts, force_update_ops(), w);
+  const int64_t mu = calibrated_luts(Synthesised::movement_update_luts, movement_update_ops(), w);
   const int64_t infra = Costs::infrastructure(w);
   e.slices_ccus = ceil_div(int64_t{d.ccus} * ccu, 2);
   e.slices_force = ceil_div(fu, 2);
