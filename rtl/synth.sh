@@ -22,7 +22,10 @@ for tool in "$build/rtl/rtl_params" "$build/rtl/synth_report"; do
 done
 command -v yosys >/dev/null || { echo "synth.sh: yosys not found (scripts/setup.sh installs it)" >&2; exit 1; }
 # The Virtex-E family must be there (Debian 12's Yosys 0.23 has it as xcve).
-yosys -p 'help synth_xilinx' 2>/dev/null | grep -q 'xcve: Virtex E' ||
+# (The help text is read whole first: grep -q on the pipe would end Yosys by SIGPIPE, which
+# pipefail reports as a failure.)
+families=$(yosys -p 'help synth_xilinx' 2>/dev/null)
+grep -q 'xcve: Virtex E' <<< "$families" ||
   { echo "synth.sh: this Yosys has no synth_xilinx -family xcve" >&2; exit 1; }
 mkdir -p "$out"
 : > "$out/synth.tsv.tmp"
