@@ -71,3 +71,42 @@ target_link_libraries(synth_report PRIVATE nlohmann_json::nlohmann_json demvp_re
 add_test(NAME rtl.synth COMMAND ${DEMVP_RTL_DIR}/synth.sh ${PROJECT_BINARY_DIR}
                                 ${PROJECT_SOURCE_DIR}/configs/benchmark.ini ${CMAKE_CURRENT_BINARY_DIR}/synth_test)
 set_tests_properties(rtl.synth PROPERTIES LABELS synth TIMEOUT 900)
+
+# The platform through the RTL (docs/rtl.md, "The platform through the RTL"): the engine's sources
+# compiled again with DEMVP_DATAPATH_RTL (sc_models/datapath/units.hpp then hands the force and
+# movement updates to rtl/harness/rtl_datapath.cpp, which clocks the dense Verilated units), and
+# dem_platform_rtl: the platform with that engine (test rtl.platform_rtl, rtl/test_platform_rtl.sh).
+foreach(unit fu mu)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/params_${unit}.hpp
+    COMMAND rtl_params --config ${DEMVP_RTL_CONFIG} --unit ${unit} --header
+            --out ${CMAKE_CURRENT_BINARY_DIR}/params_${unit}.hpp
+    DEPENDS rtl_params ${DEMVP_RTL_CONFIG}
+    COMMENT "RTL parameters of the ${unit} unit as a header")
+endforeach()
+add_library(demvp_rtl_datapath STATIC harness/rtl_datapath.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/params_fu.hpp ${CMAKE_CURRENT_BINARY_DIR}/params_mu.hpp)
+target_include_directories(demvp_rtl_datapath PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/obj_force_update_unit_dense
+  ${CMAKE_CURRENT_BINARY_DIR}/obj_movement_update_unit_dense ${DEMVP_RTL_DIR}/harness)
+target_link_libraries(demvp_rtl_datapath PUBLIC
+  ${CMAKE_CURRENT_BINARY_DIR}/obj_force_update_unit_dense/Vforce_update_unit__ALL.a
+  ${CMAKE_CURRENT_BINARY_DIR}/obj_movement_update_unit_dense/Vmovement_update_unit__ALL.a
+  demvp_verilated demvp_software demvp_datapath)
+add_dependencies(demvp_rtl_datapath verilate_force_update_unit_dense verilate_movement_update_unit_dense)
+
+get_target_property(DEMVP_ENGINE_SOURCES demvp_engine SOURCES)
+get_target_property(DEMVP_ENGINE_DIR demvp_engine SOURCE_DIR)
+list(TRANSFORM DEMVP_ENGINE_SOURCES PREPEND ${DEMVP_ENGINE_DIR}/)
+add_library(demvp_engine_rtl STATIC ${DEMVP_ENGINE_SOURCES})
+target_compile_definitions(demvp_engine_rtl PUBLIC DEMVP_DATAPATH_RTL)
+target_include_directories(demvp_engine_rtl PUBLIC ${DEMVP_ENGINE_DIR})
+target_link_libraries(demvp_engine_rtl PUBLIC demvp_datapath demvp_software Threads::Threads demvp_rtl_datapath)
+
+# The platform's own objects with the engine's RTL variant linked whole and first: the linker then
+# takes every engine symbol from it and none from demvp_engine.
+add_executable(dem_platform_rtl ${PROJECT_SOURCE_DIR}/platform/apps/dem_platform.cpp)
+target_link_libraries(dem_platform_rtl PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,demvp_engine_rtl>"
+                      demvp_platform_lib demvp_cli)
+add_test(NAME rtl.platform_rtl COMMAND bash ${DEMVP_RTL_DIR}/test_platform_rtl.sh ${PROJECT_BINARY_DIR}
+                                       ${PROJECT_SOURCE_DIR})
+set_tests_properties(rtl.platform_rtl PROPERTIES TIMEOUT 600)

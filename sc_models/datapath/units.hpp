@@ -119,10 +119,26 @@ struct ContactOut {
 };
 constexpr OpCounts kForceUpdateOps{8, 6, 12, 6, 1, 1, 6};
 
+#ifdef DEMVP_DATAPATH_RTL
+// The Verilated RTL of the force and movement units (rtl/harness/rtl_datapath.cpp), which
+// force_contact and move_particle call instead of their own arithmetic when the engine is built
+// with DEMVP_DATAPATH_RTL (the library demvp_engine_rtl of rtl/CMakeLists.txt; docs/rtl.md).
+struct MoveState;
+namespace rtl_datapath {
+ContactOut force_contact(const Constants& k, const ContactIn& in, SatCounts& sat);
+void move_particle(const Constants& k, MoveState& s, int64_t fx, int64_t fy, int64_t m, int64_t x_base,
+                   SatCounts& sat);
+}  // namespace rtl_datapath
+#endif
+
 // md: k's rounding modes (detail::modes_of(k)), possibly as compile-time constants.
 template <class Modes>
 inline ContactOut force_contact(const Constants& k, const Modes& md, const ContactIn& in,
                                 SatCounts& sat) {
+#ifdef DEMVP_DATAPATH_RTL
+  (void)md;
+  return rtl_datapath::force_contact(k, in, sat);
+#endif
   ContactOut out;
   const fx::Format P = md.pos(k);
   const fx::Format V = md.vel(k);
@@ -229,6 +245,10 @@ inline void reflect_high(int64_t& pos, int64_t& v, int64_t hi) {
 template <class Modes>
 inline void move_particle(const Constants& k, const Modes& md, MoveState& s, int64_t fx_,
                           int64_t fy_, int64_t m, int64_t x_base, SatCounts& sat) {
+#ifdef DEMVP_DATAPATH_RTL
+  (void)md;
+  return rtl_datapath::move_particle(k, s, fx_, fy_, m, x_base, sat);
+#endif
   const fx::Format P = md.pos(k);
   const fx::Format V = md.vel(k);
   uint64_t& sv = sat[Sat::mu_v];
