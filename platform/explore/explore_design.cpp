@@ -83,7 +83,7 @@ bool is_paper(const Cell& c) {
 
 const char* kHeader =
     "point,paper,ccus,fast_clock_hz,slow_clock_hz,bram_capacity,word_bits,schedule,cc_pairs,slices,brams,"
-    "bram_bits,fits,status,time_per_step_us,binding_unit,lost_particles,slot_overflows,pareto,fastest,"
+    "bram_bits,fits,status,time_per_step_s,binding_unit,lost_particles,slot_overflows,pareto,fastest,"
     "fast_clock_limit_hz,slow_clock_limit_hz,note\n";
 
 std::string row(size_t k, const Cell& c, const resources::Device& dev) {
@@ -91,7 +91,7 @@ std::string row(size_t k, const Cell& c, const resources::Device& dev) {
   o << k + 1 << "," << (c.paper ? 1 : 0) << "," << c.ccus << "," << num(c.fast_hz, "%.0f") << ","
     << num(c.slow_hz, "%.0f") << "," << c.capacity << "," << c.word << "," << c.schedule << "," << c.pairs << ","
     << c.est.slices << "," << c.est.brams << "," << c.est.brams * dev.bram_bits << "," << (c.est.fits ? 1 : 0)
-    << "," << c.status << "," << num(c.tps_us, "%.4f") << "," << c.binding << "," << num(c.lost, "%.0f") << ","
+    << "," << c.status << "," << num(c.tps_us * 1e-6, "%.10g") << "," << c.binding << "," << num(c.lost, "%.0f") << ","
     << num(c.overflows, "%.0f") << "," << (c.pareto ? 1 : 0) << "," << (c.fastest ? 1 : 0) << ","
     << num(std::floor(c.fast_limit_hz + 1e-6), "%.0f") << "," << num(std::floor(c.slow_limit_hz + 1e-6), "%.0f") << "," << plain(c.note) << "\n";
   return o.str();

@@ -112,7 +112,7 @@ Case plan_case(Plan& p, const SlotsSpec& spec, const Config& base, const std::st
 const char* const kHeader =
     "scenario,bits,slots,policy,runs,mean_pos_diff_d,max_pos_diff_d,contacts_ratio,slot_overflows,"
     "touching_overflows,slot_replacements,touching_replacements,touching_lost,lost_particles,saturations,"
-    "time_per_step_us,slices,slices_ccus,entries_per_particle,brams,bram_bits,fits,priced_capacity,"
+    "time_per_step_s,slices,slices_ccus,entries_per_particle,brams,bram_bits,fits,priced_capacity,"
     "hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,"
     "sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct\n";
 
@@ -130,7 +130,7 @@ std::string case_row(const Plan& p, const std::vector<PointResult>& res, const C
     << num(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << "," << num(m.overflows, "%.0f") << ","
     << num(m.touching_overflows, "%.0f") << "," << num(m.replacements, "%.0f") << ","
     << num(m.touching_replacements, "%.0f") << "," << num(m.touching_overflows + m.touching_replacements, "%.0f")
-    << "," << num(m.lost, "%.0f") << "," << num(m.saturations, "%.0f") << "," << num(m.time_per_step_s * 1e6) << ","
+    << "," << num(m.lost, "%.0f") << "," << num(m.saturations, "%.0f") << "," << num(m.time_per_step_s, "%.10g") << ","
     << est.slices << "," << est.slices_ccus << "," << resources::entries_per_particle(dsg) << "," << est.brams << ","
     << est.brams * dev.bram_bits << "," << (est.fits ? 1 : 0) << "," << kPricedCapacity << ","
     << bulk_fields(m.hw, m.sw, cs.scenario == "implosion") << "\n";

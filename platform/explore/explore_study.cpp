@@ -1,5 +1,6 @@
 #include "explore/explore_study.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -28,18 +29,18 @@ double eq8_seconds(double m, double slow_hz, double fast_hz) { return 6 * m / sl
 std::string fig9_csv(const std::vector<Fig9Row>& rows) {
   std::ostringstream o;
   const size_t n = rows.empty() ? 0 : rows[0].cc_s.size();
-  o << "M,population,mi_us,eq8_us";
-  for (size_t i = 0; i < n; ++i) o << ",cc" << i + 1 << "_us";
+  o << "M,population,mi_s,eq8_s";
+  for (size_t i = 0; i < n; ++i) o << ",cc" << i + 1 << "_s";
   o << ",balanced";
   const bool both = !rows.empty() && rows[0].cc_ordered_s.size() == n && rows[0].cc_unordered_s.size() == n;
   if (both) {
-    for (size_t i = 0; i < n; ++i) o << ",ordered_cc" << i + 1 << "_us";
-    for (size_t i = 0; i < n; ++i) o << ",unordered_cc" << i + 1 << "_us";
+    for (size_t i = 0; i < n; ++i) o << ",ordered_cc" << i + 1 << "_s";
+    for (size_t i = 0; i < n; ++i) o << ",unordered_cc" << i + 1 << "_s";
   }
   o << "\n";
   char buf[64];
-  auto us = [&](double s) {
-    std::snprintf(buf, sizeof buf, "%.4f", s * 1e6);
+  auto us = [&](double s) {  // seconds, to 0.1 ns (the table's precision)
+    std::snprintf(buf, sizeof buf, "%.10g", std::round(s * 1e10) / 1e10);
     return std::string(buf);
   };
   for (const Fig9Row& r : rows) {
@@ -91,15 +92,18 @@ bool read_fig9_csv(const std::string& path, std::vector<Fig9Row>& rows, std::str
         return false;
       }
       const std::string& h = head[col++];
+      // Times in seconds (NAME_s, what --study ccu writes) or microseconds (NAME_us).
+      const bool micro = h.size() > 3 && h.compare(h.size() - 3, 3, "_us") == 0;
+      const double t = micro ? v * 1e-6 : v;
       if (h == "M") r.m = static_cast<int>(v);
       else if (h == "population") r.population = v;
-      else if (h == "mi_us") r.mi_s = v * 1e-6;
-      else if (h.rfind("cc", 0) == 0) r.cc_s.push_back(v * 1e-6);
-      else if (h.rfind("ordered_cc", 0) == 0) r.cc_ordered_s.push_back(v * 1e-6);
-      else if (h.rfind("unordered_cc", 0) == 0) r.cc_unordered_s.push_back(v * 1e-6);
+      else if (h == "mi_s" || h == "mi_us") r.mi_s = t;
+      else if (h.rfind("cc", 0) == 0) r.cc_s.push_back(t);
+      else if (h.rfind("ordered_cc", 0) == 0) r.cc_ordered_s.push_back(t);
+      else if (h.rfind("unordered_cc", 0) == 0) r.cc_unordered_s.push_back(t);
     }
     if (r.cc_s.empty()) {
-      error = path + ":" + std::to_string(ln) + ": no ccN_us columns";
+      error = path + ":" + std::to_string(ln) + ": no ccN_s (or ccN_us) columns";
       return false;
     }
     r.balanced = balanced_ccus(r.cc_s, r.mi_s);

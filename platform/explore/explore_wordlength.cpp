@@ -268,7 +268,7 @@ Case plan_case(Plan& p, const WordlengthSpec& spec, const Config& base, const st
 const char* const kHeader =
     "scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,"
     "mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,"
-    "touching_overflows,lost_particles,time_per_step_us,slices,brams,bram_bits,fits,"
+    "touching_overflows,lost_particles,time_per_step_s,slices,brams,bram_bits,fits,"
     "hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,"
     "sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note\n";
 
@@ -295,7 +295,7 @@ std::string case_row(const Plan& p, const std::vector<PointResult>& res, const C
     << num(m.speed_ratio) << "," << num(m.centroid_diff_d) << ","
     << num(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << "," << num(m.saturations, "%.0f") << ","
     << num(m.overflows, "%.0f") << "," << num(m.touching_overflows, "%.0f") << "," << num(m.lost, "%.0f") << ","
-    << num(m.time_per_step_s * 1e6) << "," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits
+    << num(m.time_per_step_s, "%.10g") << "," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits
     << "," << (est.fits ? 1 : 0) << "," << bulk_fields(m.hw, m.sw, cs.scenario == "implosion") << ",\n";
   return o.str();
 }

@@ -12,7 +12,7 @@ args=(--study design "${grid[@]}" --particles 500 --steps 2 -q)
 "$EXPLORE" "${args[@]}" --jobs 1 --out "$WORK/a" || fail "study failed (--jobs 1)"
 "$EXPLORE" "${args[@]}" --jobs 2 --out "$WORK/b" || fail "study failed (--jobs 2)"
 f="$WORK/a/design.csv"
-want='point,paper,ccus,fast_clock_hz,slow_clock_hz,bram_capacity,word_bits,schedule,cc_pairs,slices,brams,bram_bits,fits,status,time_per_step_us,binding_unit,lost_particles,slot_overflows,pareto,fastest,fast_clock_limit_hz,slow_clock_limit_hz,note'
+want='point,paper,ccus,fast_clock_hz,slow_clock_hz,bram_capacity,word_bits,schedule,cc_pairs,slices,brams,bram_bits,fits,status,time_per_step_s,binding_unit,lost_particles,slot_overflows,pareto,fastest,fast_clock_limit_hz,slow_clock_limit_hz,note'
 [ "$(head -1 "$f")" = "$want" ] || fail "unexpected header: $(head -1 "$f")"
 [ "$(head -1 "$WORK/a/design_pareto.csv")" = "$want" ] || fail "unexpected Pareto header"
 # 2 CCU counts x 2 slow clocks x 2 capacities x 2 words x 2 schedules = 32 points, the paper's among them.
@@ -54,7 +54,8 @@ awk -F, 'NR > 2 && $10 <= prev {exit 1} NR > 1 {prev = $10}' "$p" || fail "front
 fast=$(awk -F, 'NR > 1 && $20 == 1 {print $15}' "$f")
 min=$(awk -F, 'NR > 1 && $14 == "ok" && (m == "" || $15 < m) {m = $15} END {print m}' "$f")
 [ -n "$fast" ] && [ "$fast" = "$min" ] || fail "fastest flag on $fast, shortest time $min"
-grep -q "^fastest that fits: point .*: $fast us per step" "$WORK/a/design_summary.txt" || fail "summary: $(cat "$WORK/a/design_summary.txt")"
+fast_us=$(awk -v t="$fast" 'BEGIN {printf "%.4f", t * 1e6}')  # design.csv in s, the summary in us
+grep -q "^fastest that fits: point .*: $fast_us us per step" "$WORK/a/design_summary.txt" || fail "summary: $(cat "$WORK/a/design_summary.txt")"
 grep -q "^points: 32 in the grid; 8 run" "$WORK/a/design_summary.txt" || fail "summary does not say 8 of 32 were run"
 # Deterministic: --jobs 1 and --jobs 2 give the same files.
 for x in design.csv design_pareto.csv design_summary.txt; do

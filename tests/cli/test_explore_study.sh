@@ -26,14 +26,14 @@ awk -F, 'NR > 1 {b = 0; for (n = 1; n <= 8; n++) if ($(4 + n) <= $3) {b = n; bre
   fail "balanced column inconsistent (0: more than eight CCUs): $(cat "$f")"
 [ -s "$WORK/study/fig9.png" ] && [ -s "$WORK/study/fig9.svg" ] || fail "no plot"
 # Both pair counts of the contact check (fpga.cc_pairs, section 4.3.2) are measured: the
-# configured one (the default, ordered) gives ccN_us; the ordered count takes longer everywhere.
-head -1 "$f" | grep -q ',balanced,ordered_cc1_us,.*,ordered_cc8_us,unordered_cc1_us,.*,unordered_cc8_us$' ||
+# configured one (the default, ordered) gives ccN_s; the ordered count takes longer everywhere.
+head -1 "$f" | grep -q '^M,population,mi_s,eq8_s,cc1_s,.*,balanced,ordered_cc1_s,.*,ordered_cc8_s,unordered_cc1_s,.*,unordered_cc8_s$' ||
   fail "fig9.csv lacks the ordered and unordered columns: $(head -1 "$f")"
 awk -F, 'NR > 1 {for (n = 1; n <= 8; n++) {if ($(4 + n) != $(13 + n)) exit 1; if (!($(13 + n) > $(21 + n))) exit 2}}' "$f" ||
-  fail "ccN_us should be the ordered count's and exceed the unordered one's: $(cat "$f")"
+  fail "ccN_s should be the ordered count's and exceed the unordered one's: $(cat "$f")"
 "$EXPLORE" --study ccu --out "$WORK/study-u" --steps 1 -q --set fpga.cc_pairs=unordered || fail "study (unordered) failed"
 awk -F, 'NR > 1 {for (n = 1; n <= 8; n++) if ($(4 + n) != $(21 + n)) exit 1}' "$WORK/study-u/fig9.csv" ||
-  fail "with fpga.cc_pairs = unordered, ccN_us should be the unordered count's"
+  fail "with fpga.cc_pairs = unordered, ccN_s should be the unordered count's"
 cmp -s <(cut -d, -f14- "$f") <(cut -d, -f14- "$WORK/study-u/fig9.csv") ||
   fail "the ordered and unordered columns should not depend on the configured count"
 # --binding: the knee is the smallest n such that no larger count is 1 % faster.

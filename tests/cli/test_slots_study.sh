@@ -10,7 +10,7 @@ args=(--study slots --slots 2,10 --bits 16 --particles 60 --steps 60 -q)
 "$EXPLORE" "${args[@]}" --jobs 2 --out "$WORK/s2" || fail "study failed (--jobs 2)"
 "$EXPLORE" "${args[@]}" --jobs 1 --out "$WORK/s1" || fail "study failed (--jobs 1)"
 f="$WORK/s2/slots.csv"
-head -1 "$f" | grep -q '^scenario,bits,slots,policy,runs,mean_pos_diff_d,max_pos_diff_d,contacts_ratio,slot_overflows,touching_overflows,slot_replacements,touching_replacements,touching_lost,lost_particles,saturations,time_per_step_us,slices,slices_ccus,entries_per_particle,brams,bram_bits,fits,priced_capacity,hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct$' ||
+head -1 "$f" | grep -q '^scenario,bits,slots,policy,runs,mean_pos_diff_d,max_pos_diff_d,contacts_ratio,slot_overflows,touching_overflows,slot_replacements,touching_replacements,touching_lost,lost_particles,saturations,time_per_step_s,slices,slices_ccus,entries_per_particle,brams,bram_bits,fits,priced_capacity,hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct$' ||
   fail "unexpected header: $(head -1 "$f")"
 [ "$(wc -l < "$f")" -eq 9 ] || fail "want 8 rows (2 scenarios x 2 slot counts x 2 policies): $(cat "$f")"
 got=$(awk -F, 'NR > 1 {printf "%s:%s:%s:%s ", $1, $2, $3, $4}' "$f")

@@ -10,7 +10,7 @@ EXPLORE="$BUILD/platform/dem_explore"
 args=(--study wordlength --bits 12,14,20 --particles 100 --steps 120 --jobs 2 --out "$WORK/wl")
 "$EXPLORE" "${args[@]}" -q || fail "study failed"
 f="$WORK/wl/wordlength.csv"
-head -1 "$f" | grep -q '^scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,touching_overflows,lost_particles,time_per_step_us,slices,brams,bram_bits,fits,hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note$' ||
+head -1 "$f" | grep -q '^scenario,stiffness,bits,pos_frac_bits,vel_frac_bits,lut_bits,kn_Npm,kn_max_Npm,kn_hard_Npm,status,runs,mean_pos_diff_d,max_pos_diff_d,speed_ratio,centroid_diff_d,contacts_ratio,saturations,slot_overflows,touching_overflows,lost_particles,time_per_step_s,slices,brams,bram_bits,fits,hw_compression_step,sw_compression_step,hw_compression_depth,sw_compression_depth,hw_rebound_ke,sw_rebound_ke,hw_pile_height_d,sw_pile_height_d,bulk_max_rel_diff_pct,bulk_within_1pct,note$' ||
   fail "unexpected header: $(head -1 "$f")"
 [ "$(wc -l < "$f")" -eq 13 ] || fail "want 12 rows (2 scenarios x 2 stiffnesses x 3 word lengths): $(cat "$f")"
 # Q formats scaled as docs/fixed-point.md: positions w-6, velocities w+2, LUT w-6 fraction bits.
