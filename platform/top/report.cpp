@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -70,6 +71,39 @@ namespace {
 
 // The report's blocks, each appending its members in the order the report lists them.
 
+// The configuration as an object: {"section": {"key": value}}, a value that reads whole as a
+// number as a number, any other (max, auto, fit, the enumerations) as its text.
+Json configuration_json(const std::string& text) {
+  Json c = Json::object();
+  std::istringstream in(text);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    const size_t a = line.find_first_not_of(" \t");
+    if (a == std::string::npos || line[a] == '#' || line[a] == ';') continue;
+    if (line[a] == '[') {
+      section = line.substr(a + 1, line.find(']') - a - 1);
+      c[section] = Json::object();
+      continue;
+    }
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos || section.empty()) continue;
+    auto trim = [](std::string t) {
+      t.erase(0, t.find_first_not_of(" \t"));
+      t.erase(t.find_last_not_of(" \t\r") + 1);
+      return t;
+    };
+    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    char* end = nullptr;
+    const double d = std::strtod(value.c_str(), &end);
+    const bool number = !value.empty() && *end == 0 && std::isfinite(d);
+    const bool integral = number && value.find_first_not_of("-0123456789") == std::string::npos;
+    if (integral) c[section][key] = static_cast<int64_t>(std::strtoll(value.c_str(), nullptr, 10));
+    else if (number) c[section][key] = d;
+    else c[section][key] = value;
+  }
+  return c;
+}
+
 // What ran: the counts, the configuration, the warnings and the phases' times.
 void add_run(Json& r, PlatformTop& top, const RunInfo& info, int64_t steps) {
   const hw::EngineView& e = top.engine();
@@ -83,6 +117,7 @@ void add_run(Json& r, PlatformTop& top, const RunInfo& info, int64_t steps) {
   r["boards"] = top.boards();
   r["columns"] = e.columns();
   r["config"] = info.config_text;
+  r["configuration"] = configuration_json(info.config_text);
   Json w = Json::array();
   for (const std::string& s : info.warnings) w.push_back(s);
   r["warnings"] = w;

@@ -1,5 +1,5 @@
 # Flattens a demvp JSON report (one member per line, as platform/outputs/json.cpp prints it) into
-# "path value" lines for numbers and strings, skipping the configuration text, wall times and
+# "path value" lines for numbers and strings, skipping the configuration (its text and its object), wall times and
 # the run object (version, commit, command line, date, host, threads, folder: they differ run to run).
 function path(   i, p) { p = ""; for (i = 1; i <= depth; i++) p = p (p == "" ? "" : ".") stack[i]; return p }
 {
@@ -14,6 +14,6 @@ function path(   i, p) { p = ""; for (i = 1; i <= depth; i++) p = p (p == "" ? "
   }
   sub(/,$/, "", line)
   p = path(); full = (p == "" ? key : p "." key)
-  if (full == "config" || full ~ /wall_time_s$/ || full ~ /^run\./) next
+  if (full == "config" || full ~ /^configuration\./ || full ~ /wall_time_s$/ || full ~ /^run\./) next
   print full, line
 }
