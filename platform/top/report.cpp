@@ -117,7 +117,6 @@ void add_run(Json& r, PlatformTop& top, const RunInfo& info, int64_t steps) {
   r["boards"] = top.boards();
   r["columns"] = e.columns();
   r["config"] = info.config_text;
-  r["configuration"] = configuration_json(info.config_text);
   Json w = Json::array();
   for (const std::string& s : info.warnings) w.push_back(s);
   r["warnings"] = w;
@@ -433,6 +432,8 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   add_software_and_energy(r, top, info);
   // Every warning the summary prints: the generator's, then the failures that change the physics.
   for (const std::string& f : physics_failures(r)) r["warnings"].push_back(f);
+  // Last, so that a reader looking for a report member by name meets the report's own first.
+  r["configuration"] = configuration_json(info.config_text);
   return r;
 }
 

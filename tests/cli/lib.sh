@@ -14,7 +14,9 @@ pass() { echo "ok: $*"; }
 # First top-level-looking occurrence of a numeric JSON key in a report.
 json_num() { grep -m1 "\"$2\":" "$1" | sed 's/.*: //; s/,$//'; }
 # A key inside a named object (e.g. json_in report.json movement_update_unit busy_s).
-json_in() { awk -v obj="\"$2\":" -v key="\"$3\":" '$1 == obj {f=1} f && $1 == key {v=$2; sub(/,$/, "", v); print v; exit}' "$1"; }
+# (The object is the first member of that name that opens an object: "configuration" has members
+# such as "exchange": "host" that are not objects.)
+json_in() { awk -v obj="\"$2\":" -v key="\"$3\":" '$1 == obj && $2 == "{" {f=1} f && $1 == key {v=$2; sub(/,$/, "", v); print v; exit}' "$1"; }
 # A report without what differs from run to run: the run object (command line, date, host,
 # threads, folder) and the wall times.
 report_body() { sed '/^  "run": {/,/^  },/d' "$1" | grep -v '"wall_time_s"'; }
