@@ -104,7 +104,11 @@ target_link_libraries(demvp_engine_rtl PUBLIC demvp_datapath demvp_software Thre
 
 # The platform's own objects with the engine's RTL variant linked whole and first: the linker then
 # takes every engine symbol from it and none from demvp_engine.
-add_executable(dem_platform_rtl ${PROJECT_SOURCE_DIR}/platform/apps/dem_platform.cpp)
+# rtl/harness/dem_platform_rtl.cpp's main checks the configuration's constants before the run and
+# calls dem_platform's (compiled as dem_platform_main).
+add_executable(dem_platform_rtl harness/dem_platform_rtl.cpp ${PROJECT_SOURCE_DIR}/platform/apps/dem_platform.cpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/platform/apps/dem_platform.cpp  # in rtl/'s scope only
+                            PROPERTIES COMPILE_DEFINITIONS main=dem_platform_main)
 target_link_libraries(dem_platform_rtl PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,demvp_engine_rtl>"
                       demvp_platform_lib demvp_cli)
 add_test(NAME rtl.platform_rtl COMMAND bash ${DEMVP_RTL_DIR}/test_platform_rtl.sh ${PROJECT_BINARY_DIR}

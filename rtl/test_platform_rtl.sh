@@ -22,5 +22,6 @@ pass "$contacts contacts evaluated through the Verilated force update unit"
 if "$RTL" --config "$SRC/tests/configs/rtl_stress.ini" --no-software -q --set run.steps=1 >/dev/null 2>"$WORK/err.txt"; then
   fail "the RTL platform ran a configuration whose constants its units do not hold"
 fi
-grep -q "Verilated datapath units hold" "$WORK/err.txt" || { cat "$WORK/err.txt" >&2; fail "no constants error"; }
+grep -q "^dem_platform_rtl: the Verilated datapath units hold" "$WORK/err.txt" ||
+  { cat "$WORK/err.txt" >&2; fail "no constants error before the run"; }
 pass "the RTL platform refuses other constants: $(head -c 160 "$WORK/err.txt")"

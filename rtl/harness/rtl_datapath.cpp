@@ -38,6 +38,8 @@ bool fits(int64_t v, int w) { return v == rtl::Operands::sign_extend(static_cast
                            " does not fit its " + std::to_string(w) + "-bit port");
 }
 
+}  // namespace
+
 // The configuration's constants must be those the units were Verilated with.
 void check_constants(const Constants& k) {
   namespace f = rtl::params_fu;
@@ -73,8 +75,6 @@ void check_constants(const Constants& k) {
         "the Verilated datapath units hold tests/configs/dense.ini's formats and constants "
         "(rtl/harness/rtl_datapath.cpp); this configuration's differ: " + diff);
 }
-
-}  // namespace
 
 ContactOut force_contact(const Constants& k, const ContactIn& in, SatCounts& sat) {
   check_constants(k);
