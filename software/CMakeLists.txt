@@ -12,6 +12,11 @@ add_library(demvp_config config/config.cpp)
 target_include_directories(demvp_config PRIVATE ${DEMVP_CONFIG_LAYER_DIR}
                            INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The output layer and the number parser of every executable (docs/robustness.md).
+add_library(demvp_io io/output_set.cpp io/numbers.cpp)
+target_include_directories(demvp_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demvp_io PUBLIC demvp_config Boost::program_options)
+
 add_library(demvp_software
   common/physics.cpp
   scenario/scenario.cpp
@@ -19,7 +24,7 @@ add_library(demvp_software
   host/cost_model.cpp
 )
 target_include_directories(demvp_software PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(demvp_software PUBLIC demvp_config Eigen3::Eigen)
+target_link_libraries(demvp_software PUBLIC demvp_config demvp_io Eigen3::Eigen)
 
 # docs/configuration.md is generated from the parser's own key table.
 add_executable(gen_config_doc tools/gen_config_doc.cpp)

@@ -18,6 +18,8 @@
 
 #include "cli/front_end.hpp"
 #include "config/config.hpp"
+#include "io/numbers.hpp"
+#include "io/output_set.hpp"
 #include "explore/explore_design.hpp"
 #include "explore/explore_reproduce.hpp"
 #include "explore/explore_slots.hpp"
@@ -162,6 +164,47 @@ void check_points(const Plan& p) {
     } catch (const demvp::ConfigError& e) {
       throw BadInput("--sweep point " + point + ": " + e.what() + " (nothing was run)");
     }
+    }
+  }
+}
+
+// The files dem_explore itself writes into --out (the points' files are under points/).
+bool explore_writes(const std::string& name) {
+  static const char* const kNames[] = {
+      "sweep.json", "results.csv", "results.json", "fig9.csv", "fig9.png", "fig9.svg", "table.md", "table.csv",
+      "section5.png", "section5.svg", "gnuplot.out", "gnuplot.err", "design.csv", "design_pareto.csv",
+      "design_summary.txt", "design.png", "design.svg", "config.ini", "config.err", "wordlength.csv",
+      "wordlength.png", "wordlength.svg", "slots.csv", "slots.png", "slots.svg"};
+  for (const char* n : kNames)
+    if (name == n) return true;
+  return false;
+}
+
+// Every path the command reads and writes, checked together before anything runs by the output
+// layer (software/io/output_set.hpp): the inputs, --emit-jobs, the files in --out, and no input
+// inside --out's points/ (each point's directory is cleared of its earlier outcome).
+void check_paths(const Options& o) {
+  demvp::io::OutputSet set;
+  set.input("--config", o.config);
+  set.input("--platform", o.platform);
+  set.input("--gnuplot-script", o.gnuplot_script);
+  set.input("--balance-table", o.balance_table);
+  set.file("--emit-jobs", o.emit_jobs);
+  if (o.collect.empty()) set.dir("--out", o.out, explore_writes, false);
+  else set.dir("--collect", o.collect, [](const std::string& n) { return n == "results.csv" || n == "results.json"; }, false);
+  set.check();
+  const std::string out = o.collect.empty() ? o.out : o.collect;
+  if (out.empty()) return;
+  std::error_code ec;
+  const fs::path points = fs::weakly_canonical(fs::absolute(out) / "points", ec);
+  for (const auto& [option, path] : {std::pair<const char*, std::string>{"--config", o.config},
+                                     {"--emit-jobs", o.emit_jobs}, {"--platform", o.platform}}) {
+    if (path.empty()) continue;
+    const fs::path c = fs::weakly_canonical(fs::absolute(path), ec);
+    const auto [a, b] = std::mismatch(points.begin(), points.end(), c.begin(), c.end());
+    if (a == points.end())
+      throw BadInput(std::string(option) + " '" + path + "' lies inside '" + points.string() +
+                     "', which the points' runs write; allowed: a path outside it");
   }
 }
 
@@ -482,12 +525,7 @@ int cmd_reproduce(const Options& o) {
   const int rc = finish(p, res, c, o.quiet);
   if (rc != 0) return rc;
   const std::vector<Section5Row> rows = section5_rows(p.points, res);
-  auto put = [](const fs::path& f, const std::string& t) {
-    FILE* fp = std::fopen(f.c_str(), "w");
-    if (!fp) throw std::runtime_error("cannot write " + f.string());
-    std::fwrite(t.data(), 1, t.size(), fp);
-    std::fclose(fp);
-  };
+  auto put = [](const fs::path& f, const std::string& t) { demvp::io::write_file_atomic(f.string(), t); };
   const std::string md = section5_markdown(rows, oo.steps, o.command);
   put(p.out / "table.md", md);
   put(p.out / "table.csv", section5_csv(rows));
@@ -603,10 +641,10 @@ int main(int argc, char** argv) {
       ("sweep", po::value(&o.sweeps)->composing(), "section.key=SPEC, SPEC a..b, a..b:step or v1,v2,... (repeatable)")
       ("set", po::value(&o.sets)->composing(), "override section.key=value in every point (repeatable)")
       ("out", po::value(&o.out), "output directory (points/<id>/report.json, results.csv, results.json)")
-      ("jobs,j", po::value(&o.jobs), "parallel simulations (default: the cores / --threads)")
-      ("threads", po::value(&o.threads), "dem_platform --threads of each simulation (default 1: --jobs "
+      ("jobs,j", demvp::io::integer_value(&o.jobs, 1, 4096, "--jobs"), "parallel simulations (default: the cores / --threads)")
+      ("threads", demvp::io::integer_value(&o.threads, 1, 256, "--threads"), "dem_platform --threads of each simulation (default 1: --jobs "
                                           "simulations use --jobs cores; 1 .. 256)")
-      ("steps", po::value(&o.steps), "shorthand for --set run.steps=N")
+      ("steps", demvp::io::integer_value(&o.steps, 1, 1000000000, "--steps"), "shorthand for --set run.steps=N")
       ("emit-jobs", po::value(&o.emit_jobs), "write one shell command per point to this file instead of running")
       ("collect", po::value(&o.collect), "merge the reports of DIR (after --emit-jobs) into results.csv/json")
       ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9); 'wordlength': accuracy and cost "
@@ -622,9 +660,9 @@ int main(int argc, char** argv) {
                                      "fpga.slot_policy = first and nearest")
       ("scenarios", po::value(&o.scenarios), "--study wordlength: implosion,deposit (default both)")
       ("stiffness", po::value(&o.stiffness), "--study wordlength: limit,common (default both)")
-      ("kn", po::value(&o.kn), "--study wordlength: the common stiffness in N/m (default: the 16-bit limit)")
+      ("kn", demvp::io::real_value(&o.kn, 1e-12, 1e15, "--kn"), "--study wordlength: the common stiffness in N/m (default: the 16-bit limit)")
       ("binding", po::bool_switch(&o.binding), "which unit binds, and the CCU count past which more units stop helping")
-      ("max-ccus", po::value(&o.max_ccus), "--binding: largest CCU count tried (default 16)")
+      ("max-ccus", demvp::io::integer_value(&o.max_ccus, 1, 64, "--max-ccus"), "--binding: largest CCU count tried (default 16)")
       ("balance-table", po::value(&o.balance_table), "balanced CCU counts from a fig9.csv-style table")
       ("reproduce", po::value(&o.reproduce), "'section5': the paper's benchmark at 50,000..200,000 particles, 1 and 2 boards, into --out (table.md, table.csv, section5.png/svg)")
       ("particles", po::value(&o.particles), "--reproduce: comma-separated particle counts instead of the paper's 50000..200000; "
@@ -638,6 +676,8 @@ int main(int argc, char** argv) {
       throw BadInput("--threads " + std::to_string(o.threads) + ": allowed: 1 .. 256");
     if ((!o.part.empty() || !o.grid.empty()) && o.study != "design")
       throw BadInput("--part and --grid belong to --study design");
+    demvp::io::distinct_sets(o.sets);
+    check_paths(o);
     if (!o.collect.empty()) return cmd_collect(o);
     if (!o.balance_table.empty()) return cmd_balance_table(o);
     if (!o.study.empty()) return cmd_study(o);

@@ -2,6 +2,7 @@
 // (3120 s for 100,000 particles and 1000 steps on the 1 GHz Pentium III, section 5) by running
 // the float reference on the benchmark configuration and counting its work.
 // Usage: dem_fit_host [--config configs/benchmark.ini] [--set k=v ...]
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -9,10 +10,16 @@
 
 #include "cli/front_end.hpp"
 #include "host/cost_model.hpp"
+#include "io/numbers.hpp"
 #include "reference/reference.hpp"
 
 namespace po = boost::program_options;
 using namespace demvp;
+
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
+}  // namespace
 
 int main(int argc, char** argv) {
   std::string config;
@@ -28,6 +35,7 @@ int main(int argc, char** argv) {
       "config", po::value(&config), "benchmark configuration (defaults if omitted)")(
       "set", po::value(&sets)->composing(), "override section.key=value (repeatable)");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
+    io::distinct_sets(sets);
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     // The figure is for the benchmark's size: a different size given explicitly is refused, not
@@ -49,7 +57,15 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     const Assembly a = generate(cfg);
     ReferenceSim ref(cfg, a);
-    ref.run(cfg.run.steps);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    for (int64_t s = 0; s < cfg.run.steps && !g_signal; ++s) ref.step();
+    if (g_signal) {  // stopped: no fit from part of the run
+      std::fprintf(stderr, "dem_fit_host: stopped by signal %d after %lld of %lld steps; no fit\n",
+                   static_cast<int>(g_signal), static_cast<long long>(ref.steps_done()),
+                   static_cast<long long>(cfg.run.steps));
+      return 128 + g_signal;
+    }
     const HostCostModel model(cfg.host);
     const ReferenceCounts& c = ref.counts();
     std::printf("work: pair_checks %llu contacts %llu wall_contacts %llu updates %llu reboxes %llu\n",

@@ -27,6 +27,7 @@
 #include <tlm>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
 #include "top/bulk_measures.hpp"
 #include "top/checkpoint.hpp"
 #include "host/cost_model.hpp"
@@ -51,6 +52,7 @@ namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
 constexpr int kMaxThreads = 256;
+constexpr int64_t kMaxEvery = 1000000000000;  // steps between periodic outputs
 extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
@@ -81,95 +83,34 @@ int64_t count_nonfinite(const Snapshot& s) {
   return n;
 }
 
-// Every output path, checked before the simulation starts (docs/robustness.md): a file output
-// must be a regular file or a new name (never a symlink, FIFO, device or directory: the output is
-// written to NAME.tmp and renamed over it) in an existing, writable directory; a directory
-// output (--png-dir, --vtk-dir, --checkpoint-dir) is created with its parents and must be
-// writable; no two outputs, and no output and an input, share a path.
-void check_outputs(const Options& opt) {
-  namespace fs = std::filesystem;
-  struct Out { const char* option; std::string path; bool dir; };
-  std::vector<Out> outs;
-  auto add = [&](const char* o, const std::string& p, bool dir) {
-    if (!p.empty()) outs.push_back({o, p, dir});
-  };
-  add("--report", opt.report, false);
-  add("--state-out", opt.state_out, false);
-  add("--vcd", opt.vcd, false);
-  add("--timeline", opt.timeline, false);
-  add("--debugger", opt.debugger, false);
-  add("--vtk-dir", opt.vtk_dir, true);
-  add("--png-dir", opt.png_dir, true);
-  add("--checkpoint-dir", opt.checkpoint_dir, true);
-  auto kind_of = [](const struct stat& st) -> std::string {
-    if (S_ISLNK(st.st_mode)) return "a symbolic link";
-    if (S_ISFIFO(st.st_mode)) return "a FIFO";
-    if (S_ISCHR(st.st_mode)) return "a character device";
-    if (S_ISBLK(st.st_mode)) return "a block device";
-    if (S_ISSOCK(st.st_mode)) return "a socket";
-    if (S_ISDIR(st.st_mode)) return "a directory";
-    if (S_ISREG(st.st_mode)) return "a regular file";
-    return "not a regular file";
-  };
-  auto refuse = [](const Out& o, const std::string& why) {
-    throw ConfigError(std::string(o.option) + " '" + echo_value(o.path) + "': " + why);
-  };
-  auto writable_dir = [&](const Out& o, const fs::path& dir) {
-    const std::string d = dir.empty() ? "." : dir.string();
-    const std::string what = o.dir ? std::string("it") : "its directory '" + echo_value(d) + "'";
-    std::error_code ec;
-    if (o.dir) fs::create_directories(dir, ec);  // a file's directory is not made up
-    if (ec) refuse(o, "cannot create " + what + ": " + ec.message());
-    struct stat st {};
-    if (::stat(d.c_str(), &st) != 0)
-      refuse(o, "cannot write into " + what + ": " + std::strerror(errno) +
-                    (o.dir ? std::string() : " (create it first: mkdir -p '" + echo_value(d) + "')"));
-    if (!S_ISDIR(st.st_mode)) refuse(o, what + " is not a directory");
-    if (::access(d.c_str(), W_OK | X_OK) != 0)
-      refuse(o, "cannot write into " + what + ": " + std::strerror(errno));
-  };
-  for (const Out& o : outs) {
-    struct stat st {};
-    if (o.dir) {
-      // A directory (or a symlink to one: the files are written inside it, through the link).
-      if (::stat(o.path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
-        refuse(o, "is " + kind_of(st) + "; allowed: a directory or a new name (created)");
-      writable_dir(o, o.path);
-      continue;
-    }
-    if (::lstat(o.path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-      refuse(o, "is " + kind_of(st) +
-                    "; allowed: a regular file (replaced) or a new name: the output is written "
-                    "beside it and renamed over it when complete");
-    const std::string tmp = o.path + ".tmp";
-    if (::lstat(tmp.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-      refuse(o, "its temporary file '" + echo_value(tmp) + "' exists and is " + kind_of(st) +
-                    "; remove it or choose another name");
-    writable_dir(o, fs::path(o.path).parent_path());
-  }
-  // The same path twice: the later output would overwrite the earlier, or an input.
-  auto canon = [](const std::string& p) {
-    std::error_code ec;
-    fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
-    return ec ? fs::absolute(p).lexically_normal().string() : c.string();
-  };
-  const std::pair<const char*, std::string> inputs[] = {{"--config", opt.config}, {"--restart", opt.restart}};
-  for (size_t i = 0; i < outs.size(); ++i) {
-    const std::string a = canon(outs[i].path);
-    for (size_t j = i + 1; j < outs.size(); ++j)
-      if (a == canon(outs[j].path) && !(outs[i].dir && outs[j].dir))
-        throw ConfigError(std::string(outs[i].option) + " and " + outs[j].option + " name the same path '" +
-                          echo_value(outs[i].path) + "'; allowed: a different path for each output");
-    for (const auto& in : inputs)
-      if (!in.second.empty() && a == canon(in.second))
-        throw ConfigError(std::string(outs[i].option) + " '" + echo_value(outs[i].path) + "' is the " +
-                          in.first + " input; allowed: a path that is not an input");
-  }
+// Every path the run reads and writes, checked together before the simulation starts by the
+// output layer (software/io/output_set.hpp, docs/robustness.md "Output paths"): the file outputs
+// and their temporary names, the files the directory outputs will hold (the run's folder, the VTK
+// files and collections, the PNG images, the checkpoints of the steps this run reaches), the
+// inputs.
+void check_outputs(const Options& opt, const Config& cfg, int64_t start_step) {
+  io::OutputSet set;
+  set.force(opt.force);
+  set.input("--config", opt.config);
+  set.input("--restart", opt.restart);
+  set.file("--report", opt.report);
+  set.file("--state-out", opt.state_out);
+  set.file("--vcd", opt.vcd);
+  set.file("--timeline", opt.timeline);
+  set.file("--debugger", opt.debugger);
+  set.dir("--outdir", opt.outdir, [](const std::string& n) { return RunRecord::writes(n); }, false);
+  set.dir("--vtk-dir", opt.vtk_dir, [](const std::string& n) { return VtkOutput::writes(n); });
+  set.dir("--png-dir", opt.png_dir, [](const std::string& n) { return PngOutput::writes(n); });
+  const int64_t steps = cfg.run.steps;
+  set.dir("--checkpoint-dir", opt.checkpoint_dir,
+          [start_step, steps](const std::string& n) { return checkpoint_written(n, start_step, steps); });
+  set.check();
 }
 
 // The configuration of the run: the checkpoint's on --restart (only run.steps may change, to go
 // further), else the file's (or the defaults) with the --set overrides; validated.
 Config load_run_config(const Options& opt, Checkpoint& ckpt) {
+  io::distinct_sets(opt.sets);
   Config cfg;
   if (!opt.restart.empty()) {
     if (!opt.config.empty())
@@ -296,6 +237,17 @@ bool check_output_options(const Options& opt) {
   return png_on;
 }
 
+// --strict: an SRAM fault in no column's area (bytes the hardware never reads) cannot change
+// the run; refused rather than reported as having no effect.
+void refuse_idle_fault(PlatformTop& top, const PlatformTop::Fault& f) {
+  if (f.bram >= 0 || f.side >= 0) return;
+  uint64_t in_area = 0;
+  if (top.board(f.board).column_at(f.bank, f.offset, in_area) < 0)
+    throw ConfigError("--inject-fault bank=" + std::to_string(f.bank) + ",offset=" + std::to_string(f.offset) +
+                      " with --strict: the byte lies in no column's area of board " + std::to_string(f.board) +
+                      " (the hardware never reads it); allowed: a byte of a column area (--dump-sram shows them)");
+}
+
 // The kernel's settings, the signal handlers and the platform; a restart's state loaded into it.
 // SIGINT/SIGTERM: the run stops at the next step boundary, reads back, and writes a report marked
 // incomplete; the exit code says which signal.
@@ -305,7 +257,7 @@ bool check_output_options(const Options& opt) {
 std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg, const Assembly& assembly,
                                             const Checkpoint& ckpt, RunInfo& info) {
   std::vector<PlatformTop::Fault> faults;
-  for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg));
+  for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg, opt.restart.empty() ? 0 : ckpt.step));
   for (const std::string& d : opt.dumps) parse_dump(d, cfg);
   for (const std::string& d : opt.column_dumps) parse_column_dump(d, cfg);
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
@@ -314,10 +266,13 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   std::signal(SIGTERM, on_signal);
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
-  for (const PlatformTop::Fault& f : faults) top->add_fault(f);
+  for (const PlatformTop::Fault& f : faults) {
+    if (opt.strict) refuse_idle_fault(*top, f);
+    top->add_fault(f);
+  }
   for (const std::string& d : opt.column_dumps) check_column_dump(*top, parse_column_dump(d, cfg));
   top->use_threads(opt.threads);
-  check_outputs(opt);
+  check_outputs(opt, cfg, opt.restart.empty() ? 0 : ckpt.step);
   // Before a restart's state is loaded: the engine holds the generated assembly, the run's start.
   info.energy_at_start = mechanical_energy(top->engine());
   if (!opt.restart.empty()) {
@@ -523,7 +478,11 @@ void software_figures(const Options& opt, const Config& cfg, const Assembly& ass
     info.software_time_s = top.host().phases().total.to_seconds();
   } else if (!opt.no_software && g_signal == 0) {
     ReferenceSim ref(cfg, assembly);
-    ref.run(cfg.run.steps);
+    for (int64_t s = 0; s < cfg.run.steps && g_signal == 0; ++s) ref.step();
+    if (g_signal != 0) {  // stopped: no speedup, and the report says it is incomplete
+      info.complete = false;
+      return;
+    }
     info.reference_nonfinite = count_nonfinite(ref.snapshot());
     info.software_run = true;
     info.software_counts = ref.counts();
@@ -536,7 +495,9 @@ void software_figures(const Options& opt, const Config& cfg, const Assembly& ass
 int exit_code(const Options& opt, const Config& cfg, const RunInfo& info, const Outputs& out, const Json& report) {
   if (g_signal != 0) {
     if (!out.ckpt_error.empty()) std::cerr << "dem_platform: error: " << out.ckpt_error << "\n";
-    std::cerr << "dem_platform: stopped by signal " << g_signal << " after "
+    const bool in_reference = integer(report, "steps") >= cfg.run.steps;  // the platform was done
+    std::cerr << "dem_platform: stopped by signal " << g_signal
+              << (in_reference ? " in the software reference, after the platform's " : " after ")
               << integer(report, "steps") << " of " << cfg.run.steps << " steps"
               << (info.complete ? "" : "; the report is marked incomplete")
               << (out.ckpt_last.empty() ? "" : "; checkpoint " + out.ckpt_last + " (continue with --restart)") << "\n";
@@ -594,24 +555,28 @@ int run(const Options& opt) {
   software_figures(opt, cfg, assembly, *top, info);
   info.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const Json report = make_report(*top, info);
-  std::string summary = summary_text(report);
-  for (const PlatformTop::Fault& f : top->faults()) summary += "fault: " + describe_fault(*top, f) + "\n";
-  if (!opt.quiet) std::cout << summary;
-  // The dumps were asked for: printed under -q too.
+  std::string summary = summary_text(report);  // the faults included
   std::string dumps;
   for (const std::string& d : opt.dumps) dumps += dump_sram(*top, parse_dump(d, cfg));
   for (const std::string& d : opt.column_dumps) dumps += dump_column(*top, parse_column_dump(d, cfg));
-  std::cout << dumps;
-  summary += dumps;
+  // The report and every file before the talk: a reader of stdout that goes away costs no file.
   std::string err;
   if (!out.log->finish(err)) throw std::runtime_error(err);
   const std::string json = dump_json(report);
   rec.write("report.json", json);
-  rec.write("summary.txt", summary);
+  rec.write("summary.txt", summary + dumps);
   if (!opt.report.empty() && !write_file_atomic(opt.report, json, err))
     throw std::runtime_error(err);
+  if (!opt.quiet) std::cout << summary;
+  std::cout << dumps;  // asked for: printed under -q too
   if (!opt.quiet) std::cout << "run folder: " << rec.dir() << " (report.json, config.ini, log.txt, summary.txt)\n";
-  return exit_code(opt, cfg, info, out, report);
+  const int rc = exit_code(opt, cfg, info, out, report);
+  if (!io::stdout_ok()) {
+    std::cerr << "dem_platform: error: cannot write the summary to standard output: " << std::strerror(errno)
+              << "; the run folder, the report and every output are written\n";
+    return rc != 0 ? rc : 1;
+  }
+  return rc;
 }
 
 }  // namespace
@@ -638,6 +603,7 @@ const cli::Program kProgram{
      {-1, "stopped by signal N (SIGINT 2, SIGTERM 15): the report is marked incomplete"}}};
 
 int sc_main(int argc, char* argv[]) {
+  io::ignore_sigpipe();
   Options opt;
   po::options_description desc("options");
   desc.add_options()
@@ -647,35 +613,35 @@ int sc_main(int argc, char* argv[]) {
       ("outdir", po::value(&opt.outdir),
        "the run's folder: report.json, config.ini (re-runs the run), log.txt (step log), summary.txt "
        "(default: a new numbered folder under runs/)")
-      ("force", po::bool_switch(&opt.force), "allow an --outdir that already holds a run (its files are replaced)")
-      ("log-every", po::value(&opt.log_every), "a row of the step log (log.txt) every N steps (default 10)")
+      ("force", po::bool_switch(&opt.force), "allow an --outdir that already holds a run (its files are replaced); replace read-only output files")
+      ("log-every", io::integer_value(&opt.log_every, 1, kMaxEvery, "--log-every"), "a row of the step log (log.txt) every N steps (default 10)")
       ("report", po::value(&opt.report), "write the JSON report to this file too")
       ("vcd", po::value(&opt.vcd), "write a VCD trace of the --trace-steps window")
       ("trace-steps", po::value(&opt.trace_steps), "A:B, the steps A to B to trace, or A, step A alone (default 0:0, the first)")
-      ("vcd-max-bytes", po::value(&opt.vcd_max_bytes), "refuse a VCD larger than this (default 256 MiB)")
+      ("vcd-max-bytes", io::unsigned_value(&opt.vcd_max_bytes, 1, 1ull << 50, "--vcd-max-bytes"), "refuse a VCD larger than this (default 256 MiB)")
       ("timeline", po::value(&opt.timeline),
        "write a Chrome trace-event JSON (Perfetto UI) of the --trace-steps window, every board")
-      ("timeline-max-bytes", po::value(&opt.timeline_max_bytes),
+      ("timeline-max-bytes", io::unsigned_value(&opt.timeline_max_bytes, 1, 1ull << 50, "--timeline-max-bytes"),
        "refuse a timeline larger than this (default 256 MiB)")
       ("debugger", po::value(&opt.debugger), "run the float reference side by side; per-step CSV to this file")
       ("state-out", po::value(&opt.state_out), "write the final particle state (text) to this file")
-      ("vtk-every", po::value(&opt.vtk_every), "write particles for ParaView every N steps (with --vtk-dir)")
+      ("vtk-every", io::integer_value(&opt.vtk_every, 1, kMaxEvery, "--vtk-every"), "write particles for ParaView every N steps (with --vtk-dir)")
       ("vtk-dir", po::value(&opt.vtk_dir),
        "directory of the VTK particle and contact files and their .pvd collections (created); "
        "with --debugger also the float reference's")
-      ("checkpoint-every", po::value(&opt.checkpoint_every),
+      ("checkpoint-every", io::integer_value(&opt.checkpoint_every, 1, kMaxEvery, "--checkpoint-every"),
        "write a checkpoint every N steps (into --checkpoint-dir)")
       ("checkpoint-dir", po::value(&opt.checkpoint_dir),
        "directory of the checkpoints (created): a checkpoint there when a signal stops the run and at "
        "the end, and every --checkpoint-every N steps (default: a signal's in the current directory)")
-      ("checkpoint-keep", po::value(&opt.checkpoint_keep),
+      ("checkpoint-keep", io::integer_value(&opt.checkpoint_keep, 0, 1000000000, "--checkpoint-keep"),
        "keep only the newest N checkpoints this run wrote into --checkpoint-dir (default 0: all)")
       ("restart", po::value(&opt.restart),
        "continue the run saved in this checkpoint (its configuration; --set run.steps=N to go further)")
-      ("png-every", po::value(&opt.png_every), "draw the assembly to PNG every N steps and at step 0 (with --png-dir)")
+      ("png-every", io::integer_value(&opt.png_every, 1, kMaxEvery, "--png-every"), "draw the assembly to PNG every N steps and at step 0 (with --png-dir)")
       ("png-dir", po::value(&opt.png_dir), "directory of the step_NNNNNNNN.png images (created)")
-      ("png-size", po::value(&opt.png_size), "PNG: pixels of the domain's longer side (32 .. 8192, default 1024)")
-      ("png-speed-max", po::value(&opt.png_speed_max),
+      ("png-size", io::integer_value(&opt.png_size, 32, 8192, "--png-size"), "PNG: pixels of the domain's longer side (32 .. 8192, default 1024)")
+      ("png-speed-max", io::real_value(&opt.png_speed_max, 0, 1e9, "--png-speed-max"),
        "PNG: m/s at the top of the colour scale (default: the fastest disc at step 0)")
       ("inject-fault", po::value(&opt.faults)->composing(),
        "bank=B,offset=O,bit=K,step=S[,board=N]: flip bit K of byte O of SRAM bank B after S steps; "
@@ -695,7 +661,7 @@ int sc_main(int argc, char* argv[]) {
        "exit 3 if the hardware would hide a failure that changes the physics: lost particles, true "
        "contacts refused for want of a slot, saturations, reference aliases, domain exits, position "
        "clamps, steps with overlaps but no contacts, a non-finite reference, energy gained with damping")
-      ("threads", po::value(&opt.threads),
+      ("threads", io::integer_value(&opt.threads, 1, kMaxThreads, "--threads"),
        "worker threads for the boards' functional work (1: none, the units compute it themselves; "
        "default: every core); the simulated times, the physics and the report do not depend on it")
       ("verbose,v", po::bool_switch(&opt.verbose), "print the effective configuration before the summary")

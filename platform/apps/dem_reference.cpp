@@ -23,7 +23,8 @@
 // the run that names the key.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <csignal>
+#include <sstream>
 #include <iostream>
 #include <random>
 #include <stdexcept>
@@ -33,12 +34,17 @@
 #include <boost/program_options.hpp>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
+#include "io/output_set.hpp"
 #include "reference/reference.hpp"
 
 namespace po = boost::program_options;
 using namespace demvp;
 
 namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int sig) { g_signal = sig; }
 
 std::string num(double v) {
   char b[40];
@@ -76,7 +82,7 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
                   const std::string& out_path, int64_t steps, int64_t every, double kn_factor) {
   const double W = a.domain.width, H = a.domain.height, R = p.radius;
   {
-    std::ofstream f(data_path);
+    std::ostringstream f;
     f << "LAMMPS data file: the initial assembly of " << cfg.source
       << " as the float reference holds it (dem_reference)\n\n"
       << s.size() << " atoms\n1 atom types\n\n"
@@ -91,13 +97,13 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
     for (size_t k = 0; k < s.size(); ++k)
       f << s.id[k] + 1 << " " << num(s.vx[k]) << " " << num(s.vy[k]) << " 0 0 0 "
         << num(s.omega[k]) << "\n";
-    if (!f) throw std::runtime_error("cannot write '" + data_path + "'");
+    io::write_file_atomic(data_path, f.str());
   }
   // gran/hooke/history: Fn = kn delta - meff gamma_n vn with meff = m_i m_j / (m_i + m_j) =
   // m / 2, so LAMMPS's gamma_n (1/time) is the project's (N s/m) divided by m / 2.
   const double meff = p.mass / 2;
   const double kn = p.kn * kn_factor, kt = p.kt * kn_factor;
-  std::ofstream f(in_path);
+  std::ostringstream f;
   f << "# The float reference's run of " << cfg.source << " in LAMMPS (written by dem_reference;\n"
     << "# docs/reference.md, \"Against LAMMPS\"). kn = " << num(p.kn) << " N/m";
   if (kn_factor != 1) f << " scaled by " << num(kn_factor) << " (deliberately wrong)";
@@ -134,7 +140,7 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
     << " screen no title \"step mean_speed kinetic contacts\"\n"
     << "thermo " << std::max<int64_t>(every, steps / 10) << "\n"
     << "run " << steps << "\n";
-  if (!f) throw std::runtime_error("cannot write '" + in_path + "'");
+  io::write_file_atomic(in_path, f.str());
 }
 
 }  // namespace
@@ -145,6 +151,7 @@ int main(int argc, char** argv) {
   int64_t steps = -1, every = 50;
   double kn_factor = 1, jitter = 0;
   uint64_t jitter_seed = 1;
+  bool force = false;
   const cli::Program program{
       "dem_reference",
       "--config FILE [--set SECTION.KEY=VALUE]... [--steps N] [--every K] [--measures FILE]\n"
@@ -158,17 +165,19 @@ int main(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()("config", po::value(&config), "initialisation file (INI; required)")(
       "set", po::value(&sets)->composing(), "override section.key=value")(
-      "steps", po::value(&steps), "steps (default run.steps)")(
-      "every", po::value(&every), "measure every this many steps (default 50)")(
+      "steps", io::integer_value(&steps, 0, 1000000000, "--steps"), "steps (default run.steps)")(
+      "every", io::integer_value(&every, 1, 1000000000, "--every"), "measure every this many steps (default 50)")(
       "measures", po::value(&measures), "CSV of step,mean_speed,kinetic,contacts")(
       "lammps-data", po::value(&lmp_data), "the initial state as a LAMMPS data file")(
       "lammps-in", po::value(&lmp_in), "the run as a LAMMPS input deck")(
       "lammps-out", po::value(&lmp_out), "where the deck makes LAMMPS print its measures")(
-      "lammps-kn-factor", po::value(&kn_factor), "scale kn and kt in the deck only")(
-      "jitter", po::value(&jitter), "move each initial position by up to this many m per axis")(
-      "jitter-seed", po::value(&jitter_seed), "seed of --jitter (std::mt19937_64)");
+      "lammps-kn-factor", io::real_value(&kn_factor, 1e-6, 1e6, "--lammps-kn-factor"), "scale kn and kt in the deck only")(
+      "jitter", io::real_value(&jitter, 0, 1, "--jitter"), "move each initial position by up to this many m per axis")(
+      "jitter-seed", io::unsigned_value(&jitter_seed, 0, UINT64_MAX, "--jitter-seed"), "seed of --jitter (std::mt19937_64)")(
+      "force", po::bool_switch(&force), "replace existing read-only output files");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (config.empty()) throw ConfigError("--config FILE is required");
+    io::distinct_sets(sets);
     Config cfg = load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);
@@ -181,6 +190,17 @@ int main(int argc, char** argv) {
       throw ConfigError("--lammps-data and --lammps-in go together");
     if (!(jitter >= 0) || !(jitter <= 0.01 * 2 * cfg.physics.radius))
       throw ConfigError("--jitter must be in [0, 0.01 diameters]");
+    {  // every path, before the run (software/io/output_set.hpp)
+      io::OutputSet out;
+      out.force(force);
+      out.input("--config", config);
+      out.file("--measures", measures);
+      out.file("--lammps-data", lmp_data);
+      out.file("--lammps-in", lmp_in);
+      out.check();
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     Assembly a = generate(cfg);
     if (jitter > 0) {
       std::mt19937_64 rng(jitter_seed);
@@ -196,11 +216,7 @@ int main(int argc, char** argv) {
       check_lammps_representable(cfg, p, a);
       write_lammps(cfg, p, sim.snapshot(), a, lmp_data, lmp_in, lmp_out, steps, every, kn_factor);
     }
-    std::ofstream m;
-    if (!measures.empty()) {
-      m.open(measures);
-      m << "step,mean_speed,kinetic,contacts\n";
-    }
+    std::string m = "step,mean_speed,kinetic,contacts\n";
     auto measure = [&] {
       const Snapshot s = sim.snapshot();
       double sum = 0;
@@ -209,13 +225,19 @@ int main(int argc, char** argv) {
       std::snprintf(line, sizeof line, "%lld,%.12g,%.12g,%zu\n",
                     static_cast<long long>(sim.steps_done()), sum / static_cast<double>(s.size()),
                     sim.energy().kinetic, sim.contacts().size());
-      m << line;
+      m += line;
     };
     for (int64_t t = 0; t <= steps; ++t) {
-      if (m.is_open() && t % every == 0) measure();
+      if (!measures.empty() && t % every == 0) measure();
       if (t < steps) sim.step();
+      if (g_signal) break;
     }
-    if (m.is_open() && !m) throw std::runtime_error("cannot write '" + measures + "'");
+    if (g_signal) {  // stopped: nothing half-written
+      std::fprintf(stderr, "dem_reference: stopped by signal %d after %lld of %lld steps; no measures written\n",
+                   static_cast<int>(g_signal), static_cast<long long>(sim.steps_done()), static_cast<long long>(steps));
+      return 128 + g_signal;
+    }
+    if (!measures.empty()) io::write_file_atomic(measures, m);
     std::printf("float reference: %zu particles, %lld steps, kn = %.9g N/m, dt = %.9g s\n",
                 a.particles.size(), static_cast<long long>(steps), p.kn, p.dt);
     return 0;

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/output_set.hpp"
 #include "outputs/json.hpp"
 #include "resources/resources.hpp"
 
@@ -71,19 +72,9 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
-// Written to a temporary file and renamed, so a reader never sees half of it.
-void write_text(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write '" + tmp.string() + "'");
-  }
-  std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) throw std::runtime_error("cannot rename '" + tmp.string() + "': " + ec.message());
-}
+// Written atomically by the output layer (software/io/output_set.hpp): a reader never sees half
+// of it, and an error names the file.
+void write_text(const fs::path& p, const std::string& text) { demvp::io::write_file_atomic(p.string(), text); }
 
 std::string args_text(const std::vector<std::string>& argv) {
   std::string t;
@@ -352,11 +343,7 @@ int run_gnuplot(const fs::path& dir, const std::string& script, const std::strin
   return rc;
 }
 
-void write_study_file(const fs::path& f, const std::string& text) {
-  std::ofstream o(f, std::ios::binary | std::ios::trunc);
-  o << text;
-  if (!o) throw std::runtime_error("cannot write " + f.string());
-}
+void write_study_file(const fs::path& f, const std::string& text) { write_text(f, text); }
 
 namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
@@ -386,17 +373,51 @@ class StopSignals {
   struct sigaction m_old_int {}, m_old_term {};
 };
 
+// The latest checkpoint a signal left in point pt's directory, if its run had the same
+// arguments (empty: none): a resumed sweep continues the point from there.
+fs::path resume_checkpoint(const Plan& p, const Point& pt) {
+  const fs::path d = point_dir(p, pt);
+  std::error_code ec;
+  if (!fs::is_directory(d, ec) || read_text(d / "args.txt") != args_text(point_argv(p, pt))) return {};
+  fs::path best;
+  for (const auto& e : fs::directory_iterator(d, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("checkpoint-", 0) == 0 && n.size() > 16 && n.compare(n.size() - 5, 5, ".ckpt") == 0 &&
+        e.is_regular_file(ec) && (best.empty() || n > best.filename().string()))
+      best = e.path();
+  }
+  return best;
+}
+
+// The arguments of a point continued from checkpoint `ckpt`: the point's own without its
+// configuration (--config, --set: the checkpoint's), with --restart.
+std::vector<std::string> resume_argv(const Plan& p, const Point& pt, const fs::path& ckpt) {
+  const std::vector<std::string> run = run_argv(p, pt);
+  std::vector<std::string> a{run[0], "--restart", ckpt.string()};
+  for (size_t i = 1; i < run.size(); ++i) {
+    if ((run[i] == "--config" || run[i] == "--set") && i + 1 < run.size()) {
+      ++i;
+      continue;
+    }
+    a.push_back(run[i]);
+  }
+  return a;
+}
+
 // Starts point pt as a dem_platform subprocess in its directory (cleared of an earlier outcome),
 // stdout and stderr to files there; returns its pid, or -1 with the reason in its stderr.txt.
+// A point a signal stopped continues from its checkpoint (resume_checkpoint).
 pid_t start_point(const Plan& p, const Point& pt) {
   const fs::path d = point_dir(p, pt);
+  const fs::path ckpt = resume_checkpoint(p, pt);
   fs::create_directories(d);
   std::error_code ec;
   fs::remove(d / "report.json", ec);
   fs::remove(d / "report.sum", ec);
   fs::remove(d / "exit_code", ec);
   write_text(d / "args.txt", args_text(point_argv(p, pt)));
-  const std::vector<std::string> argv = run_argv(p, pt);
+  const std::vector<std::string> argv = ckpt.empty() ? run_argv(p, pt) : resume_argv(p, pt, ckpt);
+  write_text(d / "run_args.txt", args_text(argv));  // the command this run is
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   const std::string o = (d / "stdout.txt").string(), e = (d / "stderr.txt").string();

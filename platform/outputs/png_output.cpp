@@ -270,6 +270,11 @@ std::string render_png(const std::vector<PngPanel>& panels, const Physics& phys,
   return encode_png(c);
 }
 
+bool PngOutput::writes(const std::string& name) {
+  return name.size() > 9 && name.compare(0, 5, "step_") == 0 && name.compare(name.size() - 4, 4, ".png") == 0 &&
+         name.substr(5, name.size() - 9).find_first_not_of("0123456789") == std::string::npos;
+}
+
 PngOutput::PngOutput(std::string dir, int64_t every, PngStyle style)
     : m_dir(std::move(dir)), m_every(every), m_style(style) {
   if (m_every < 1) throw std::invalid_argument("--png-every must be at least 1");

@@ -36,6 +36,8 @@ double default_speed_max(const Snapshot& initial, const Physics& phys);
 
 class PngOutput {
  public:
+  // Whether a --png-dir holds a file of this name after a run (the output layer checks them).
+  static bool writes(const std::string& name);
   PngOutput(std::string dir, int64_t every, PngStyle style);
   // Writes the image after `step` steps if step is a multiple of `every`; with `reference`,
   // its state is drawn on the right. Throws on I/O errors.

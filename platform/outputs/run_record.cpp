@@ -14,6 +14,10 @@ namespace demvp {
 
 namespace fs = std::filesystem;
 
+bool RunRecord::writes(const std::string& name) {
+  return name == "report.json" || name == "config.ini" || name == "log.txt" || name == "summary.txt";
+}
+
 bool RunRecord::holds_run(const std::string& dir) {
   std::error_code ec;
   for (const char* f : {"report.json", "config.ini", "log.txt", "summary.txt"})

@@ -20,6 +20,8 @@ class RunRecord {
   static constexpr const char* kRoot = "runs";  // the default folder of the numbered runs
   // The files that make a folder hold a run.
   static bool holds_run(const std::string& dir);
+  // Whether the folder holds a file of this name after a run (the output layer checks them).
+  static bool writes(const std::string& name);
   // Before anything runs: refuses (ConfigError) an --outdir that is not a directory or a new
   // name, or that holds a run without --force.
   static void check(const std::string& outdir, bool force);

@@ -18,6 +18,8 @@ namespace demvp {
 
 class VtkOutput {
  public:
+  // Whether a --vtk-dir holds a file of this name after a run (the output layer checks them).
+  static bool writes(const std::string& name);
   VtkOutput(std::string dir, int64_t every);
   // Writes the platform's state after `step` steps if step is a multiple of `every`. Throws on
   // I/O errors.

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <iterator>
 
 #include "modules/archive_sc.hpp"
@@ -50,6 +54,17 @@ std::string checkpoint_name(int64_t step) {
   return buf;
 }
 
+bool checkpoint_written(const std::string& name, int64_t start, int64_t steps) {
+  const std::string pre = "checkpoint-", suf = ".ckpt";
+  if (name.size() <= pre.size() + suf.size() || name.compare(0, pre.size(), pre) != 0 ||
+      name.compare(name.size() - suf.size(), suf.size(), suf) != 0)
+    return false;
+  const std::string digits = name.substr(pre.size(), name.size() - pre.size() - suf.size());
+  if (digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  const int64_t step = std::stoll(digits);
+  return checkpoint_name(step) == name && step > start && step <= steps;
+}
+
 std::string make_checkpoint(PlatformTop& top, const Config& cfg, int64_t step) {
   Archive state = Archive::saving();
   top.checkpoint(state);
@@ -75,48 +90,74 @@ Checkpoint read_checkpoint(const std::string& path) {
   auto bad = [&](const std::string& why) -> ConfigError {
     return ConfigError("--restart '" + path + "': " + why + "; nothing was run");
   };
-  // Read no more than the header promises, and the header may promise no more than the largest
-  // checkpoint a configuration can need: an endless or huge file (/dev/zero, a FIFO) is refused
-  // after its first bytes.
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw bad("cannot read the file");
+  // In this order, each before anything after it is read (docs/robustness.md, "Checkpoints"):
+  // a regular file (a FIFO or device is never opened for reading), the header, the file's
+  // length against the header's, the checksum over the whole file, and only then the contents
+  // (the configuration text, its bound on the payload, the state).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw bad(std::string("cannot read the file: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+    throw bad("not a regular file (a FIFO, device, socket or directory is never read); allowed: a checkpoint file");
+  const uint64_t size = static_cast<uint64_t>(st.st_size);
+  // Reads `n` bytes at `at` into `dst` (false on a short read).
+  auto read_at = [&](uint64_t at, char* dst, uint64_t n) {
+    while (n > 0) {
+      const ssize_t got = ::pread(fd, dst, static_cast<size_t>(std::min<uint64_t>(n, 1u << 20)), static_cast<off_t>(at));
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) throw bad(std::string("read error: ") + std::strerror(errno));
+      if (got == 0) return false;
+      dst += got;
+      at += static_cast<uint64_t>(got);
+      n -= static_cast<uint64_t>(got);
+    }
+    return true;
+  };
   std::string s(kHeader, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(kHeader));
-  if (in.bad()) throw bad("read error");
-  const bool short_header = static_cast<size_t>(in.gcount()) < kHeader;
-  s.resize(static_cast<size_t>(in.gcount()));
-  if (short_header || std::memcmp(s.data(), kMagic, sizeof kMagic) != 0)
+  if (size < kHeader || !read_at(0, s.data(), kHeader) || std::memcmp(s.data(), kMagic, sizeof kMagic) != 0)
     throw bad("not a demvp checkpoint (no DEMVPCKP header)");
   const uint32_t version = get<uint32_t>(s, 8);
   if (version != kCheckpointVersion)
     throw bad("checkpoint format version " + std::to_string(version) + "; this build reads version " +
               std::to_string(kCheckpointVersion));
   const uint64_t n = get<uint64_t>(s, 16);
-  // Reads up to `want` more bytes; false at the end of the file.
-  auto more = [&](uint64_t want) {
-    char buf[1 << 16];
-    while (want > 0) {
-      in.read(buf, static_cast<std::streamsize>(std::min<uint64_t>(want, sizeof buf)));
-      if (in.bad()) throw bad("read error");
-      const auto got = static_cast<uint64_t>(in.gcount());
-      if (got == 0) return false;
-      s.append(buf, got);
-      want -= got;
+  if (n > size || size != n + kHeader + 8)
+    throw bad("the file has " + std::to_string(size) + " bytes, the header promises " +
+              (n > size ? std::to_string(n) + " and more" : std::to_string(n + kHeader + 8)) +
+              (size < n + kHeader + 8 || n > size ? " (truncated)" : " (extended)"));
+  {
+    // The checksum over the whole file, streamed (nothing kept).
+    uint64_t h = 0xcbf29ce484222325ull;
+    std::string buf(1u << 20, '\0');
+    for (uint64_t at = 0; at < size - 8;) {
+      const uint64_t want = std::min<uint64_t>(buf.size(), size - 8 - at);
+      if (!read_at(at, buf.data(), want)) throw bad("the file shrank while it was read");
+      for (uint64_t i = 0; i < want; ++i) {
+        h ^= static_cast<unsigned char>(buf[i]);
+        h *= 0x100000001b3ull;
+      }
+      at += want;
     }
-    return true;
-  };
-  auto truncated = [&] {
-    return bad("the file has " + std::to_string(s.size()) + " bytes, the header promises " +
-               std::to_string(n + kHeader + 8) + " (truncated)");
-  };
+    char tail[8];
+    if (!read_at(size - 8, tail, 8)) throw bad("the file shrank while it was read");
+    uint64_t stored = 0;
+    std::memcpy(&stored, tail, 8);
+    if (stored != h) throw bad("checksum mismatch (the file is corrupted)");
+  }
   // The payload starts with the configuration text (u64 length, bytes): its particles, steps and
   // boards bound what the rest can need.
-  if (n < 8 || !more(8)) throw truncated();
+  s.resize(kHeader + 8);
+  if (n < 8 || !read_at(kHeader, s.data() + kHeader, 8)) throw bad("the payload is shorter than its own header");
   const uint64_t text_len = get<uint64_t>(s, kHeader);
   if (text_len > kMaxCheckpointConfigText || text_len > n - 8)
     throw bad("the configuration text is said to be " + std::to_string(text_len) + " bytes; allowed: at most " +
               std::to_string(std::min<uint64_t>(kMaxCheckpointConfigText, n - 8)));
-  if (!more(text_len)) throw truncated();
+  s.resize(kHeader + 8 + text_len);
+  if (!read_at(kHeader + 8, s.data() + kHeader + 8, text_len)) throw bad("the file shrank while it was read");
   const Config cfg = parse_config_text(s.substr(kHeader + 8, text_len), path);
   const uint64_t limit = max_checkpoint_payload(cfg);
   if (n > limit)
@@ -124,12 +165,9 @@ Checkpoint read_checkpoint(const std::string& path) {
               std::to_string(limit) + " its configuration can need (" + std::to_string(cfg.scenario.particles) +
               " particles, " + std::to_string(cfg.run.steps) + " steps, " + std::to_string(cfg.platform.boards) +
               " boards)");
-  if (!more(n + 8 - 8 - text_len)) throw truncated();
-  if (in.peek() != std::char_traits<char>::eof())
-    throw bad("the file is longer than the " + std::to_string(n + kHeader + 8) +
-              " bytes its header promises (extended)");
-  if (get<uint64_t>(s, s.size() - 8) != fnv1a(s.data(), s.size() - 8))
-    throw bad("checksum mismatch (the file is corrupted)");
+  s.resize(kHeader + n);
+  if (!read_at(kHeader + 8 + text_len, s.data() + kHeader + 8 + text_len, n - 8 - text_len))
+    throw bad("the file shrank while it was read");
   Checkpoint c;
   try {
     Archive payload = Archive::loading(s.substr(kHeader, n));

@@ -43,6 +43,9 @@ struct Checkpoint {
 
 // The file name of the checkpoint after `step` steps: checkpoint-000000123.ckpt.
 std::string checkpoint_name(int64_t step);
+// Whether a run from step `start` to `steps` may write the checkpoint called `name` (after a
+// step past `start`: periodic or a signal's).
+bool checkpoint_written(const std::string& name, int64_t start, int64_t steps);
 // The platform's state now (at a step boundary, after `step` steps) as a checkpoint file's bytes.
 std::string make_checkpoint(PlatformTop& top, const Config& cfg, int64_t step);
 // Reads and checks a checkpoint file. Throws ConfigError naming the file and what is wrong.

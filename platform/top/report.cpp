@@ -1,5 +1,7 @@
 #include "top/report.hpp"
 
+#include "top/sram_faults.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -432,6 +434,11 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   add_software_and_energy(r, top, info);
   // Every warning the summary prints: the generator's, then the failures that change the physics.
   for (const std::string& f : physics_failures(r)) r["warnings"].push_back(f);
+  if (!top.faults().empty()) {  // --inject-fault: each fault, where it landed and what it changed
+    Json faults = Json::array();
+    for (const PlatformTop::Fault& f : top.faults()) faults.push_back(fault_json(top, f));
+    r["faults"] = faults;
+  }
   // Last, so that a reader looking for a report member by name meets the report's own first.
   r["configuration"] = configuration_json(info.config_text);
   return r;
@@ -633,59 +640,17 @@ std::string summary_text(const Json& r) {
   summary_units(s);
   summary_exchange(s);
   summary_failures(s);
+  for (const Json& f : elements(field(r, "faults"))) {
+    const Json& read = field(f, "read_before_overwritten");
+    s.o << "fault: " << text(f, "effect")
+        << (read.is_null() ? "" : num(f, "read_before_overwritten") ? "; read by the hardware" : "; overwritten before it was read")
+        << "\n";
+  }
   if (!field(r, "software_time_s").is_null())
     s.line("software reference on the host cost model: %s; speedup %.3g\n", s.d(field(r, "software_time_s")).c_str(),
            num(r, "speedup"));
   s.line("wall time: %s\n", dur(num(r, "wall_time_s")).c_str());
   return s.o.str();
-}
-
-std::FILE* open_tmp_for_writing(const std::string& tmp) {
-  // Never through a symlink, never blocking on a FIFO, only into a regular file.
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
-  if (fd < 0) return nullptr;
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    errno = EINVAL;
-    return nullptr;
-  }
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  std::FILE* f = ::fdopen(fd, "w");
-  if (!f) ::close(fd);
-  return f;
-}
-
-bool write_file_atomic(const std::string& path, const std::string& text, std::string& error) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = open_tmp_for_writing(tmp);
-  if (!f) {
-    error = "cannot write '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const int err = errno;
-  if (std::fclose(f) != 0 || !ok) {
-    error = "cannot write '" + path + "': " + std::strerror(ok ? errno : err);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return finish_atomic(tmp, path, "", error);
-}
-
-bool finish_atomic(const std::string& tmp, const std::string& path, const std::string& failure,
-                   std::string& error) {
-  if (!failure.empty()) {
-    std::remove(tmp.c_str());
-    error = failure;
-    return false;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = "cannot write '" + path + "': " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
 }
 
 }  // namespace demvp

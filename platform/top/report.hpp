@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/output_set.hpp"
 #include "outputs/json.hpp"
 #include "reference/reference.hpp"
 #include "top/top.hpp"
@@ -45,15 +46,9 @@ std::vector<std::string> physics_failures(const Json& report);
 
 Json make_report(PlatformTop& top, const RunInfo& info);
 std::string summary_text(const Json& report);
-// Opens `tmp` for writing as a new or truncated regular file: never through a symlink, never a
-// FIFO or device (nullptr with errno set).
-std::FILE* open_tmp_for_writing(const std::string& tmp);
-// Writes text to path atomically (path.tmp, then rename). False with `error` on failure.
-bool write_file_atomic(const std::string& path, const std::string& text, std::string& error);
-// The last step of every atomic output written to `tmp`: if `failure` is empty the file is
-// complete and is renamed to `path`, else (or if the rename fails) `tmp` is removed and `error`
-// says why. Returns whether `path` now holds the output.
-bool finish_atomic(const std::string& tmp, const std::string& path, const std::string& failure,
-                   std::string& error);
+// The atomic writes of the output layer (software/io/output_set.hpp).
+using io::finish_atomic;
+using io::open_tmp_for_writing;
+using io::write_file_atomic;
 
 }  // namespace demvp

@@ -5,41 +5,28 @@
 #include <sstream>
 
 #include "engine/sram_record.hpp"
+#include "io/numbers.hpp"
 
 namespace demvp {
 
 namespace {
 
-// A non-negative integer (decimal or 0x hex) in [lo, hi], or a ConfigError naming the option.
+// A non-negative decimal integer in [lo, hi] (the executables' one number parser,
+// software/io/numbers.hpp), or a ConfigError naming the option and the key.
 uint64_t number(const std::string& option, const std::string& key, const std::string& v, uint64_t lo,
                 uint64_t hi) {
-  size_t used = 0;
-  unsigned long long n = 0;
-  bool ok = !v.empty() && v[0] != '-';
-  if (ok) {
-    try {
-      n = std::stoull(v, &used, 0);
-    } catch (const std::exception&) {
-      ok = false;
-    }
-  }
-  if (!ok || used != v.size() || n < lo || n > hi)
-    throw ConfigError(option + " " + key + "=" + echo_value(v) + ": allowed: an integer " + std::to_string(lo) +
-                      " .. " + std::to_string(hi));
-  return n;
+  return io::parse_unsigned(option + " " + key + "=", v, lo, hi);
 }
 
 }  // namespace
 
-PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg) {
+PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg, int64_t start_step) {
   const std::string opt = "--inject-fault '" + echo_value(text) + "':";
   PlatformTop::Fault f;
   bool have_bank = false, have_offset = false, have_bit = false, have_step = false, have_bram = false;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const size_t eq = item.find('=');
-    const std::string key = item.substr(0, eq), v = eq == std::string::npos ? "" : item.substr(eq + 1);
+  const io::SpecKeys spec(opt, text);  // each key once
+  for (const std::string& key : spec.keys()) {
+    const std::string& v = spec.value(key);
     if (key == "board") {
       f.board = static_cast<int>(number(opt, key, v, 0, static_cast<uint64_t>(cfg.platform.boards - 1)));
     } else if (key == "exchange") {
@@ -68,16 +55,25 @@ PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg) {
       throw ConfigError(opt + " unknown key '" + echo_value(key) + "'; allowed: bank, bram, offset, bit, step, board, exchange");
     }
   }
+  if (spec.has("board") && spec.has("exchange"))
+    throw ConfigError(opt + " exchange=N.side names the board; allowed: board= or exchange=, not both");
   if (have_step) {
     const std::string v = f.field;
     f.field.clear();
+    // A fault fires only in the steps this run simulates: after a restart's step.
+    const std::string from = start_step > 0 ? " (the run restarts after step " + std::to_string(start_step) + ")" : "";
     if (have_bram) {  // during a step: the load of that step
-      f.step = static_cast<int64_t>(number(opt, "step", v, 1, static_cast<uint64_t>(cfg.run.steps)));
+      if (start_step + 1 > cfg.run.steps)
+        throw ConfigError(opt + " the run simulates no step" + from);
+      f.step = static_cast<int64_t>(number(opt + from, "step", v, static_cast<uint64_t>(start_step + 1),
+                                           static_cast<uint64_t>(cfg.run.steps)));
     } else {
-      if (cfg.run.steps < 2)
+      if (cfg.run.steps < start_step + 2)
         throw ConfigError(opt + " a fault lands at a boundary between steps; run.steps = " +
-                          std::to_string(cfg.run.steps) + " has none (allowed: run.steps >= 2)");
-      f.step = static_cast<int64_t>(number(opt, "step", v, 1, static_cast<uint64_t>(cfg.run.steps - 1)));
+                          std::to_string(cfg.run.steps) + " has none" + from + " (allowed: run.steps >= " +
+                          std::to_string(start_step + 2) + ")");
+      f.step = static_cast<int64_t>(number(opt + from, "step", v, static_cast<uint64_t>(start_step + 1),
+                                           static_cast<uint64_t>(cfg.run.steps - 1)));
     }
   }
   if (have_bram && (have_bank || f.side >= 0))
@@ -195,7 +191,6 @@ std::string dump_sram(PlatformTop& top, const SramDump& d) {
 }
 
 std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f) {
-  sc::Board& b = top.board(f.board);
   std::ostringstream o;
   if (f.bram >= 0) {
     o << "board " << f.board << " block RAM " << f.bram << " byte " << f.offset << " bit " << f.bit << " in step "
@@ -214,15 +209,60 @@ std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f) {
   if (!f.done) return o.str() + "not injected (the run ended before)";
   if (f.column < 0) return o.str() + "outside every column area (no effect)";
   if (f.record < 0) return o.str() + "column " + std::to_string(f.column) + ", past its records (no effect)";
+  o << "column " << f.column << " record " << f.record << " (particle " << f.id << ")";
+  int bit = 0;
+  const hw::SramRecord::Field* fd = fault_field(top, f, bit);
+  if (fd) return o.str() + ", field " + fd->name + " bit " + std::to_string(bit);
+  return o.str() + ", padding (no effect)";
+}
+
+const hw::SramRecord::Field* fault_field(PlatformTop& top, const PlatformTop::Fault& f, int& bit) {
+  if (f.bram >= 0 || !f.done || f.record < 0) return nullptr;
+  sc::Board& b = top.board(f.board);
   uint64_t in_area = f.offset;
   if (f.side < 0) b.column_at(f.bank, f.offset, in_area);
-  const int bit = static_cast<int>(in_area % b.record().bytes()) * 8 + f.bit;
-  o << "column " << f.column << " record " << f.record << " (particle " << f.id << ")";
+  // The record layout's field table: the field whose bits hold this one.
+  const int at = static_cast<int>(in_area % b.record().bytes()) * 8 + f.bit;
   for (const auto& fd : b.record().fields()) {
     const int first = fd.byte_offset * 8 + fd.bit;
-    if (bit >= first && bit < first + fd.bits) return o.str() + ", field " + fd.name + " bit " + std::to_string(bit - first);
+    if (at >= first && at < first + fd.bits) {
+      bit = at - first;
+      return &fd;
+    }
   }
-  return o.str() + ", padding (no effect)";
+  return nullptr;
+}
+
+Json fault_json(PlatformTop& top, const PlatformTop::Fault& f) {
+  Json j = Json::object();
+  j["kind"] = f.bram >= 0 ? "bram" : f.side >= 0 ? "exchange" : "sram";
+  j["board"] = f.board;
+  if (f.bram >= 0) j["bram_slot"] = f.bram;
+  else if (f.side >= 0) j["lane"] = f.side == 0 ? "left" : "right";
+  else j["bank"] = f.bank;
+  j["offset"] = static_cast<int64_t>(f.offset);
+  j["bit"] = f.bit;
+  j["step"] = f.step;
+  j["when"] = f.bram >= 0 ? "when a column is loaded into the slot in step " + std::to_string(f.step)
+              : f.side >= 0 ? "in flight in step " + std::to_string(f.step)
+                            : "at the boundary after step " + std::to_string(f.step);
+  j["injected"] = f.done;
+  j["column"] = f.done && f.column >= 0 ? Json(f.column) : Json();
+  j["record"] = f.done && f.record >= 0 ? Json(f.record) : Json();
+  j["particle"] = f.done && f.record >= 0 ? Json(static_cast<int64_t>(f.id)) : Json();
+  int bit = 0;
+  const hw::SramRecord::Field* fd = fault_field(top, f, bit);
+  if (f.bram >= 0) {
+    j["field"] = f.done && f.record >= 0 ? Json(f.field) : Json();
+    j["field_bit"] = Json();
+  } else {
+    j["field"] = fd ? Json(fd->name) : Json();
+    j["field_bit"] = fd ? Json(bit) : Json();
+  }
+  const int read = top.fault_read(f);
+  j["read_before_overwritten"] = read < 0 ? Json() : Json(read == 1);
+  j["effect"] = describe_fault(top, f);
+  return j;
 }
 
 }  // namespace demvp

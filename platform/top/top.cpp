@@ -251,10 +251,25 @@ void PlatformTop::in_flight(size_t board, int which, int64_t step) {
     if (dst != static_cast<int>(board) || which != (f.side == 0 ? 1 : 0)) continue;
     const auto [bank, offset] = m_boards[board]->halo_location(which);
     flip_bit(m_boards[board]->bank(bank), offset + f.offset, f.bit);
+    watch_fault(f, static_cast<int>(board), bank, offset + f.offset);
     const sc::Board& src = *m_boards[static_cast<size_t>(f.board)];
     const int k = f.side == 0 ? src.first_column() : src.first_column() + src.columns() - 1;
     note_hit(f, k, f.offset, m_engine->kept(k));  // the kept records are what the exchange carries
   }
+}
+
+void PlatformTop::watch_fault(Fault& f, int board, int bank, uint64_t offset) {
+  f.watch_board = board;
+  f.watch_bank = bank;
+  f.watch = m_boards[static_cast<size_t>(board)]->bank(bank).watch(offset);
+}
+
+int PlatformTop::fault_read(const Fault& f) {
+  if (!f.done || f.watch < 0) return -1;
+  return m_boards[static_cast<size_t>(f.watch_board)]->bank(f.watch_bank).watch_state(f.watch) ==
+                 sc::SramBank::kRead
+             ? 1
+             : 0;
 }
 
 void PlatformTop::flip_bit(sc::SramBank& bank, uint64_t offset, int bit) {
@@ -371,6 +386,7 @@ void PlatformTop::bram_loaded(int board, int k) {
 void PlatformTop::inject(Fault& f) {
   sc::Board& b = *m_boards[static_cast<size_t>(f.board)];
   flip_bit(b.bank(f.bank), f.offset, f.bit);
+  watch_fault(f, f.board, f.bank, f.offset);
   uint64_t in_area = 0;
   const int k = b.column_at(f.bank, f.offset, in_area);
   note_hit(f, k, in_area, k < 0 ? 0 : m_engine->population(k));

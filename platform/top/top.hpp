@@ -81,7 +81,12 @@ class PlatformTop : public sc_core::sc_module {
     int column = -1;
     int64_t record = -1;
     uint32_t id = 0;
+    // The SRAM watch on the flipped byte (sc::SramBank::watch): board, bank, index (-1: none).
+    int watch_board = -1, watch_bank = -1, watch = -1;
   };
+  // Whether the hardware read a fault's flipped bit before it was overwritten: 1 read, 0 written
+  // over first or never accessed again, -1 not watched (a block-RAM fault, one not injected).
+  int fault_read(const Fault& f);
   void add_fault(const Fault& f);
   const std::vector<Fault>& faults() const { return m_faults; }
   // After the run: the records the host read back over PCI replace the engine's copy.
@@ -135,6 +140,7 @@ class PlatformTop : public sc_core::sc_module {
   std::unique_ptr<hw::ColumnsView> m_view;
   void debug_read(uint64_t address, uint8_t* data, size_t bytes);
   static void flip_bit(sc::SramBank& bank, uint64_t offset, int bit);
+  void watch_fault(Fault& f, int board, int bank, uint64_t offset);
   void note_hit(Fault& f, int column, uint64_t in_area, int records);
   void inject(Fault& f);
   void bram_loaded(int board, int column);

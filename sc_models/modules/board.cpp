@@ -167,6 +167,7 @@ void Board::read_halo(int which, size_t records, std::vector<hw::Record>& out) {
   const auto [bank, offset] = halo_location(which);
   m_buf.resize(records * rb);
   m_banks[static_cast<size_t>(bank)]->dbg_read(offset, m_buf.data(), m_buf.size());
+  m_banks[static_cast<size_t>(bank)]->note_read(offset, m_buf.size());
   m_record.unpack_column(m_buf.data(), records, out);
 }
 

@@ -145,12 +145,14 @@ bool SramBank::valid_access(Owner side, uint64_t offset, uint64_t bytes, const c
 
 bool SramBank::read(Owner side, uint64_t offset, void* dst, uint64_t bytes) const {
   if (!valid_access(side, offset, bytes, "read")) return false;
+  touched(offset, bytes, kRead);
   m_mem.read(offset, static_cast<uint8_t*>(dst), bytes);
   return true;
 }
 
 bool SramBank::write(Owner side, uint64_t offset, const void* src, uint64_t bytes) {
   if (!valid_access(side, offset, bytes, "write")) return false;
+  touched(offset, bytes, kWritten);
   m_mem.write(offset, static_cast<const uint8_t*>(src), bytes);
   return true;
 }
@@ -163,6 +165,7 @@ const uint8_t* SramBank::read_view(Owner side, uint64_t offset, uint64_t bytes,
 }
 
 const uint8_t* SramBank::view_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf) const {
+  touched(offset, bytes, kRead);
   if (SparseMemory::in_one_page(offset, bytes)) return m_mem.view(offset);
   buf.resize(bytes);
   m_mem.read(offset, buf.data(), bytes);
@@ -198,12 +201,22 @@ void SramBank::b_transport(tlm::tlm_generic_payload& gp, sc_time& delay) {
     return;
   }
   SideStats& st = m_stats[side_index(Owner::host)];
+  touched(addr, len, gp.is_read() ? kRead : kWritten);
   const Moved moved = move_payload(m_mem, gp);
   st.bytes_read += moved.read;
   st.bytes_written += moved.written;
   delay += m_access_time * static_cast<double>(words_spanned(addr, len));
   gp.set_dmi_allowed(false);
   gp.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+int SramBank::watch(uint64_t offset) {
+  const int n = m_watches.load();
+  if (n >= kWatches) return -1;
+  m_watch_at[static_cast<size_t>(n)] = offset;
+  m_watch_state[static_cast<size_t>(n)].store(kPending);
+  m_watches.store(n + 1, std::memory_order_release);
+  return n;
 }
 
 unsigned int SramBank::transport_dbg(tlm::tlm_generic_payload& gp) { return debug_payload(m_mem, gp); }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -126,6 +127,19 @@ class SramBank : public sc_core::sc_module {
 
   static constexpr const char* msg_type = "demvp/sram_bank";
 
+  // Watches on single bytes (a flipped bit, --inject-fault): the first access after watch() by
+  // the owner, the boards' worker threads or the host's bus cycles that covers the byte decides
+  // whether it was read (kRead) or written over (kWritten) first; the debug path (dbg_read,
+  // dbg_write, transport_dbg: observers, loaders) does not count. At most kWatches a bank:
+  // watch() returns the watch's index, or -1 when they are taken.
+  static constexpr int kWatches = 8;
+  enum WatchState { kPending = 0, kRead = 1, kWritten = 2 };
+  int watch(uint64_t offset);
+  int watch_state(int index) const { return m_watch_state[static_cast<size_t>(index)].load(); }
+  // A read of the range the board's logic makes through the debug path (the halo areas' records
+  // read into the engine at a step boundary): counted by the watches as a read.
+  void note_read(uint64_t offset, uint64_t bytes) const { touched(offset, bytes, kRead); }
+
  private:
   SC_HAS_PROCESS(SramBank);
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
@@ -147,6 +161,19 @@ class SramBank : public sc_core::sc_module {
   template <class Fill>
   void fill_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill& fill);
   SparseMemory m_mem;
+  // The watches (set on the SystemC thread between steps; read from worker threads).
+  void touched(uint64_t offset, uint64_t bytes, WatchState how) const {
+    const int n = m_watches.load(std::memory_order_acquire);
+    for (int i = 0; i < n; ++i) {
+      const uint64_t at = m_watch_at[static_cast<size_t>(i)];
+      if (at < offset || at - offset >= bytes) continue;
+      int pending = kPending;
+      m_watch_state[static_cast<size_t>(i)].compare_exchange_strong(pending, how);
+    }
+  }
+  std::array<uint64_t, kWatches> m_watch_at{};
+  mutable std::array<std::atomic<int>, kWatches> m_watch_state{};
+  std::atomic<int> m_watches{0};
   Owner m_owner = Owner::host;        // start-up owner: the host loads the particles
   std::deque<Owner> m_waiting;        // sides waiting for a grant, in request order
   std::array<sc_core::sc_time, 2> m_waiting_since;  // when each queued side asked
@@ -169,6 +196,7 @@ bool SramBank::write_with(Owner side, uint64_t offset, uint64_t bytes, std::vect
 
 template <class Fill>
 void SramBank::fill_range(uint64_t offset, uint64_t bytes, std::vector<uint8_t>& buf, Fill& fill) {
+  touched(offset, bytes, kWritten);
   if (bytes > 0 && SparseMemory::in_one_page(offset, bytes)) {
     fill(m_mem.view_for_write(offset));
     return;

@@ -2,6 +2,10 @@
 // docs/configuration.md (tools/gen_config_doc.cpp), so they cannot drift apart.
 #include "config/config.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -609,8 +613,22 @@ std::string fmt(double v) { return format_double(v); }
 // ---------------------------------------------------------------------------------------------
 
 Config load_config_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
+  // A regular file only: opened without blocking (a FIFO with no writer would wait forever),
+  // then refused unless it is one (docs/robustness.md, "Inputs").
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw ConfigError("cannot read '" + path + "': not a regular file (a FIFO, device, socket or directory is "
+                      "never read); allowed: an initialisation file");
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::FILE* f = ::fdopen(fd, "rb");
+  if (!f) {
+    ::close(fd);
+    throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
+  }
   std::string text;
   constexpr size_t kMaxBytes = 16u << 20;  // an initialisation file, not a data set
   char buf[65536];

@@ -85,7 +85,7 @@ refuse "cannot read" --restart missing.ckpt
 refuse "only run.steps" --restart $good --set fpga.ccus=2
 refuse "allowed: run.steps >= 20" --restart $good --set run.steps=10
 refuse "--config is not allowed" --restart $good --config "$CFG"
-refuse "allowed: N >= 1" --config "$CFG" --checkpoint-every -3
+refuse "allowed: 1 .. " --config "$CFG" --checkpoint-every -3
 pass "truncated, corrupted, foreign-version and missing checkpoints and bad overrides refused"
 
 # SIGINT: stops at the next step boundary, writes a checkpoint there and an incomplete report.

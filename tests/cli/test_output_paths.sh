@@ -3,10 +3,11 @@
 # a FIFO, a device, a directory); two outputs, or an output and an input, on one path are refused;
 # a directory output is created, a file output's missing directory is refused before the run.
 source "$(dirname "$0")/lib.sh"
-run=(--config "$SRC/configs/small.ini" --set run.steps=2 --no-software -q)
+steps=(--set run.steps=2)
+run=(--config "$SRC/configs/small.ini" --no-software -q)
 refuse() {  # refuse WHAT PATTERN ARGS...: exit 2 (before the run), the pattern in the message
   local what=$1 pattern=$2; shift 2
-  set +e; "$PLATFORM" "${run[@]}" "$@" >"$WORK/out" 2>"$WORK/err"; local rc=$?; set -e
+  set +e; "$PLATFORM" "${run[@]}" "${steps[@]}" "$@" >"$WORK/out" 2>"$WORK/err"; local rc=$?; set -e
   [ $rc -eq 2 ] || fail "$what: exit $rc, want 2 ($(cat "$WORK/err"))"
   grep -qF -- "$pattern" "$WORK/err" || fail "$what: message lacks '$pattern': $(cat "$WORK/err")"
   [ "${ALLOW_TMP:-0}" = 1 ] || ! grep -q "\.tmp'" "$WORK/err" || fail "$what: the message names a .tmp file: $(cat "$WORK/err")"
@@ -54,7 +55,7 @@ done
 [ ! -e "$WORK/missing" ] || fail "a file output's directory was created"
 pass "a missing directory is refused before the run for --report, --state-out, --vcd, --timeline, --debugger"
 # Directory outputs are created, with their parents.
-"$PLATFORM" "${run[@]}" --png-every 2 --png-dir "$WORK/o/png" --vtk-every 2 --vtk-dir "$WORK/o/vtk" \
+"$PLATFORM" "${run[@]}" "${steps[@]}" --png-every 2 --png-dir "$WORK/o/png" --vtk-every 2 --vtk-dir "$WORK/o/vtk" \
   --checkpoint-every 2 --checkpoint-dir "$WORK/o/ckpt" >/dev/null || fail "directory outputs"
 [ -d "$WORK/o/png" ] && [ -d "$WORK/o/vtk" ] && [ -f "$WORK/o/ckpt/checkpoint-000000002.ckpt" ] || fail "directories not created"
 pass "directory outputs created"

@@ -204,12 +204,12 @@ bad() {  # bad "expected text" args...
   echo "$out" | grep -qF -- "$want" || fail "$*: message lacks '$want': $out"
   pass "$* refused: $(echo "$out" | grep -m1 dem_platform | cut -c1-120)"
 }
-bad "--png-every 0: allowed: N >= 1" --png-every 0 --png-dir "$WORK/no1"
-bad "--png-every -3: allowed: N >= 1" --png-every -3 --png-dir "$WORK/no1"
+bad "--png-every '0': allowed: 1 .. " --png-every 0 --png-dir "$WORK/no1"
+bad "--png-every '-3': allowed: 1 .. " --png-every -3 --png-dir "$WORK/no1"
 bad "--png-every needs --png-dir DIR" --png-every 5
 bad "--png-dir needs --png-every N (N >= 1)" --png-dir "$WORK/no1"
-bad "--png-size 16: allowed: 32 .. 8192" --png-every 5 --png-dir "$WORK/no1" --png-size 16
-bad "--png-speed-max: allowed: a finite speed > 0" --png-every 5 --png-dir "$WORK/no1" --png-speed-max -1
+bad "--png-size '16': allowed: 32 .. 8192" --png-every 5 --png-dir "$WORK/no1" --png-size 16
+bad "--png-speed-max '-1': allowed: 0 .. " --png-every 5 --png-dir "$WORK/no1" --png-speed-max -1
 [ ! -e "$WORK/no1" ] || fail "a refused run created the directory"
 touch "$WORK/file"
 bad "--png-dir '$WORK/file/png'" --png-every 5 --png-dir "$WORK/file/png"

@@ -14,7 +14,7 @@ for boards in 1 2; do
   pass "$boards board(s): restart from the final checkpoint, same report"
 done
 ck=c1/checkpoint-000000004.ckpt
-# A header promising 2^40 bytes: refused from the configuration's bound, before reading on.
+# A header promising 2^40 bytes: refused from the file's own length, before its contents are read.
 python3 - "$ck" huge.ckpt <<'PY'
 import struct, sys
 b = bytearray(open(sys.argv[1], "rb").read())
@@ -22,17 +22,18 @@ b[16:24] = struct.pack("<Q", 1 << 40)
 open(sys.argv[2], "wb").write(b)
 PY
 set +e; "$PLATFORM" --restart huge.ckpt -q 2>err; rc=$?; set -e
-[ $rc -eq 2 ] && grep -q "more than the [0-9]* its configuration can need (2000 particles" err ||
+[ $rc -eq 2 ] && grep -q "the file has [0-9]* bytes, the header promises 1099511627776 and more (truncated)" err ||
   fail "a header promising 2^40 bytes: exit $rc: $(cat err)"
 pass "a huge promised payload: $(cut -c1-160 err)"
-# An endless FIFO: a valid checkpoint followed by endless bytes.
+# An endless FIFO (a valid checkpoint followed by endless bytes) and a device: not regular files,
+# refused before a byte is read.
 mkfifo endless
 ( cat "$ck"; exec yes ) > endless 2>/dev/null &
 writer=$!
 set +e; timeout 60 "$PLATFORM" --restart endless -q 2>err; rc=$?; set -e
 kill $writer 2>/dev/null || true; wait $writer 2>/dev/null || true
-[ $rc -eq 2 ] && grep -q "longer than the [0-9]* bytes its header promises" err || fail "an endless FIFO: exit $rc: $(cat err)"
-pass "an endless FIFO: refused after the checkpoint's own length"
+[ $rc -eq 2 ] && grep -q "not a regular file" err || fail "an endless FIFO: exit $rc: $(cat err)"
+pass "an endless FIFO: refused as not a regular file"
 set +e; timeout 60 "$PLATFORM" --restart /dev/zero -q 2>err; rc=$?; set -e
-[ $rc -eq 2 ] && grep -q "not a demvp checkpoint" err || fail "/dev/zero: exit $rc: $(cat err)"
+[ $rc -eq 2 ] && grep -q "not a regular file" err || fail "/dev/zero: exit $rc: $(cat err)"
 pass "/dev/zero refused"

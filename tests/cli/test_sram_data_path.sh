@@ -48,7 +48,7 @@ cmp -s "$WORK/clean.txt" "$WORK/bram-id.txt" || fail "a flipped identity bit in 
 out=$(run --set run.steps=12 --inject-fault bram=0,offset=99999,bit=0,step=5 2>&1) && fail "block-RAM offset 99999 accepted"
 echo "$out" | grep -q "offset=99999 in a block RAM: allowed: 0 .. 8191 (fpga.bram_capacity records of 64 bytes)" || fail "message: $out"
 out=$(run --set run.steps=12 --inject-fault bram=6,offset=0,bit=0,step=5 2>&1) && fail "bram=6 accepted"
-echo "$out" | grep -q "bram=6: allowed: an integer 0 .. 5" || fail "message: $out"
+echo "$out" | grep -q "bram= '6': allowed: 0 .. 5" || fail "message: $out"
 pass "a flipped block-RAM bit changes the step it is loaded in; an identity word changes nothing; bad slots and offsets refused"
 
 # 2. Past the column's records (the area's last record slot; the column holds fewer): no effect.
@@ -79,9 +79,9 @@ pass "an edge column corrupted in flight changes the neighbour's particles (reco
 out=$("$PLATFORM" "${dense[@]}" --inject-fault exchange=1.right,offset=0,bit=0,step=2 2>&1) && fail "exchange=1.right accepted with 2 boards"
 echo "$out" | grep -q "no neighbour on that side; allowed: 0.right .. 0.right, 1.left .. 1.left" || fail "message: $out"
 out=$(run --inject-fault bank=9,offset=0,bit=0,step=2 2>&1) && fail "bank=9 accepted"
-echo "$out" | grep -q "bank=9: allowed: an integer 0 .. 3" || fail "message: $out"
+echo "$out" | grep -q "bank= '9': allowed: 0 .. 3" || fail "message: $out"
 out=$(run --inject-fault bank=0,offset=0,bit=8,step=2 2>&1) && fail "bit=8 accepted"
-echo "$out" | grep -q "bit=8: allowed: an integer 0 .. 7" || fail "message: $out"
+echo "$out" | grep -q "bit= '8': allowed: 0 .. 7" || fail "message: $out"
 pass "bad fault specifications are refused with the key and its range"
 
 # 4. The paper's record: 34 bytes, theta, omega, the force sums and the contact slots lost at

@@ -1,0 +1,108 @@
+#include "io/numbers.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+#include "config/config.hpp"
+
+namespace demvp::io {
+
+namespace {
+
+std::string real_text(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+int64_t parse_integer(const std::string& what, const std::string& text, int64_t lo, int64_t hi) {
+  const bool neg = !text.empty() && text[0] == '-';
+  const std::string digits = neg ? text.substr(1) : text;
+  bool ok = !digits.empty() && digits.size() <= 19 && digits.find_first_not_of("0123456789") == std::string::npos &&
+            (digits.size() == 1 || digits[0] != '0') && (!neg || lo < 0);
+  int64_t v = 0;
+  if (ok) {
+    errno = 0;
+    char* end = nullptr;
+    const long long n = std::strtoll(text.c_str(), &end, 10);
+    ok = errno == 0 && *end == '\0';
+    v = n;
+  }
+  if (!ok || v < lo || v > hi)
+    throw ConfigError(what + " '" + echo_value(text) + "': allowed: " + std::to_string(lo) + " .. " +
+                      std::to_string(hi) + " (a decimal integer, no leading zero)");
+  return v;
+}
+
+uint64_t parse_unsigned(const std::string& what, const std::string& text, uint64_t lo, uint64_t hi) {
+  bool ok = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos &&
+            (text.size() == 1 || text[0] != '0');
+  uint64_t v = 0;
+  if (ok) {
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long n = std::strtoull(text.c_str(), &end, 10);
+    ok = errno == 0 && *end == '\0';
+    v = n;
+  }
+  if (!ok || v < lo || v > hi)
+    throw ConfigError(what + " '" + echo_value(text) + "': allowed: " + std::to_string(lo) + " .. " +
+                      std::to_string(hi) + " (a decimal integer, no leading zero)");
+  return v;
+}
+
+double parse_real(const std::string& what, const std::string& text, double lo, double hi) {
+  // Digits, one '.', an exponent: strtod's decimal form only.
+  bool ok = !text.empty() && text.find_first_not_of("0123456789.eE+-") == std::string::npos &&
+            text.find_first_of("0123456789") != std::string::npos && text[0] != '+';
+  double v = 0;
+  if (ok) {
+    errno = 0;
+    char* end = nullptr;
+    v = std::strtod(text.c_str(), &end);
+    ok = errno == 0 && *end == '\0' && std::isfinite(v);
+  }
+  if (!ok || v < lo || v > hi)
+    throw ConfigError(what + " '" + echo_value(text) + "': allowed: " + real_text(lo) + " .. " + real_text(hi) +
+                      " (a finite decimal number)");
+  return v;
+}
+
+SpecKeys::SpecKeys(const std::string& what, const std::string& text) {
+  std::stringstream in(text);
+  std::string item;
+  if (text.empty()) throw ConfigError(what + " is empty; allowed: key=value,key=value,...");
+  while (std::getline(in, item, ',')) {
+    const size_t eq = item.find('=');
+    if (item.empty() || eq == std::string::npos || eq == 0)
+      throw ConfigError(what + " '" + echo_value(item) + "': allowed: key=value");
+    const std::string key = item.substr(0, eq);
+    if (m_values.count(key))
+      throw ConfigError(what + " " + key + "= is given twice; allowed: each key once");
+    m_keys.push_back(key);
+    m_values[key] = item.substr(eq + 1);
+  }
+  if (text.back() == ',') throw ConfigError(what + " ends in ','; allowed: key=value,key=value,...");
+}
+
+void distinct_sets(const std::vector<std::string>& sets) {
+  std::map<std::string, std::string> seen;
+  for (const std::string& s : sets) {
+    std::string key = s.substr(0, s.find('='));
+    key.erase(0, key.find_first_not_of(" \t"));
+    const size_t last = key.find_last_not_of(" \t");
+    key.erase(last == std::string::npos ? 0 : last + 1);
+    auto [it, fresh] = seen.emplace(key, s);
+    if (!fresh)
+      throw ConfigError("--set '" + echo_value(it->second) + "' and --set '" + echo_value(s) + "' set " +
+                        echo_value(key) + " twice; allowed: each key once");
+  }
+}
+
+}  // namespace demvp::io
