@@ -164,7 +164,6 @@ void check_points(const Plan& p) {
     } catch (const demvp::ConfigError& e) {
       throw BadInput("--sweep point " + point + ": " + e.what() + " (nothing was run)");
     }
-    }
   }
 }
 

@@ -25,5 +25,5 @@ grep -q "cannot write the summary to standard output" err || fail "no message: $
 pass "closed stdout: exit 1, '$(cut -c1-100 err)', report and outputs written"
 # The same run with stdout open: exit 0, the same report (wall time aside).
 "$PLATFORM" "${S[@]}" --report open.json >/dev/null
-diff <(grep -v wall_time_s open.json) <(grep -v wall_time_s q.json) >/dev/null || fail "the reports differ"
+diff <(report_body open.json) <(report_body q.json) >/dev/null || fail "the reports differ"
 pass "the report is the same with stdout open or closed"

@@ -42,7 +42,7 @@ cmp -s before.json again/report.json || fail "a refused run changed the folder"
 "$PLATFORM" "${small[@]}" -q --outdir again --force || fail "--force"
 "$PLATFORM" "${small[@]}" --print-config >/dev/null
 expect_refused "unknown key" "${small[@]}" --set fpga.ccu=2
-expect_refused "--log-every 0: allowed: N >= 1" "${small[@]}" --log-every 0
+expect_refused "--log-every '0': allowed: 1 .. " "${small[@]}" --log-every 0
 [ "$(ls runs)" = "$(printf '0001\n0002')" ] || fail "--print-config or a refused run made a folder: $(ls runs)"
 pass "--outdir holding a run refused without --force (nothing changed); no folder for --print-config or refused input"
 # The summary's warnings are the report's (configs/small.ini refuses five true contacts).
@@ -57,7 +57,7 @@ pass "the summary's warnings are the report's: $(grep -c '^warning: ' warn.out)"
 # Checkpoints: --checkpoint-dir alone, one at the end; --checkpoint-keep.
 "$PLATFORM" "${small[@]}" -q --checkpoint-dir ck1 || fail "--checkpoint-dir alone"
 [ "$(ls ck1)" = "checkpoint-000000003.ckpt" ] || fail "--checkpoint-dir alone: $(ls ck1)"
-"$PLATFORM" "${small[@]}" -q --set run.steps=5 --checkpoint-every 1 --checkpoint-dir ck2 --checkpoint-keep 2 || fail "--checkpoint-keep"
+"$PLATFORM" --config "$SRC/configs/small.ini" --set scenario.particles=400 --set run.steps=5 --no-software -q --checkpoint-every 1 --checkpoint-dir ck2 --checkpoint-keep 2 || fail "--checkpoint-keep"
 [ "$(ls ck2 | tr '\n' ' ')" = "checkpoint-000000004.ckpt checkpoint-000000005.ckpt " ] || fail "--checkpoint-keep 2: $(ls ck2)"
 expect_refused "--checkpoint-keep shapes an output that is not asked for" "${small[@]}" --checkpoint-keep 2
 pass "--checkpoint-dir alone: a checkpoint at the end; --checkpoint-keep 2 keeps the newest two"
