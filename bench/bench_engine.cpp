@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
 #include "engine/column_engine.hpp"
 #include "reference/reference.hpp"
 
@@ -144,18 +145,19 @@ int main(int argc, char** argv) {
       {}};
   po::options_description desc("options");
   desc.add_options()
-      ("particles", po::value(&n), "scenario.particles (default 200000)")
-      ("steps", po::value(&steps), "steps per run (default 1000)")
+      ("particles", demvp::io::integer_value(&n, 2, 20000000, "--particles"), "scenario.particles (default 200000)")
+      ("steps", demvp::io::integer_value(&steps, 1, 100000000, "--steps"), "steps per run (default 1000)")
       ("config", po::value(&config), "initialisation file (INI); defaults if omitted")
       ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
       ("hash", po::bool_switch(&want_hash), "print a 64-bit FNV-1a hash of the final state (every field)")
       ("shuffle-ids", po::bool_switch(&shuffle_ids), "permute the particle ids (fixed seed)")
-      ("repeat", po::value(&repeat), "run the whole case N times; best and median (default 1)")
+      ("repeat", demvp::io::integer_value(&repeat, 1, 1000, "--repeat"), "run the whole case N times; best and median (default 1)")
       ("reference", po::bool_switch(&with_reference), "run the float reference after each engine run; the ratio");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (n < 1 || steps < 0 || repeat < 1)
       throw cli::UsageError("--particles >= 1, --steps >= 0 and --repeat >= 1 are allowed");
     Config cfg = config.empty() ? Config{} : load_config_file(config);
+    demvp::io::distinct_sets(sets);
     for (const std::string& s : sets) apply_override(cfg, s);
     cfg.scenario.particles = n;
     validate(cfg);

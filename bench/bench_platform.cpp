@@ -31,6 +31,7 @@
 #include <systemc>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
 #include "scenario/scenario.hpp"
@@ -89,6 +90,7 @@ int sc_main(int argc, char* argv[]) {
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     const bool bytes = !no_bytes;
     Config cfg = config.empty() ? Config{} : load_config_file(config);
+    demvp::io::distinct_sets(sets);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);
     if (cfg.platform.boards != 1)

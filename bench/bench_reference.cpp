@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
 #include "config/config.hpp"
 #include "reference/reference.hpp"
 #include "scenario/scenario.hpp"
@@ -87,8 +88,8 @@ int main(int argc, char** argv) {
   po::options_description desc("options");
   desc.add_options()
       ("particles", po::value(&sizes)->composing(), "discs of one run (repeatable; default 50000 and 200000)")
-      ("steps", po::value(&steps), "steps per run (default 1000)")
-      ("cell", po::value(&cell), "the cell edge in diameters (default: the reference's own choice)");
+      ("steps", demvp::io::integer_value(&steps, 0, 100000000, "--steps"), "steps per run (default 1000)")
+      ("cell", demvp::io::real_value(&cell, 0, 1000, "--cell"), "the cell edge in diameters (default: the reference's own choice)");
   return demvp::cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
   for (long n : sizes)
     if (n < 50) throw demvp::cli::UsageError("--particles " + std::to_string(n) + ": allowed: N >= 50 (50 rows)");

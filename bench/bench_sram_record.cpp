@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
 #include "config/config.hpp"
 #include "engine/column_engine.hpp"
 #include "engine/sram_record.hpp"
@@ -50,14 +51,15 @@ int main(int argc, char** argv) {
       false};
   po::options_description desc("options");
   desc.add_options()
-      ("particles", po::value(&n), "scenario.particles (default 20000)")
-      ("steps", po::value(&steps), "steps run before the timing, so that records carry contacts (default 200)")
+      ("particles", demvp::io::integer_value(&n, 2, 20000000, "--particles"), "scenario.particles (default 20000)")
+      ("steps", demvp::io::integer_value(&steps, 0, 100000000, "--steps"), "steps run before the timing, so that records carry contacts (default 200)")
       ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
-      ("repeat", po::value(&repeat), "pack and unpack N times; best and median (default 5)");
+      ("repeat", demvp::io::integer_value(&repeat, 1, 1000, "--repeat"), "pack and unpack N times; best and median (default 5)");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (n < 1 || steps < 0 || repeat < 1)
       throw cli::UsageError("--particles >= 1, --steps >= 0 and --repeat >= 1 are allowed");
     Config cfg;
+    demvp::io::distinct_sets(sets);
     for (const std::string& s : sets) apply_override(cfg, s);
     cfg.scenario.particles = n;
     validate(cfg);

@@ -32,7 +32,7 @@ target_link_libraries(gen_config_doc PRIVATE demvp_cli)
 
 # docs/record-layout.md's tables are this tool's output (the record format is in sc_models/engine).
 add_executable(sram_record_table tools/sram_record_table.cpp)
-target_link_libraries(sram_record_table PRIVATE demvp_engine demvp_cli)
+target_link_libraries(sram_record_table PRIVATE demvp_engine demvp_cli demvp_io)
 
 # The command-line front end of every executable (--help, --version, argument checks; cli/).
 # version.cpp is written at every build (cli/version.cmake): the git commit of the tree built.

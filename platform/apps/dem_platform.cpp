@@ -476,7 +476,11 @@ void software_figures(const Options& opt, const Config& cfg, const Assembly& ass
     info.software_run = true;
     info.software_counts = top.host().software()->counts();
     info.software_time_s = top.host().phases().total.to_seconds();
-  } else if (!opt.no_software && g_signal == 0) {
+  } else if (!opt.no_software) {
+    if (g_signal != 0) {  // stopped before the reference (or in the read-back): no speedup
+      info.complete = false;
+      return;
+    }
     ReferenceSim ref(cfg, assembly);
     for (int64_t s = 0; s < cfg.run.steps && g_signal == 0; ++s) ref.step();
     if (g_signal != 0) {  // stopped: no speedup, and the report says it is incomplete

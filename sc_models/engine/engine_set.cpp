@@ -22,9 +22,10 @@ std::vector<int> partition(const std::vector<int>& pops, int B) {
   return first;
 }
 
+// An input error (exit 2 before the run): the configuration asks for more boards than columns.
 void too_many_boards(int B, int C) {
   if (B > C)
-    throw std::runtime_error("platform.boards = " + std::to_string(B) + " but the assembly has only " +
+    throw ConfigError("platform.boards = " + std::to_string(B) + " but the assembly has only " +
                              std::to_string(C) + " columns; allowed: at most one board per column");
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/front_end.hpp"
+#include "io/numbers.hpp"
 #include "config/config.hpp"
 #include "datapath/formats.hpp"
 #include "engine/sram_record.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     if (!layout.empty() && layout != "state" && layout != "paper34")
       throw cli::UsageError("--layout '" + echo_value(layout) + "': allowed: state, paper34");
     Config cfg;
+    demvp::io::distinct_sets(sets);
     for (const std::string& s : sets) apply_override(cfg, s);
     validate(cfg);
     const hw::Formats fmt = hw::make_constants(cfg, resolve_physics(cfg, 100, 20)).fmt;

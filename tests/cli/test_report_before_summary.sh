@@ -27,3 +27,8 @@ pass "closed stdout: exit 1, '$(cut -c1-100 err)', report and outputs written"
 "$PLATFORM" "${S[@]}" --report open.json >/dev/null
 diff <(report_body open.json) <(report_body q.json) >/dev/null || fail "the reports differ"
 pass "the report is the same with stdout open or closed"
+# An input the run cannot take is exit 2 (nothing run), whichever module finds it: more boards
+# than the assembly has columns.
+set +e; "$PLATFORM" --config "$SRC/configs/small.ini" --set platform.boards=27 --no-software -q 2>err; rc=$?; set -e
+[ $rc -eq 2 ] && grep -q "at most one board per column" err || fail "platform.boards = 27 on 26 columns: exit $rc: $(cat err)"
+pass "more boards than columns: exit 2"
