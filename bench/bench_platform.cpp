@@ -90,7 +90,6 @@ int sc_main(int argc, char* argv[]) {
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     const bool bytes = !no_bytes;
     Config cfg = config.empty() ? Config{} : load_config_file(config);
-    demvp::io::distinct_sets(sets);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);
     if (cfg.platform.boards != 1)

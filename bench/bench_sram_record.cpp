@@ -59,7 +59,6 @@ int main(int argc, char** argv) {
     if (n < 1 || steps < 0 || repeat < 1)
       throw cli::UsageError("--particles >= 1, --steps >= 0 and --repeat >= 1 are allowed");
     Config cfg;
-    demvp::io::distinct_sets(sets);
     for (const std::string& s : sets) apply_override(cfg, s);
     cfg.scenario.particles = n;
     validate(cfg);

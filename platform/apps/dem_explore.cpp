@@ -617,6 +617,7 @@ int cmd_binding(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  demvp::io::ignore_sigpipe();
   Options o;
   const demvp::cli::Program program{
       "dem_explore",
@@ -675,7 +676,6 @@ int main(int argc, char** argv) {
       throw BadInput("--threads " + std::to_string(o.threads) + ": allowed: 1 .. 256");
     if ((!o.part.empty() || !o.grid.empty()) && o.study != "design")
       throw BadInput("--part and --grid belong to --study design");
-    demvp::io::distinct_sets(o.sets);
     check_paths(o);
     if (!o.collect.empty()) return cmd_collect(o);
     if (!o.balance_table.empty()) return cmd_balance_table(o);

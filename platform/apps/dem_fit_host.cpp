@@ -11,6 +11,7 @@
 #include "cli/front_end.hpp"
 #include "host/cost_model.hpp"
 #include "io/numbers.hpp"
+#include "io/output_set.hpp"
 #include "reference/reference.hpp"
 
 namespace po = boost::program_options;
@@ -22,6 +23,7 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  demvp::io::ignore_sigpipe();
   std::string config;
   std::vector<std::string> sets;
   const cli::Program program{
@@ -35,7 +37,6 @@ int main(int argc, char** argv) {
       "config", po::value(&config), "benchmark configuration (defaults if omitted)")(
       "set", po::value(&sets)->composing(), "override section.key=value (repeatable)");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
-    io::distinct_sets(sets);
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     // The figure is for the benchmark's size: a different size given explicitly is refused, not

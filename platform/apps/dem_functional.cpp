@@ -27,6 +27,7 @@ extern "C" void on_signal(int sig) { g_signal = sig; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  io::ignore_sigpipe();
   std::string config, state_out;
   bool force = false;
   std::vector<std::string> sets;
@@ -44,7 +45,6 @@ int main(int argc, char** argv) {
       "state-out", po::value(&state_out), "write the final particle state (text) to this file")(
       "force", po::bool_switch(&force), "replace an existing read-only --state-out");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
-    io::distinct_sets(sets);
     Config cfg = config.empty() ? Config{} : load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);
@@ -67,14 +67,12 @@ int main(int argc, char** argv) {
       return 128 + g_signal;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!state_out.empty()) io::write_file_atomic(state_out, dump_state(e));  // the file before the talk
     std::printf("functional engine (%s%s): %lld particles (of %lld at start), %lld steps, %.3f s wall\n",
                 cfg.source.c_str(), sets.empty() ? "" : (" with " + std::to_string(sets.size()) + " --set").c_str(),
                 static_cast<long long>(e.particles()), static_cast<long long>(a.particles.size()),
                 static_cast<long long>(cfg.run.steps), wall);
-    if (!state_out.empty()) {
-      io::write_file_atomic(state_out, dump_state(e));
-      std::printf("final state written to %s\n", state_out.c_str());
-    }
-    return 0;
+    if (!state_out.empty()) std::printf("final state written to %s\n", state_out.c_str());
+    return io::stdout_ok() ? 0 : 1;
   });
 }

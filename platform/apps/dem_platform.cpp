@@ -110,7 +110,6 @@ void check_outputs(const Options& opt, const Config& cfg, int64_t start_step) {
 // The configuration of the run: the checkpoint's on --restart (only run.steps may change, to go
 // further), else the file's (or the defaults) with the --set overrides; validated.
 Config load_run_config(const Options& opt, Checkpoint& ckpt) {
-  io::distinct_sets(opt.sets);
   Config cfg;
   if (!opt.restart.empty()) {
     if (!opt.config.empty())
@@ -242,10 +241,18 @@ bool check_output_options(const Options& opt) {
 void refuse_idle_fault(PlatformTop& top, const PlatformTop::Fault& f) {
   if (f.bram >= 0 || f.side >= 0) return;
   uint64_t in_area = 0;
-  if (top.board(f.board).column_at(f.bank, f.offset, in_area) < 0)
-    throw ConfigError("--inject-fault bank=" + std::to_string(f.bank) + ",offset=" + std::to_string(f.offset) +
-                      " with --strict: the byte lies in no column's area of board " + std::to_string(f.board) +
+  sc::Board& b = top.board(f.board);
+  const std::string what = "--inject-fault bank=" + std::to_string(f.bank) + ",offset=" + std::to_string(f.offset) +
+                           ",bit=" + std::to_string(f.bit) + " with --strict: ";
+  if (b.column_at(f.bank, f.offset, in_area) < 0)
+    throw ConfigError(what + "the byte lies in no column's area of board " + std::to_string(f.board) +
                       " (the hardware never reads it); allowed: a byte of a column area (--dump-sram shows them)");
+  // The record layout's field table: a bit in none of its fields is padding, never decoded.
+  const int at = static_cast<int>(in_area % b.record().bytes()) * 8 + f.bit;
+  for (const auto& fd : b.record().fields())
+    if (at >= fd.byte_offset * 8 + fd.bit && at < fd.byte_offset * 8 + fd.bit + fd.bits) return;
+  throw ConfigError(what + "the bit is padding of the " + hw::to_string(b.record().layout()) +
+                    " record (no field holds it); allowed: a bit of a field (docs/record-layout.md)");
 }
 
 // The kernel's settings, the signal handlers and the platform; a restart's state loaded into it.
@@ -529,6 +536,7 @@ int run(const Options& opt) {
   const Config cfg = load_run_config(opt, ckpt);
   check_checkpoint_options(opt);
   if (opt.print_config) {
+    for (const std::string& n : io::repeated_sets(opt.sets)) std::cout << "# " << n << "\n";
     std::cout << print_config(cfg);
     return 0;
   }

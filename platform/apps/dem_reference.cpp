@@ -146,6 +146,7 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
 }  // namespace
 
 int main(int argc, char** argv) {
+  io::ignore_sigpipe();
   std::string config, measures, lmp_data, lmp_in, lmp_out = "lammps_measures.txt";
   std::vector<std::string> sets;
   int64_t steps = -1, every = 50;
@@ -177,7 +178,6 @@ int main(int argc, char** argv) {
       "force", po::bool_switch(&force), "replace existing read-only output files");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (config.empty()) throw ConfigError("--config FILE is required");
-    io::distinct_sets(sets);
     Config cfg = load_config_file(config);
     for (const auto& s : sets) apply_override(cfg, s);
     validate(cfg);

@@ -91,18 +91,28 @@ SpecKeys::SpecKeys(const std::string& what, const std::string& text) {
   if (text.back() == ',') throw ConfigError(what + " ends in ','; allowed: key=value,key=value,...");
 }
 
-void distinct_sets(const std::vector<std::string>& sets) {
-  std::map<std::string, std::string> seen;
+std::vector<std::string> repeated_sets(const std::vector<std::string>& sets) {
+  std::vector<std::string> keys;
+  std::map<std::string, std::vector<std::string>> values;
   for (const std::string& s : sets) {
-    std::string key = s.substr(0, s.find('='));
+    const size_t eq = s.find('=');
+    std::string key = s.substr(0, eq);
     key.erase(0, key.find_first_not_of(" \t"));
     const size_t last = key.find_last_not_of(" \t");
     key.erase(last == std::string::npos ? 0 : last + 1);
-    auto [it, fresh] = seen.emplace(key, s);
-    if (!fresh)
-      throw ConfigError("--set '" + echo_value(it->second) + "' and --set '" + echo_value(s) + "' set " +
-                        echo_value(key) + " twice; allowed: each key once");
+    if (!values.count(key)) keys.push_back(key);
+    values[key].push_back(eq == std::string::npos ? "" : s.substr(eq + 1));
   }
+  std::vector<std::string> notes;
+  for (const std::string& k : keys) {
+    const std::vector<std::string>& v = values[k];
+    if (v.size() < 2) continue;
+    std::string list;
+    for (const std::string& x : v) list += (list.empty() ? "" : ", ") + echo_value(x);
+    notes.push_back("--set " + echo_value(k) + " given " + std::to_string(v.size()) + " times (" + list +
+                    "): the last, " + echo_value(v.back()) + ", wins");
+  }
+  return notes;
 }
 
 }  // namespace demvp::io

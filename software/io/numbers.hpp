@@ -4,7 +4,7 @@
 // hex, nan or inf), both whole-string and range-checked; a ConfigError names the option, the
 // text and the allowed range. Command-line options take them through integer_value and
 // real_value; the keys of a comma-separated spec (--inject-fault) through SpecKeys, which
-// refuses a repeated key; --set through distinct_sets, which refuses one key given twice.
+// refuses a repeated key; --set given twice for one key is last-wins, said by repeated_sets.
 #pragma once
 
 #include <cstdint>
@@ -56,7 +56,9 @@ class SpecKeys {
   std::map<std::string, std::string> m_values;
 };
 
-// The --set assignments, each key once: a key given twice is a ConfigError naming both.
-void distinct_sets(const std::vector<std::string>& sets);
+// --set given more than once for one key: the last one wins (as a later line of the file would),
+// and each such key gets one line saying so ("--set run.steps given 2 times (3, 5): the last, 5,
+// wins"), which dem_platform --print-config shows as comments. Empty when every key is set once.
+std::vector<std::string> repeated_sets(const std::vector<std::string>& sets);
 
 }  // namespace demvp::io

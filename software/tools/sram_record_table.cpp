@@ -34,7 +34,6 @@ int main(int argc, char** argv) {
     if (!layout.empty() && layout != "state" && layout != "paper34")
       throw cli::UsageError("--layout '" + echo_value(layout) + "': allowed: state, paper34");
     Config cfg;
-    demvp::io::distinct_sets(sets);
     for (const std::string& s : sets) apply_override(cfg, s);
     validate(cfg);
     const hw::Formats fmt = hw::make_constants(cfg, resolve_physics(cfg, 100, 20)).fmt;

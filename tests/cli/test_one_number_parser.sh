@@ -1,6 +1,7 @@
 # One number parser (software/io/numbers.hpp, docs/robustness.md "Numbers"): decimal digits only
-# (no octal, no 0x, no leading zero), the whole string, range-checked, and each key once, for every
-# numeric option, the --inject-fault spec and --set.
+# (no octal, no 0x, no leading zero), the whole string, range-checked, and each key of the
+# --inject-fault spec once, for every numeric option; --set twice for one key is last-wins,
+# shown by --print-config.
 source "$(dirname "$0")/lib.sh"
 EXPLORE="$BUILD/platform/dem_explore"
 REFERENCE="$BUILD/platform/dem_reference"
@@ -18,7 +19,6 @@ refused "offset=010 (octal before)" "offset= '010': allowed: 0 .. " "$PLATFORM" 
 refused "bank=0x1" "bank= '0x1': allowed: 0 .. 3" "$PLATFORM" "${S[@]}" --inject-fault bank=0x1,offset=10,bit=3,step=5
 refused "offset=+8" "offset= '+8'" "$PLATFORM" "${S[@]}" --inject-fault $F,offset=+8
 refused "a repeated key" "offset= is given twice" "$PLATFORM" "${S[@]}" --inject-fault $F,offset=8,offset=9
-refused "--set twice for one key" "set run.steps twice" "$PLATFORM" "${S[@]}" --set run.steps=4
 refused "--vcd-max-bytes -1" "--vcd-max-bytes '-1': allowed: 1 .. " "$PLATFORM" "${S[@]}" --vcd v.vcd --vcd-max-bytes -1
 refused "--threads 2x" "--threads '2x': allowed: 1 .. 256" "$PLATFORM" "${S[@]}" --threads 2x
 refused "--png-size 0x100" "--png-size '0x100'" "$PLATFORM" "${S[@]}" --png-dir p --png-every 1 --png-size 0x100
@@ -27,8 +27,11 @@ refused "dem_explore --steps -3" "--steps '-3': allowed: 1 .. " "$EXPLORE" --con
 refused "dem_explore --jobs 1e3" "--jobs '1e3'" "$EXPLORE" --config "$SRC/configs/small.ini" --sweep fpga.ccus=1,2 --out e --jobs 1e3
 [ ! -e e ] || fail "dem_explore made its --out before refusing"
 refused "dem_reference --every 0x10" "--every '0x10'" "$REFERENCE" "${S[@]:0:6}" --every 0x10
-refused "dem_reference --set twice" "twice" "$REFERENCE" "${S[@]:0:6}" --set run.steps=2
-refused "dem_functional --set twice" "twice" "$FUNCTIONAL" "${S[@]:0:6}" --set scenario.particles=500
+# --set twice for one key: the last wins, and --print-config says so.
+"$PLATFORM" "${S[@]}" --set run.steps=4 --print-config >pc.txt
+grep -qx "# --set run.steps given 2 times (6, 4): the last, 4, wins" pc.txt && grep -qx "steps = 4" pc.txt ||
+  fail "--set twice: $(head -3 pc.txt)"
+pass "--set twice: $(head -1 pc.txt)"
 # The forms that are numbers still are.
 "$PLATFORM" "${S[@]}" --inject-fault bank=0,offset=7804,bit=3,step=5 --threads 1 --report r.json
 grep -q '"offset": 7804' r.json || fail "a decimal offset not taken"
