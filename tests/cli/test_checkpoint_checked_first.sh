@@ -24,8 +24,12 @@ pass "a corrupted configuration text: $(cut -c1-120 err)"
 sweep=(--config "$SRC/configs/small.ini" --set scenario.particles=2000 --sweep run.steps=3000 --out sw --jobs 1 --threads 1 -q)
 "$EXPLORE" "${sweep[@]}" 2>err &
 pid=$!
-for _ in $(seq 1 1000); do ls sw/points/*/run_args.txt >/dev/null 2>&1 && break; sleep 0.01; done
-sleep 0.5
+# Once the point's step log has passed step 10 (the simulation runs, its handlers are in place).
+for _ in $(seq 1 30000); do
+  [ "$(grep -c '^ *[1-9][0-9]* ' sw/points/*/log.txt 2>/dev/null)" -ge 1 ] 2>/dev/null && break
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.01
+done
 kill -TERM $pid
 set +e; wait $pid; rc=$?; set -e
 [ $rc -eq 143 ] || fail "the stopped sweep: exit $rc: $(cat err)"

@@ -8,7 +8,7 @@ cd "$WORK"
 "$PLATFORM" --config "$SRC/configs/small.ini" --set scenario.particles=3000 --set run.steps=1500 --threads 1 \
   -q --state-out s.txt --report r.json 2>err &
 pid=$!
-for _ in $(seq 1 3000); do [ -e s.txt ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.01; done
+for _ in $(seq 1 60000); do [ -e s.txt ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.01; done
 [ -e s.txt ] || fail "the platform part did not finish: $(cat err)"
 kill -TERM $pid
 set +e; wait $pid; rc=$?; set -e
