@@ -5,8 +5,8 @@
 // Usage: bench_sram_record [--particles N] [--steps S] [--set section.key=value]... [--repeat N]
 //   The default scenario (the section-5 implosion) with N particles, run for S
 //   steps so that the records carry contacts; then every column is packed into and unpacked from
-//   one buffer, N times (best and median reported), for the state layout at the configuration's
-//   formats and, at 16-bit words and 6 slots, the paper34 layout. The engine's time for 20 more
+//   one buffer, N times (best and median reported), for the paper and the full layout at the
+//   configuration's formats (the paper layout only with six slots). The engine's time for 20 more
 //   steps gives the ns/particle-step beside it.
 #include <algorithm>
 #include <chrono>
@@ -79,20 +79,13 @@ int main(int argc, char** argv) {
                 "%.1f ns/particle-step\n",
                 records, e.columns(), static_cast<double>(in_use) / static_cast<double>(records),
                 engine_ns);
-    std::vector<hw::RecordLayout> layouts = {hw::RecordLayout::state};
+    std::vector<hw::RecordLayout> layouts = {hw::RecordLayout::full};
     const hw::Formats& fmt = e.constants().fmt;
-    if (fmt.w == 16 && cfg.fpga.slots == 6) layouts.push_back(hw::RecordLayout::paper34);
+    if (cfg.fpga.slots == 6) layouts.insert(layouts.begin(), hw::RecordLayout::paper);
     for (hw::RecordLayout lay : layouts) {
-      const hw::SramRecord L(lay, fmt, cfg.fpga.slots);
+      const hw::SramRecord L(lay, fmt, cfg.fpga.slots, e.max_id());
       std::vector<std::vector<hw::Record>> cols(static_cast<size_t>(e.columns()));
-      for (int k = 0; k < e.columns(); ++k) {
-        cols[static_cast<size_t>(k)] = e.column(k);
-        if (lay == hw::RecordLayout::paper34)  // within its 15-bit reference and 16-bit x
-          for (hw::Record& r : cols[static_cast<size_t>(k)]) {
-            r.id &= 0x7fffu;
-            r.x = std::clamp(r.x, -32767, 32767);
-          }
-      }
+      for (int k = 0; k < e.columns(); ++k) cols[static_cast<size_t>(k)] = e.column(k);
       std::vector<uint8_t> buf(max_col * L.bytes());
       std::vector<hw::Record> back;
       back.reserve(max_col);

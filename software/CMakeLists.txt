@@ -8,7 +8,7 @@
 set(DEMVP_CONFIG_LAYER_DIR ${CMAKE_CURRENT_BINARY_DIR}/config_layer)
 file(MAKE_DIRECTORY ${DEMVP_CONFIG_LAYER_DIR})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/config ${DEMVP_CONFIG_LAYER_DIR}/config SYMBOLIC)
-add_library(demvp_config config/config.cpp)
+add_library(demvp_config config/config.cpp config/record_layout.cpp)
 target_include_directories(demvp_config PRIVATE ${DEMVP_CONFIG_LAYER_DIR}
                            INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 

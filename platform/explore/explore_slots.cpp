@@ -63,6 +63,9 @@ Point case_point(const Plan& p, const SlotsSpec& spec, const Case& cs, int r, co
   pt.sets = word_formats(w);
   pt.sets.emplace_back("fpga.slots", std::to_string(n));
   pt.sets.emplace_back("fpga.slot_policy", pol);
+  // Slot counts other than six and the first and nearest policies keep neighbour ids, which only
+  // the full SRAM record carries (docs/record-layout.md).
+  if (pol != "sector") pt.sets.emplace_back("fpga.record_layout", "full");
   // The write back moves one block-RAM entry per fast cycle (section 4.3.5): a record of
   // three or four entries takes as many cycles.
   const int db = pol == "nearest" ? hw::slot_distance_bits(w - 6) : 0;

@@ -1,6 +1,10 @@
 #include "outputs/state_dump.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
+
+#include "engine/sram_record.hpp"
 
 namespace demvp {
 
@@ -12,7 +16,16 @@ std::string dump_state(const hw::EngineView& e) {
   // Global x from the column that holds the record (waiting movers are already re-based).
   const Snapshot s = e.snapshot();
   o.precision(17);
-  for (const hw::Record& r : e.records()) {
+  // Each record as the machine holds it between steps: through the configuration's SRAM record
+  // (docs/record-layout.md), so that a field the layout does not carry prints as it comes back.
+  const Config& cfg = e.config();
+  const hw::SramRecord layout(cfg.fpga.record_layout, e.constants().fmt, cfg.fpga.slots,
+                              static_cast<uint64_t>(std::max<int64_t>(cfg.scenario.particles - 1, 0)));
+  std::vector<uint8_t> bytes(layout.bytes());
+  for (const hw::Record& held : e.records()) {
+    hw::Record r;
+    layout.pack(held, bytes.data());
+    layout.unpack(bytes.data(), r);
     o << r.id << ' ' << r.type << ' ' << r.y << ' ' << r.theta << ' ' << r.vx << ' ' << r.vy << ' '
       << r.w << ' ' << r.fx << ' ' << r.fy << ' ' << r.m;
     for (const hw::Slot& sl : r.slots)

@@ -1,12 +1,14 @@
 #include "outputs/vtk_output.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
+#include "top/bulk_measures.hpp"
 #include "top/report.hpp"
 
 namespace demvp {
@@ -166,10 +168,13 @@ void VtkOutput::maybe_write(const hw::EngineView& e, int64_t step) {
   for (size_t i = 0; i < id.size(); ++i) index[id[i]] = static_cast<int64_t>(i);
   struct Held { uint32_t lo, hi; bool from_hi; uint32_t i, j; int32_t fn, fs; };
   std::vector<Held> held;
+  const std::vector<std::array<int64_t, hw::kMaxSlots>> nb = slot_neighbours(e);
   for (size_t i = 0; i < rec.size(); ++i)
-    for (const hw::Slot& s : rec[i]->slots) {
-      if (s.state == hw::SlotState::empty || s.id > max_id || index[s.id] < 0) continue;
-      const uint32_t a = id[i], b = s.id;
+    for (size_t k = 0; k < hw::kMaxSlots; ++k) {
+      const hw::Slot& s = rec[i]->slots[k];
+      const int64_t jn = nb[i][k];
+      if (s.state == hw::SlotState::empty || jn < 0 || jn > max_id || index[static_cast<size_t>(jn)] < 0) continue;
+      const uint32_t a = id[i], b = static_cast<uint32_t>(jn);
       held.push_back({std::min(a, b), std::max(a, b), a > b, static_cast<uint32_t>(i),
                       static_cast<uint32_t>(index[b]), s.fn, s.fs});
     }

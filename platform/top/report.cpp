@@ -353,6 +353,12 @@ void add_failures_and_work(Json& r, const hw::EngineView& e) {
     r["slot_replacements"] = s.slot_replacements;
     r["slot_replacements_touching"] = s.slot_replaced_touching;
   }
+  // Only under fpga.slot_policy = sector: shear histories a sector gave to another neighbour
+  // (dropped) or that no candidate took (orphaned), docs/record-layout.md.
+  if (e.config().fpga.slot_policy == SlotPolicy::sector) {
+    r["sector_histories_dropped"] = s.sector_history_dropped;
+    r["sector_histories_orphaned"] = s.sector_history_orphaned;
+  }
   r["reference_aliases"] = s.ref_aliases;
   // Records read from SRAM that no longer named a particle (a flipped bit: --inject-fault).
   r["sram_corrupt_ids"] = s.sram_bad_ids;
@@ -613,6 +619,10 @@ void summary_failures(Summary& s) {
   if (!field(r, "slot_replacements").is_null())
     s.line("contacts displaced by nearer candidates (fpga.slot_policy = nearest): %lld (%lld true contacts)\n",
            s.ll(field(r, "slot_replacements")), s.ll(field(r, "slot_replacements_touching")));
+  if (!field(r, "sector_histories_dropped").is_null())
+    s.line("shear histories (fpga.slot_policy = sector): %lld given to another neighbour and dropped, %lld left "
+           "in a sector no candidate took\n",
+           s.ll(field(r, "sector_histories_dropped")), s.ll(field(r, "sector_histories_orphaned")));
   summary_particles(s, "lost_list", "lost particle");
   s.line("domain exits: %lld; position clamps: %lld; outside the domain now: %lld; steps with overlaps "
          "but no contacts found: %lld\n",

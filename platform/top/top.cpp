@@ -301,9 +301,9 @@ void PlatformTop::add_fault(const Fault& f) {
                                     : "0.right .. " + std::to_string(boards() - 2) + ".right, 1.left .. " +
                                           std::to_string(boards() - 1) + ".left"));
   if (f.bram >= 0) {
-    if (m_engine->constants().fmt.w != 16 || m_cfg.fpga.slot_policy != SlotPolicy::first)
+    if (m_engine->constants().fmt.w != 16 || m_cfg.fpga.slot_policy == SlotPolicy::nearest)
       throw ConfigError("--inject-fault bram=: the block RAM's word layout is modelled for fpga.word_bits = 16 and "
-                        "fpga.slot_policy = first only; allowed: those settings");
+                        "fpga.slot_policy = sector or first only; allowed: those settings");
     const uint64_t slot_bytes = static_cast<uint64_t>(m_cfg.fpga.bram_capacity) * bram_record_bytes();
     if (f.offset >= slot_bytes)
       throw ConfigError("--inject-fault offset=" + std::to_string(f.offset) + " in a block RAM: allowed: 0 .. " +

@@ -54,7 +54,8 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a)
       m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
       m_k(make_constants(cfg, m_phys)),
       m_slots(std::min(cfg.fpga.slots, kMaxSlots)),
-      m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest) {
+      m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest),
+      m_sector(cfg.fpga.slot_policy == SlotPolicy::sector) {
   m_bound = layout_columns(cfg, m_k, a);
   m_hi = static_cast<int>(m_bound.size()) - 1;
   uint32_t max_id = 0;
@@ -69,7 +70,8 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a, const std::vect
       m_phys(resolve_physics(cfg, a.domain.width, a.domain.height)),
       m_k(make_constants(cfg, m_phys)),
       m_slots(std::min(cfg.fpga.slots, kMaxSlots)),
-      m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest) {
+      m_nearest(cfg.fpga.slot_policy == SlotPolicy::nearest),
+      m_sector(cfg.fpga.slot_policy == SlotPolicy::sector) {
   m_bound = bounds;
   if (bounds.size() < 2 || self < 0 || static_cast<size_t>(self) >= first.size())
     throw std::invalid_argument("ColumnEngine: board " + std::to_string(self) + " of a partition into " +
@@ -326,18 +328,56 @@ void ColumnEngine::set_distance(Record& a, int s, bool touching, uint16_t dist) 
   a.touch = static_cast<uint16_t>((a.touch & ~(1u << s)) | (touching ? 1u << s : 0u));
 }
 
+// fpga.slot_policy = sector: neighbour b takes a's slot s, the direction sector of the pair
+// (contact_sector). The shear history the slot brought from the previous step stays with the
+// sector: from here to the force update the slot's fn holds kSectorHistory and the tag of the
+// neighbour that history belongs to (0: the sector had none), and the force update gives it to
+// the occupant only when the tags agree. Of two candidates in one sector the nearer (the
+// contact check's |dx| + |dy|; equal: the lower id) keeps it and the other is refused, counted
+// as a slot overflow (docs/hardware-rules.md).
+void ColumnEngine::insert_sector(Record& a, uint32_t b_id, int s, bool touching, uint16_t dist) {
+  Slot& sl = a.slots[static_cast<size_t>(s)];
+  if (sl.state != SlotState::current) {
+    const bool old = sl.state == SlotState::old;
+    const int32_t held = old ? static_cast<int32_t>(kSectorHistory | (sl.id & kTagMask)) : 0;
+    sl = Slot{b_id, SlotState::current, held, old ? sl.fs : 0};
+    set_distance(a, s, touching, dist);
+    a.live = static_cast<uint16_t>(a.live | 1u << s);
+    if (m_insert_log) m_insert_log->push_back({a.id, b_id, s});
+    return;
+  }
+  const uint16_t d0 = a.dist[static_cast<size_t>(s)];
+  const bool nearer = dist < d0 || (dist == d0 && b_id < sl.id);
+  ++m_stats.slot_overflows;
+  if (nearer ? (a.touch >> s & 1u) != 0 : touching) ++m_stats.slot_overflow_touching;
+  if (!nearer) {
+    if (m_insert_log) m_insert_log->push_back({a.id, b_id, kRefused});
+    return;
+  }
+  sl.id = b_id;  // the history and its tag stay with the sector
+  set_distance(a, s, touching, dist);
+  if (m_insert_log) m_insert_log->push_back({a.id, b_id, s});
+}
+
 // A pair that passed the filter goes into both records' slots, or into the one this board owns
-// when the other record is a neighbour board's edge copy (null). The distance the nearest policy
-// compares is |dx| + |dy| (pos raw, < 2 x 2R), which the contact check unit's subtractors give
-// with one adder more; the squared distance of Eq. (1) would need the multipliers section 4.3.2
-// keeps out of the unit (docs/hardware-rules.md). It is the same for both records of the pair.
+// when the other record is a neighbour board's edge copy (null). The distance the nearest and
+// sector policies compare is |dx| + |dy| (pos raw, < 2 x 2R), which the contact check unit's
+// subtractors give with one adder more; the squared distance of Eq. (1) would need the
+// multipliers section 4.3.2 keeps out of the unit (docs/hardware-rules.md). It is the same for
+// both records of the pair, and their sectors are opposite (contact_sector of b - a and a - b).
 void ColumnEngine::check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx,
                               int64_t dy, CcWork& w) {
   const bool touching = dx * dx + dy * dy < m_k.d2_contact;
-  const uint16_t dist =
-      m_nearest ? static_cast<uint16_t>((std::abs(dx) + std::abs(dy)) >> m_dist_shift) : uint16_t{0};
-  if (a) { insert_contact(*a, b_id, touching, dist); ++w.inserts; }
-  if (b) { insert_contact(*b, a_id, touching, dist); ++w.inserts; }
+  const uint16_t dist = m_nearest || m_sector
+                            ? static_cast<uint16_t>((std::abs(dx) + std::abs(dy)) >> m_dist_shift)
+                            : uint16_t{0};
+  if (m_sector) {
+    if (a) { insert_sector(*a, b_id, contact_sector(dx, dy), touching, dist); ++w.inserts; }
+    if (b) { insert_sector(*b, a_id, contact_sector(-dx, -dy), touching, dist); ++w.inserts; }
+  } else {
+    if (a) { insert_contact(*a, b_id, touching, dist); ++w.inserts; }
+    if (b) { insert_contact(*b, a_id, touching, dist); ++w.inserts; }
+  }
   if (a) ++w.candidates;  // counted once, by the board that owns the left record
 }
 
@@ -758,13 +798,8 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
       r.dist = p[i].dist;
       r.touch = p[i].touch;
     }
-    note_clean(r);
   }
   p.swap(recs);
-}
-
-void ColumnEngine::note_clean(const Record& r) {
-  if (m_clean && !SramRecord::clean_record(r, m_nearest)) m_clean = false;
 }
 
 void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layout) {
@@ -772,9 +807,8 @@ void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layo
   // Speed only: the first cache line of each record of the column the interface unit loads next.
   if (k + 1 < columns())
     for (const Record& r : m_cols[static_cast<size_t>(k + 1)].p) __builtin_prefetch(&r, 1);
-  const SramRecord::OverResult res = layout.unpack_over(src, p.size(), p.data(), m_clean);
+  const SramRecord::OverResult res = layout.unpack_over(src, p.size(), p.data(), m_nearest);
   m_stats.sram_bad_ids += res.other_ids;
-  if (res.unclean) m_clean = false;
   for (Record& r : p)
     if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
 }
@@ -898,6 +932,7 @@ struct ColumnEngine::ForceColumn {
   bool spring_walls = false, left_wall = false, right_wall = false;
   int slots = 0;
   unsigned slot_bits = 0;  // the live bits of the slots in use
+  bool sector = false;     // fpga.slot_policy = sector
 };
 
 // One particle's sums before saturation and what it evaluated (contacts and wall contacts).
@@ -929,7 +964,10 @@ template <class Modes>
   unsigned live = r.live & ~c.slot_bits;  // the slots past `slots` (never filled) as they are
   for (int s = 0; s < c.slots; ++s) {
     Slot& sl = r.slots[static_cast<size_t>(s)];
-    if (sl.state == SlotState::old) sl = Slot{};
+    if (sl.state == SlotState::old) {
+      if (c.sector && sl.fs != 0) ++m_stats.sector_history_orphaned;
+      sl = Slot{};
+    }
     if (sl.state != SlotState::current) continue;
     int jcol = -1;
     const Record* const jp = slot_neighbour(c, sl.id, jcol);
@@ -946,6 +984,10 @@ template <class Modes>
     in.wi = r.w;
     in.wj = j.w;
     in.fs_old = sl.fs;
+    if (c.sector && ((sl.fn & kSectorHistory) == 0 || ((static_cast<uint32_t>(sl.fn) ^ sl.id) & kTagMask) != 0)) {
+      if (sl.fs != 0) ++m_stats.sector_history_dropped;  // another neighbour's history
+      in.fs_old = 0;
+    }
     ++f.contacts;
     const ContactOut out = force_contact(m_k, md, in, sat);
     if (!out.touching) {
@@ -998,6 +1040,7 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
   c.half_height = m_k.half_height;
   c.slots = m_slots;
   c.slot_bits = (1u << c.slots) - 1;
+  c.sector = m_sector;
   const fx::Format V = md.vel(m_k);
   SatCounts sat;  // this column's saturations, added to the totals at the end
   uint64_t contacts = 0, touching = 0, wall_contacts = 0, cycles = 0;
@@ -1215,7 +1258,6 @@ void ColumnEngine::give_movers(int k, int side, const std::vector<Record>& in, c
   for (size_t i = 0; i < in.size(); ++i) {
     if (in[i].id >= m_where.ids()) throw std::logic_error("ColumnEngine::give_movers: particle id beyond the assembly's");
     to.push_back(in[i]);
-    note_clean(in[i]);
     m_where.flags(in[i].id) = i < flags.size() ? flags[i] : 0;
   }
 }
@@ -1301,6 +1343,7 @@ void io(Archive& ar, EngineStats& s) {
   ar.sequence(s.missed_contacts,
               [](Archive& a, MissedContactStep& m) { a & m.step & m.pairs & m.id_a & m.id_b; });
   ar & s.slot_replacements & s.slot_replaced_touching;
+  ar & s.sector_history_dropped & s.sector_history_orphaned;
 }
 
 }  // namespace
@@ -1332,12 +1375,12 @@ void ColumnEngine::checkpoint(Archive& ar) {
       if (r.id >= m_where.ids())
         throw ArchiveError("the checkpoint is corrupted (particle id " + std::to_string(r.id) + " out of range)");
       // What the engine never writes: a slot past fpga.slots, and the distance fields or touch
-      // bits under fpga.slot_policy = first.
+      // bits under fpga.slot_policy = first (the nearest and sector policies write them).
       for (int s = m_slots; s < kMaxSlots; ++s)
         if (!r.slots[static_cast<size_t>(s)].zero())
           throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) + ": contact slot " +
                              std::to_string(s) + " is past fpga.slots = " + std::to_string(m_slots) + ")");
-      if (!m_nearest && !r.no_distances())
+      if (m_cfg.fpga.slot_policy == SlotPolicy::first && !r.no_distances())
         throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) +
                            ": slot distances under fpga.slot_policy = first)");
     }
@@ -1345,9 +1388,6 @@ void ColumnEngine::checkpoint(Archive& ar) {
     m_kept[static_cast<size_t>(k)] = population(k);
   }
   m_where.set_all_flags(flags);
-  m_clean = true;
-  for (const Column& c : m_cols)
-    for (const Record& r : c.p) note_clean(r);
   if (!is_part()) take_halos();  // a part's edge copies are delivered again (put_halo)
   save_step_start();  // the positions the next contact check starts from
 }

@@ -88,6 +88,11 @@ struct EngineStats {
   uint64_t slot_replacements = 0;
   uint64_t slot_replaced_touching = 0;
   uint64_t ref_aliases = 0;           // a slot's 16-bit reference matched another particle
+  // fpga.slot_policy = sector: shear histories (non-zero) that a sector held from the previous
+  // step but gave to a neighbour with another tag (dropped: the contact starts without
+  // history), and ones whose sector no candidate took this step (orphaned: the contact ended,
+  // or its neighbour crossed into another sector, where it starts without history).
+  uint64_t sector_history_dropped = 0, sector_history_orphaned = 0;
   uint64_t max_column_population = 0;
   SatCounts saturations;
   std::vector<LostParticle> lost;
@@ -237,11 +242,6 @@ class ColumnEngine final : public EngineView {
   // over the engine's copy in place (SramRecord::unpack_over): put_column's result without a
   // second copy of the column.
   void load_column(int k, const uint8_t* src, const SramRecord& layout);
-  // Every record the engine holds is clean (SramRecord::clean_record). False once a record that
-  // is not came in (load_column, put_column, give_movers: an empty slot with non-zero fields
-  // from changed bits), and from then on; a checkpoint load sets it from the records it loads.
-  // The interface unit's pack and load read and write less of clean records.
-  bool records_clean() const { return m_clean; }
   // Records of column k its last store kept in place; the arrivals of the step boundary
   // follow them in the column (and in its SRAM area).
   int kept(int k) const { return m_kept[static_cast<size_t>(k)]; }
@@ -337,6 +337,7 @@ class ColumnEngine final : public EngineView {
   size_t within_pairs(int k, CcWork& w);
   void next_column_pairs(int k, CcWork& w, size_t right_strip);
   void insert_contact(Record& a, uint32_t b_id, bool touching, uint16_t dist);
+  void insert_sector(Record& a, uint32_t b_id, int s, bool touching, uint16_t dist);
   static void set_distance(Record& a, int s, bool touching, uint16_t dist);
   void check_pair(Record* a, Record* b, uint32_t a_id, uint32_t b_id, int64_t dx, int64_t dy,
                   CcWork& w);
@@ -381,10 +382,9 @@ class ColumnEngine final : public EngineView {
   int64_t m_min_width = 0;       // pos raw
   int m_slots = 6;
   bool m_nearest = false;  // fpga.slot_policy = nearest
+  bool m_sector = false;   // fpga.slot_policy = sector
   int m_dist_shift = 0;    // |dx| + |dy| >> m_dist_shift: the slots' distance field
   bool m_fixed_formats = true;
-  bool m_clean = true;  // records_clean()
-  void note_clean(const Record& r);
   EngineStats m_stats;
   std::vector<Insert>* m_insert_log = nullptr;
   // Scratch for the contact check (kept across calls: no allocation in the step loop). The

@@ -255,6 +255,8 @@ const EngineStats& EngineSet::stats() const {
     m.slot_overflow_touching += s.slot_overflow_touching;
     m.slot_replacements += s.slot_replacements;
     m.slot_replaced_touching += s.slot_replaced_touching;
+    m.sector_history_dropped += s.sector_history_dropped;
+    m.sector_history_orphaned += s.sector_history_orphaned;
     m.ref_aliases += s.ref_aliases;
     m.max_column_population = std::max(m.max_column_population, s.max_column_population);
     m.saturations += s.saturations;

@@ -37,6 +37,13 @@ struct Slot {
   bool zero() const { return id == 0 && fn == 0 && state == SlotState::empty && fs == 0; }  // Slot{}
 };
 static_assert(sizeof(Slot) == 12, "Slot is packed into three 32-bit words");
+// fpga.slot_policy = sector: a neighbour's tag is the low kSectorTagBits bits of its id (the paper
+// record keeps only these), and from the contact check to the force update a slot's fn holds
+// kSectorHistory | the tag of the neighbour its fs belongs to (0: no history; ColumnEngine::
+// insert_sector).
+constexpr int kSectorTagBits = 8;
+constexpr uint32_t kTagMask = (1u << kSectorTagBits) - 1;
+constexpr int32_t kSectorHistory = 1 << kSectorTagBits;
 constexpr int kSlotForceBits = 24;  // fn: the widest datapath word (fpga.word_bits <= 24)
 
 // The block-RAM record of one particle: 16-bit x, y, theta, vx, vy, omega, Fx, Fy, M, a type

@@ -131,7 +131,7 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
     const std::vector<hw::Record>& p = m_engine.column(k);
     const auto [bank, offset] = column_location(k);
     if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, p.size() * m_record.bytes(), bytes, [&](uint8_t* dst) {
-          m_record.pack_column(p.data(), p.size(), dst, m_engine.records_clean());
+          m_record.pack_column(p.data(), p.size(), dst);
         }))
       throw outside(k, bank);
   };

@@ -113,7 +113,7 @@ void InterfaceUnit::write_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
   const std::vector<hw::Record>& p = m_engine.column(k);
   m_banks[static_cast<size_t>(bank)]->fpga_write_with(
-      offset, p.size() * m_record->bytes(), m_bytes_buf, [&](uint8_t* dst) { m_record->pack_column(p.data(), p.size(), dst, m_engine.records_clean()); });
+      offset, p.size() * m_record->bytes(), m_bytes_buf, [&](uint8_t* dst) { m_record->pack_column(p.data(), p.size(), dst); });
 }
 
 sc_core::sc_time InterfaceUnit::begin_job(int k) {

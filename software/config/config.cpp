@@ -1,6 +1,7 @@
 // The initialisation file: one key table drives the parser, the range checks, print_config and
 // docs/configuration.md (tools/gen_config_doc.cpp), so they cannot drift apart.
 #include "config/config.hpp"
+#include "config/record_layout.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -145,12 +146,14 @@ const std::vector<Key>& keys() {
       KEY_INT(fpga, slots, i32, "contacts", 1, 10,
               "Neighbour slots per particle (the paper: six; the record holds at most ten; seven "
               "or more take a third block-RAM entry per particle, docs/results.md \"Contact slots\")."),
-      KEY_WORD(fpga, slot_policy, SlotPolicy, "first nearest",
-               "A bounding-box candidate when every neighbour slot is in use (section 4.3.2): first = "
-               "refused (counted in slot_overflows); nearest = it takes the slot of the farthest pair "
-               "(by the contact check's |dx| + |dy|) if it is nearer, and that pair's history is lost "
-               "(counted in slot_replacements); a distance field per slot and a comparator per slot in "
-               "each contact check unit (docs/hardware-rules.md)."),
+      KEY_WORD(fpga, slot_policy, SlotPolicy, "first nearest sector",
+               "The neighbour slot a bounding-box candidate takes (section 4.3.2; "
+               "docs/hardware-rules.md): sector = the slot of its direction sector (six 60-degree "
+               "sectors; fpga.slots = 6), the nearer of two candidates (by the contact check's "
+               "|dx| + |dy|) keeping it and the other refused (counted in slot_overflows); first = "
+               "the first free slot, refused when all are in use; nearest = as first, but a "
+               "candidate finding all in use takes the slot of the farthest pair if it is nearer "
+               "(counted in slot_replacements). first and nearest need fpga.record_layout = full."),
       KEY_WORD(fpga, overflow, OverflowPolicy, "drop abort",
                "Column overflow: drop = lose the excess particles like the hardware (each "
                "counted and reported), abort = stop the run."),
@@ -181,13 +184,13 @@ const std::vector<Key>& keys() {
               "Movement update pipeline depth (Fig. 6 stages)."),
       KEY_NUM(fpga, mu_cycles_per_particle, "slow cycles", true, 0, 1e4, false,
               "Movement update cycles per particle (Eq. 8's 6M term)."),
-      KEY_WORD(fpga, record_layout, RecordLayout, "state paper34",
+      KEY_WORD(fpga, record_layout, RecordLayout, "full paper",
                "Byte layout of a particle's record in SRAM, host memory and the edge exchange "
-               "(docs/record-layout.md): state = every field the engine keeps (72 bytes at "
-               "16-bit words and 6 slots), so the physics is that of the engine; paper34 = the "
-               "paper's 34-byte record (section 6.1: x, y, vx, vy, twelve contact forces and "
-               "one more word), which loses theta, omega and the neighbour references; 16-bit "
-               "words, 6 slots and at most 32,768 particles."),
+               "(docs/record-layout.md): paper = the paper's 17 16-bit items (34 bytes at 16-bit "
+               "words and 6 slots; section 6.1): x, y, theta, vx, vy, omega, a 24-bit id, the "
+               "fixed flag and per direction sector the shear force and an 8-bit neighbour tag "
+               "(needs fpga.slot_policy = sector); full = every field of the engine's record, "
+               "with each neighbour's whole id (68 bytes at the benchmark)."),
       KEY_INT(fpga, wb_cycles_per_particle, i32, "fast cycles", 1, 1024,
               "Write-back cycles per particle (two 256-bit block-RAM entries)."),
       KEY_WORD(fpga, schedule, Schedule, "paper dataflow",
@@ -798,31 +801,59 @@ void CrossKeyChecks::domain_fits_words_and_sram() const {
         "fpga.pos_frac_bits) = 2^(" + std::to_string(f.word_bits) + "-1-" +
         std::to_string(f.pos_frac_bits) + ") = " + fmt(y_limit) +
         " diameters; allowed: scenario.height < " + fmt(2 * y_limit));
-  // Whether the particles could fit the boards' SRAM at all (the boards check their column
-  // areas when they are built).
-  const long double bytes = static_cast<long double>(c.platform.boards) * c.sram.banks *
-                            static_cast<long double>(c.sram.bank_bytes);
-  const int rb = sram_record_bytes(c);
-  const long double cap = std::floor(bytes / rb);
-  if (static_cast<long double>(c.scenario.particles) > cap)
+  // The record layout and the slot policy (docs/record-layout.md, docs/hardware-rules.md).
+  if (f.slot_policy == SlotPolicy::sector && f.slots != 6)
+    bad("fpga.slot_policy = sector has six direction sectors of 60 degrees, one slot each; "
+        "allowed with fpga.slots = 6 only (here " + std::to_string(f.slots) +
+        "); fpga.slot_policy = first or nearest for other slot counts");
+  if (f.record_layout == RecordLayout::paper && f.slot_policy != SlotPolicy::sector)
+    bad("fpga.record_layout = paper keeps a contact's shear force by its direction sector, not "
+        "by the neighbour's id; allowed with fpga.slot_policy = sector only (here " +
+        std::string(f.slot_policy == SlotPolicy::first ? "first" : "nearest") +
+        "); fpga.record_layout = full for the others");
+  const uint64_t paper_ids = uint64_t{1} << kPaperIdBits;
+  if (f.record_layout == RecordLayout::paper && static_cast<uint64_t>(c.scenario.particles) > paper_ids)
     bad("scenario.particles = " + std::to_string(c.scenario.particles) +
-        " do not fit the SRAM: platform.boards * sram.banks * sram.bank_bytes = " +
-        std::to_string(c.platform.boards) + " * " + std::to_string(c.sram.banks) + " * " +
-        std::to_string(c.sram.bank_bytes) + " bytes hold at most " +
-        std::to_string(static_cast<long long>(cap)) + " particles of " + std::to_string(rb) +
-        " bytes (the fpga.record_layout record, docs/record-layout.md)");
-  // The paper's record (docs/record-layout.md): 17 16-bit items, six slots' forces, a 15-bit
-  // particle reference.
-  if (f.record_layout == RecordLayout::paper34) {
-    if (f.word_bits != 16 || f.slots != 6)
-      bad("fpga.record_layout = paper34 is the paper's record of 16-bit items with six slots; "
-          "allowed with fpga.word_bits = 16 and fpga.slots = 6 only (here " +
-          std::to_string(f.word_bits) + " and " + std::to_string(f.slots) + ")");
-    if (c.scenario.particles > 32768)
-      bad("scenario.particles = " + std::to_string(c.scenario.particles) +
-          " with fpga.record_layout = paper34, whose 15-bit particle reference names at most "
-          "32768 particles; allowed: scenario.particles <= 32768");
+        " with fpga.record_layout = paper, whose particle id has " + std::to_string(kPaperIdBits) +
+        " bits; allowed: scenario.particles <= " + std::to_string(paper_ids) +
+        ", or fpga.record_layout = full");
+  // Whether the particles could fit the boards' SRAM: each column takes an area of
+  // fpga.bram_capacity records, two areas per board hold the neighbours' edge columns (Eq. 9),
+  // and the host lays out a column per fpga.col_target particles. The boards check their
+  // actual column counts when they are built.
+  int rb = 0;
+  try {
+    rb = sram_record_bytes(c);
+  } catch (const std::invalid_argument& e) {
+    bad(std::string("fpga.record_layout = ") + to_string(f.record_layout) + ": " + e.what());
   }
+  const int64_t area = static_cast<int64_t>(f.bram_capacity) * rb;
+  const int64_t per_bank = c.sram.bank_bytes / area;
+  const int64_t areas = per_bank * c.sram.banks;
+  const int64_t columns = std::max<int64_t>(0, areas - 2) * c.platform.boards;
+  int64_t need = (c.scenario.particles + f.col_target - 1) / f.col_target;
+  int64_t per_column = f.col_target;  // particles the host lays out a column
+  if (c.scenario.kind == ScenarioKind::implosion && c.scenario.spacing > 0) {
+    // The host's layout of a lattice: whole lattice columns, floor(col_target / rows) a column.
+    const double rows = std::min(std::floor(c.scenario.height / c.scenario.spacing),
+                                 static_cast<double>(c.scenario.particles));
+    if (rows >= 1) {
+      const double lattice_cols = std::ceil(static_cast<double>(c.scenario.particles) / rows);
+      const double per = std::max(1.0, std::floor(f.col_target / rows));
+      need = static_cast<int64_t>(std::ceil(lattice_cols / per));
+      per_column = static_cast<int64_t>(per * rows);
+    }
+  }
+  if (need > columns)
+    bad("scenario.particles = " + std::to_string(c.scenario.particles) +
+        " need about " + std::to_string(need) + " columns at fpga.col_target = " +
+        std::to_string(f.col_target) + " particles, but the SRAM holds " + std::to_string(columns) +
+        " (per board sram.banks * floor(sram.bank_bytes / (fpga.bram_capacity * " +
+        std::to_string(rb) + " bytes of the " + to_string(f.record_layout) +
+        " record)) - 2 = " + std::to_string(c.sram.banks) + " * " + std::to_string(per_bank) +
+        " - 2 column areas, Eq. 9), so about " + std::to_string(columns * per_column) +
+        " particles fit; allowed: more platform.boards, a larger sram.bank_bytes or "
+        "fpga.col_target, or fewer scenario.particles");
 }
 
 // The particles must fit the domain.
@@ -1081,17 +1112,7 @@ std::string config_reference_markdown() {
 
 namespace demvp {
 
-int sram_record_bytes(const Config& c) {
-  const FpgaConfig& f = c.fpga;
-  if (f.record_layout == RecordLayout::paper34) return 34;
-  const uint64_t max_id = c.scenario.particles > 0 ? static_cast<uint64_t>(c.scenario.particles - 1) : 0;
-  int idb = 1;
-  while (idb < 4 && (max_id >> (8 * idb)) != 0) ++idb;
-  const int w = f.word_bits, slots = f.slots;
-  const int head = (1 + 2 * slots + w + 1 + 7) / 8, wb = (w + 7) / 8, fb = (w - 1 + 7) / 8;
-  const int bytes = idb + head + 8 * wb + slots * (idb + fb + wb);
-  return (bytes + 3) / 4 * 4;
-}
+int sram_record_bytes(const Config& c) { return record_layout_table(c).bytes; }
 
 std::string configuration_doc() {
   const Config d;
@@ -1133,8 +1154,10 @@ After parsing, cross-key checks (validate) reject, before anything is allocated:
 - a domain too tall for the signed position word: y is stored relative to the domain's
   mid-height, so `scenario.height / 2 < 2^(fpga.word_bits - 1 - fpga.pos_frac_bits)` diameters
   ()" + half_height + R"( with the defaults, so `scenario.height < )" + max_height + R"(`);
-- `fpga.record_layout = paper34` with other than 16-bit words and six slots, or more than
-  32768 particles (its 15-bit particle reference);
+- `fpga.slot_policy = sector` with other than six slots; `fpga.record_layout = paper` with
+  another slot policy or more than 2^24 particles (its 24-bit id);
+- more particles than the boards' SRAM column areas hold at `fpga.col_target` particles a
+  column (Eq. 9; the boards check their actual columns when they are built);
 - particles that cannot fit the domain: `scenario.packing < 0.8` for random and deposit, at
   least one lattice row (`scenario.height >= scenario.spacing`) for implosion;
 - `physics.dt_fraction <= 0.5` (stability of the central-difference integration);

@@ -27,15 +27,17 @@ enum class Rounding { zero, nearest, floor };  // movement-update position round
 enum class Schedule { paper, dataflow };
 // Pairs the contact check unit steps through in a column (section 4.3.2, docs/hardware-rules.md).
 enum class CcPairs { ordered, unordered };
-// A candidate when every neighbour slot is in use (section 4.3.2; docs/hardware-rules.md): first =
-// refused; nearest = it displaces the slot of the farthest pair if it is nearer.
-enum class SlotPolicy { first, nearest };
+// Which neighbour slot a bounding-box candidate takes (section 4.3.2; docs/hardware-rules.md):
+// first = the first free one, refused when all are in use; nearest = the same, but a candidate
+// finding all in use displaces the farthest pair if it is nearer; sector = the slot of its
+// direction sector (six 60-degree sectors), the nearer of two candidates keeping a sector.
+enum class SlotPolicy { first, nearest, sector };
 // Path of the edge columns between boards (section 6.1, Eq. 6): through host memory, or
 // board to board.
 enum class ExchangePath { host, peer };
-// The SRAM record's byte layout (sc_models/engine/sram_record.hpp, docs/record-layout.md):
-// state carries every field of the engine's record; paper34 is the paper's 34-byte record.
-enum class RecordLayout { state, paper34 };
+// The SRAM record's byte layout (config/record_layout.hpp, docs/record-layout.md): full carries
+// every field of the engine's record; paper is the paper's 17 16-bit items (section 6.1).
+enum class RecordLayout { full, paper };
 
 struct ScenarioConfig {
   ScenarioKind kind = ScenarioKind::implosion;
@@ -73,7 +75,7 @@ struct FpgaConfig {
   int col_target = 100;              // particles per column when the host lays out columns
   double col_min_width = 2.0;        // diameters; narrower columns would miss contacts
   int slots = 6;                     // neighbour slots per particle (section 4.3.2)
-  SlotPolicy slot_policy = SlotPolicy::first;  // a candidate when all slots are in use
+  SlotPolicy slot_policy = SlotPolicy::sector;  // the slot a candidate takes
   OverflowPolicy overflow = OverflowPolicy::drop;
   CcPairs cc_pairs = CcPairs::ordered;  // ordered: M^2 pairs per column (section 4.3.2); unordered: M(M-1)/2
   int word_bits = 16;                // datapath word length
@@ -86,7 +88,7 @@ struct FpgaConfig {
   int fu_pipeline_depth = 16;        // slow-clock cycles (Fig. 5 stages)
   int mu_pipeline_depth = 8;         // slow-clock cycles (Fig. 6 stages)
   double mu_cycles_per_particle = 6; // slow-clock cycles per particle, Eq. 8's 6M term
-  RecordLayout record_layout = RecordLayout::state;  // SRAM record (docs/record-layout.md)
+  RecordLayout record_layout = RecordLayout::paper;  // SRAM record (docs/record-layout.md)
   int wb_cycles_per_particle = 2;    // fast-clock cycles: two 256-bit BRAM entries per particle
   Schedule schedule = Schedule::paper;  // fixed-cycle column periods (section 5.2, Fig. 8)
 };
@@ -148,13 +150,10 @@ struct Config {
 // A function of the configuration alone; common/physics.hpp's resolve_physics uses it.
 double max_stiffness(const Config& cfg);
 
-// A user's value as it goes into a message: control bytes escaped (\xNN), at most 80 characters.
-// Bytes of one particle's SRAM record in fpga.record_layout's layout for this configuration
-// (docs/record-layout.md; sc_models/engine/sram_record.cpp lays the fields out, and the boards
-// check that the two agree): paper34 34; state the identity, a group of the fixed flag, the slot
-// states and x, eight words, and per slot a reference, fn and fs, in 32-bit SRAM words, the
-// identity and each reference in the bytes the largest id (scenario.particles - 1) needs.
+// Bytes of one particle's SRAM record in fpga.record_layout's layout for this configuration:
+// record_layout_table(c).bytes (config/record_layout.hpp).
 int sram_record_bytes(const Config& c);
+// A user's value as it goes into a message: control bytes escaped (\xNN), at most 80 characters.
 std::string echo_value(const std::string& text);
 
 // Parses an INI-style file ("[section]", "key = value", '#' comments). Throws ConfigError.

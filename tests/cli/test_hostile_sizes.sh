@@ -15,12 +15,13 @@ refuse() {  # refuse "what" "expected text" args...
   [ -z "$left" ] || fail "$what: files written for a refused run: $left"
   pass "$what: $(echo "$out" | grep -m1 dem_platform | cut -c1-150)"
 }
-refuse "particles beyond the SRAM" "at most 123361 particles of 68 bytes" --set scenario.particles=300000
-refuse "particles beyond the SRAM of 2 boards" "at most 246723 particles" \
+refuse "particles beyond the SRAM" "but the SRAM holds 1922" --set scenario.particles=300000
+refuse "particles beyond the SRAM of 2 boards" "but the SRAM holds 3844" \
   --set platform.boards=2 --set scenario.particles=500000
-refuse "columns beyond the SRAM's column areas" "but one board's SRAM holds 960" --set scenario.particles=120000
-refuse "the paper's record with more particles than its reference names" "allowed: scenario.particles <= 32768" \
-  --set fpga.record_layout=paper34 --set scenario.particles=40000
+refuse "the full record's column areas" "68 bytes of the full record" \
+  --set fpga.record_layout=full --set fpga.slot_policy=first --set scenario.particles=125000
+refuse "the paper record with more particles than its id names" "allowed: scenario.particles <= 16777216" \
+  --set scenario.particles=17000000 --set platform.boards=1000
 refuse "particle count past the table" "integer 2..20000000" --set scenario.particles=1000000000000
 refuse "absurd step count" "integer 0..100000000" --set run.steps=1000000000000
 refuse "zero radius" "physics.radius' = 0 is out of range" --set physics.radius=0

@@ -3,14 +3,14 @@
 # and not before; a bit flipped past a column's records changes nothing; a byte of an edge column
 # corrupted on its way to the neighbour board changes the neighbour's particles first (the sender's
 # own copy is intact), proving the boards compute on what the exchange delivered; the paper's
-# 34-byte record loses what docs/record-layout.md says it loses, and only that.
+# 34-byte record carries the whole state: the full layout gives the same physics.
 source "$(dirname "$0")/lib.sh"
 run() { "$PLATFORM" --no-software --set scenario.particles=2000 "$@"; }
 
-# 1. A stored bit: byte 13 of a record is a velocity's upper byte (vy with 2-byte identities,
+# 1. A stored bit: byte 13 of a record is a velocity's upper byte (vy in the paper record,
 # docs/record-layout.md); column 0 is the first column area after the two halo areas (bank 0, one
 # column area in).
-col=$(run --set run.steps=1 --dump-sram 0:0:16 | sed -n 's/.*(state record, \([0-9]*\) bytes).*/\1/p')
+col=$(run --set run.steps=1 --dump-sram 0:0:16 | sed -n 's/.*(paper record, \([0-9]*\) bytes).*/\1/p')
 [ -n "$col" ] || fail "--dump-sram names no record layout"
 area=$((128 * col))  # fpga.bram_capacity records
 run --set run.steps=12 --debugger "$WORK/clean.csv" -q --state-out "$WORK/clean.txt"
@@ -60,7 +60,7 @@ pass "a bit flipped past the records changes nothing, and the report says so"
 
 # 3. In flight: board 0's right edge column on its way to board 1, step 5, on a dense packing
 # (tests/configs/dense.ini: contacts across the board boundary from the start). Byte 5 of a
-# record holds x's upper bits (2-byte identities). Run to step 6: the neighbour's particles have
+# record holds x's upper bits (paper record). Run to step 6: the neighbour's particles have
 # changed, the hit particle (board 0's own copy) has not.
 dense=(--config "$SRC/tests/configs/dense.ini" --no-software --set platform.boards=2 --set run.steps=6)
 "$PLATFORM" "${dense[@]}" -q --state-out "$WORK/two.txt"
@@ -84,12 +84,24 @@ out=$(run --inject-fault bank=0,offset=0,bit=8,step=2 2>&1) && fail "bit=8 accep
 echo "$out" | grep -q "bit= '8': allowed: 0 .. 7" || fail "message: $out"
 pass "bad fault specifications are refused with the key and its range"
 
-# 4. The paper's record: 34 bytes, theta, omega, the force sums and the contact slots lost at
-# every store; x, y, vx, vy, the id and the fixed flag carried.
-run --set run.steps=12 -q --set fpga.record_layout=paper34 --state-out "$WORK/p34.txt" --report "$WORK/p34.json"
-[ "$(json_num "$WORK/p34.json" sram_record_bytes)" = 34 ] || fail "paper34 is not 34 bytes"
-awk '$1 ~ /^[0-9]+$/ && ($4 != 0 || $7 != 0 || $8 != 0 || $9 != 0 || $10 != 0 || NF > 10) {bad=1} END {exit bad}' \
-  "$WORK/p34.txt" || fail "paper34 read back theta, omega, a force sum or a contact slot"
-awk '$1 ~ /^[0-9]+$/ && $4 != 0 {n++} END {exit !(n > 0)}' "$WORK/clean.txt" || fail "the state layout carries no theta"
-cmp -s "$WORK/clean.txt" "$WORK/p34.txt" && fail "paper34 gave the state layout's physics"
-pass "paper34: 34 bytes; theta, omega, force sums and slots lost, the physics differs"
+# 4. The paper's record: 34 bytes that hold everything the next step reads. The full layout
+# (every field, whole neighbour ids) under the same slot policy gives the same physics: positions,
+# velocities, angles, spins, every slot's neighbour tag and shear force; only what the paper
+# record does not carry (the force sums, each contact's normal force) reads back as zero.
+run --set run.steps=12 -q --state-out "$WORK/paper.txt" --report "$WORK/paper.json"
+run --set run.steps=12 -q --set fpga.record_layout=full --state-out "$WORK/full.txt" --report "$WORK/full.json"
+[ "$(json_num "$WORK/paper.json" sram_record_bytes)" = 34 ] || fail "the paper record is not 34 bytes"
+[ "$(json_num "$WORK/full.json" sram_record_bytes)" = 60 ] || fail "the full record of 2000 particles is not 60 bytes"
+carried() {  # id type y theta vx vy w, then per slot the neighbour's tag and the shear force (a
+  # slot of tag 0 and no shear force is the paper record's empty slot: the same to the next step)
+  awk '$1 ~ /^[0-9]+$/ { l = $1 " " $2 " " $3 " " $4 " " $5 " " $6 " " $7
+         for (i = 11; i <= NF; i++) { split(substr($i, 2), f, ":"); if (f[1] % 256 || f[4]) l = l " " (f[1] % 256) ":" f[4] }
+         print l; next } $1 == "x" || $1 == "step" || $1 == "boundaries" { print }' "$1"
+}
+cmp -s <(carried "$WORK/paper.txt") <(carried "$WORK/full.txt") || fail "the paper record's physics differs from the full layout's"
+awk '$1 ~ /^[0-9]+$/ { if ($8 != 0 || $9 != 0 || $10 != 0) bad = 1; for (i = 11; i <= NF; i++) { split($i, f, ":"); if (f[3] != 0) bad = 1 } }
+     END { exit bad }' "$WORK/paper.txt" || fail "the paper record read back a force sum or a normal force"
+awk '$1 ~ /^[0-9]+$/ && ($8 != 0 || $9 != 0) {n++} END {exit !(n > 0)}' "$WORK/full.txt" || fail "the full layout carries no force sum"
+awk '$1 ~ /^[0-9]+$/ && NF > 10 {n++} END {exit !(n > 0)}' "$WORK/paper.txt" || fail "the paper record carried no contact"
+cmp -s "$WORK/paper.txt" "$WORK/full.txt" && fail "the comparison cannot tell the layouts apart"
+pass "paper: 34 bytes, the full layout's physics to the bit; force sums and normal forces not carried"

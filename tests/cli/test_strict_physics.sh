@@ -9,21 +9,25 @@ run() {  # run NAME ARGS...: exit code in $rc, stdout NAME.out, stderr NAME.err,
   local name=$1; shift
   set +e; "$PLATFORM" "$@" --no-software --report "$WORK/$name.json" >"$WORK/$name.out" 2>"$WORK/$name.err"; rc=$?; set -e
 }
-# configs/small.ini after 10 steps: candidates beyond six slots, none touching.
-run harmless --config "$SRC/configs/small.ini" --set run.steps=10 --strict
+# configs/small.ini: candidates refused a contact slot (their sector held by a nearer one), none
+# touching.
+run harmless --config "$SRC/configs/small.ini" --strict
 [ "$(json_num "$WORK/harmless.json" slot_overflows)" -gt 0 ] || fail "the case has no slot overflows any more"
 [ "$(json_num "$WORK/harmless.json" slot_overflows_touching)" = 0 ] || fail "the case refuses true contacts"
 [ $rc -eq 0 ] || fail "--strict failed harmless slot overflows: exit $rc: $(cat "$WORK/harmless.err")"
 ! grep -q "^warning:" "$WORK/harmless.out" || fail "a warning for harmless overflows: $(grep warning "$WORK/harmless.out")"
 pass "harmless slot overflows ($(json_num "$WORK/harmless.json" slot_overflows)): --strict passes, no warning"
-# The whole of configs/small.ini refuses five true contacts: --strict exit 3, a warning.
-run small --config "$SRC/configs/small.ini" --strict
+grep -q "^# --strict.*passes" "$SRC/configs/small.ini" || fail "configs/small.ini does not say it passes --strict"
+# tests/configs/dense.ini refuses true contacts (two in one direction sector): --strict exit 3,
+# a warning, and the file says so.
+run small --config "$SRC/tests/configs/dense.ini" --strict
+[ "$(json_num "$WORK/small.json" slot_overflows_touching)" -gt 0 ] || fail "the case refuses no true contacts any more"
 [ $rc -eq 3 ] || fail "--strict with true contacts refused: exit $rc"
 grep -q "true contacts refused" "$WORK/small.err" || fail "--strict does not name the refused contacts"
 grep -q "^warning: [0-9]* true contacts refused" "$WORK/small.out" || fail "no warning for refused contacts"
-grep -q "^# --strict.*exits 3" "$SRC/configs/small.ini" ||
-  fail "configs/small.ini does not say why it fails --strict"
-pass "true contacts refused: warned, --strict exit 3, and configs/small.ini says so"
+grep -q "^# --strict.*exits 3" "$SRC/tests/configs/dense.ini" ||
+  fail "tests/configs/dense.ini does not say why it fails --strict"
+pass "true contacts refused: warned, --strict exit 3, and tests/configs/dense.ini says so"
 # configs/deposit.ini for 300 steps: domain exits and refused contacts, exit 0 without --strict
 # but warned about.
 run deposit --config "$SRC/configs/deposit.ini" --set run.steps=300

@@ -34,7 +34,7 @@ lt 0 "$(json_num "$WORK/spaper-b4-t2.json" contacts_evaluated)" || fail "the 4-b
 # 0's first record, one column area past the two halo areas; board 2 of four), and an edge column
 # corrupted in flight between boards 1 and 2.
 col=$("$PLATFORM" --config "$cfg" --set run.steps=1 --no-software --dump-sram 0:0:16 |
-  sed -n 's/.*(state record, \([0-9]*\) bytes).*/\1/p')
+  sed -n 's/.*(paper record, \([0-9]*\) bytes).*/\1/p')
 [ -n "$col" ] || fail "--dump-sram names no record layout"
 area=$((128 * col))  # fpga.bram_capacity records
 for n in 1 2; do

@@ -29,6 +29,7 @@ endif()
 
 set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/software/config/config.cpp
+  ${PROJECT_SOURCE_DIR}/software/config/record_layout.cpp
   ${PROJECT_SOURCE_DIR}/software/common/physics.cpp
   ${PROJECT_SOURCE_DIR}/software/scenario/scenario.cpp)
 set(fuzz_headers

@@ -80,7 +80,7 @@ Config modified_config() {
   c.fpga.fu_pipeline_depth = 17;
   c.fpga.mu_pipeline_depth = 9;
   c.fpga.mu_cycles_per_particle = 6.5;
-  c.fpga.record_layout = RecordLayout::paper34;
+  c.fpga.record_layout = RecordLayout::full;
   c.fpga.wb_cycles_per_particle = 3;
   c.sram.banks = 8;
   c.sram.bank_bytes = 4 * 1024 * 1024;
@@ -449,24 +449,58 @@ TEST(ConfigValidate, HeightMustFitThePositionWord) {
   EXPECT_NO_THROW(validate(c));
 }
 
-TEST(ConfigValidate, Paper34RecordLimits) {
+TEST(ConfigValidate, PaperRecordLimits) {
   Config c;
-  c.fpga.record_layout = RecordLayout::paper34;
-  c.scenario.particles = 32768;
+  EXPECT_EQ(c.fpga.record_layout, RecordLayout::paper);
+  EXPECT_EQ(c.fpga.slot_policy, SlotPolicy::sector);
   EXPECT_NO_THROW(validate(c));
-  c.scenario.particles = 32769;  // ids 0..32768: one more than a 15-bit reference names
-  std::string m = validate_error(c);
-  EXPECT_HAS(m, "scenario.particles = 32769");
-  EXPECT_HAS(m, "allowed: scenario.particles <= 32768");
-  c.scenario.particles = 1000;
   c.fpga.slots = 8;
-  m = validate_error(c);
-  EXPECT_HAS(m, "fpga.record_layout = paper34");
+  std::string m = validate_error(c);
+  EXPECT_HAS(m, "fpga.slot_policy = sector");
   EXPECT_HAS(m, "fpga.slots = 6 only");
   c.fpga.slots = 6;
-  c.fpga.word_bits = 20;
-  c.fpga.pos_frac_bits = 12;
-  EXPECT_HAS(validate_error(c), "fpga.word_bits = 16");
+  c.fpga.slot_policy = SlotPolicy::first;
+  m = validate_error(c);
+  EXPECT_HAS(m, "fpga.record_layout = paper");
+  EXPECT_HAS(m, "fpga.slot_policy = sector only");
+  c.fpga.record_layout = RecordLayout::full;
+  EXPECT_NO_THROW(validate(c));
+  c.fpga.record_layout = RecordLayout::paper;
+  c.fpga.slot_policy = SlotPolicy::sector;
+  c.platform.boards = 100000;
+  c.scenario.particles = (int64_t{1} << 24) + 1;  // one more than a 24-bit id names
+  m = validate_error(c);
+  EXPECT_HAS(m, "scenario.particles = 16777217");
+  EXPECT_HAS(m, "allowed: scenario.particles <= 16777216");
+}
+
+// The section-5 benchmark's largest assembly fits one board with the paper record (Eq. 9: 481
+// column areas of 128 x 34 bytes per 2 MiB bank) and not with the full one; the refusal says
+// how many columns and particles fit and which keys to change.
+TEST(ConfigValidate, SramCapacityInColumns) {
+  Config c;
+  c.scenario.height = 21.5;
+  c.scenario.spacing = 1.01;
+  c.fpga.col_target = 110;
+  c.scenario.particles = 200000;
+  EXPECT_NO_THROW(validate(c));
+  c.scenario.particles = 201000;  // 1915 columns of 105 particles, 4 x 481 - 2 = 1922 areas
+  EXPECT_NO_THROW(validate(c));
+  c.scenario.particles = 202000;  // 1924 columns
+  std::string m = validate_error(c);
+  EXPECT_HAS(m, "need about 1924 columns");
+  EXPECT_HAS(m, "the SRAM holds 1922");
+  EXPECT_HAS(m, "4 * 481 - 2 column areas");
+  EXPECT_HAS(m, "about 201810 particles fit");
+  EXPECT_HAS(m, "more platform.boards");
+  c.scenario.particles = 125000;
+  c.fpga.record_layout = RecordLayout::full;
+  c.fpga.slot_policy = SlotPolicy::first;
+  m = validate_error(c);
+  EXPECT_HAS(m, "68 bytes of the full record");
+  EXPECT_HAS(m, "the SRAM holds 958");
+  c.platform.boards = 2;
+  EXPECT_NO_THROW(validate(c));
 }
 
 TEST(ConfigValidate, ParticlesMustFitTheDomain) {
