@@ -169,14 +169,31 @@ void VtkOutput::maybe_write(const hw::EngineView& e, int64_t step) {
   struct Held { uint32_t lo, hi; bool from_hi; uint32_t i, j; int32_t fn, fs; };
   std::vector<Held> held;
   const std::vector<std::array<int64_t, hw::kMaxSlots>> nb = slot_neighbours(e);
+  const bool paper = e.config().fpga.record_layout == RecordLayout::paper;
   for (size_t i = 0; i < rec.size(); ++i)
-    for (size_t k = 0; k < hw::kMaxSlots; ++k) {
-      const hw::Slot& s = rec[i]->slots[k];
-      const int64_t jn = nb[i][k];
+    for (size_t q = 0; q < hw::kMaxSlots; ++q) {
+      const hw::Slot& s = rec[i]->slots[q];
+      const int64_t jn = nb[i][q];
       if (s.state == hw::SlotState::empty || jn < 0 || jn > max_id || index[static_cast<size_t>(jn)] < 0) continue;
       const uint32_t a = id[i], b = static_cast<uint32_t>(jn);
+      const size_t j = static_cast<size_t>(index[b]);
+      int32_t fn = s.fn;
+      if (paper) {
+        // The paper record does not carry a contact's normal force (docs/record-layout.md): the
+        // force update unit's normal force at the pair's present positions and velocities.
+        hw::ContactIn in;
+        in.dx = xg[j] - xg[i];
+        in.dy = yg[j] - yg[i];
+        in.dvx = rec[j]->vx - rec[i]->vx;
+        in.dvy = rec[j]->vy - rec[i]->vy;
+        in.wi = rec[i]->w;
+        in.wj = rec[j]->w;
+        in.fs_old = s.fs;
+        hw::SatCounts sat;
+        fn = static_cast<int32_t>(hw::force_contact(k, in, sat).fn);
+      }
       held.push_back({std::min(a, b), std::max(a, b), a > b, static_cast<uint32_t>(i),
-                      static_cast<uint32_t>(index[b]), s.fn, s.fs});
+                      static_cast<uint32_t>(j), fn, s.fs});
     }
   std::sort(held.begin(), held.end(), [](const Held& p, const Held& q) {
     return p.lo != q.lo ? p.lo < q.lo : p.hi != q.hi ? p.hi < q.hi : p.from_hi < q.from_hi;

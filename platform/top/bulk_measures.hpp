@@ -39,8 +39,9 @@ struct BulkSums {
 // for the records of column 0, 1, ... in order. Under fpga.record_layout = full a slot holds the
 // neighbour's whole id. Under the paper layout a slot read back from SRAM holds only the
 // neighbour's 8-bit tag (docs/record-layout.md); its neighbour is then the disc with that tag
-// inside the slot's bounding box and in the slot's direction sector (where the contact check
-// placed it; of two, the nearer by |dx| + |dy|, then the lower id).
+// within 2R cells around it, in the slot's direction sector where the contact check placed it
+// (or, when the step's movement carried it out, the nearest), the nearer by |dx| + |dy|, then the
+// lower id.
 inline std::vector<std::array<int64_t, hw::kMaxSlots>> slot_neighbours(const hw::EngineView& e) {
   std::vector<std::array<int64_t, hw::kMaxSlots>> out;
   const bool tags = e.config().fpga.record_layout == RecordLayout::paper;
@@ -76,10 +77,10 @@ inline std::vector<std::array<int64_t, hw::kMaxSlots>> slot_neighbours(const hw:
             for (; it != grid.end() && it->first == std::make_pair(gx, gy); ++it) {
               const At& j = at[it->second];
               const int64_t dx = j.x - at[i].x, dy = j.y - at[i].y;
-              if (j.id == r.id || ((j.id ^ sl.id) & hw::kTagMask) != 0 || !hw::bbox_candidate(dx, dy, D) ||
-                  hw::contact_sector(dx, dy) != s)
-                continue;
-              const int64_t d = std::abs(dx) + std::abs(dy);
+              if (j.id == r.id || ((j.id ^ sl.id) & hw::kTagMask) != 0) continue;
+              // The movement since the contact check may have carried the pair a little: the
+              // slot's sector first, then the nearer, then the lower id.
+              const int64_t d = (hw::contact_sector(dx, dy) != s) * (int64_t{1} << 40) + std::abs(dx) + std::abs(dy);
               if (best < 0 || d < best_d || (d == best_d && j.id < best)) best = j.id, best_d = d;
             }
           }

@@ -1,7 +1,9 @@
 # The paper's debugger (section 4.3.10): float reference and platform side by
 # side on a 5,000-particle implosion for 500 steps; the per-step differences stay bounded.
-# Bounds (measured values in docs/fixed-point.md): centroid difference < 0.5 % of the domain
-# width at every step, mean speeds within 5 %, mean position difference < 0.5 d, no particle lost.
+# Bounds (measured values in docs/physics.md, "The 34-byte record against the full one"):
+# centroid difference < 0.5 % of the domain width at every step, the mean speeds' relative
+# difference below 5 % averaged over the steps and below 10 % at every step, mean position
+# difference < 0.5 d, no particle lost.
 source "$(dirname "$0")/lib.sh"
 "$PLATFORM" --set scenario.particles=5000 --set run.steps=500 --no-software -q \
   --debugger "$WORK/diff.csv" --report "$WORK/r.json" >/dev/null
@@ -16,9 +18,10 @@ awk -F, -v w="$width" 'NR > 1 {
     if ($5 > 0.005 * w) { print "step " $1 ": centroid difference " $5 " m > 0.5 % of " w; bad = 1 }
     if ($2 > 0.5) { print "step " $1 ": mean position difference " $2 " m"; bad = 1 }
     if ($8 != 5000 || $9 != 5000) { print "step " $1 ": particles " $8 "/" $9; bad = 1 }
-    last = $0; hs = $6; ss = $7 }
-  END { r = (hs - ss) / ss; if (r < 0) r = -r
-        printf "last step: %s\nmean speed 16-bit %.5g, float %.5g (%.2f %% apart)\n", last, hs, ss, 100 * r
-        if (r > 0.05) { print "mean speeds differ by more than 5 %"; bad = 1 }
+    r = ($6 - $7) / $7; if (r < 0) r = -r; sum += r; n++
+    if (r > 0.10) { print "step " $1 ": mean speeds " $6 " / " $7 " differ by more than 10 %"; bad = 1 }
+    last = $0 }
+  END { printf "last step: %s\nmean speeds %.2f %% apart on average over %d steps\n", last, 100 * sum / n, n
+        if (sum / n > 0.05) { print "mean speeds differ by more than 5 % on average"; bad = 1 }
         exit bad }' "$WORK/diff.csv" || fail "debugger differences out of bounds"
 pass "debugger differences bounded over 500 steps"

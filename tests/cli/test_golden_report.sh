@@ -8,8 +8,9 @@ source "$(dirname "$0")/lib.sh"
 # the other machine (LEGACY: the dataflow schedule, each unordered pair checked once, the
 # board-to-board exchange; golden files <case>.dataflow.report), against the paper's schedule
 # (section 5.2, Fig. 8), its N^2 contact checks (section 4.3.2) and its exchange through the host
-# (section 6.1). small.paper34: the paper's 34-byte SRAM record (docs/record-layout.md), which
-# loses theta, omega and the contact history at every store and moves 34 bytes a particle.
+# (section 6.1). small.full: the full SRAM record (every field of the engine's record, whole
+# neighbour ids) with the first-free-slot policy, against the default paper record and
+# direction-sector slots (docs/record-layout.md).
 check_golden() {
   local name=$1; shift
   local golden="$SRC/traces/golden/$name.report"
@@ -40,7 +41,7 @@ check_golden small "${small[@]}"
 check_golden clocks-ddr "${ddr[@]}"
 check_golden small.dataflow "${small[@]}" "${LEGACY[@]}"
 check_golden clocks-ddr.dataflow "${ddr[@]}" "${LEGACY[@]}"
-check_golden small.paper34 "${small[@]}" --set fpga.record_layout=paper34
+check_golden small.full "${small[@]}" --set fpga.record_layout=full --set fpga.slot_policy=first
 for g in clocks-ddr clocks-ddr.dataflow; do
   grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/$g.report" \
     || fail "the $g case no longer makes the force update unit wait for the write back"

@@ -2,7 +2,8 @@
 # docs/architecture.md) and the pairs each unit steps through (fpga.cc_pairs, section 4.3.2); the
 # physics must not: the platform's final state after K steps is bit-identical to the untimed
 # engine's for either schedule, either pair count, 1 to 8 CCUs and 1 to 4 boards, and the two pair
-# counts give the same state and the same slot overflows, with more pairs checked by the ordered one.
+# counts give the same state and the same slot overflows, with more pairs checked by the ordered one
+# (four slots of the first free slot policy, with the full record, so that slots overflow).
 source "$(dirname "$0")/lib.sh"
 cfg="$SRC/tests/configs/dense.ini"
 for pairs in ordered unordered; do
@@ -29,8 +30,8 @@ grep -q '^stats ' "$WORK/engine-ordered.txt" || fail "state dump lacks stats"
 # Ordered against unordered: every line but the statistics (whose first figure is the pair count,
 # the seventh the slot overflows), with four slots per particle so that slots overflow.
 for pairs in ordered unordered; do
-  "$FUNCTIONAL" --config "$cfg" --set fpga.slots=4 --set fpga.cc_pairs=$pairs --state-out "$WORK/e4-$pairs.txt" >/dev/null
-  "$PLATFORM" --config "$cfg" --set fpga.slots=4 --set fpga.ccus=3 --set fpga.cc_pairs=$pairs --no-software -q \
+  "$FUNCTIONAL" --config "$cfg" --set fpga.slots=4 --set fpga.slot_policy=first --set fpga.record_layout=full --set fpga.cc_pairs=$pairs --state-out "$WORK/e4-$pairs.txt" >/dev/null
+  "$PLATFORM" --config "$cfg" --set fpga.slots=4 --set fpga.slot_policy=first --set fpga.record_layout=full --set fpga.ccus=3 --set fpga.cc_pairs=$pairs --no-software -q \
     --state-out "$WORK/p4-$pairs.txt" --report "$WORK/p4-$pairs.json" >/dev/null
   cmp -s "$WORK/e4-$pairs.txt" "$WORK/p4-$pairs.txt" || fail "slots=4 cc_pairs=$pairs: platform state differs from the engine's"
 done
@@ -57,9 +58,9 @@ cmp -s "$WORK/engine-ordered.txt" "$WORK/other.txt" && fail "59 and 60 steps giv
 pass "a different run differs"
 # The nearest-candidate slot policy through SRAM (its distance fields stay with the engine's copy,
 # docs/record-layout.md): four slots so that candidates displace each other, one and two boards.
-"$FUNCTIONAL" --config "$cfg" --set fpga.slots=4 --set fpga.slot_policy=nearest --state-out "$WORK/en.txt" >/dev/null
+"$FUNCTIONAL" --config "$cfg" --set fpga.slots=4 --set fpga.slot_policy=nearest --set fpga.record_layout=full --state-out "$WORK/en.txt" >/dev/null
 for b in 1 2; do
-  "$PLATFORM" --config "$cfg" --set fpga.slots=4 --set fpga.slot_policy=nearest --set platform.boards=$b \
+  "$PLATFORM" --config "$cfg" --set fpga.slots=4 --set fpga.slot_policy=nearest --set fpga.record_layout=full --set platform.boards=$b \
     --no-software -q --state-out "$WORK/pn$b.txt" >/dev/null
   cmp -s "$WORK/en.txt" "$WORK/pn$b.txt" || fail "slot_policy=nearest, $b boards: platform state differs from the engine's"
 done

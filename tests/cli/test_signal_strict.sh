@@ -18,7 +18,8 @@ steps=$(json_num "$WORK/int.json" steps)
 [ -f "$(printf 'checkpoint-%09d.ckpt' "$steps")" ] || fail "no checkpoint at step $steps in the current directory: $(ls)"
 pass "SIGTERM after $steps steps: report marked incomplete, checkpoint written, exit 143"
 set +e
-"$PLATFORM" --config "$SRC/tests/configs/dense.ini" --set fpga.slots=1 --set run.steps=5 --strict \
+"$PLATFORM" --config "$SRC/tests/configs/dense.ini" --set fpga.record_layout=full --set fpga.slot_policy=first \
+  --set fpga.slots=1 --set run.steps=5 --strict \
   --no-software -q --report "$WORK/s.json" >/dev/null 2>"$WORK/s.err"; rc=$?
 set -e
 [ $rc -eq 3 ] || fail "--strict with slot overflows: exit $rc, want 3"

@@ -43,10 +43,11 @@ grep -q "^demvp platform: $((3000 - lost)) particles (of 3000 at start)" "$WORK/
   fail "header: $(grep '^demvp platform' "$WORK/lost.out")"
 grep -q "^warning: $lost lost particles" "$WORK/lost.out" || fail "no warning for lost particles"
 pass "lost particles: header 'of 3000 at start', warning"
-# Energy gained in a damped closed system (dt = 0.3 sqrt(m/kn), local damping 0.001): counted in
-# the report, warned about, and --strict fails naming it.
+# Energy gained in a damped closed system (dt = 0.3 sqrt(m/kn), local damping 0.001, the first
+# free slot for each contact: fpga.slot_policy = first; under the default sector policy this case
+# loses energy): counted in the report, warned about, and --strict fails naming it.
 run gain --config "$SRC/configs/small.ini" --set physics.dt_fraction=0.3 --set physics.local_damping=0.001 \
-  --set run.steps=100 --strict
+  --set fpga.record_layout=full --set fpga.slot_policy=first --set run.steps=100 --strict
 [ "$(json_num "$WORK/gain.json" energy_gain)" = true ] || fail "energy_gain not set"
 [ $rc -eq 3 ] || fail "--strict with energy gained: exit $rc"
 grep -q "mechanical energy grew" "$WORK/gain.err" || fail "--strict does not name the energy gain"

@@ -11,9 +11,9 @@
 
 namespace demvp::test {
 
-// The timing harnesses charge the paper's record (section 6.1, Eq. 8's 17M/2 words a column):
-// the unit's cycle rule does not depend on what the bytes hold (docs/record-layout.md).
-constexpr int kPaperRecordBytes = 34;
+// The timing harnesses charge the default configuration's SRAM record (fpga.record_layout =
+// paper: 34 bytes, section 6.1, Eq. 8's 17M/2 words a column; docs/record-layout.md).
+inline int default_record_bytes() { return sram_record_bytes(Config{}); }
 
 // kn = 100 (not the 16-bit maximum), 128-particle block RAMs, and thresholds that keep one column.
 inline Config one_column_config() {
@@ -55,7 +55,7 @@ struct ColumnPath {
         wb("write_back_unit", cfg.fpga.fast_clock_hz),
         mu("movement_update_unit", cfg.fpga.slow_clock_hz, cfg.fpga.mu_cycles_per_particle,
            cfg.fpga.mu_pipeline_depth, e, wb),
-        ifu("interface_unit", cfg.fpga.fast_clock_hz, kPaperRecordBytes, e, {&bank},
+        ifu("interface_unit", cfg.fpga.fast_clock_hz, default_record_bytes(), e, {&bank},
             [](int) { return std::pair<int, uint64_t>{0, 0}; }) {
     i_host.bind(bank.t_host);  // the host side is unused here
   }

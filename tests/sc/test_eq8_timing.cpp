@@ -1,6 +1,7 @@
 // Timing check of the movement + interface path (paper Eq. 8): a column of M particles through
 // the movement update unit (fpga.mu_cycles_per_particle = 6 cycles per particle at 7.5 MHz) and
-// the interface unit (34-byte records, one 32-bit word per 30 MHz cycle) takes
+// the interface unit (the default SRAM record, fpga.record_layout = paper: 34 bytes, one 32-bit
+// word per 30 MHz cycle) takes
 // 6M / 7.5 MHz + (17M / 2) / 30 MHz, each term at its own unit's clock. Two paths:
 // - the write-back of the column alone (the dataflow schedule's store);
 // - the paper schedule's swap: the column written back while the next column is read into the
@@ -56,7 +57,7 @@ struct SwapBench : sc_core::sc_module {
         wb("write_back_unit", cfg.fpga.fast_clock_hz),
         mu("movement_update_unit", cfg.fpga.slow_clock_hz, cfg.fpga.mu_cycles_per_particle,
            cfg.fpga.mu_pipeline_depth, e, wb),
-        ifu("interface_unit", cfg.fpga.fast_clock_hz, demvp::test::kPaperRecordBytes, e, {&bank0, &bank1},
+        ifu("interface_unit", cfg.fpga.fast_clock_hz, demvp::test::default_record_bytes(), e, {&bank0, &bank1},
             [far](int k) { return std::pair<int, uint64_t>{k == far ? 1 : 0, 0}; }),
         m_e(e) {
     for (int i = 0; i < 4; ++i)
@@ -101,6 +102,8 @@ struct SwapBench : sc_core::sc_module {
 int sc_main(int argc, char* argv[]) {
   // "swap-two-banks" / "swap-one-bank": the paper schedule's swap; else the store alone.
   const std::string mode = argc > 1 ? argv[1] : "store";
+  demvp::test::check(demvp::test::default_record_bytes() == 34,
+                     "the default SRAM record is the paper's 17 16-bit items", __FILE__, __LINE__);
   if (mode != "store") {
     Config cfg = demvp::test::one_column_config();
     const int M = 125;
@@ -124,7 +127,7 @@ int sc_main(int argc, char* argv[]) {
     // The swap alone: one 32-bit word per fast cycle on each bank, ceil(34 M / 4) words a column
     // (17M/2 rounded up): that once on two banks, twice on one. The first three columns' loads
     // came before it, one column's words each.
-    const double words = static_cast<double>((static_cast<uint64_t>(M) * demvp::test::kPaperRecordBytes + 3) / 4);
+    const double words = static_cast<double>((static_cast<uint64_t>(M) * demvp::test::default_record_bytes() + 3) / 4);
     const double f = cfg.fpga.fast_clock_hz;
     const double swap = b.if_busy.to_seconds() - 3 * words / f;
     demvp::test::check(std::abs(swap - (two_banks ? words : 2 * words) / f) < 1e-10, "the swap's interface time",

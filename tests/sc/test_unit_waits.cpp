@@ -72,7 +72,7 @@ struct Bench : sc_core::sc_module, demvp::test::ColumnPath {
     wait_idle(ifu);
     SC_CHECK_EQ(stall(ifu, "sram_bank"), sc_time(2, SC_US));
     SC_CHECK_EQ(bank.stats(Owner::fpga).wait_time, sc_time(2, SC_US));
-    const sc_time store = ifu.cycles(std::ceil(M * demvp::test::kPaperRecordBytes / 4.0));
+    const sc_time store = ifu.cycles(std::ceil(M * demvp::test::default_record_bytes() / 4.0));
     SC_CHECK_EQ(sc_core::sc_time_stamp() - t1, sc_time(2, SC_US) + store);
 
     // 4. The write back is busy with 10,000 entries (333 us) when the movement update unit

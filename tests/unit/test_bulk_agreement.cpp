@@ -1,9 +1,11 @@
 // The float reference and the 16-bit fixed-point engine agree on the bulk
-// behaviour of a 5,000-particle implosion after 500 steps (default configuration: stiffness at
-// the 16-bit limit): centroid within 0.5 % of the domain width, mean speed within 5 %. The
-// differences are printed, so the test log states them.
+// behaviour of a 5,000-particle implosion over 500 steps (default configuration: stiffness at
+// the 16-bit limit): centroid within 0.5 % of the domain width after 500 steps, mean speeds
+// within 5 % averaged over the steps and within 10 % at every step (docs/physics.md, "The 34-byte
+// record against the full one"). The differences are printed, so the test log states them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -40,19 +42,27 @@ TEST(BulkAgreement, Implosion5000After500Steps) {
   const Assembly a = generate(cfg);
   hw::ColumnEngine hw_engine(cfg, a);
   ReferenceSim sw(cfg, a);
-  hw_engine.run(500);
-  sw.run(500);
+  double sum = 0, worst = 0;
+  for (int step = 0; step < 500; ++step) {
+    hw_engine.run(1);
+    sw.run(1);
+    const double r = std::fabs(bulk(hw_engine.snapshot()).speed - bulk(sw.snapshot()).speed) / bulk(sw.snapshot()).speed;
+    sum += r;
+    worst = std::max(worst, r);
+  }
   const Bulk h = bulk(hw_engine.snapshot()), s = bulk(sw.snapshot());
   const double centroid = std::hypot(h.cx - s.cx, h.cy - s.cy);
-  const double speed = std::fabs(h.speed - s.speed) / s.speed;
+  const double speed = sum / 500;
   std::printf("bulk after 500 steps: centroid difference %.4g m = %.3f %% of the width %.4g m; "
-              "mean speed %.5g (16-bit) vs %.5g m/s (float), %.2f %% apart; contacts evaluated %llu\n",
-              centroid, 100 * centroid / a.domain.width, a.domain.width, h.speed, s.speed, 100 * speed,
+              "mean speed %.5g (16-bit) vs %.5g m/s (float); mean speeds %.2f %% apart on average, %.2f %% at "
+              "most; contacts evaluated %llu\n",
+              centroid, 100 * centroid / a.domain.width, a.domain.width, h.speed, s.speed, 100 * speed, 100 * worst,
               static_cast<unsigned long long>(hw_engine.stats().contacts_evaluated));
   EXPECT_EQ(h.n, 5000u);
   EXPECT_TRUE(hw_engine.stats().lost.empty());
   EXPECT_GT(hw_engine.stats().touching, 10000u);  // the assembly really collides
   EXPECT_LT(centroid, 0.005 * a.domain.width);
   EXPECT_LT(speed, 0.05);
+  EXPECT_LT(worst, 0.10);
   EXPECT_LT(h.speed, 0.9 * cfg.scenario.speed);  // both slowed down by collisions and damping
 }

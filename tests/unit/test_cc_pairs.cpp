@@ -58,7 +58,9 @@ Lists group(const std::vector<ColumnEngine::Insert>& log) {
 Config dense(CcPairs pairs) {
   Config c = load_config_file(DEMVP_SOURCE_DIR "/tests/configs/dense.ini");
   c.fpga.cc_pairs = pairs;
-  c.fpga.slots = 4;
+  c.fpga.slots = 4;  // four first-free slots, with the full record: slots overflow
+  c.fpga.slot_policy = SlotPolicy::first;
+  c.fpga.record_layout = RecordLayout::full;
   validate(c);
   return c;
 }

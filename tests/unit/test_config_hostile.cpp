@@ -54,7 +54,10 @@ std::string read(const std::string& path) {
 TEST(ConfigHostile, ParticlesBeyondTheSram) {
   const std::string m = refusal({"scenario.particles=250000"});
   EXPECT_HAS(m, "scenario.particles = 250000");
-  EXPECT_HAS(m, "at most 123361 particles of 68 bytes");  // 4 x 2 MiB / 68 B (3-byte ids)
+  // Default implosion: 39 rows, two lattice columns (78 particles) a column: 3206 columns, and
+  // 4 x floor(2 MiB / (128 x 34 B)) - 2 = 1922 column areas.
+  EXPECT_HAS(m, "need about 3206 columns");
+  EXPECT_HAS(m, "but the SRAM holds 1922");
   EXPECT_HAS(refusal({"scenario.particles=20000001"}), "integer 2..20000000");
   // The largest SRAM the table allows holds the largest particle count: no overflow in the check.
   Config c;
@@ -62,6 +65,11 @@ TEST(ConfigHostile, ParticlesBeyondTheSram) {
   apply_override(c, "sram.banks=16");
   apply_override(c, "platform.boards=1024");
   apply_override(c, "scenario.particles=20000000");
+  EXPECT_HAS(refusal({"sram.bank_bytes=17179869184", "sram.banks=16", "platform.boards=1024",
+                      "scenario.particles=20000000"}),
+             "allowed: scenario.particles <= 16777216");  // the paper record's 24-bit id
+  apply_override(c, "fpga.record_layout=full");
+  apply_override(c, "fpga.slot_policy=first");
   EXPECT_NO_THROW(validate(c));
 }
 

@@ -151,9 +151,37 @@ TEST(Engine, OverflowDropsAndNamesParticles) {
   EXPECT_THROW(ColumnEngine(c, a), std::runtime_error);
 }
 
+// fpga.slot_policy = sector: two true contacts in one direction sector (at 0 and 25 degrees,
+// both 0.9 d away): the nearer by |dx| + |dy| keeps the slot, the other is refused and counted as a
+// true contact refused, and the pair's other record (sector 3 and 4 of the neighbours) keeps it.
+TEST(Engine, SectorCollisionCounted) {
+  Config c = base_config();
+  ASSERT_EQ(c.fpga.slot_policy, SlotPolicy::sector);
+  Assembly a;
+  a.domain = {20, 20};
+  const double k = 3.14159265358979323846 / 180;
+  a.particles.push_back({0, 10, 10, 0, 0, 0, false});
+  a.particles.push_back({1, 10.9, 10, 0, 0, 0, false});
+  a.particles.push_back({2, 10 + 0.9 * std::cos(25 * k), 10 + 0.9 * std::sin(25 * k), 0, 0, 0, false});
+  ColumnEngine e(c, a);
+  std::vector<ColumnEngine::Insert> log;
+  e.set_insert_log(&log);
+  e.run_step();
+  EXPECT_EQ(e.stats().slot_overflows, 1u);
+  EXPECT_EQ(e.stats().slot_overflow_touching, 1u);
+  int refused = 0;
+  for (const ColumnEngine::Insert& in : log)
+    if (in.outcome == ColumnEngine::kRefused) {
+      ++refused;
+      EXPECT_EQ(in.to, 0u);
+    }
+  EXPECT_EQ(refused, 1);
+}
+
 TEST(Engine, SlotOverflowCounted) {
   Config c = base_config();
   c.fpga.slots = 6;
+  c.fpga.slot_policy = SlotPolicy::first;
   // A disc with 8 neighbours inside its bounding box (square arrangement, overlapping).
   Assembly a;
   a.domain = {20, 20};

@@ -135,6 +135,7 @@ TEST(SlotPolicy, NearestWithoutOverflowIsFirst) {
     }
   Config cf = test::engine_config();
   cf.fpga.slots = 10;
+  cf.fpga.slot_policy = SlotPolicy::first;
   Config cn = cf;
   cn.fpga.slot_policy = SlotPolicy::nearest;
   ColumnEngine f(cf, a), n(cn, a);
@@ -191,10 +192,12 @@ TEST(SlotPolicy, ResourceModelChargesSlotsAndPolicy) {
   EXPECT_TRUE(r::estimate(d).fits);
 }
 
-// The keys: fpga.slots 1 .. 10, fpga.slot_policy first | nearest (default first).
+// The keys: fpga.slots 1 .. 10, fpga.slot_policy first | nearest | sector (default sector, six
+// slots, the paper record); first and nearest with the full record.
 TEST(SlotPolicy, ConfigKeys) {
   Config c;
-  EXPECT_EQ(c.fpga.slot_policy, SlotPolicy::first);
+  EXPECT_EQ(c.fpga.slot_policy, SlotPolicy::sector);
+  apply_override(c, "fpga.record_layout=full");
   apply_override(c, "fpga.slot_policy=nearest");
   apply_override(c, "fpga.slots=10");
   validate(c);

@@ -429,7 +429,7 @@ TEST(SramRecord, FullSizeFormula) {
 // For every layout, word length and slot count: fields() and the table agree; the fields are
 // disjoint and within the record; the full layout leaves no whole byte unused between fields
 // and pads only to a 32-bit word; the paper layout's fields fill its 16-bit items, x taking at
-// least w + 3 bits and no more items than that needs. Each layout names exactly the fields it
+// least w + 3 bits (at most 32, Record::x) and no more items than that needs. Each layout names exactly the fields it
 // says it carries.
 TEST(SramRecord, FieldsDisjointTightAndComplete) {
   for (const SramRecord& L : shapes()) {
@@ -471,7 +471,9 @@ TEST(SramRecord, FieldsDisjointTightAndComplete) {
     std::multiset<std::string> names, want;
     for (const RecordField& y : f) names.insert(y.name);
     if (is_paper(L)) {
-      EXPECT_EQ(used, bits) << "every bit a field";
+      // Every bit a field, but x at most Record::x's 32 bits (the rest of the last item padding).
+      if (x.bits < 32) EXPECT_EQ(used, bits) << "every bit a field";
+      else EXPECT_LT(bits - used, 16) << "less than an item of padding";
       EXPECT_EQ(L.bytes() % 2, 0u) << "whole 16-bit items";
       EXPECT_GE(x.bits, w + 3);
       EXPECT_LT(x.bits - 16, w + 3) << "an item more than x needs";
