@@ -33,19 +33,19 @@ for case in implosion:configs/benchmark.ini dense:tests/configs/dense.ini lammps
 done
 column -s, -t "$OUT/summary.csv"
 if command -v gnuplot >/dev/null; then
-  gnuplot <<GP
-set terminal pngcairo size 1200,800 font "DejaVu Sans,10"
-set output "$OUT/record_physics.png"
-set datafile separator ","
-set multiplot layout 2,3 title "paper record (34 B, sector slots) and full record (first free slot) against the float reference"
-do for [c in "implosion dense lammps"] {
-  set title c." : mean speed (m/s)"; set xlabel "step"
-  plot "$OUT/".c."_paper.csv" u 1:6 w l lw 2 t "16-bit, paper record", "$OUT/".c."_full.csv" u 1:6 w l t "16-bit, full record", "$OUT/".c."_paper.csv" u 1:7 w l dt 2 lc rgb "black" t "float reference"
-}
-do for [c in "implosion dense lammps"] {
-  set title c." : kinetic energy (J)"; set xlabel "step"
-  plot "$OUT/".c."_paper.csv" u 1:10 w l lw 2 t "16-bit, paper record", "$OUT/".c."_full.csv" u 1:10 w l t "16-bit, full record", "$OUT/".c."_paper.csv" u 1:11 w l dt 2 lc rgb "black" t "float reference"
-}
-unset multiplot
-GP
+  {
+    echo 'set terminal pngcairo size 1500,800 font "DejaVu Sans,10"'
+    echo "set output '$OUT/record_physics.png'"
+    echo 'set datafile separator ","'
+    echo 'set key bottom left'
+    echo 'set multiplot layout 2,3 title "16-bit datapath with the paper record (34 B, sector slots) and the full record (first free slot), against the float reference"'
+    for col in "6:7:mean speed (m/s)" "10:11:kinetic energy (J)"; do
+      hw=${col%%:*}; rest=${col#*:}; sw=${rest%%:*}; what=${rest#*:}
+      for c in implosion dense lammps; do
+        echo "set title '$c: $what'; set xlabel 'step'"
+        echo "plot '$OUT/${c}_paper.csv' u 1:$hw w l lw 2 t '16-bit, paper record', '$OUT/${c}_full.csv' u 1:$hw w l t '16-bit, full record', '$OUT/${c}_paper.csv' u 1:$sw w l dt 2 lc rgb 'black' t 'float reference'"
+      done
+    done
+    echo 'unset multiplot'
+  } | gnuplot
 fi
