@@ -11,7 +11,7 @@ small=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --set run.
 "$PLATFORM" "${small[@]}" --no-software --set platform.boards=2 --outdir host2 || fail "two boards"
 "$PLATFORM" "${small[@]}" --no-software --set platform.boards=2 --set platform.exchange=peer --outdir peer2 || fail "peer"
 "$PLATFORM" "${small[@]}" --software-on-host --outdir sw || fail "--software-on-host"
-"$PLATFORM" "${small[@]}" --no-software --set fpga.slot_policy=nearest --outdir near || fail "nearest"
+"$PLATFORM" "${small[@]}" --no-software --set fpga.slot_policy=nearest --set fpga.record_layout=full --outdir near || fail "nearest"
 "$PLATFORM" "${small[@]}" --no-software --set platform.boards=2 --outdir fault --inject-fault bank=0,offset=7804,bit=3,step=2 \
   --inject-fault exchange=0.right,offset=40,bit=2,step=1 --inject-fault bram=0,offset=2,bit=1,step=2 || fail "faults"
 "$PLATFORM" "${small[@]}" --print-config > config.txt

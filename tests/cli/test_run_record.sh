@@ -45,8 +45,8 @@ expect_refused "unknown key" "${small[@]}" --set fpga.ccu=2
 expect_refused "--log-every '0': allowed: 1 .. " "${small[@]}" --log-every 0
 [ "$(ls runs)" = "$(printf '0001\n0002')" ] || fail "--print-config or a refused run made a folder: $(ls runs)"
 pass "--outdir holding a run refused without --force (nothing changed); no folder for --print-config or refused input"
-# The summary's warnings are the report's (configs/small.ini refuses five true contacts).
-"$PLATFORM" --config "$SRC/configs/small.ini" --no-software --outdir warn >warn.out || fail "small.ini"
+# The summary's warnings are the report's (tests/configs/dense.ini refuses four true contacts).
+"$PLATFORM" --config "$SRC/tests/configs/dense.ini" --no-software --outdir warn >warn.out || fail "dense.ini"
 python3 - warn/report.json warn.out <<'PY' || fail "warnings differ between the summary and the report"
 import json, sys
 r = json.load(open(sys.argv[1]))
