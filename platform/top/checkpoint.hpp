@@ -17,12 +17,13 @@
 
 namespace demvp {
 
-constexpr uint32_t kCheckpointVersion = 4;  // 2: the exchange counts bus bytes and columns; 3: the boards'
+constexpr uint32_t kCheckpointVersion = 5;  // 2: the exchange counts bus bytes and columns; 3: the boards'
                                             // register files; 4: the FPGA's units in the unit table's order,
-                                            // with their count, and one engine per board
+                                            // with their count, and one engine per board; 5: no domain flags
+                                            // per particle (the movement update derives them)
 // The largest payload read_checkpoint accepts, from the checkpoint's own configuration (the
 // payload's first field): 1 MiB for the modules' fixed state, the configuration text, and per
-// particle (a record with its contact history and the engine's per-particle flags: 148 bytes
+// particle (a record with its contact history: 148 bytes
 // measured with configs/small.ini, 2,000 and 8,000 particles), per step (a several-board host's
 // per-step rows: 41 bytes measured, 4 boards, 2 and 202 steps) and per board (1.6 KB measured),
 // each with a margin. An endless or huge file is refused after reading at most that much.

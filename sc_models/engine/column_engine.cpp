@@ -140,12 +140,10 @@ void IdIndex::reset(size_t ids, bool dense, size_t expected) {
   m_ids = ids;
   m_dense = dense;
   m_where.clear();
-  m_flags.clear();
   m_table.clear();
   m_used = 0;
   if (dense) {
     m_where.assign(ids, Where{});
-    m_flags.assign(ids, 0);
     return;
   }
   size_t n = 64;
@@ -186,35 +184,11 @@ IdIndex::Where IdIndex::get(uint32_t id) const {
   return e ? e->w : Where{};
 }
 
-uint8_t IdIndex::flags_of(uint32_t id) const {
-  if (m_dense) return m_flags[id];
-  const Entry* e = find(id);
-  return e ? e->flags : 0;
-}
-
 void IdIndex::clear_where() {
   if (m_dense) std::fill(m_where.begin(), m_where.end(), Where{});
   for (Entry& e : m_table) e.w = Where{};
 }
 
-std::vector<uint8_t> IdIndex::all_flags() const {
-  if (m_dense) return m_flags;
-  std::vector<uint8_t> f(m_ids, 0);
-  for (const Entry& e : m_table)
-    if (e.id != kEmpty) f[e.id] = e.flags;
-  return f;
-}
-
-void IdIndex::set_all_flags(const std::vector<uint8_t>& f) {
-  if (m_dense) {
-    m_flags = f;
-    return;
-  }
-  for (Entry& e : m_table)
-    if (e.id != kEmpty) e.flags = 0;
-  for (size_t id = 0; id < f.size(); ++id)
-    if (f[id] != 0) flags(static_cast<uint32_t>(id)) = f[id];
-}
 
 int64_t ColumnEngine::particles() const {
   int64_t n = 0;
@@ -846,6 +820,19 @@ IfWork ColumnEngine::load(int k) {
   return w;
 }
 
+namespace {
+// A record's domain flags at global x xg (column-relative x, and y): bit 0 its centre outside the
+// domain, bit 1 x or y at the position word's edge, where the movement unit clamps (the range
+// tests as unsigned comparisons: v < lo or v > hi iff v - lo > hi - lo; x, y are int32, so x * x
+// is exact).
+inline uint8_t domain_flags(int64_t xg, int64_t x, int64_t y, uint64_t uwidth, int64_t half_height,
+                            uint64_t uheight, int64_t edge2) {
+  return static_cast<uint8_t>(
+      static_cast<unsigned>((static_cast<uint64_t>(xg) > uwidth) | (static_cast<uint64_t>(y + half_height) > uheight)) |
+      static_cast<unsigned>((x * x == edge2) | (y * y == edge2)) << 1);
+}
+}  // namespace
+
 // Interface unit, writing column k back: each record is re-based to the next step's boundaries;
 // one that now lies in a neighbour column is handed to it (reboxing, section 4.3.8).
 IfWork ColumnEngine::store(int k) {
@@ -873,17 +860,9 @@ IfWork ColumnEngine::store(int k) {
     const int64_t xg = base + x;
     next[i] = {xg, r.y, r.id};
     // Outside the domain, or at the word's edge (where the movement unit clamps): noted when
-    // the record gets there, not again while it stays.
-    // (The range tests as unsigned comparisons: v < lo or v > hi iff v - lo > hi - lo.)
-    const unsigned where =
-        static_cast<unsigned>((static_cast<uint64_t>(xg) > uwidth) |
-                              (static_cast<uint64_t>(y + half_height) > uheight)) |
-        static_cast<unsigned>((x * x == edge2) | (y * y == edge2)) << 1;  // |x| or |y| = edge
-    uint8_t& was = m_where.flags(r.id);
-    if (where != was) {
-      if (where & ~unsigned{was}) note_domain_event(r, k, where & ~unsigned{was});
-      was = static_cast<uint8_t>(where);
-    }
+    // the movement update took the record there from a position that was not (Record::was).
+    const unsigned where = domain_flags(xg, x, y, uwidth, half_height, uheight, edge2);
+    if (where & ~unsigned{r.was}) note_domain_event(r, k, where & ~unsigned{r.was});
     if (xg >= lo_k && xg < hi_k) {  // stays: re-based in place, compacted over any movers
       r.x = static_cast<int32_t>(xg - lo);
       if (keep != i) rec[keep] = r;
@@ -1083,10 +1062,14 @@ FuWork ColumnEngine::force_column(int k, const Modes& md) {
 namespace {
 // The movement unit over one column, with the rounding modes as `Modes` (compile-time constants
 // for the common configurations) and the saturation counts gathered locally.
+
 template <class Modes>
 void move_column(const Constants& k, const Modes& md, std::vector<Record>& p, int64_t base,
                  SatCounts& sat) {
+  const uint64_t uwidth = static_cast<uint64_t>(k.width), uheight = static_cast<uint64_t>(2 * k.half_height);
+  const int64_t edge = k.fmt.pos.max_raw(), edge2 = edge * edge;
   for (Record& r : p) {
+    r.was = domain_flags(base + r.x, r.x, r.y, uwidth, k.half_height, uheight, edge2);
     if (r.fixed()) {
       r.vx = r.vy = r.w = 0;
       continue;
@@ -1245,20 +1228,17 @@ void ColumnEngine::begin_boundary() {
   m_lost_before = m_stats.lost.size();
 }
 
-void ColumnEngine::take_movers(int k, int side, std::vector<Record>& out, std::vector<uint8_t>& flags) {
+void ColumnEngine::take_movers(int k, int side, std::vector<Record>& out) {
   std::vector<Record>& in = side == 0 ? m_cols[static_cast<size_t>(k)].from_left : m_cols[static_cast<size_t>(k)].from_right;
   out.swap(in);
   in.clear();
-  flags.clear();
-  for (const Record& r : out) flags.push_back(m_where.flags_of(r.id));
 }
 
-void ColumnEngine::give_movers(int k, int side, const std::vector<Record>& in, const std::vector<uint8_t>& flags) {
+void ColumnEngine::give_movers(int k, int side, const std::vector<Record>& in) {
   std::vector<Record>& to = side == 0 ? m_cols[static_cast<size_t>(k)].from_left : m_cols[static_cast<size_t>(k)].from_right;
-  for (size_t i = 0; i < in.size(); ++i) {
-    if (in[i].id >= m_where.ids()) throw std::logic_error("ColumnEngine::give_movers: particle id beyond the assembly's");
-    to.push_back(in[i]);
-    m_where.flags(in[i].id) = i < flags.size() ? flags[i] : 0;
+  for (const Record& r : in) {
+    if (r.id >= m_where.ids()) throw std::logic_error("ColumnEngine::give_movers: particle id beyond the assembly's");
+    to.push_back(r);
   }
 }
 
@@ -1360,12 +1340,7 @@ void ColumnEngine::checkpoint(Archive& ar) {
     ar.sequence(c.p, [](Archive& a, Record& r) { io(a, r); });
   }
   io(ar, m_stats);
-  std::vector<uint8_t> flags;
-  if (!ar.is_loading()) flags = m_where.all_flags();
-  ar & flags;
   if (!ar.is_loading()) return;
-  if (flags.size() != m_where.ids())
-    throw ArchiveError("the checkpoint is corrupted (domain flags for " + std::to_string(flags.size()) + " ids)");
   if (m_bound.size() != m_cols.size() + 1 || m_bound_next.size() != m_bound.size() ||
       (!m_arrived.empty() && m_arrived.size() != m_cols.size()))
     throw ArchiveError("the checkpoint is corrupted (boundary or arrival lists of the wrong length)");
@@ -1387,7 +1362,6 @@ void ColumnEngine::checkpoint(Archive& ar) {
     reindex(k);
     m_kept[static_cast<size_t>(k)] = population(k);
   }
-  m_where.set_all_flags(flags);
   if (!is_part()) take_halos();  // a part's edge copies are delivered again (put_halo)
   save_step_start();  // the positions the next contact check starts from
 }

@@ -140,8 +140,8 @@ class EngineView {
 // Where each particle's record is, by particle id: a flat array over every id when the engine
 // holds the whole assembly or a large part of it, an open-addressing table of the ids it has
 // held when it is a small board's part (so that a hundred boards do not each keep an entry for
-// every particle). With
-// each entry the record's domain flags (ColumnEngine::store).
+// every particle). Rebuilt from the columns' records (ColumnEngine::reindex): an index of what
+// the records hold, not a copy of any particle state.
 class IdIndex {
  public:
   struct Where {
@@ -151,17 +151,11 @@ class IdIndex {
   size_t ids() const { return m_ids; }  // particle ids are 0 .. ids() - 1
   Where& at(uint32_t id) { return m_dense ? m_where[id] : slot(id).w; }
   Where get(uint32_t id) const;
-  uint8_t& flags(uint32_t id) { return m_dense ? m_flags[id] : slot(id).flags; }
-  uint8_t flags_of(uint32_t id) const;
-  void clear_where();  // every particle nowhere (flags kept)
-  // Domain flags of every id, in id order (the checkpoint's layout for both kinds).
-  std::vector<uint8_t> all_flags() const;
-  void set_all_flags(const std::vector<uint8_t>& f);
+  void clear_where();  // every particle nowhere
 
  private:
   struct Entry {
     uint32_t id = kEmpty;
-    uint8_t flags = 0;
     Where w;
   };
   static constexpr uint32_t kEmpty = 0xffffffffu;
@@ -170,7 +164,6 @@ class IdIndex {
   size_t m_ids = 0;
   bool m_dense = true;
   std::vector<Where> m_where;
-  std::vector<uint8_t> m_flags;
   std::vector<Entry> m_table;  // size a power of two, at most half full
   size_t m_used = 0;
 };
@@ -260,10 +253,10 @@ class ColumnEngine final : public EngineView {
   // board on its left.
   void begin_boundary();
   // The movers waiting in column k (another board's) for the step boundary, from its left
-  // neighbour (side 0) or its right (side 1), with their domain flags; the lists are emptied.
-  void take_movers(int k, int side, std::vector<Record>& out, std::vector<uint8_t>& flags);
+  // neighbour (side 0) or its right (side 1); the lists are emptied.
+  void take_movers(int k, int side, std::vector<Record>& out);
   // Movers arriving in own column k from another board, as take_movers gave them.
-  void give_movers(int k, int side, const std::vector<Record>& in, const std::vector<uint8_t>& flags);
+  void give_movers(int k, int side, const std::vector<Record>& in);
   void merge_boundary();  // the arrivals join their columns (after give_movers)
   // With every column's population after every board's merge_boundary (the boards' column
   // counts): the next boundaries and the next step's start.

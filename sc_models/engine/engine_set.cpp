@@ -148,10 +148,10 @@ void EngineSet::move_across() {
       const int k = side == 0 ? m_first[static_cast<size_t>(b) + 1] : m_first[static_cast<size_t>(b)] - 1;
       const int to = side == 0 ? b + 1 : b - 1;
       if (to < 0 || to >= B) continue;
-      m_parts[static_cast<size_t>(b)]->take_movers(k, side, m_movers, m_flags);
+      m_parts[static_cast<size_t>(b)]->take_movers(k, side, m_movers);
       if (m_movers.empty()) continue;
       if (m_mover_path) m_mover_path(b, to, k, side, m_movers);
-      m_parts[static_cast<size_t>(to)]->give_movers(k, side, m_movers, m_flags);
+      m_parts[static_cast<size_t>(to)]->give_movers(k, side, m_movers);
     }
 }
 

@@ -116,7 +116,6 @@ class EngineSet final : public EngineView {
   std::vector<ColumnEngine::StartPos> m_pos;
   std::vector<uint32_t> m_grid_start, m_grid_idx;
   std::vector<Record> m_movers;
-  std::vector<uint8_t> m_flags;
   std::vector<int> m_pops;
   mutable EngineStats m_merged;
 };

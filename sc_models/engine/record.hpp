@@ -70,6 +70,11 @@ struct alignas(64) Record {
   // Not a hardware field: the simulator's, to count the true contacts that fpga.slot_policy =
   // nearest displaces (EngineStats::slot_replaced_touching). Written only under that policy.
   uint16_t touch = 0;
+  // Not a hardware field: the domain flags of the position the record started the step from
+  // (bit 0 outside the domain, bit 1 at the position word's edge), which the movement update
+  // forms from the loaded record before it moves it and the store reads to count each domain exit
+  // and position clamp once (ColumnEngine::store). Derived from the record's bytes each step.
+  uint8_t was = 0;
   int32_t x = 0, y = 0, theta = 0, vx = 0, vy = 0, w = 0;  // x relative to the column
   int32_t fx = 0, fy = 0, m = 0;                           // sums written by the force unit
   std::array<Slot, kMaxSlots> slots{};

@@ -165,15 +165,11 @@ TEST(IdIndex, TableAndArrayAgree) {
     const IdIndex::Where w{static_cast<int32_t>(rng() % 50), static_cast<int32_t>(rng() % 200)};
     dense.at(id) = w;
     table.at(id) = w;
-    dense.flags(id) = static_cast<uint8_t>(i & 3);
-    table.flags(id) = static_cast<uint8_t>(i & 3);
   }
   for (uint32_t id = 0; id < ids; ++id) {
     ASSERT_EQ(dense.get(id).col, table.get(id).col) << id;
     ASSERT_EQ(dense.get(id).idx, table.get(id).idx) << id;
-    ASSERT_EQ(dense.flags_of(id), table.flags_of(id)) << id;
   }
-  EXPECT_EQ(dense.all_flags(), table.all_flags());
   table.clear_where();
   EXPECT_EQ(table.get(7).col, -1);
 }
