@@ -2,8 +2,9 @@
 // platform's state at a step boundary: the engine (particles with their contact history,
 // column boundaries, the next step's boundaries, statistics so far), every module's statistics
 // and state (unit busy times and stalls, block-RAM and SRAM-bank counters, bank owners, the PCI
-// bus, DMA engines, the host's phases and per-step rows), the simulated time, and the effective
-// configuration (its seed is the only random state: nothing is drawn after generation).
+// bus, DMA engines, the host's phases and per-step rows and its interrupt handlers' wake-ups), the
+// simulated time, and the effective configuration (its seed is the only random state: nothing is
+// drawn after generation).
 //
 // File layout: "DEMVPCKP", u32 format version, u32 0, u64 payload length, the payload, u64
 // FNV-1a hash of everything before it. A file with another magic or version, a wrong length or
@@ -19,8 +20,9 @@ namespace demvp {
 
 constexpr uint32_t kCheckpointVersion = 5;  // 2: the exchange counts bus bytes and columns; 3: the boards'
                                             // register files; 4: the FPGA's units in the unit table's order,
-                                            // with their count, and one engine per board; 5: no domain flags
-                                            // per particle (the movement update derives them)
+                                            // with their count, and one engine per board; 5: the host's
+                                            // interrupt handlers (waiting, or the time left of their latency)
+                                            // and no domain flags per particle (the movement update derives them)
 // The largest payload read_checkpoint accepts, from the checkpoint's own configuration (the
 // payload's first field): 1 MiB for the modules' fixed state, the configuration text, and per
 // particle (a record with its contact history: 148 bytes

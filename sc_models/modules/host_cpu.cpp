@@ -20,7 +20,8 @@ HostCpu::HostCpu(sc_core::sc_module_name name, Params p)
       m_dma_started(boards(), 0),
       m_irq_count(boards()),
       m_done_pending(boards(), 0),
-      m_done_time(boards()) {
+      m_done_time(boards()),
+      m_isr(boards()) {
   if (m_p.layout.size() != boards())
     throw std::invalid_argument(std::string(this->name()) + ": a column layout per board is needed");
   for (size_t b = 0; b < boards(); ++b) m_dma_locks.push_back(std::make_unique<sc_core::sc_mutex>());
@@ -81,13 +82,25 @@ void HostCpu::restore_reg(size_t board, uint64_t reg, uint32_t value) {
 // The board's interrupt (level): after the driver's wake-up latency, read the causes, clear
 // them (clearing the done cause acknowledges the control unit's interrupt), and tell the
 // waiters. With several boards the done time is read with the done cause, from the board's
-// cycle counter.
+// cycle counter. A restart starts the handler at the checkpoint's time, in the phase the
+// checkpoint saved: a handler that was waking then reads the causes when the run's did.
 void HostCpu::isr(size_t b) {
+  Isr& h = m_isr[b];
+  if (m_resume && m_resume_time > sc_core::sc_time_stamp()) sc_core::wait(m_resume_time - sc_core::sc_time_stamp());
+  if (h.phase == IsrPhase::waking) h.wake += sc_core::sc_time_stamp();  // saved as the time left
   for (;;) {
-    while (!irq_i[b].read()) sc_core::wait(irq_i[b].value_changed_event());
-    sc_core::wait(m_p.interrupt_latency);
+    if (h.phase != IsrPhase::waking) {
+      while (!irq_i[b].read()) sc_core::wait(irq_i[b].value_changed_event());
+      h.phase = IsrPhase::waking;
+      h.wake = sc_core::sc_time_stamp() + m_p.interrupt_latency;
+    }
+    sc_core::wait(h.wake - sc_core::sc_time_stamp());
+    h.phase = IsrPhase::serving;
     const uint32_t s = read_reg(b, regs::kIrqStatus);
-    if (s == 0) continue;
+    if (s == 0) {
+      h.phase = IsrPhase::idle;
+      continue;
+    }
     write_reg(b, regs::kIrqStatus, s);
     if ((s & regs::kIrqDone) && m_want_done_time) {
       uint32_t c[2] = {0, 0};
@@ -98,6 +111,7 @@ void HostCpu::isr(size_t b) {
     for (int i = 0; i < 32; ++i)
       if (s & (1u << i)) ++m_irq_count[b][static_cast<size_t>(i)];
     if (s & regs::kIrqDone) ++m_done_pending[b];
+    h.phase = IsrPhase::idle;
     m_irq_served.notify(sc_core::SC_ZERO_TIME);
   }
 }
@@ -314,6 +328,26 @@ void HostCpu::checkpoint(Archive& ar) {
   ar & m_phases & m_compute_start & m_board_times & m_exchange & m_step_rows & m_dma_started;
   if (ar.is_loading() && (m_board_times.size() != boards() || m_dma_started.size() != boards()))
     throw ArchiveError("the checkpoint is corrupted (host statistics for the wrong number of boards)");
+  // Each interrupt handler: waiting for its line, or in its wake-up latency with the time left
+  // until it reads the causes. One on the bus is refused, as a transfer in flight is.
+  for (size_t b = 0; b < boards(); ++b) {
+    Isr& h = m_isr[b];
+    if (!ar.is_loading() && h.phase == IsrPhase::serving)
+      throw std::logic_error(std::string(name()) + ": checkpoint while board " + std::to_string(b) +
+                             "'s interrupt handler is on the bus");
+    int phase = static_cast<int>(h.phase);
+    sc_core::sc_time left = h.phase == IsrPhase::waking ? h.wake - sc_core::sc_time_stamp() : sc_core::SC_ZERO_TIME;
+    ar & phase & left;
+    if (ar.is_loading()) {
+      if ((phase != static_cast<int>(IsrPhase::idle) && phase != static_cast<int>(IsrPhase::waking)) ||
+          left > m_p.interrupt_latency)
+        throw ArchiveError("the checkpoint is corrupted (board " + std::to_string(b) + "'s interrupt handler: phase " +
+                           std::to_string(phase) + ", " + left.to_string() + " to its wake-up, the latency is " +
+                           m_p.interrupt_latency.to_string() + ")");
+      h.phase = static_cast<IsrPhase>(phase);
+      h.wake = left;  // made a time when the restarted handler starts (isr)
+    }
+  }
 }
 
 sc_core::sc_mutex& HostCpu::host_bank_lock(size_t board, int bank) {

@@ -187,6 +187,16 @@ class HostCpu : public sc_core::sc_module {
   std::vector<std::array<uint64_t, 32>> m_irq_count;
   std::vector<int> m_done_pending;
   std::vector<sc_core::sc_time> m_done_time;
+  // Where each board's handler is: waiting for the line, in its wake-up latency (it reads the
+  // causes at `wake`), or serving them on the bus. A step boundary can fall in the latency (a
+  // DMA job's interrupt raised just before the last edge transfer ended): the checkpoint keeps
+  // the time left, so that a restart reads the causes when the run did.
+  enum class IsrPhase : int { idle = 0, waking = 1, serving = 2 };
+  struct Isr {
+    IsrPhase phase = IsrPhase::idle;
+    sc_core::sc_time wake;
+  };
+  std::vector<Isr> m_isr;
   bool m_want_done_time = false;
   sc_core::sc_event m_irq_served;
   int m_pending = 0;                    // exchange transfers of this step still running

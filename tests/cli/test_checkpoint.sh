@@ -38,6 +38,21 @@ run --restart c3/checkpoint-000000010.ckpt --report n.json --state-out n.state
 same_run "two boards" m n
 pass "two boards: restart from step 10 of 30 (state and report)"
 
+# Several boards through host memory, a restart from every step boundary. The last edge column's
+# DMA interrupt often comes just before the barrier: a handler is then in its wake-up latency,
+# and the restarted host reads the causes when the run did (sc_models/modules/host_cpu.cpp, isr).
+for spec in "2 1500" "3 2000"; do
+  set -- $spec
+  dir="e$1-$2"
+  run --config "$CFG" --set run.steps=6 --set platform.boards=$1 --set scenario.particles=$2 --no-software \
+    --checkpoint-every 1 --checkpoint-dir "$dir" --report "$dir.json" --state-out "$dir.state"
+  for k in 1 2 3 4 5 6; do
+    run --restart "$dir/$(printf 'checkpoint-%09d.ckpt' $k)" --no-software --report "$dir.r.json" --state-out "$dir.r.state"
+    same_run "$1 boards, $2 particles, restart from step $k" "$dir" "$dir.r"
+  done
+done
+pass "two and three boards: a restart from every step boundary of 6 (state and report)"
+
 # A deposit whose soft floor lets particles through: lost particles, domain exits and their
 # once-per-exit flags are part of the state.
 run --config "$SRC/configs/deposit.ini" --set scenario.particles=2000 --set run.steps=600 --no-software \
