@@ -53,9 +53,10 @@ for spec in "2 1500" "3 2000"; do
 done
 pass "two and three boards: a restart from every step boundary of 6 (state and report)"
 
-# A deposit whose soft floor lets particles through: lost particles, domain exits and their
-# once-per-exit flags are part of the state.
+# A deposit whose soft floor lets particles through, in column slots of 60 particles: lost
+# particles and domain exits (each counted once, from the records' positions) go on exactly.
 run --config "$SRC/configs/deposit.ini" --set scenario.particles=2000 --set run.steps=600 --no-software \
+  --set fpga.bram_capacity=60 --set fpga.col_high=55 --set fpga.col_target=50 --set fpga.col_low=20 \
   --checkpoint-every 300 --checkpoint-dir c7 --report p1.json --state-out p1.state
 run --restart c7/checkpoint-000000300.ckpt --no-software --report p2.json --state-out p2.state
 same_run "deposit" p1 p2
