@@ -6,13 +6,18 @@
 source "$(dirname "$0")/lib.sh"
 cd "$WORK"
 S=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --no-software)
+# A byte of column 0's record 2 (column 0 is the first area after the two halo areas in bank 0,
+# docs/architecture.md, "SRAM layout"), from the record's size.
+"$PLATFORM" "${S[@]}" --set run.steps=1 -q --report size.json
+REC=$(json_num size.json sram_record_bytes)
+OFF=$((128 * REC + 2 * REC + 4))
 field_of() {  # field_of REPORT INDEX KEY: one member of one fault, as JSON
   python3 -c "import json,sys; f=json.load(open(sys.argv[1]))['faults'][int(sys.argv[2])]; print(json.dumps(f[sys.argv[3]]))" "$@"
 }
 "$PLATFORM" "${S[@]}" --set run.steps=6 -q --threads 1 --report r.json \
-  --inject-fault bank=0,offset=7804,bit=3,step=5 --inject-fault bank=0,offset=100,bit=1,step=2
+  --inject-fault bank=0,offset=$OFF,bit=3,step=5 --inject-fault bank=0,offset=100,bit=1,step=2
 [ "$(field_of r.json 0 kind)" = '"sram"' ] && [ "$(field_of r.json 0 injected)" = true ] || fail "fault 0: $(cat r.json | grep -A30 faults)"
-[ "$(field_of r.json 0 step)" = 5 ] && [ "$(field_of r.json 0 offset)" = 7804 ] || fail "fault 0: where and when"
+[ "$(field_of r.json 0 step)" = 5 ] && [ "$(field_of r.json 0 offset)" = "$OFF" ] || fail "fault 0: where and when"
 [ "$(field_of r.json 0 record)" != null ] && [ "$(field_of r.json 0 particle)" != null ] || fail "fault 0: no record"
 f=$(field_of r.json 0 field)
 [ "$f" != null ] && [ "$(field_of r.json 0 field_bit)" != null ] || fail "fault 0: no field"
@@ -21,8 +26,8 @@ f=$(field_of r.json 0 field)
   fail "fault 1 outside every column area: $(field_of r.json 1 effect)"
 pass "SRAM faults in the report with -q: $f, read; outside every column, never read"
 # The summary: one line per fault, and whether it was read.
-"$PLATFORM" "${S[@]}" --set run.steps=6 --threads 1 --inject-fault bank=0,offset=7804,bit=3,step=5 >sum.txt
-grep -q "^fault: board 0 bank 0 byte 7804 bit 3 after step 5: .*field ${f//\"/} .*; read by the hardware" sum.txt ||
+"$PLATFORM" "${S[@]}" --set run.steps=6 --threads 1 --inject-fault bank=0,offset=$OFF,bit=3,step=5 >sum.txt
+grep -q "^fault: board 0 bank 0 byte $OFF bit 3 after step 5: .*field ${f//\"/} .*; read by the hardware" sum.txt ||
   fail "summary: $(grep fault sum.txt)"
 pass "summary: $(grep '^fault' sum.txt)"
 # Two boards: a fault in flight, and a block-RAM fault.
@@ -34,10 +39,10 @@ pass "summary: $(grep '^fault' sum.txt)"
 pass "exchange and block-RAM faults in the report: $(field_of x.json 0 field), $(field_of x.json 1 field)"
 # Faults that cannot fire: before a restart's step, beyond the run, on unused bytes with --strict.
 "$PLATFORM" "${S[@]}" --set run.steps=8 -q --checkpoint-every 4 --checkpoint-dir ck
-set +e; "$PLATFORM" --restart ck/checkpoint-000000004.ckpt --no-software -q --inject-fault bank=0,offset=7804,bit=3,step=2 2>err; rc=$?; set -e
+set +e; "$PLATFORM" --restart ck/checkpoint-000000004.ckpt --no-software -q --inject-fault bank=0,offset=$OFF,bit=3,step=2 2>err; rc=$?; set -e
 [ $rc -eq 2 ] && grep -q "the run restarts after step 4" err || fail "a fault before the restart's step: exit $rc: $(cat err)"
 pass "before the restart's step: $(cut -c1-150 err)"
-set +e; "$PLATFORM" "${S[@]}" --set run.steps=6 -q --inject-fault bank=0,offset=7804,bit=3,step=6 2>err; rc=$?; set -e
+set +e; "$PLATFORM" "${S[@]}" --set run.steps=6 -q --inject-fault bank=0,offset=$OFF,bit=3,step=6 2>err; rc=$?; set -e
 [ $rc -eq 2 ] && grep -q "allowed: 1 .. 5" err || fail "a fault beyond the run: exit $rc: $(cat err)"
 set +e; "$PLATFORM" "${S[@]}" --set run.steps=6 -q --strict --inject-fault bank=0,offset=100,bit=3,step=2 2>err; rc=$?; set -e
 [ $rc -eq 2 ] && grep -q "lies in no column's area" err || fail "--strict, unused bytes: exit $rc: $(cat err)"
