@@ -99,6 +99,7 @@ void HostCpu::isr(size_t b) {
     const uint32_t s = read_reg(b, regs::kIrqStatus);
     if (s == 0) {
       h.phase = IsrPhase::idle;
+      m_irq_served.notify(sc_core::SC_ZERO_TIME);
       continue;
     }
     write_reg(b, regs::kIrqStatus, s);
@@ -311,6 +312,14 @@ void HostCpu::driver() {
   m_phases.readback = sc_core::sc_time_stamp() - t2;
   m_phases.total = sc_core::sc_time_stamp() - t0;
   m_finished = true;
+  // No interrupt handler is stopped in the middle of a register access (its transaction would
+  // be left on a thread's stack that the kernel never unwinds).
+  for (;;) {
+    bool serving = false;
+    for (const Isr& h : m_isr) serving |= h.phase == IsrPhase::serving;
+    if (!serving) break;
+    sc_core::wait(m_irq_served);
+  }
   sc_core::sc_stop();
 }
 
