@@ -476,6 +476,8 @@ void set_value(const Key& k, Config& cfg, std::string_view raw, const std::strin
 // Key lookup with suggestions
 // ---------------------------------------------------------------------------------------------
 
+}  // namespace
+
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -487,6 +489,8 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return prev[b.size()];
 }
+
+namespace {
 
 const Key* find_key(const std::string& section, const std::string& name) {
   for (const Key& k : keys())

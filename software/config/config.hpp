@@ -155,6 +155,8 @@ double max_stiffness(const Config& cfg);
 int sram_record_bytes(const Config& c);
 // A user's value as it goes into a message: control bytes escaped (\xNN), at most 80 characters.
 std::string echo_value(const std::string& text);
+// Levenshtein distance, for the nearest-name suggestions of unknown keys and options.
+size_t edit_distance(const std::string& a, const std::string& b);
 
 // Parses an INI-style file ("[section]", "key = value", '#' comments). Throws ConfigError.
 Config load_config_file(const std::string& path);
