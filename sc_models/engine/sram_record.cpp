@@ -1,7 +1,9 @@
 #include "engine/sram_record.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -43,6 +45,46 @@ int value_index(const RecordField& f) {
   return kRecordParticleValues + SramRecord::kSlotValues * f.slot + (v - static_cast<int>(RecordValue::slot_ref));
 }
 
+// The paper layout at 16-bit words and six slots, field by field as record_layout_table declares
+// it (value, slot, first bit, bits, signed, tag): pack_paper16 and unpack_paper16 have these
+// positions as constants, and the constructor uses them only if the table has exactly these.
+struct FixedField {
+  RecordValue value;
+  int slot, bit, bits;
+  bool is_signed, low_bits;
+};
+constexpr FixedField kPaper16[] = {
+    {RecordValue::type, -1, 0, 1, false, false},    {RecordValue::id, -1, 1, 24, false, false},
+    {RecordValue::x, -1, 25, 23, true, false},      {RecordValue::y, -1, 48, 16, true, false},
+    {RecordValue::theta, -1, 64, 16, true, false},  {RecordValue::vx, -1, 80, 16, true, false},
+    {RecordValue::vy, -1, 96, 16, true, false},     {RecordValue::w, -1, 112, 16, true, false},
+    {RecordValue::slot_fs, 0, 128, 16, true, false}, {RecordValue::slot_fs, 1, 144, 16, true, false},
+    {RecordValue::slot_fs, 2, 160, 16, true, false}, {RecordValue::slot_fs, 3, 176, 16, true, false},
+    {RecordValue::slot_fs, 4, 192, 16, true, false}, {RecordValue::slot_fs, 5, 208, 16, true, false},
+    {RecordValue::slot_ref, 0, 224, 8, false, true}, {RecordValue::slot_ref, 1, 232, 8, false, true},
+    {RecordValue::slot_ref, 2, 240, 8, false, true}, {RecordValue::slot_ref, 3, 248, 8, false, true},
+    {RecordValue::slot_ref, 4, 256, 8, false, true}, {RecordValue::slot_ref, 5, 264, 8, false, true},
+};
+constexpr size_t kPaper16Bytes = 34;
+
+bool is_paper16(const RecordLayoutTable& t) {
+  if (t.layout != RecordLayout::paper || t.slots != 6 || t.word_bits != 16 || t.bytes != kPaper16Bytes ||
+      t.slot_states || t.fields.size() != std::size(kPaper16))
+    return false;
+  for (size_t i = 0; i < t.fields.size(); ++i) {
+    const RecordField& f = t.fields[i];
+    const FixedField& e = kPaper16[i];
+    if (f.value != e.value || f.slot != e.slot || f.bit != e.bit || f.bits != e.bits ||
+        f.is_signed != e.is_signed || f.low_bits != e.low_bits)
+      return false;
+  }
+  return true;
+}
+
+inline uint64_t u16(int32_t v) { return static_cast<uint16_t>(v); }
+inline int32_t s16(uint64_t w, int shift) { return static_cast<int16_t>(static_cast<uint16_t>(w >> shift)); }
+inline bool fits16(int32_t v) { return v >= INT16_MIN && v <= INT16_MAX; }
+
 }  // namespace
 
 SramRecord::SramRecord(RecordLayout layout, const Formats& fmt, int slots, uint64_t max_id)
@@ -69,6 +111,63 @@ SramRecord::SramRecord(RecordLayout layout, const Formats& fmt, int slots, uint6
     m_fields.push_back({f.name, f.bit / 8, f.bits, f.what, f.bit % 8, f.is_signed});
     if (f.value == RecordValue::x) m_max_x = p.hi;
   }
+  m_paper16 = m_paper16_ok = is_paper16(m_table);
+}
+
+void SramRecord::pack_paper16(const Record& r, uint8_t* dst) const {
+  constexpr int32_t kXLo = -(1 << 22), kXHi = (1 << 22) - 1;
+  bool bad = r.type > 1 || r.id > 0xffffffu || r.x < kXLo || r.x > kXHi || !fits16(r.y) ||
+             !fits16(r.theta) || !fits16(r.vx) || !fits16(r.vy) || !fits16(r.w);
+  uint64_t fs[6], tag[6];
+  for (int s = 0; s < 6; ++s) {
+    const Slot& sl = r.slots[static_cast<size_t>(s)];
+    const bool used = sl.state != SlotState::empty;  // an empty slot is written as zeros
+    const int32_t f = used ? sl.fs : 0;
+    bad |= !fits16(f);
+    fs[s] = u16(f);
+    tag[s] = used ? sl.id & 0xffu : 0;
+  }
+  if (__builtin_expect(bad, 0)) out_of_range(r);
+  uint64_t buf[5];
+  buf[0] = uint64_t{r.type} | uint64_t{r.id} << 1 | (static_cast<uint64_t>(r.x) & 0x7fffffu) << 25 | u16(r.y) << 48;
+  buf[1] = u16(r.theta) | u16(r.vx) << 16 | u16(r.vy) << 32 | u16(r.w) << 48;
+  buf[2] = fs[0] | fs[1] << 16 | fs[2] << 32 | fs[3] << 48;
+  buf[3] = fs[4] | fs[5] << 16 | tag[0] << 32 | tag[1] << 40 | tag[2] << 48 | tag[3] << 56;
+  buf[4] = tag[4] | tag[5] << 8;
+  for (uint64_t& w : buf) w = to_le(w);
+  std::memcpy(dst, buf, kPaper16Bytes);
+}
+
+void SramRecord::unpack_paper16(const uint8_t* src, Record& r) const {
+  uint64_t buf[5];
+  buf[4] = 0;
+  std::memcpy(buf, src, kPaper16Bytes);
+  for (uint64_t& w : buf) w = to_le(w);
+  const uint64_t w0 = buf[0], w1 = buf[1];
+  r.id = static_cast<uint32_t>((w0 >> 1) & 0xffffffu);
+  r.type = static_cast<uint16_t>(w0 & 1u);
+  r.touch = 0;
+  r.was = 0;
+  const uint64_t x = (w0 >> 25) & 0x7fffffu;
+  r.x = static_cast<int32_t>(x ^ 0x400000u) - 0x400000;
+  r.y = s16(w0, 48);
+  r.theta = s16(w1, 0);
+  r.vx = s16(w1, 16);
+  r.vy = s16(w1, 32);
+  r.w = s16(w1, 48);
+  r.fx = r.fy = r.m = 0;
+  unsigned live = 0;
+  for (int s = 0; s < 6; ++s) {
+    const int bit = 128 + 16 * s, tbit = 224 + 8 * s;
+    const int32_t fs = s16(buf[bit / 64], bit % 64);
+    const auto tag = static_cast<uint32_t>((buf[tbit / 64] >> (tbit % 64)) & 0xffu);
+    const bool old = (tag | static_cast<uint32_t>(fs)) != 0;
+    r.slots[static_cast<size_t>(s)] = Slot(tag, old ? SlotState::old : SlotState::empty, 0, fs);
+    live |= static_cast<unsigned>(old) << s;
+  }
+  for (size_t s = 6; s < r.slots.size(); ++s) r.slots[s] = Slot{};
+  r.dist = {};
+  r.live = static_cast<uint16_t>(live);
 }
 
 int SramRecord::field_at(int bit) const {
@@ -104,6 +203,7 @@ void SramRecord::gather(const Record& r, int64_t* v) const {
 }
 
 void SramRecord::pack(const Record& r, uint8_t* dst) const {
+  if (m_paper16) return pack_paper16(r, dst);
   int64_t v[kValues];
   gather(r, v);
   uint64_t buf[kBufWords] = {};
@@ -136,6 +236,7 @@ void SramRecord::read_values(const uint8_t* src, int64_t* v) const {
 }
 
 void SramRecord::unpack(const uint8_t* src, Record& r) const {
+  if (m_paper16) return unpack_paper16(src, r);
   int64_t v[kValues];
   read_values(src, v);
   r = Record{};
@@ -175,16 +276,19 @@ SramRecord::OverResult SramRecord::unpack_over(const uint8_t* src, size_t n, Rec
                                                bool keep_distances) const {
   OverResult res;
   for (size_t i = 0; i < n; ++i, src += m_bytes) {
-    Record t;
-    unpack(src, t);
     Record& r = out[i];
-    res.other_ids += t.id != r.id;
-    t.id = r.id;
+    const uint32_t id = r.id;
     if (keep_distances) {
-      t.dist = r.dist;
-      t.touch = r.touch;
+      const std::array<uint16_t, kMaxSlots> dist = r.dist;
+      const uint16_t touch = r.touch;
+      unpack(src, r);
+      r.dist = dist;
+      r.touch = touch;
+    } else {
+      unpack(src, r);
     }
-    r = t;
+    res.other_ids += r.id != id;
+    r.id = id;
   }
   return res;
 }

@@ -91,6 +91,14 @@ class SramRecord {
   uint64_t max_id() const { return m_table.max_id; }
   int64_t max_x() const { return m_max_x; }
 
+  // The paper layout at 16-bit words and six slots (the default) is packed and unpacked by
+  // straight-line code with its fields' positions as constants (kPaper16 in sram_record.cpp); the
+  // constructor takes that path only when the table's fields are exactly those positions, so
+  // both paths give the same bytes and records (tests/unit/test_sram_record.cpp compares them).
+  // false: every layout through the table-driven loop (the tests; the benchmark's comparison).
+  bool specialised() const { return m_paper16; }
+  void set_specialised(bool on) { m_paper16 = on && m_paper16_ok; }
+
   // Index of a value in the gathered array: the particle's RecordValue, then per slot 4.
   static constexpr int kSlotValues = kRecordSlotValues;
   static constexpr int kValues = kRecordParticleValues + kSlotValues * kMaxSlots;
@@ -107,6 +115,8 @@ class SramRecord {
     bool low_bits;    // a tag: the value's low bits, no range
   };
   void gather(const Record& r, int64_t* v) const;
+  void pack_paper16(const Record& r, uint8_t* dst) const;
+  void unpack_paper16(const uint8_t* src, Record& r) const;
   void read_values(const uint8_t* src, int64_t* v) const;
   [[noreturn]] void out_of_range(const Record& r) const;
 
@@ -114,6 +124,7 @@ class SramRecord {
   size_t m_bytes = 0;
   size_t m_words64 = 0;  // 64-bit words the record spans
   int64_t m_max_x = 0;
+  bool m_paper16_ok = false, m_paper16 = false;
   std::vector<Put> m_puts;      // by position
   std::vector<Field> m_fields;  // by position
 };

@@ -1387,3 +1387,87 @@ TEST(SramRecord, BadReferenceKeepsTheHighLiveBits) {
     }
   }
 }
+
+// The default layout's straight-line codec (SramRecord::specialised) is the table's: on random
+// records (every field over and past its range, slots of every state, ids and tags of every
+// width) and on random bytes, pack writes the same bytes and unpack gives the same records, the
+// distance fields and touch bits included, as the table-driven loop; what one refuses the other
+// refuses, naming the same field. Any other layout or shape takes the table-driven loop.
+TEST(SramRecord, SpecialisedCodecIsTheTables) {
+  const Config cfg;
+  const Formats fmt = make_constants(cfg, resolve_physics(cfg, 100, 20)).fmt;
+  SramRecord fast(RecordLayout::paper, fmt, 6);
+  SramRecord table(RecordLayout::paper, fmt, 6);
+  table.set_specialised(false);
+  ASSERT_TRUE(fast.specialised()) << "the default layout is not on its straight-line path";
+  ASSERT_FALSE(table.specialised());
+  EXPECT_FALSE(SramRecord(RecordLayout::paper, fmt, 5).specialised());
+  EXPECT_FALSE(SramRecord(RecordLayout::full, fmt, 6, 199999).specialised());
+  EXPECT_FALSE(SramRecord(RecordLayout::paper, formats(18), 6).specialised());
+  ASSERT_EQ(fast.bytes(), 34u);
+
+  std::mt19937_64 rng(20261225);
+  auto pick = [&](int64_t lo, int64_t hi) {
+    // Mostly inside the field; one in 64 values a little outside it.
+    const uint64_t r = rng();
+    if ((r & 63) == 0) return (r & 64) ? hi + 1 + static_cast<int64_t>((r >> 8) % 4) : lo - 1 - static_cast<int64_t>((r >> 8) % 4);
+    return lo + static_cast<int64_t>((r >> 8) % static_cast<uint64_t>(hi - lo + 1));
+  };
+  std::vector<uint8_t> a(34), b(34);
+  int refused = 0, packed = 0;
+  for (int n = 0; n < 200000; ++n) {
+    Record r;
+    r.id = static_cast<uint32_t>(pick(0, (1 << 24) - 1));
+    r.type = static_cast<uint16_t>(pick(0, 1));
+    r.x = static_cast<int32_t>(pick(-(1 << 22), (1 << 22) - 1));
+    for (int32_t Record::*m : {&Record::y, &Record::theta, &Record::vx, &Record::vy, &Record::w})
+      r.*m = static_cast<int32_t>(pick(-32768, 32767));
+    r.fx = static_cast<int32_t>(rng());
+    r.fy = static_cast<int32_t>(rng());
+    r.m = static_cast<int32_t>(rng());
+    for (int s = 0; s < kMaxSlots; ++s) {
+      Slot& sl = r.slots[static_cast<size_t>(s)];
+      sl.state = static_cast<SlotState>(rng() % 3);
+      sl.id = static_cast<uint32_t>(rng());
+      sl.fn = static_cast<int32_t>(pick(0, (1 << 23) - 1));
+      sl.fs = static_cast<int32_t>(pick(-32768, 32767));
+      r.dist[static_cast<size_t>(s)] = static_cast<uint16_t>(rng());
+    }
+    r.live = live_of(r);
+    r.touch = static_cast<uint16_t>(rng());
+    std::string ea, eb;
+    try { fast.pack(r, a.data()); } catch (const std::out_of_range& e) { ea = e.what(); }
+    try { table.pack(r, b.data()); } catch (const std::out_of_range& e) { eb = e.what(); }
+    ASSERT_EQ(ea, eb) << "record " << n;
+    if (!ea.empty()) {
+      ++refused;
+      continue;
+    }
+    ++packed;
+    ASSERT_EQ(a, b) << "record " << n << ": the two paths pack different bytes";
+    Record ua, ub;
+    fast.unpack(a.data(), ua);
+    table.unpack(a.data(), ub);
+    ASSERT_TRUE(same_record(ua, ub)) << "record " << n;
+    ASSERT_EQ(ua.dist, ub.dist);
+    ASSERT_EQ(ua.touch, ub.touch);
+    ASSERT_EQ(ua.was, ub.was);
+  }
+  EXPECT_GT(refused, 1000);
+  EXPECT_GT(packed, 100000);
+  // Random bytes (every bit pattern the SRAM can hold, a flipped bit's included), in place over
+  // records that hold something else (unpack_over keeps the identity).
+  for (int n = 0; n < 200000; ++n) {
+    for (uint8_t& c : a) c = static_cast<uint8_t>(rng());
+    Record ua, ub;
+    ua.id = ub.id = static_cast<uint32_t>(rng());
+    for (size_t s = 0; s < kMaxSlots; ++s) ua.slots[s] = ub.slots[s] = Slot(7, SlotState::current, 5, 3);
+    ua.dist[3] = ub.dist[3] = 9;
+    const auto oa = fast.unpack_over(a.data(), 1, &ua, n % 2 == 0);
+    const auto ob = table.unpack_over(a.data(), 1, &ub, n % 2 == 0);
+    ASSERT_EQ(oa.other_ids, ob.other_ids);
+    ASSERT_TRUE(same_record(ua, ub)) << "bytes " << n;
+    ASSERT_EQ(ua.dist, ub.dist);
+    ASSERT_EQ(ua.touch, ub.touch);
+  }
+}
