@@ -53,7 +53,7 @@ function(demvp_rtl_unit top unit config variant)
                         demvp_datapath)
   add_dependencies(${exe} verilate_${top}_${variant})
   add_test(NAME rtl.${top}.${variant} COMMAND ${exe} ${config})
-  set_tests_properties(rtl.${top}.${variant} PROPERTIES TIMEOUT 300)
+  set_tests_properties(rtl.${top}.${variant} PROPERTIES LABELS rtl TIMEOUT 300)
 endfunction()
 
 # dense: the constants of tests/configs/dense.ini (the platform test's); stress: those of
@@ -64,6 +64,12 @@ demvp_rtl_unit(movement_update_unit mu ${DEMVP_RTL_CONFIG} dense)
 demvp_rtl_unit(movement_update_unit mu ${DEMVP_RTL_STRESS} stress)
 demvp_rtl_unit(force_update_unit fu ${DEMVP_RTL_CONFIG} dense)
 demvp_rtl_unit(force_update_unit fu ${DEMVP_RTL_STRESS} stress)
+# word20: tests/configs/rtl_word20.ini, dense.ini's constants at a 20-bit word (the RTL's W, PF and
+# VF are parameters; the model's formats come from fpga.word_bits).
+set(DEMVP_RTL_WORD20 ${PROJECT_SOURCE_DIR}/tests/configs/rtl_word20.ini)
+demvp_rtl_unit(contact_check_unit ccu ${DEMVP_RTL_WORD20} word20)
+demvp_rtl_unit(movement_update_unit mu ${DEMVP_RTL_WORD20} word20)
+demvp_rtl_unit(force_update_unit fu ${DEMVP_RTL_WORD20} word20)
 
 # Synthesis (rtl/synth.sh): Yosys for the Virtex-E on each unit, and synth_report's table.
 add_executable(synth_report harness/synth_report.cpp)
@@ -113,4 +119,4 @@ target_link_libraries(dem_platform_rtl PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,dem
                       demvp_platform_lib demvp_cli)
 add_test(NAME rtl.platform_rtl COMMAND bash ${DEMVP_RTL_DIR}/test_platform_rtl.sh ${PROJECT_BINARY_DIR}
                                        ${PROJECT_SOURCE_DIR})
-set_tests_properties(rtl.platform_rtl PROPERTIES TIMEOUT 600)
+set_tests_properties(rtl.platform_rtl PROPERTIES LABELS rtl TIMEOUT 600)

@@ -5,8 +5,9 @@
 // tangential velocities, the normal spring and dashpot (KCMs kn, cn), the shear spring (kt)
 // with the Coulomb limit (mu), the tangential dashpot (ct) limited again, and the force on i.
 //
-// Latency 16 clocks (operands sampled at edge 1, results registered at edge 16), initiation
-// interval 1 (a new pair every clock once the pipeline is full).
+// Latency 11 + DIV_STAGES clocks (operands sampled at edge 1, results registered at the last
+// stage's edge): 16 at the default formats, 18 at a 20-bit word (33 quotient bits, 7 divider
+// stages); initiation interval 1 (a new pair every clock once the pipeline is full).
 //   s1  |dx|, |dy| < 2R (the bounding box again), their squares; dv saturated; R (wi + wj)
 //   s2  d^2, touching = d^2 < (2R)^2, the table's address d^2 >> (2 PF - LUT_BITS)
 //   s3  the table (a ROM with a registered read): the distance d

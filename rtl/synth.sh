@@ -31,7 +31,7 @@ mkdir -p "$out"
 : > "$out/synth.tsv.tmp"
 echo "synthesis for the Virtex-E (yosys $(yosys -V | awk '{print $2}'), synth_xilinx -family xcve) at $config"
 #       unit  top module            last stage  first divider stage
-for spec in "ccu contact_check_unit 3 -1" "fu force_update_unit 16 4" "mu movement_update_unit 5 -1"; do
+for spec in "ccu contact_check_unit 3 -1" "fu force_update_unit 16 4" "mu movement_update_unit 7 -1"; do
   read -r unit top last div <<< "$spec"
   "$build/rtl/rtl_params" --config "$config" --unit "$unit" --yosys --out "$out/$unit.params"
   if ! yosys -q -l "$out/$unit.log" -p "read_verilog -I$here $here/$top.v; chparam $(cat "$out/$unit.params") $top;

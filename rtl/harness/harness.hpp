@@ -1,10 +1,11 @@
 // Shared parts of the RTL equivalence harnesses (rtl/harness/test_*.cpp): the operand source
 // (a fixed-seed generator, deterministic), the clocking of a Verilated unit, and the report.
-// Each harness feeds one operand set per clock, keeps the model's results in a queue and
-// compares every output word and saturation count of the RTL with them when the unit's
-// out_valid rises; the first difference ends the run with the operands printed (exit 1).
+// Each harness feeds operand sets as fast as the unit takes them, keeps the model's results in a
+// queue and compares every output word and saturation count of the RTL with them when the
+// unit's out_valid rises; the first difference ends the run with the operands printed (exit 1).
 #pragma once
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
@@ -65,6 +66,27 @@ inline void clock(V& top) {
 
 // Reads a signed value of w bits from a Verilated port (an unsigned word).
 inline int64_t port_signed(uint64_t u, int w) { return Operands::sign_extend(u, w); }
+
+// A signed value as a Verilated port of w <= 32 bits takes it: its low w bits.
+inline uint32_t word(int64_t v, int w) {
+  return static_cast<uint32_t>(static_cast<uint64_t>(v) & ((uint64_t{1} << w) - 1));
+}
+
+// The range of a measured count of clocks (a latency, an initiation interval): "6" when every
+// sample was 6, "6..7" otherwise, "none" without samples.
+struct Span {
+  uint64_t lo = 0, hi = 0, n = 0;
+  void add(uint64_t v) {
+    lo = n ? std::min(lo, v) : v;
+    hi = n ? std::max(hi, v) : v;
+    ++n;
+  }
+  bool fixed() const { return n > 0 && lo == hi; }
+  std::string str() const {
+    if (n == 0) return "none";
+    return lo == hi ? std::to_string(lo) : std::to_string(lo) + ".." + std::to_string(hi);
+  }
+};
 
 // The iterations to run: argv[2] if given, else n.
 inline uint64_t count_arg(int argc, char** argv, uint64_t n) {

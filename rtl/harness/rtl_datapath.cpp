@@ -2,8 +2,10 @@
 // (rtl/force_update_unit.v, rtl/movement_update_unit.v, built at tests/configs/dense.ini's
 // parameters) in place of hw::force_contact and hw::move_particle: the engine's variant
 // demvp_engine_rtl is compiled with DEMVP_DATAPATH_RTL, which routes those two functions here
-// (sc_models/datapath/units.hpp). Each call holds the operands at the unit's inputs for as many
-// clocks as its latency and reads the result and the saturation flags. One pair of Verilated
+// (sc_models/datapath/units.hpp). A force update call holds the operands at the unit's inputs
+// for as many clocks as its latency; a movement update call offers the particle until the unit
+// takes it (in_ready) and clocks it until out_valid. Each then reads the result and the
+// saturation flags. One pair of Verilated
 // models per thread (the engine's worker threads, docs/architecture.md).
 #include <stdexcept>
 #include <string>
@@ -19,7 +21,8 @@
 namespace demvp::hw::rtl_datapath {
 namespace {
 
-constexpr int kFuLatency = 16, kMuLatency = 5;  // the modules' headers; the harnesses measure them
+constexpr int kFuLatency = 16;  // the module's header; its harness measures it
+constexpr int kMuClocksMax = 64;  // the movement update unit answers within its latency (7)
 constexpr int kDW = 24, kXW = 32;               // force_update_unit's DW, movement_update_unit's XW
 
 struct Units {
@@ -134,7 +137,18 @@ void move_particle(const Constants& k, MoveState& s, int64_t fx, int64_t fy, int
   u.half_height = static_cast<uint32_t>(k.half_height);
   u.reflect = k.walls == WallKind::reflect;
   u.in_valid = 1;
-  for (int c = 0; c < kMuLatency; ++c) rtl::clock(u);
+  int c = 0;
+  for (bool taken = false; !taken; ++c) {
+    if (c == kMuClocksMax) throw std::runtime_error("the Verilated movement update unit does not take a particle");
+    u.eval();
+    taken = u.in_ready != 0;
+    rtl::clock(u);
+  }
+  u.in_valid = 0;
+  for (; !u.out_valid; ++c) {
+    if (c == kMuClocksMax) throw std::runtime_error("the Verilated movement update unit gives no result");
+    rtl::clock(u);
+  }
   s = {rtl::port_signed(u.x_o, kXW), rtl::port_signed(u.y_o, kXW), rtl::port_signed(u.theta_o, W),
        rtl::port_signed(u.vx_o, W), rtl::port_signed(u.vy_o, W), rtl::port_signed(u.w_o, W)};
   sat[Sat::mu_v] += u.sat_v;

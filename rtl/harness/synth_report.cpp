@@ -12,7 +12,6 @@
 #include <functional>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,6 +34,37 @@ bool is_ff(const std::string& t) { return starts(t, "FD"); }
 bool is_ram(const std::string& t) { return starts(t, "RAMB"); }
 bool is_lut(const std::string& t) { return starts(t, "LUT") || t == "INV"; }
 bool is_carry(const std::string& t) { return t == "MUXCY" || t == "XORCY" || t == "MULT_AND"; }
+
+// s[from, to) is a decimal number of 1 to 6 digits.
+bool digits(const std::string& s, size_t from, size_t to) {
+  if (from >= to || to - from > 6) return false;
+  for (size_t i = from; i < to; ++i)
+    if (s[i] < '0' || s[i] > '9') return false;
+  return true;
+}
+
+// N of a name ending in _sN or _sN[i] (a stage's register), else -1.
+int stage_suffix(const std::string& s) {
+  size_t end = s.size();
+  if (end > 0 && s[end - 1] == ']') {  // a bit: [i]
+    const size_t open = s.rfind('[');
+    if (open == std::string::npos || !digits(s, open + 1, end - 1)) return -1;
+    end = open;
+  }
+  size_t b = end;
+  while (b > 0 && s[b - 1] >= '0' && s[b - 1] <= '9') --b;
+  if (!digits(s, b, end) || b < 2 || s[b - 2] != '_' || s[b - 1] != 's') return -1;
+  return std::stoi(s.substr(b, end - b));
+}
+
+// k of the first _r[k] in a name (a divider's k-th register), else -1.
+int divider_index(const std::string& s) {
+  for (size_t p = s.find("_r["); p != std::string::npos; p = s.find("_r[", p + 1)) {
+    const size_t close = s.find(']', p + 3);
+    if (close != std::string::npos && digits(s, p + 3, close)) return std::stoi(s.substr(p + 3, close - p - 3));
+  }
+  return -1;
+}
 
 }  // namespace
 
@@ -126,16 +156,13 @@ int main(int argc, char** argv) {
     return a;
   };
 
-  const std::regex stage_re(R"(_s([0-9]+)(\[[0-9]+\])?$)");
-  const std::regex div_re(R"(_r\[([0-9]+)\])");
   auto stage_of = [&](long q) -> int {
     if (out_bits.count(q)) return last;
     auto n = name_of.find(q);
     if (n == name_of.end()) return -1;
-    std::smatch m;
     for (const std::string& s : n->second) {
-      if (std::regex_search(s, m, stage_re)) return std::stoi(m[1]);
-      if (div_first >= 0 && std::regex_search(s, m, div_re)) return div_first + std::stoi(m[1]);
+      if (const int st = stage_suffix(s); st >= 0) return st;
+      if (const int k = divider_index(s); div_first >= 0 && k >= 0) return div_first + k;
     }
     return -1;
   };

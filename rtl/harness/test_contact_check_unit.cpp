@@ -115,12 +115,12 @@ int main(int argc, char** argv) {
     In in{};
     if (feed) {
       in = next(fed);
-      top.bnd_i = static_cast<uint32_t>(in.bi);
-      top.bnd_j = static_cast<uint32_t>(in.bj);
-      top.xi = static_cast<uint16_t>(in.xi);
-      top.yi = static_cast<uint16_t>(in.yi);
-      top.xj = static_cast<uint16_t>(in.xj);
-      top.yj = static_cast<uint16_t>(in.yj);
+      top.bnd_i = rtl::word(in.bi, XW);
+      top.bnd_j = rtl::word(in.bj, XW);
+      top.xi = rtl::word(in.xi, W);
+      top.yi = rtl::word(in.yi, W);
+      top.xj = rtl::word(in.xj, W);
+      top.yj = rtl::word(in.yj, W);
       pending.emplace_back(in, model(k, in));
       ++fed;
     }
@@ -156,9 +156,9 @@ int main(int argc, char** argv) {
     std::printf("FAIL: %" PRIu64 " results took %" PRIu64 " clocks at latency %" PRId64 "\n", total, cycle, latency);
     return 1;
   }
-  std::printf("contact check unit: %" PRIu64 " operand sets (%zu extremes, %" PRIu64
+  std::printf("contact check unit (%d-bit words): %" PRIu64 " operand sets (%zu extremes, %" PRIu64
               " random; %" PRIu64 " candidates) identical to the model; latency %" PRId64
               " clocks, one pair per clock (%" PRIu64 " clocks in all)\n",
-              checked, extremes.size(), n_random, candidates, latency, cycle);
+              W, checked, extremes.size(), n_random, candidates, latency, cycle);
   return 0;
 }

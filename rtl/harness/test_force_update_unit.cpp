@@ -133,13 +133,13 @@ int main(int argc, char** argv) {
     const bool feed = fed < total;
     if (feed) {
       const hw::ContactIn in = next(fed);
-      top.dx = static_cast<uint32_t>(in.dx) & ((1u << kDW) - 1);
-      top.dy = static_cast<uint32_t>(in.dy) & ((1u << kDW) - 1);
-      top.dvx = static_cast<uint32_t>(in.dvx) & ((1u << (W + 1)) - 1);
-      top.dvy = static_cast<uint32_t>(in.dvy) & ((1u << (W + 1)) - 1);
-      top.wi = static_cast<uint16_t>(in.wi);
-      top.wj = static_cast<uint16_t>(in.wj);
-      top.fs_old = static_cast<uint16_t>(in.fs_old);
+      top.dx = rtl::word(in.dx, kDW);
+      top.dy = rtl::word(in.dy, kDW);
+      top.dvx = rtl::word(in.dvx, W + 1);
+      top.dvy = rtl::word(in.dvy, W + 1);
+      top.wi = rtl::word(in.wi, W);
+      top.wj = rtl::word(in.wj, W);
+      top.fs_old = rtl::word(in.fs_old, W);
       for (auto [v, w] : {std::pair{in.dx, kDW}, {in.dy, kDW}, {in.dvx, W + 1}, {in.dvy, W + 1},
                           {in.wi, W}, {in.wj, W}, {in.fs_old, W}})
         if (v != rtl::Operands::sign_extend(static_cast<uint64_t>(v), w)) {
@@ -194,9 +194,9 @@ int main(int argc, char** argv) {
   }
   size_t bins = 0;
   for (bool b : bin_hit) bins += b;
-  std::printf("force update unit: %" PRIu64 " operand sets (%zu extremes, %" PRIu64 " random; %" PRIu64
+  std::printf("force update unit (%d-bit words): %" PRIu64 " operand sets (%zu extremes, %" PRIu64 " random; %" PRIu64
               " touching, %zu of %zu table entries) identical to the model; saturating:",
-              checked, extremes.size(), n_random, touching, bins, k.lut.size());
+              W, checked, extremes.size(), n_random, touching, bins, k.lut.size());
   for (size_t i = 0; i < 6; ++i) std::printf(" %s %" PRIu64, hw::sat_name(kSats[i]), sats[i]);
   std::printf("; latency %" PRId64 " clocks, one pair per clock (%" PRIu64 " clocks in all)\n", latency, cycle);
   return 0;

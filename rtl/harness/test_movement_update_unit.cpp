@@ -2,7 +2,7 @@
 // (sc_models/datapath/units.hpp) with the configuration's constants, for random particles
 // (the words uniform or at their extremes: 0, +-1, the symmetric limits, -2^(W-1)), small
 // realistic ones, and particles at and around the reflecting walls, with the saturation counts
-// mu_v, mu_omega and mu_pos compared too. One particle per clock.
+// mu_v, mu_omega and mu_pos compared too; the unit's latency and initiation interval measured.
 //   test_movement_update_unit CONFIG [N]
 #include <array>
 #include <deque>
@@ -112,46 +112,87 @@ int main(int argc, char** argv) {
     return in;
   };
 
+  // The unit takes a particle at an edge where in_valid and in_ready are both 1. Operand sets
+  // are offered as soon as the previous one is taken, but for a gap of 1 to 7 idle clocks
+  // before every 1,000th (the unit must then wait and restart). The harness measures, not
+  // assumes, the initiation interval (the clocks between two particles taken while the next one
+  // was offered all along) and the latency (from the edge that takes a particle to the edge
+  // whose out_valid gives its results, counting both).
   VerilatedContext ctx;
   Vmovement_update_unit top{&ctx};
-  std::deque<std::pair<In, Out>> pending;
+  struct Pending {
+    In in;
+    Out out;
+    uint64_t taken;  // the clock whose edge took it
+  };
+  std::deque<Pending> pending;
   uint64_t fed = 0, checked = 0, cycle = 0;
   std::array<uint64_t, 3> sats{};  // operand sets with a saturation: mu_v, mu_omega, mu_pos
   uint64_t reflected = 0;
-  int64_t latency = -1;
+  rtl::Span latency, interval;  // measured
+  uint64_t last_taken = 0, gaps = 0;
+  bool offered_since_taken = false;  // the next set was offered on every clock since the last was taken
+  int idle = 0;
+  In cur{};
+  bool have = false;
   const uint64_t total = extremes.size() + n_random;
   while (checked < total) {
-    const bool feed = fed < total;
-    if (feed) {
-      const In in = next(fed);
-      for (int64_t v : {in.s.x, in.s.y, in.s.theta, in.s.vx, in.s.vy, in.s.w, in.fx, in.fy, in.m})
+    if (!have && fed < total) {
+      cur = next(fed);
+      have = true;
+      for (int64_t v : {cur.s.x, cur.s.y, cur.s.theta, cur.s.vx, cur.s.vy, cur.s.w, cur.fx, cur.fy, cur.m})
         if (v != rtl::Operands::sign_extend(static_cast<uint64_t>(v), W)) {
           std::printf("harness error: operand set %" PRIu64 " has a word outside %d bits (%" PRId64 ")\n", fed, W, v);
           return 2;
         }
-      top.x = static_cast<uint16_t>(in.s.x);
-      top.y = static_cast<uint16_t>(in.s.y);
-      top.theta = static_cast<uint16_t>(in.s.theta);
-      top.vx = static_cast<uint16_t>(in.s.vx);
-      top.vy = static_cast<uint16_t>(in.s.vy);
-      top.w = static_cast<uint16_t>(in.s.w);
-      top.fx = static_cast<uint16_t>(in.fx);
-      top.fy = static_cast<uint16_t>(in.fy);
-      top.m = static_cast<uint16_t>(in.m);
-      top.x_base = static_cast<uint32_t>(in.x_base);
-      top.width = static_cast<uint32_t>(in.width);
-      top.half_height = static_cast<uint32_t>(in.half_height);
-      top.reflect = in.reflect;
-      pending.emplace_back(in, model(k, in));
-      ++fed;
+      if (fed > 0 && fed % 1000 == 0) {
+        idle = 1 + static_cast<int>((fed / 1000) % 7);
+        ++gaps;
+      }
     }
-    top.in_valid = feed;
+    const bool offer = have && idle == 0;
+    if (offer) {
+      top.x = rtl::word(cur.s.x, W);
+      top.y = rtl::word(cur.s.y, W);
+      top.theta = rtl::word(cur.s.theta, W);
+      top.vx = rtl::word(cur.s.vx, W);
+      top.vy = rtl::word(cur.s.vy, W);
+      top.w = rtl::word(cur.s.w, W);
+      top.fx = rtl::word(cur.fx, W);
+      top.fy = rtl::word(cur.fy, W);
+      top.m = rtl::word(cur.m, W);
+      top.x_base = rtl::word(cur.x_base, XW);
+      top.width = rtl::word(cur.width, XW);
+      top.half_height = rtl::word(cur.half_height, XW);
+      top.reflect = cur.reflect;
+    }
+    top.in_valid = offer;
+    top.eval();
+    const bool taken = offer && top.in_ready;
     rtl::clock(top);
     ++cycle;
+    if (idle > 0) {
+      --idle;
+      offered_since_taken = false;
+    }
+    if (taken) {
+      if (fed > 0 && offered_since_taken) interval.add(cycle - last_taken);
+      last_taken = cycle;
+      offered_since_taken = true;
+      pending.push_back({cur, model(k, cur), cycle});
+      ++fed;
+      have = false;
+    }
     if (top.out_valid) {
-      if (latency < 0) latency = static_cast<int64_t>(cycle);
-      const auto [ei, eo] = pending.front();
+      if (pending.empty()) {
+        std::printf("FAIL: out_valid at clock %" PRIu64 " with no operand set in the unit\n", cycle);
+        return 1;
+      }
+      const Pending p = pending.front();
       pending.pop_front();
+      latency.add(cycle - p.taken + 1);
+      const In& ei = p.in;
+      const Out& eo = p.out;
       Out ro;
       ro.s = {rtl::port_signed(top.x_o, XW), rtl::port_signed(top.y_o, XW),
               rtl::port_signed(top.theta_o, W), rtl::port_signed(top.vx_o, W),
@@ -184,21 +225,26 @@ int main(int argc, char** argv) {
       }
       ++checked;
     }
-    if (cycle > total + 100) {
+    if (cycle > 64 * (total + 1)) {
       std::printf("FAIL: out_valid missing (%" PRIu64 " of %" PRIu64 " results after %" PRIu64 " clocks)\n",
                   checked, total, cycle);
       return 1;
     }
   }
   top.final();
-  if (cycle != total + static_cast<uint64_t>(latency) - 1) {
-    std::printf("FAIL: %" PRIu64 " results took %" PRIu64 " clocks at latency %" PRId64 "\n", total, cycle, latency);
+  // One latency and one initiation interval for every particle: a unit whose timing depended on
+  // its operands or on the gaps would show a span.
+  if (!latency.fixed() || !interval.fixed()) {
+    std::printf("FAIL: the timing varies: latency %s clocks, initiation interval %s clocks\n",
+                latency.str().c_str(), interval.str().c_str());
     return 1;
   }
-  std::printf("movement update unit: %" PRIu64 " operand sets (%zu extremes, %" PRIu64
+  std::printf("movement update unit (%d-bit words): %" PRIu64 " operand sets (%zu extremes, %" PRIu64
               " random) identical to the model; saturating: mu.v %" PRIu64 ", mu.omega %" PRIu64
-              ", mu.pos %" PRIu64 "; %" PRIu64 " reflected at a wall; latency %" PRId64 " clocks, one particle per clock (%" PRIu64
+              ", mu.pos %" PRIu64 "; %" PRIu64 " reflected at a wall; measured: latency %s clocks, "
+              "initiation interval %s clocks (%" PRIu64 " intervals; %" PRIu64 " idle gaps; %" PRIu64
               " clocks in all)\n",
-              checked, extremes.size(), n_random, sats[0], sats[1], sats[2], reflected, latency, cycle);
+              W, checked, extremes.size(), n_random, sats[0], sats[1], sats[2], reflected,
+              latency.str().c_str(), interval.str().c_str(), interval.n, gaps, cycle);
   return 0;
 }

@@ -144,13 +144,13 @@ inline int64_t ceil_div(int64_t a, int64_t b) { return (a + b - 1) / b; }
 // The three datapath units as synthesised (docs/rtl.md): 4-input LUTs (LUT1..LUT4 and INV) of
 // rtl/*.v at a 16-bit word, from `make synth` (rtl/synth.sh: Yosys 0.23, synth_xilinx -family
 // xcve -flatten -noiopad -nowidelut, at configs/benchmark.ini). rtl/synth.sh fails when the
-// synthesis no longer gives these figures (ctest -L synth). The flip-flops (125, 1,875, 1,024)
+// synthesis no longer gives these figures (ctest -L synth). The flip-flops (125, 1,875, 602)
 // are fewer than the LUTs in every unit, so they sit in the same slices.
 struct Synthesised {
   static constexpr int word_bits = 16;
   static constexpr int64_t contact_check_luts = 343;
   static constexpr int64_t force_update_luts = 4924;
-  static constexpr int64_t movement_update_luts = 2041;
+  static constexpr int64_t movement_update_luts = 1390;
 };
 
 // A unit's LUTs at a w-bit word, calibrated: the synthesised figure at 16 bits, scaled from 16
