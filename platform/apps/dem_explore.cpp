@@ -44,7 +44,7 @@ namespace {
 
 struct Options {
   std::string config, out, emit_jobs, collect, study, balance_table, platform, gnuplot_script;
-  std::string reproduce, particles, command, bits, scenarios, stiffness, part, slots;
+  std::string reproduce, particles, command, bits, scenarios, stiffness, part, slots, run_point;
   std::vector<std::string> grid;
   double kn = 0;
   std::vector<std::string> sweeps, sets;
@@ -72,15 +72,20 @@ KeyValues parse_sets(const std::vector<std::string>& sets) {
   return kv;
 }
 
+// This executable, by absolute path (what the job lines call).
+fs::path self_path() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot resolve /proc/self/exe: " + ec.message());
+  return self;
+}
+
 Plan base_plan(const Options& o) {
   Plan p;
   if (!o.platform.empty()) {
     p.platform = fs::absolute(o.platform).string();
   } else {
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw std::runtime_error("cannot resolve /proc/self/exe: " + ec.message());
-    p.platform = (self.parent_path() / "dem_platform").string();
+    p.platform = (self_path().parent_path() / "dem_platform").string();
   }
   if (access(p.platform.c_str(), X_OK) != 0) throw BadInput("dem_platform not found at '" + p.platform + "'");
   if (!o.config.empty()) {
@@ -221,7 +226,7 @@ int cmd_sweep(const Options& o) {
   check_points(p);
   write_plan(p);
   if (!o.emit_jobs.empty()) {
-    emit_jobs(p, fs::absolute(o.emit_jobs));
+    emit_jobs(p, fs::absolute(o.emit_jobs), self_path().string());
     if (!o.quiet)
       std::printf("dem_explore: %zu job lines in %s; merge with dem_explore --collect %s\n", p.points.size(),
                   fs::absolute(o.emit_jobs).c_str(), p.out.c_str());
@@ -230,6 +235,24 @@ int cmd_sweep(const Options& o) {
   std::vector<PointResult> res;
   const RunCounts c = run_plan(p, jobs_of(o), progress_of(o), res);
   return finish(p, res, c, o.quiet);
+}
+
+// --run-point ID --out DIR: one point of DIR/sweep.json, as the built-in runner runs it (what
+// the --emit-jobs lines call); the exit code is the point's.
+int cmd_run_point(const Options& o) {
+  if (!o.config.empty() || !o.sweeps.empty() || !o.sets.empty() || !o.emit_jobs.empty() || !o.study.empty() ||
+      !o.reproduce.empty() || !o.platform.empty() || o.steps > 0 || o.jobs > 0 || o.binding)
+    throw BadInput("--run-point takes the point from --out's sweep.json; allowed with it: --out, --threads, -q");
+  if (o.out.empty()) throw BadInput("--run-point needs --out DIR (the sweep's directory)");
+  Plan p;
+  std::string err;
+  if (!read_plan(o.out, p, err)) throw BadInput(err);
+  p.out = p.out.lexically_normal();
+  p.threads = o.threads;
+  const int rc = run_point_of_plan(p, o.run_point, o.quiet);
+  if (rc < 0)
+    throw BadInput("--run-point '" + o.run_point + "': no such point in " + (p.out / "sweep.json").string());
+  return rc;
 }
 
 int cmd_collect(const Options& o) {
@@ -624,7 +647,8 @@ int main(int argc, char** argv) {
       "--config FILE --out DIR [--sweep SECTION.KEY=SPEC]... [--set SECTION.KEY=VALUE]... [OPTION]...\n"
       "       dem_explore --study ccu|wordlength|slots|design --out DIR [OPTION]...\n"
       "       dem_explore --reproduce section5 --out DIR [--particles LIST]\n"
-      "       dem_explore --collect DIR",
+      "       dem_explore --collect DIR\n"
+      "       dem_explore --out DIR --run-point ID [--threads N]   (what --emit-jobs lines run)",
       "Architecture exploration over dem_platform runs (docs/exploration.md): parameter sweeps run in\n"
       "parallel subprocesses (resumable; every point's configuration checked before any runs), job\n"
       "lists for GNU parallel or Slurm and their collection, the contact-check-unit, word-length,\n"
@@ -646,6 +670,8 @@ int main(int argc, char** argv) {
                                           "simulations use --jobs cores; 1 .. 256)")
       ("steps", demvp::io::integer_value(&o.steps, 1, 1000000000, "--steps"), "shorthand for --set run.steps=N")
       ("emit-jobs", po::value(&o.emit_jobs), "write one shell command per point to this file instead of running")
+      ("run-point", po::value(&o.run_point), "run the point of this id of --out's sweep.json as the built-in "
+                                             "runner does (continued from its checkpoint): what --emit-jobs lines call")
       ("collect", po::value(&o.collect), "merge the reports of DIR (after --emit-jobs) into results.csv/json")
       ("study", po::value(&o.study), "'ccu': the contact-check-unit study (Fig. 9); 'wordlength': accuracy and cost "
                                      "against fpga.word_bits (docs/results.md); 'slots': accuracy and cost against fpga.slots "
@@ -678,6 +704,7 @@ int main(int argc, char** argv) {
       throw BadInput("--part and --grid belong to --study design");
     check_paths(o);
     if (!o.collect.empty()) return cmd_collect(o);
+    if (!o.run_point.empty()) return cmd_run_point(o);
     if (!o.balance_table.empty()) return cmd_balance_table(o);
     if (!o.study.empty()) return cmd_study(o);
     if (!o.reproduce.empty()) {

@@ -167,7 +167,7 @@ RunInfo begin_info(const Options& opt, const Config& cfg, const Assembly& assemb
 }
 
 // The report's "run" object: what ran, where and when (docs/user-guide.md, "The report").
-Json run_object(const Options& opt, const std::string& folder) {
+Json run_object(const Options& opt, const std::string& folder, int64_t restart_step) {
   Json r = Json::object();
   r["program"] = "dem_platform";
   r["version"] = cli::project_version();
@@ -184,6 +184,12 @@ Json run_object(const Options& opt, const std::string& folder) {
   r["host"] = host;
   r["threads"] = opt.threads;
   r["folder"] = folder;
+  if (!opt.restart.empty()) {  // where the run continued from (the rest of the report is the run's own)
+    Json from = Json::object();
+    from["checkpoint"] = opt.restart;
+    from["step"] = static_cast<int64_t>(restart_step);
+    r["restarted_from"] = from;
+  }
   return r;
 }
 
@@ -550,7 +556,7 @@ int run(const Options& opt) {
   // The run's folder, once every input and output is checked: the configuration first.
   const RunRecord rec = RunRecord::create(opt.outdir);
   rec.write("config.ini", info.config_text);
-  info.run = run_object(opt, rec.dir());
+  info.run = run_object(opt, rec.dir(), start_step);
   Outputs out;
   attach_step_log(opt, cfg, start_step, rec, *top, out, wall0);
   attach_checkpoints(opt, cfg, *top, out);

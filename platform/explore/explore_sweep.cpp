@@ -373,19 +373,28 @@ class StopSignals {
   struct sigaction m_old_int {}, m_old_term {};
 };
 
+bool is_checkpoint_name(const std::string& n) {
+  return n.rfind("checkpoint-", 0) == 0 && n.size() > 16 && n.compare(n.size() - 5, 5, ".ckpt") == 0;
+}
+
 // The latest checkpoint a signal left in point pt's directory, if its run had the same
-// arguments (empty: none): a resumed sweep continues the point from there.
+// arguments (empty: none): a resumed sweep continues the point from there. The checkpoints of a
+// run with other arguments (an earlier plan's) are removed: the point starts from step 0, and a
+// later resume must not pick one of them.
 fs::path resume_checkpoint(const Plan& p, const Point& pt) {
   const fs::path d = point_dir(p, pt);
   std::error_code ec;
-  if (!fs::is_directory(d, ec) || read_text(d / "args.txt") != args_text(point_argv(p, pt))) return {};
+  if (!fs::is_directory(d, ec)) return {};
+  const bool same = read_text(d / "args.txt") == args_text(point_argv(p, pt));
   fs::path best;
+  std::vector<fs::path> stale;
   for (const auto& e : fs::directory_iterator(d, ec)) {
     const std::string n = e.path().filename().string();
-    if (n.rfind("checkpoint-", 0) == 0 && n.size() > 16 && n.compare(n.size() - 5, 5, ".ckpt") == 0 &&
-        e.is_regular_file(ec) && (best.empty() || n > best.filename().string()))
-      best = e.path();
+    if (!is_checkpoint_name(n) || !e.is_regular_file(ec)) continue;
+    if (!same) stale.push_back(e.path());
+    else if (best.empty() || n > best.filename().string()) best = e.path();
   }
+  for (const fs::path& f : stale) fs::remove(f, ec);
   return best;
 }
 
@@ -638,25 +647,42 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-void emit_jobs(const Plan& p, const fs::path& jobs_file) {
+void emit_jobs(const Plan& p, const fs::path& jobs_file, const std::string& explore) {
   std::string text;
   for (const Point& pt : p.points) {
     if (point_done(p, pt, nullptr)) continue;  // resumable: done points are not emitted again
-    const fs::path d = point_dir(p, pt);
-    fs::create_directories(d);
-    write_text(d / "args.txt", args_text(point_argv(p, pt)));
-    const std::vector<std::string> argv = run_argv(p, pt);
-    const std::string qd = shell_quote(d.string());
-    std::string cmd;
-    for (const std::string& a : argv) cmd += (cmd.empty() ? "" : " ") + shell_quote(a);
-    // Run inside the point's directory (a signal's checkpoint lands there); the report's POSIX
-    // cksum is written beside it when the run succeeded (point_done checks it).
-    text += "mkdir -p " + qd + " && cd " + qd + " && rm -f exit_code report.sum && " + cmd +
-            " </dev/null >stdout.txt 2>stderr.txt; rc=$?; if [ $rc -eq 0 ]; then cksum report.json >report.sum; fi; "
-            "echo $rc >exit_code; exit $rc\n";
+    // dem_explore --run-point: the point run as the built-in runner runs it (run_point_of_plan):
+    // in its directory, continued from its latest checkpoint when a signal stopped it, its
+    // report's checksum and exit code written beside it.
+    text += shell_quote(explore) + " --out " + shell_quote(p.out.string()) + " --run-point " + shell_quote(pt.id) +
+            " --threads " + std::to_string(p.threads) + " -q\n";
   }
   if (jobs_file.has_parent_path()) fs::create_directories(jobs_file.parent_path());
   write_text(jobs_file, text);
+}
+
+int run_point_of_plan(const Plan& p, const std::string& id, bool quiet) {
+  Plan one = p;
+  one.points.clear();
+  for (const Point& pt : p.points)
+    if (pt.id == id) one.points.push_back(pt);
+  if (one.points.empty()) return -1;
+  std::vector<PointResult> res;
+  const RunCounts c = run_plan(one, 1, false, res);
+  const PointResult& r = res.front();
+  if (c.signal) {
+    if (!quiet)
+      std::fprintf(stderr, "dem_explore: point %s stopped by signal %d (its checkpoint is in %s); run the same "
+                   "command again to continue it\n", id.c_str(), c.signal, point_dir(one, one.points.front()).c_str());
+    return 128 + c.signal;
+  }
+  if (r.status == "ok") {
+    if (!quiet && r.skipped) std::printf("dem_explore: point %s is done already\n", id.c_str());
+    return 0;
+  }
+  std::fprintf(stderr, "dem_explore: point %s %s (exit code %d): %s\n", id.c_str(), r.status.c_str(), r.exit_code,
+               r.error.c_str());
+  return r.exit_code > 0 ? r.exit_code : 1;
 }
 
 std::string scalar_text(const Json& j) {

@@ -74,7 +74,13 @@ RunCounts run_plan(const Plan& p, int jobs, bool progress, std::vector<PointResu
 
 void write_plan(const Plan& p);           // DIR/sweep.json
 bool read_plan(const fs::path& dir, Plan& p, std::string& error);
-void emit_jobs(const Plan& p, const fs::path& jobs_file);
+// One line per point not done: `explore --out OUT --run-point ID --threads T -q` (absolute paths),
+// which runs the point as run_plan does.
+void emit_jobs(const Plan& p, const fs::path& jobs_file, const std::string& explore);
+// Point `id` of the plan as run_plan runs it (skipped when done, else continued from its latest
+// checkpoint or started, SIGINT/SIGTERM forwarded); returns its exit code (0: done, 128 + signal
+// when a signal stopped it), -1 when the plan has no such point.
+int run_point_of_plan(const Plan& p, const std::string& id, bool quiet);
 // DIR/results.csv and DIR/results.json; returns the number of points not ok.
 int write_results(const Plan& p, const std::vector<PointResult>& results);
 

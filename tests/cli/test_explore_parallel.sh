@@ -7,7 +7,8 @@ args=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --sweep fpg
 "$EXPLORE" "${args[@]}" --out "$WORK/builtin" --jobs 2 -q || fail "built-in run failed"
 "$EXPLORE" "${args[@]}" --out "$WORK/gnu" --emit-jobs "$WORK/gnu/jobs.txt" -q || fail "--emit-jobs failed"
 [ "$(wc -l < "$WORK/gnu/jobs.txt")" -eq 4 ] || fail "jobs.txt should have four lines"
-grep -q "^mkdir -p /" "$WORK/gnu/jobs.txt" || fail "jobs.txt lines must use absolute paths"
+[ "$(grep -c "^/[^ ]*/dem_explore --out /[^ ]* --run-point " "$WORK/gnu/jobs.txt")" -eq 4 ] ||
+  fail "jobs.txt lines must call dem_explore --run-point with absolute paths: $(head -1 "$WORK/gnu/jobs.txt")"
 (cd / && parallel --will-cite -j 2 < "$WORK/gnu/jobs.txt") || fail "GNU parallel failed"
 "$EXPLORE" --collect "$WORK/gnu" -q || fail "--collect failed"
 strip() {  # results.csv without the wall_time_s column

@@ -1,6 +1,6 @@
 # The report against its documentation: every report of a one-board run (with the float
 # reference), two boards through the host and board to board, --software-on-host and
-# fpga.slot_policy = nearest, and three --inject-fault kinds, validates against docs/report-schema.json (JSON Schema 2020-12:
+# fpga.slot_policy = nearest, three --inject-fault kinds and a restart, validates against docs/report-schema.json (JSON Schema 2020-12:
 # every member, its type and range, no member undocumented); and every report key the docs list
 # between "<!-- report keys -->" and "<!-- end report keys -->" (docs/user-guide.md,
 # docs/multiboard.md) is in a report: a dotted name as a path, a plain one as a member somewhere.
@@ -14,8 +14,10 @@ small=(--config "$SRC/configs/small.ini" --set scenario.particles=400 --set run.
 "$PLATFORM" "${small[@]}" --no-software --set fpga.slot_policy=nearest --set fpga.record_layout=full --outdir near || fail "nearest"
 "$PLATFORM" "${small[@]}" --no-software --set platform.boards=2 --outdir fault --inject-fault bank=0,offset=7804,bit=3,step=2 \
   --inject-fault exchange=0.right,offset=40,bit=2,step=1 --inject-fault bram=0,offset=2,bit=1,step=2 || fail "faults"
+"$PLATFORM" "${small[@]}" --no-software --checkpoint-dir ck --outdir ckpt || fail "checkpoint"
+"$PLATFORM" --restart ck/checkpoint-000000003.ckpt --set run.steps=4 --no-software -q --outdir restart || fail "restart"
 "$PLATFORM" "${small[@]}" --print-config > config.txt
-python3 - "$SRC" one host2 peer2 sw near fault <<'PY' || fail "the reports and their documentation disagree"
+python3 - "$SRC" one host2 peer2 sw near fault restart <<'PY' || fail "the reports and their documentation disagree"
 import json, re, sys, jsonschema
 src, dirs = sys.argv[1], sys.argv[2:]
 schema = json.load(open(src + "/docs/report-schema.json"))
