@@ -173,16 +173,11 @@ void check_points(const Plan& p) {
 }
 
 // The files dem_explore itself writes into --out (the points' files are under points/).
-bool explore_writes(const std::string& name) {
-  static const char* const kNames[] = {
-      "sweep.json", "results.csv", "results.json", "fig9.csv", "fig9.png", "fig9.svg", "table.md", "table.csv",
-      "section5.png", "section5.svg", "gnuplot.out", "gnuplot.err", "design.csv", "design_pareto.csv",
-      "design_summary.txt", "design.png", "design.svg", "config.ini", "config.err", "wordlength.csv",
-      "wordlength.png", "wordlength.svg", "slots.csv", "slots.png", "slots.svg"};
-  for (const char* n : kNames)
-    if (name == n) return true;
-  return false;
-}
+const demvp::io::Names kExploreWrites{
+    "sweep.json", "results.csv", "results.json", "fig9.csv", "fig9.png", "fig9.svg", "table.md", "table.csv",
+    "section5.png", "section5.svg", "gnuplot.out", "gnuplot.err", "design.csv", "design_pareto.csv",
+    "design_summary.txt", "design.png", "design.svg", "config.ini", "config.err", "wordlength.csv",
+    "wordlength.png", "wordlength.svg", "slots.csv", "slots.png", "slots.svg"};
 
 // Every path the command reads and writes, checked together before anything runs by the output
 // layer (software/io/output_set.hpp): the inputs, --emit-jobs, the files in --out, and no input
@@ -194,8 +189,8 @@ void check_paths(const Options& o) {
   set.input("--gnuplot-script", o.gnuplot_script);
   set.input("--balance-table", o.balance_table);
   set.file("--emit-jobs", o.emit_jobs);
-  if (o.collect.empty()) set.dir("--out", o.out, explore_writes, false);
-  else set.dir("--collect", o.collect, [](const std::string& n) { return n == "results.csv" || n == "results.json"; }, false);
+  if (o.collect.empty()) set.dir("--out", o.out, kExploreWrites, false);
+  else set.dir("--collect", o.collect, {"results.csv", "results.json"}, false);
   set.check();
   const std::string out = o.collect.empty() ? o.out : o.collect;
   if (out.empty()) return;

@@ -98,11 +98,13 @@ void check_outputs(const Options& opt, const Config& cfg, int64_t start_step) {
   set.file("--vcd", opt.vcd);
   set.file("--timeline", opt.timeline);
   set.file("--debugger", opt.debugger);
-  set.dir("--outdir", opt.outdir, [](const std::string& n) { return RunRecord::writes(n); }, false);
-  set.dir("--vtk-dir", opt.vtk_dir, [](const std::string& n) { return VtkOutput::writes(n); });
-  set.dir("--png-dir", opt.png_dir, [](const std::string& n) { return PngOutput::writes(n); });
+  // The run's folder: --outdir, or the numbered one the run will take (RunRecord::create).
+  if (!opt.outdir.empty()) set.dir("--outdir", opt.outdir, RunRecord::names(), false);
+  else set.new_dir("the run folder", RunRecord::next_folder(), RunRecord::names());
+  set.dir("--vtk-dir", opt.vtk_dir, VtkOutput::names());
+  set.dir("--png-dir", opt.png_dir, PngOutput::names());
   const int64_t steps = cfg.run.steps;
-  set.dir("--checkpoint-dir", opt.checkpoint_dir,
+  set.dir("--checkpoint-dir", opt.checkpoint_dir, {"checkpoint-#.ckpt"}, true,
           [start_step, steps](const std::string& n) { return checkpoint_written(n, start_step, steps); });
   set.check();
 }

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "io/output_set.hpp"
 #include "top/report.hpp"
 
 namespace demvp {
@@ -270,10 +271,12 @@ std::string render_png(const std::vector<PngPanel>& panels, const Physics& phys,
   return encode_png(c);
 }
 
-bool PngOutput::writes(const std::string& name) {
-  return name.size() > 9 && name.compare(0, 5, "step_") == 0 && name.compare(name.size() - 4, 4, ".png") == 0 &&
-         name.substr(5, name.size() - 9).find_first_not_of("0123456789") == std::string::npos;
+const std::vector<std::string>& PngOutput::names() {
+  static const std::vector<std::string> list{"step_#.png"};
+  return list;
 }
+
+bool PngOutput::writes(const std::string& name) { return io::names_match(names(), name); }
 
 PngOutput::PngOutput(std::string dir, int64_t every, PngStyle style)
     : m_dir(std::move(dir)), m_every(every), m_style(style) {

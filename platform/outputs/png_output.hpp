@@ -36,7 +36,9 @@ double default_speed_max(const Snapshot& initial, const Physics& phys);
 
 class PngOutput {
  public:
-  // Whether a --png-dir holds a file of this name after a run (the output layer checks them).
+  // The files a --png-dir holds after a run, as the output layer's patterns (`#`: the step's
+  // digits; software/io/output_set.hpp), and whether a name is one of them.
+  static const std::vector<std::string>& names();
   static bool writes(const std::string& name);
   PngOutput(std::string dir, int64_t every, PngStyle style);
   // Writes the image after `step` steps if step is a multiple of `every`; with `reference`,

@@ -14,16 +14,47 @@ namespace demvp {
 
 namespace fs = std::filesystem;
 
+const std::vector<std::string>& RunRecord::names() {
+  static const std::vector<std::string> list{"report.json", "config.ini", "log.txt", "summary.txt"};
+  return list;
+}
+
 bool RunRecord::writes(const std::string& name) {
-  return name == "report.json" || name == "config.ini" || name == "log.txt" || name == "summary.txt";
+  for (const std::string& n : names())
+    if (name == n) return true;
+  return false;
 }
 
 bool RunRecord::holds_run(const std::string& dir) {
   std::error_code ec;
-  for (const char* f : {"report.json", "config.ini", "log.txt", "summary.txt"})
+  for (const std::string& f : names())
     if (fs::exists(fs::path(dir) / f, ec)) return true;
   return false;
 }
+
+namespace {
+
+// The number after the highest numbered entry under the root (1 when there is none).
+long next_number(const char* root) {
+  std::error_code ec;
+  long next = 1;
+  for (const auto& e : fs::directory_iterator(root, ec)) {
+    const std::string n = e.path().filename().string();
+    if (!n.empty() && n.size() <= 9 && n.find_first_not_of("0123456789") == std::string::npos)
+      next = std::max(next, std::stol(n) + 1);
+  }
+  return next;
+}
+
+std::string numbered(const char* root, long n) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%s/%04ld", root, n);
+  return name;
+}
+
+}  // namespace
+
+std::string RunRecord::next_folder() { return numbered(kRoot, next_number(kRoot)); }
 
 void RunRecord::check(const std::string& outdir, bool force) {
   if (outdir.empty()) return;
@@ -46,17 +77,11 @@ RunRecord RunRecord::create(const std::string& outdir) {
   }
   fs::create_directories(kRoot, ec);
   if (ec) throw std::runtime_error(std::string("cannot create '") + kRoot + "': " + ec.message());
-  long next = 1;
-  for (const auto& e : fs::directory_iterator(kRoot, ec)) {
-    const std::string n = e.path().filename().string();
-    if (!n.empty() && n.size() <= 9 && n.find_first_not_of("0123456789") == std::string::npos)
-      next = std::max(next, std::stol(n) + 1);
-  }
+  long next = next_number(kRoot);
   for (int tries = 0; tries < 1000; ++tries, ++next) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%s/%04ld", kRoot, next);
-    if (::mkdir(name, 0777) == 0) return RunRecord(name);
-    if (errno != EEXIST) throw std::runtime_error(std::string("cannot create '") + name + "': " + std::strerror(errno));
+    const std::string name = numbered(kRoot, next);
+    if (::mkdir(name.c_str(), 0777) == 0) return RunRecord(name);
+    if (errno != EEXIST) throw std::runtime_error("cannot create '" + name + "': " + std::strerror(errno));
   }
   throw std::runtime_error(std::string("cannot find a free run folder under '") + kRoot + "'");
 }

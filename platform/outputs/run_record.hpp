@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace demvp {
 
@@ -20,13 +21,19 @@ class RunRecord {
   static constexpr const char* kRoot = "runs";  // the default folder of the numbered runs
   // The files that make a folder hold a run.
   static bool holds_run(const std::string& dir);
-  // Whether the folder holds a file of this name after a run (the output layer checks them).
+  // The files of the folder after a run (the output layer checks them), and whether a name is
+  // one of them.
+  static const std::vector<std::string>& names();
   static bool writes(const std::string& name);
+  // The folder a run without --outdir takes: the next free number under kRoot (the one above
+  // the highest there), e.g. "runs/0001".
+  static std::string next_folder();
   // Before anything runs: refuses (ConfigError) an --outdir that is not a directory or a new
   // name, or that holds a run without --force.
   static void check(const std::string& outdir, bool force);
   // Creates the folder: `outdir` (with its parents), or with `outdir` empty the next free number
-  // under kRoot (made with mkdir, so that two runs started together never share one).
+  // under kRoot (next_folder(), made with mkdir, so that two runs started together never share
+  // one: the later one takes the number after).
   static RunRecord create(const std::string& outdir);
 
   const std::string& dir() const { return m_dir; }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "io/output_set.hpp"
 #include "top/bulk_measures.hpp"
 #include "top/report.hpp"
 
@@ -88,18 +89,14 @@ std::string step_name(const char* prefix, int64_t step) {
 
 }  // namespace
 
-bool VtkOutput::writes(const std::string& name) {
-  for (const char* pvd : {"particles.pvd", "contacts.pvd", "reference_particles.pvd", "reference_contacts.pvd"})
-    if (name == pvd) return true;
-  for (const char* prefix : {"step", "contacts", "reference_step", "reference_contacts"}) {
-    const std::string p = prefix;
-    const std::string rest = name.compare(0, p.size() + 1, p + "_") == 0 ? name.substr(p.size() + 1) : "";
-    if (rest.size() > 4 && rest.compare(rest.size() - 4, 4, ".vtk") == 0 &&
-        rest.substr(0, rest.size() - 4).find_first_not_of("0123456789") == std::string::npos)
-      return true;
-  }
-  return false;
+const std::vector<std::string>& VtkOutput::names() {
+  static const std::vector<std::string> list{"particles.pvd",        "contacts.pvd",    "reference_particles.pvd",
+                                              "reference_contacts.pvd", "step_#.vtk",      "contacts_#.vtk",
+                                              "reference_step_#.vtk",   "reference_contacts_#.vtk"};
+  return list;
 }
+
+bool VtkOutput::writes(const std::string& name) { return io::names_match(names(), name); }
 
 VtkOutput::VtkOutput(std::string dir, int64_t every) : m_dir(std::move(dir)), m_every(every) {
   if (m_every < 1) throw std::invalid_argument("--vtk-every must be at least 1");

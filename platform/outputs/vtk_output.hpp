@@ -18,7 +18,9 @@ namespace demvp {
 
 class VtkOutput {
  public:
-  // Whether a --vtk-dir holds a file of this name after a run (the output layer checks them).
+  // The files a --vtk-dir holds after a run, as the output layer's patterns (`#`: the step's
+  // digits; software/io/output_set.hpp), and whether a name is one of them.
+  static const std::vector<std::string>& names();
   static bool writes(const std::string& name);
   VtkOutput(std::string dir, int64_t every);
   // Writes the platform's state after `step` steps if step is a multiple of `every`. Throws on

@@ -42,7 +42,9 @@ std::string canon(const std::string& p) {
   const fs::path a = fs::absolute(p, ec);
   if (ec) return p;
   const fs::path c = fs::weakly_canonical(a, ec);
-  return ec ? a.lexically_normal().string() : c.string();
+  std::string r = (ec ? a : c).lexically_normal().string();  // a missing part's "." and ".." too
+  if (r.size() > 1 && r.back() == '/') r.pop_back();
+  return r;
 }
 
 bool is_temp(const std::string& name, std::string& stem) {
@@ -53,14 +55,78 @@ bool is_temp(const std::string& name, std::string& stem) {
   return true;
 }
 
-// Whether directory output `d` (canonical `dir`) writes the file at canonical path `p`, or
-// uses it as a temporary name.
-bool dir_writes(const OutputSet::Matcher& writes, const std::string& dir, const std::string& p) {
-  const fs::path fp(p);
-  if (fp.parent_path().string() != dir) return false;
-  const std::string name = fp.filename().string();
-  std::string stem;
-  return writes(name) || (is_temp(name, stem) && writes(stem));
+// A file-name pattern as items: a literal character, or a decimal digit once or repeated
+// ('#' is a digit followed by any more digits).
+struct Item {
+  char c = 0;
+  bool digit = false, star = false;
+};
+std::vector<Item> items_of(const std::string& s, bool pattern) {
+  std::vector<Item> v;
+  for (const char c : s) {
+    if (pattern && c == '#') {
+      v.push_back({0, true, false});
+      v.push_back({0, true, true});
+    } else {
+      v.push_back({c, false, false});
+    }
+  }
+  return v;
+}
+bool accepts(const Item& it, char ch) { return it.digit ? (ch >= '0' && ch <= '9') : ch == it.c; }
+
+// The shortest string both item sequences match, by a breadth-first search of their product
+// automaton; false when there is none.
+bool intersect(const std::vector<Item>& a, const std::vector<Item>& b, std::string& witness) {
+  const size_t na = a.size(), nb = b.size(), w = nb + 1;
+  std::vector<long> from((na + 1) * w, -2);  // -2 unseen, -1 the start
+  std::vector<char> by((na + 1) * w, 0);     // the character that led there (0: an epsilon move)
+  std::vector<size_t> queue{0};
+  from[0] = -1;
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const size_t i = queue[q] / w, j = queue[q] % w;
+    if (i == na && j == nb) {
+      std::string r;
+      for (long s = static_cast<long>(queue[q]); from[static_cast<size_t>(s)] != -1; s = from[static_cast<size_t>(s)])
+        if (by[static_cast<size_t>(s)]) r.insert(r.begin(), by[static_cast<size_t>(s)]);
+      witness = r;
+      return true;
+    }
+    auto go = [&](size_t ni, size_t nj, char ch) {
+      const size_t s = ni * w + nj;
+      if (from[s] != -2) return;
+      from[s] = static_cast<long>(queue[q]);
+      by[s] = ch;
+      queue.push_back(s);
+    };
+    if (i < na && a[i].star) go(i + 1, j, 0);
+    if (j < nb && b[j].star) go(i, j + 1, 0);
+    if (i < na && j < nb) {
+      const char ch = !a[i].digit ? a[i].c : !b[j].digit ? b[j].c : '0';
+      if (accepts(a[i], ch) && accepts(b[j], ch)) go(a[i].star ? i : i + 1, b[j].star ? j : j + 1, ch);
+    }
+  }
+  return false;
+}
+
+// Whether directory output `d` (canonical `dir`) writes canonical path `p` or a folder on its
+// path (a file there it will write, or use as a temporary name); `hit` is that file's path.
+bool dir_writes(const OutputSet::Entry& d, const std::string& dir, const std::string& p, std::string* hit = nullptr) {
+  for (fs::path fp(p); fp.has_parent_path() && fp != fp.parent_path(); fp = fp.parent_path()) {
+    if (fp.parent_path().string() != dir) continue;
+    const std::string name = fp.filename().string();
+    std::string stem;
+    if (d.writes(name) || (is_temp(name, stem) && d.writes(stem))) {
+      if (hit) *hit = fp.string();
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether canonical path `p` is `dir` or lies inside it.
+bool is_or_inside(const std::string& p, const std::string& dir) {
+  return p == dir || (p.size() > dir.size() && p.compare(0, dir.size(), dir) == 0 && (dir == "/" || p[dir.size()] == '/'));
 }
 
 void writable_dir(const std::string& option, const std::string& path, const std::string& d, bool own) {
@@ -79,13 +145,28 @@ void writable_dir(const std::string& option, const std::string& path, const std:
 std::string temp_name(const std::string& path) { return path + ".tmp"; }
 
 void OutputSet::input(const std::string& option, const std::string& path) {
-  if (!path.empty()) m_inputs.push_back({option, path, nullptr});
+  if (!path.empty()) m_inputs.push_back({option, path, {}, nullptr});
 }
 void OutputSet::file(const std::string& option, const std::string& path) {
-  if (!path.empty()) m_files.push_back({option, path, nullptr});
+  if (!path.empty()) m_files.push_back({option, path, {}, nullptr});
 }
-void OutputSet::dir(const std::string& option, const std::string& path, Matcher writes, bool create) {
-  if (!path.empty()) m_dirs.push_back({option, path, std::move(writes), create});
+void OutputSet::dir(const std::string& option, const std::string& path, Names names, bool create, Matcher only) {
+  if (!path.empty()) m_dirs.push_back({option, path, std::move(names), std::move(only), create, false});
+}
+void OutputSet::new_dir(const std::string& option, const std::string& path, Names names) {
+  if (!path.empty()) m_dirs.push_back({option, path, std::move(names), nullptr, false, true});
+}
+
+bool names_match(const Names& names, const std::string& name) {
+  std::string w;
+  for (const std::string& n : names)
+    if (intersect(items_of(n, true), items_of(name, false), w)) return true;
+  return false;
+}
+
+std::string common_name(const std::string& a, const std::string& b) {
+  std::string w;
+  return intersect(items_of(a, true), items_of(b, true), w) ? w : std::string();
 }
 
 void check_input_file(const std::string& option, const std::string& path) {
@@ -117,11 +198,34 @@ void OutputSet::check() const {
     const std::string d = fs::path(o.path).parent_path().string();
     if (!in_dir_output(o.path)) writable_dir(o.option, o.path, d.empty() ? "." : d, false);
   }
-  // Each directory output: a directory (or a symlink to one) or a new name; what it will write
-  // there, if it exists already, regular files.
+  // Each directory output: a directory (or a symlink to one) or a new name (the nearest folder
+  // on its path that exists a writable directory); what it will write there, if it exists
+  // already, regular files.
   for (const Entry& o : m_dirs) {
     struct stat st {};
-    if (::stat(o.path.c_str(), &st) != 0) continue;  // created below
+    if (::stat(o.path.c_str(), &st) != 0) {
+      // The nearest folder on the path that exists, as the user wrote it ("." for a relative
+      // one); a symbolic link to nothing on the way is refused (nothing can be created there).
+      auto dangling = [&](const std::string& q) {
+        struct stat lst {};
+        if (::lstat(q.c_str(), &lst) == 0)
+          refuse(o.option, o.path, (q == o.path ? std::string("it") : "'" + echo_value(q) + "' on its path") +
+                                       " is a symbolic link to nothing; allowed: a directory or a new name (created)");
+      };
+      dangling(o.path);
+      fs::path p = fs::path(o.path).lexically_normal();
+      std::string up;
+      do {
+        p = p.parent_path();
+        up = p.empty() ? "." : p.string();
+      } while (::stat(up.c_str(), &st) != 0 && (dangling(up), true) && !p.empty() && p != p.parent_path());
+      if (!S_ISDIR(st.st_mode))
+        refuse(o.option, o.path, "'" + echo_value(up) + "' on its path is " + kind_of(st) +
+                                     ", not a directory; allowed: a directory or a new name (created)");
+      if (::access(up.c_str(), W_OK | X_OK) != 0)
+        refuse(o.option, o.path, "cannot create it in '" + echo_value(up) + "': " + std::strerror(errno));
+      continue;  // created below, or by the executable
+    }
     if (!S_ISDIR(st.st_mode)) refuse(o.option, o.path, "is " + kind_of(st) + "; allowed: a directory or a new name (created)");
     writable_dir(o.option, o.path, o.path, true);
     if (DIR* dp = ::opendir(o.path.c_str())) {
@@ -166,16 +270,58 @@ void OutputSet::check() const {
                           (i % 2 ? "its temporary file is" : "it is") + " the " + in.e->option + " input '" +
                           echo_value(in.e->path) + "'; allowed: a path that is not an input");
   }
-  for (const Entry& d : m_dirs) {
-    const std::string dc = canon(d.path);
-    for (const Named& w : written)
-      if (dir_writes(d.writes, dc, w.path))
-        throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "' is a file " + d.option + " '" +
-                          echo_value(d.path) + "' writes; allowed: a path outside the files of the directory outputs");
-    for (const Named& in : read)
-      if (dir_writes(d.writes, dc, in.path))
-        throw ConfigError(d.option + " '" + echo_value(d.path) + "' would write over the " + in.e->option + " input '" +
+  std::vector<Named> dirs;  // canonical
+  for (const Entry& d : m_dirs) dirs.push_back({&d, canon(d.path)});
+  for (const Named& d : dirs) {
+    const std::string& dc = d.path;
+    std::string hit;
+    auto hit_name = [&] { return "'" + echo_value(fs::path(hit).filename().string()) + "'"; };
+    for (const Named& w : written) {
+      if (is_or_inside(dc, w.path))
+        throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "'" +
+                          (w.path == canon(w.e->path) ? std::string(" is")
+                                                      : ": its temporary file '" + echo_value(temp_name(w.e->path)) + "' is") +
+                          (dc == w.path ? " the directory of " : " on the path of ") + d.e->option + " '" +
+                          echo_value(d.e->path) + "'; allowed: a path that is no output directory nor on one's path");
+      if (d.e->alone && is_or_inside(w.path, dc))
+        throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "' lies inside " + d.e->option + " '" +
+                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+      if (dir_writes(*d.e, dc, w.path, &hit))
+        throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "' is " +
+                          (hit == w.path ? "a file " : "on the path of " + hit_name() + ", a file ") + d.e->option +
+                          " '" + echo_value(d.e->path) + "' writes; allowed: a path outside the files of the directory outputs");
+    }
+    for (const Named& in : read) {
+      if (d.e->alone && is_or_inside(in.path, dc))
+        throw ConfigError(in.e->option + " '" + echo_value(in.e->path) + "' lies inside " + d.e->option + " '" +
+                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+      if (dir_writes(*d.e, dc, in.path, &hit))
+        throw ConfigError(d.e->option + " '" + echo_value(d.e->path) + "' would write over the " + in.e->option + " input '" +
                           echo_value(in.e->path) + "'; allowed: a directory whose files are not inputs");
+    }
+    // Other directory outputs: on a file this one writes, inside it when it is the run's alone,
+    // or on the same directory with a file name both could write.
+    for (const Named& o : dirs) {
+      if (o.e == d.e) continue;
+      if (d.e->alone && is_or_inside(o.path, dc))
+        throw ConfigError(o.e->option + " '" + echo_value(o.e->path) + "' lies inside " + d.e->option + " '" +
+                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+      if (dir_writes(*d.e, dc, o.path, &hit))
+        throw ConfigError(o.e->option + " '" + echo_value(o.e->path) + "' is " +
+                          (hit == o.path ? "a file " : "on the path of " + hit_name() + ", a file ") + d.e->option +
+                          " '" + echo_value(d.e->path) + "' writes; allowed: a directory outside the files of the other directory outputs");
+      if (o.path != dc || o.e < d.e) continue;  // each pair on one directory once
+      for (const std::string& a : d.e->names)
+        for (const std::string& b : o.e->names)
+          for (const auto& [x, y] : {std::pair<std::string, std::string>{a, b}, {a + ".tmp", b}, {a, b + ".tmp"}}) {
+            const std::string both = common_name(x, y);
+            if (both.empty()) continue;
+            throw ConfigError(d.e->option + " '" + echo_value(d.e->path) + "' and " + o.e->option + " '" +
+                              echo_value(o.e->path) + "' are one directory where both can write '" + echo_value(both) +
+                              "'; allowed: another directory for one of them (output directories share one only when "
+                              "their files cannot clash)");
+          }
+    }
   }
   for (const Entry& o : m_dirs) {
     if (!o.create) continue;
