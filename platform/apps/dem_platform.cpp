@@ -27,6 +27,7 @@
 #include <tlm>
 
 #include "cli/front_end.hpp"
+#include "engine/column_engine.hpp"
 #include "io/numbers.hpp"
 #include "top/bulk_measures.hpp"
 #include "top/checkpoint.hpp"
@@ -263,6 +264,44 @@ void refuse_idle_fault(PlatformTop& top, const PlatformTop::Fault& f) {
                     " record (no field holds it); allowed: a bit of a field (docs/record-layout.md)");
 }
 
+// --strict: an SRAM fault on a byte of a column area past the records the column holds when the
+// fault lands is never read, and is refused. The count is known before the run for the faults
+// that land first: at the earliest step of every SRAM fault, when no exchange or block-RAM fault
+// comes in a step up to it (nothing has changed the run by then). The untimed functional engine
+// (hw::ColumnEngine, which the platform matches bit for bit: tests/cli/test_platform_matches_engine.sh)
+// runs to that step first. Later faults, and every fault of a restarted run (whose engine state
+// is the checkpoint's), are reported after the run as past their column's records.
+void refuse_unused_bytes(PlatformTop& top, const Config& cfg, const Assembly& assembly,
+                         const std::vector<PlatformTop::Fault>& faults) {
+  int64_t first = INT64_MAX;
+  for (const PlatformTop::Fault& f : faults)
+    if (f.bram < 0 && f.side < 0) first = std::min(first, f.step);
+  if (first == INT64_MAX) return;
+  for (const PlatformTop::Fault& f : faults)
+    if ((f.bram >= 0 || f.side >= 0) && f.step <= first) return;
+  hw::ColumnEngine engine(cfg, assembly);
+  for (int64_t s = 0; s < first && !g_signal; ++s) engine.run(1);
+  if (g_signal) return;  // the run stops at its first step boundary
+  for (const PlatformTop::Fault& f : faults) {
+    if (f.bram >= 0 || f.side >= 0 || f.step != first) continue;
+    sc::Board& b = top.board(f.board);
+    uint64_t in_area = 0;
+    const int k = b.column_at(f.bank, f.offset, in_area);
+    if (k < 0) continue;  // refused by refuse_idle_fault
+    const uint64_t rb = b.record().bytes(), n = static_cast<uint64_t>(engine.population(k));
+    if (in_area / rb < n) continue;
+    const uint64_t start = b.column_location(k).second;
+    throw ConfigError("--inject-fault bank=" + std::to_string(f.bank) + ",offset=" + std::to_string(f.offset) +
+                      ",bit=" + std::to_string(f.bit) + ",step=" + std::to_string(f.step) +
+                      " with --strict: the byte is in record " + std::to_string(in_area / rb) + " of column " +
+                      std::to_string(k) + "'s area, which holds " + std::to_string(n) + " records after step " +
+                      std::to_string(f.step) + " (the functional engine run to that step): bytes past them are "
+                      "never read; allowed: a byte of those records" +
+                      (n ? ", offset=" + std::to_string(start) + " .. " + std::to_string(start + n * rb - 1) : std::string()) +
+                      " of bank " + std::to_string(f.bank) + ", or no --strict (reported as past its records)");
+  }
+}
+
 // The kernel's settings, the signal handlers and the platform; a restart's state loaded into it.
 // SIGINT/SIGTERM: the run stops at the next step boundary, reads back, and writes a report marked
 // incomplete; the exit code says which signal.
@@ -285,6 +324,7 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
     if (opt.strict) refuse_idle_fault(*top, f);
     top->add_fault(f);
   }
+  if (opt.strict && opt.restart.empty()) refuse_unused_bytes(*top, cfg, assembly, faults);
   for (const std::string& d : opt.column_dumps) check_column_dump(*top, parse_column_dump(d, cfg));
   top->use_threads(opt.threads);
   check_outputs(opt, cfg, opt.restart.empty() ? 0 : ckpt.step);
