@@ -8,7 +8,7 @@
 # only loses energy, but its per-step gravity increment is rounded to the velocity LSB, which
 # over the first hundred steps can put the end up to a few tenths of a percent above the
 # start), and the peak RSS of the last run within 5 % of the first's. Not part of the test
-# suite: about 55 s per 10,000 steps on the 2-core machine (docs/robustness.md, "Soak").
+# suite: about 36 s per 10,000 steps on the 2-core machine (docs/robustness.md, "Soak").
 #   scripts/soak.sh [BUILD_DIR] [STEPS ...]      defaults: build/release 10000 100000
 #   scripts/soak.sh build/release 200 400        scaled down: a few seconds
 # physics.kn = 10^4 N/m: configs/deposit.ini's kn = max (164 N/m at scenario.speed = 1)
