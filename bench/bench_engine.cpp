@@ -33,6 +33,7 @@
 #include "cli/front_end.hpp"
 #include "io/numbers.hpp"
 #include "engine/column_engine.hpp"
+#include "engine/sram_record.hpp"
 #include "reference/reference.hpp"
 
 namespace {
@@ -65,7 +66,25 @@ double cpu_seconds() {
 uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
   using namespace demvp::hw;
   Fnv1a f;
-  const std::vector<Record> rs = e.records();
+  // The state the machine holds: each record as its SRAM record carries it (fpga.record_layout),
+  // with the identity, and under fpga.slot_policy = nearest the distance fields and touch bits,
+  // that the engine keeps beside the bytes (the sector policy's are scratch of one step).
+  std::vector<Record> rs = e.records();
+  const demvp::Config& cfg = e.config();
+  const SramRecord codec(cfg.fpga.record_layout, e.constants().fmt, std::min(cfg.fpga.slots, kMaxSlots),
+                         std::max<uint64_t>(std::max<uint64_t>(e.max_id() + 1, static_cast<uint64_t>(std::max<int64_t>(cfg.scenario.particles, 0))), 1) - 1);
+  std::vector<uint8_t> bytes(codec.bytes());
+  for (Record& r : rs) {
+    Record back;
+    codec.pack(r, bytes.data());
+    codec.unpack(bytes.data(), back);
+    back.id = r.id;
+    if (cfg.fpga.slot_policy == demvp::SlotPolicy::nearest) {
+      back.dist = r.dist;
+      back.touch = r.touch;
+    }
+    r = back;
+  }
   f.put(static_cast<int64_t>(rs.size()));
   for (const Record& r : rs) {
     f.put(r.id);

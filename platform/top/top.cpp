@@ -52,12 +52,10 @@ void PlatformTop::make_host_memory() {
   const uint64_t lanes = exchange_via_host() ? 2 * static_cast<uint64_t>(m_cfg.platform.boards) : 0;
   const uint64_t host_bytes = particle_bytes() + lanes * m_column_bytes;
   m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
-  std::vector<uint8_t> buf;
   for (int k = 0; k < m_engine->columns(); ++k) {
-    const std::vector<hw::Record>& p = m_engine->column(k);
-    buf.resize(p.size() * m_record_bytes);
-    m_record->pack_column(p.data(), p.size(), buf.data());
-    m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, buf.data(), buf.size());
+    const hw::ColumnEngine& e = m_engine->part(m_engine->owner(k));
+    m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, e.column_bytes(k),
+                         static_cast<size_t>(e.population(k)) * m_record_bytes);
   }
 }
 
@@ -288,7 +286,7 @@ void PlatformTop::note_hit(Fault& f, int k, uint64_t in_area, int records) {
   const uint64_t r = in_area / m_record_bytes;
   if (r < static_cast<uint64_t>(records)) {
     f.record = static_cast<int64_t>(r);
-    f.id = m_engine->column(k)[r].id;
+    f.id = m_engine->part(m_engine->owner(k)).column_ids(k)[r];
   }
 }
 

@@ -96,10 +96,20 @@ void ColumnEngine::add_particles(const Assembly& a) {
                                 " exceeds the record's " + std::to_string(kSlotForceBits) +
                                 "-bit slot force field");
   const Config& cfg = m_cfg;
+  {
+    const uint64_t ids = m_where.ids(), particles = static_cast<uint64_t>(std::max<int64_t>(cfg.scenario.particles, 0));
+    const uint64_t max_id = std::max<uint64_t>(std::max(ids, particles), 1) - 1;
+    m_codec = std::make_shared<const SramRecord>(cfg.fpga.record_layout, m_k.fmt, m_slots, max_id);
+    m_rb = m_codec->bytes();
+  }
   m_bound_next = m_bound;
   m_cols.resize(m_bound.size() - 1);
   for (int k = 0; k < columns(); ++k)
-    if (owns(k)) m_cols[static_cast<size_t>(k)].p.reserve(static_cast<size_t>(cfg.fpga.bram_capacity));
+    if (owns(k)) {
+      Column& c = m_cols[static_cast<size_t>(k)];
+      c.resident = true;  // the host's load fills every column, then each is encoded
+      ++m_resident;
+    }
   m_min_width = static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, m_k.fmt.pos.f)));
   // |dx| + |dy| < 2 x 2R = 2^(pos.f + 1): the distance field keeps its top bits.
   m_dist_shift = m_k.fmt.pos.f + 1 - slot_distance_bits(m_k.fmt.pos.f);
@@ -124,6 +134,10 @@ void ColumnEngine::add_particles(const Assembly& a) {
   }
   m_kept.resize(m_cols.size());
   for (int k = 0; k < columns(); ++k) m_kept[static_cast<size_t>(k)] = population(k);
+  save_step_start();
+  for (int k = 0; k < columns(); ++k)
+    if (m_cols[static_cast<size_t>(k)].resident) retire(k);
+  m_peak_resident = 0;
   if (!is_part()) decide_boundaries();  // a part decides with every board's counts (finish_boundary)
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
@@ -133,7 +147,6 @@ void ColumnEngine::add_particles(const Assembly& a) {
   m_diam_shift = -1;
   for (int sh = 0; sh < 62; ++sh)
     if (m_k.diameter == int64_t{1} << sh) m_diam_shift = sh;
-  save_step_start();
 }
 
 void IdIndex::reset(size_t ids, bool dense, size_t expected) {
@@ -193,7 +206,7 @@ void IdIndex::clear_where() {
 int64_t ColumnEngine::particles() const {
   int64_t n = 0;
   for (const Column& c : m_cols)
-    n += static_cast<int64_t>(c.p.size() + c.from_left.size() + c.from_right.size());
+    n += static_cast<int64_t>(static_cast<size_t>(c.n) + c.from_left.size() + c.from_right.size());
   return n;
 }
 
@@ -207,7 +220,7 @@ int64_t ColumnEngine::outside_domain() const {
   int64_t n = 0;
   for (size_t k = 0; k < m_cols.size(); ++k) {
     const Column& c = m_cols[k];
-    for (const Record& r : c.p) n += !in_domain(m_k, m_bound[k] + r.x, r.y);
+    for (const Record& r : column(static_cast<int>(k))) n += !in_domain(m_k, m_bound[k] + r.x, r.y);
     // Waiting movers are already re-based to their new column's next boundary.
     for (const std::vector<Record>* v : {&c.from_left, &c.from_right})
       for (const Record& r : *v) n += !in_domain(m_k, m_bound_next[k] + r.x, r.y);
@@ -217,7 +230,7 @@ int64_t ColumnEngine::outside_domain() const {
 
 bool ColumnEngine::append(int k, const Record& r, const char* why) {
   Column& c = m_cols[static_cast<size_t>(k)];
-  if (static_cast<int>(c.p.size()) >= m_cfg.fpga.bram_capacity) {
+  if (c.n >= m_cfg.fpga.bram_capacity) {
     if (m_cfg.fpga.overflow == OverflowPolicy::abort)
       throw std::runtime_error("column " + std::to_string(k) + " overflow: particle " +
                                std::to_string(r.id) + " at step " + std::to_string(m_step) +
@@ -228,15 +241,115 @@ bool ColumnEngine::append(int k, const Record& r, const char* why) {
     m_where.at(r.id) = Where{};
     return false;
   }
-  c.p.push_back(r);
-  m_where.at(r.id) = Where{k, static_cast<int32_t>(c.p.size() - 1)};
-  m_stats.max_column_population =
-      std::max<uint64_t>(m_stats.max_column_population, c.p.size());
+  if (c.resident) {
+    c.p.push_back(r);
+  } else {  // a record joining a column between steps: encoded after the column's bytes
+    c.bytes.resize((static_cast<size_t>(c.n) + 1) * m_rb);
+    m_codec->pack(r, c.bytes.data() + static_cast<size_t>(c.n) * m_rb);
+    keep_side(c, &r, 1);
+  }
+  m_where.at(r.id) = Where{k, static_cast<int32_t>(c.n)};
+  ++c.n;
+  m_stats.max_column_population = std::max<uint64_t>(m_stats.max_column_population, static_cast<uint64_t>(c.n));
   return true;
 }
 
+void ColumnEngine::take_buffer(Column& c) {
+  if (!m_pool.empty()) {
+    c.p.swap(m_pool.back());
+    m_pool.pop_back();
+  }
+  if (c.p.capacity() < static_cast<size_t>(m_cfg.fpga.bram_capacity)) c.p.reserve(static_cast<size_t>(m_cfg.fpga.bram_capacity));
+  c.resident = true;
+  m_peak_resident = std::max(m_peak_resident, ++m_resident);
+  if (static_cast<size_t>(m_resident) > kBlockRams)
+    throw std::logic_error("ColumnEngine: " + std::to_string(m_resident) + " columns loaded at once, more than the " +
+                           std::to_string(kBlockRams) + " block RAMs hold");
+}
+
+void ColumnEngine::keep_side(Column& c, const Record* r, size_t n) {
+  for (size_t i = 0; i < n; ++i) c.ids.push_back(r[i].id);
+  if (!m_nearest) return;
+  for (size_t i = 0; i < n; ++i) {
+    c.dist.push_back(r[i].dist);
+    c.touch.push_back(r[i].touch);
+  }
+}
+
+// The column's records from its bytes into a block-RAM buffer: what the SRAM record carries,
+// with the identities and distance fields the engine keeps beside the bytes.
+void ColumnEngine::acquire(int k) {
+  Column& c = m_cols[static_cast<size_t>(k)];
+  if (c.resident) return;
+  take_buffer(c);
+  unpack_bytes(c, c.p);
+  // Speed only: the bytes of the column loaded next, fetched while this one is worked on.
+  if (k + 1 < columns()) {
+    const Column& next = m_cols[static_cast<size_t>(k + 1)];
+    const char* const b = reinterpret_cast<const char*>(next.bytes.data());
+    for (size_t i = 0; i < next.bytes.size(); i += 64) __builtin_prefetch(b + i);
+  }
+}
+
+void ColumnEngine::decode(int k, std::vector<Record>& out) const {
+  const Column& c = m_cols[static_cast<size_t>(k)];
+  if (c.resident) out = c.p;
+  else unpack_bytes(c, out);
+}
+
+void ColumnEngine::unpack_bytes(const Column& c, std::vector<Record>& out) const {
+  const size_t n = static_cast<size_t>(c.n);
+  m_codec->unpack_column(c.bytes.data(), n, out);
+  for (size_t i = 0; i < n; ++i) out[i].id = c.ids[i];
+  if (m_nearest)
+    for (size_t i = 0; i < n; ++i) {
+      out[i].dist = c.dist[i];
+      out[i].touch = c.touch[i];
+    }
+}
+
+// The column's records into its bytes; its buffer is free again.
+void ColumnEngine::retire(int k) {
+  Column& c = m_cols[static_cast<size_t>(k)];
+  if (!c.resident) return;
+  const size_t n = c.p.size();
+  c.n = static_cast<int>(n);
+  c.bytes.resize(n * m_rb);
+  m_codec->pack_column(c.p.data(), n, c.bytes.data());
+  c.ids.clear();
+  c.dist.clear();
+  c.touch.clear();
+  keep_side(c, c.p.data(), n);
+  // The buffer keeps its records: the next column decoded into it overwrites them (no
+  // construction of fresh records). More free buffers than block RAMs are given back.
+  if (m_pool.size() < kBlockRams) {
+    m_pool.emplace_back();
+    m_pool.back().swap(c.p);
+  } else {
+    std::vector<Record>().swap(c.p);
+  }
+  c.resident = false;
+  --m_resident;
+}
+
+const std::vector<Record>& ColumnEngine::column(int k) const {
+  const Column& c = m_cols[static_cast<size_t>(k)];
+  if (c.resident) return c.p;
+  decode(k, m_view);
+  return m_view;
+}
+
+size_t ColumnEngine::held_bytes() const {
+  size_t b = m_where.held_bytes();
+  for (const Column& c : m_cols)
+    b += c.bytes.capacity() + c.ids.capacity() * sizeof(uint32_t) + c.dist.capacity() * sizeof(c.dist[0]) +
+         c.touch.capacity() * sizeof(uint16_t) + (c.p.capacity() + c.from_left.capacity() + c.from_right.capacity()) * sizeof(Record);
+  for (const std::vector<Record>& v : m_pool) b += v.capacity() * sizeof(Record);
+  return b;
+}
+
 void ColumnEngine::reindex(int k) {
-  const std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  const std::vector<Record>& p = column(k);
   for (size_t i = 0; i < p.size(); ++i) m_where.at(p[i].id) = Where{k, static_cast<int32_t>(i)};
 }
 
@@ -503,26 +616,6 @@ size_t ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* m
   return n_strip;
 }
 
-// Speed only: the first cache line of each record of column k+3 (its fields but the slots;
-// the check of column k+2 reads it first, in its boundary strip) is fetched meanwhile, and
-// the slots of the records of column k+2 that have contacts (their first lines were fetched
-// a column earlier), which the force update and this check's neighbour writes read.
-[[gnu::always_inline]] inline void ColumnEngine::prefetch_ahead(int k) const {
-  if (k + 3 < columns())
-    for (const Record& r : m_cols[static_cast<size_t>(k + 3)].p) __builtin_prefetch(&r);
-  if (k + 2 < columns()) {
-    // Without a branch on `live` (badly predicted): a record without contacts prefetches its
-    // first line again, which is in the cache.
-    const size_t third = m_nearest || 12 * m_slots + 48 > 128 ? 128 : 0;  // slots or distances in line 3
-    for (const Record& r : m_cols[static_cast<size_t>(k + 2)].p) {
-      const char* const b = reinterpret_cast<const char*>(&r);
-      const bool live = r.live != 0;
-      __builtin_prefetch(b + (live ? 64 : 0));
-      if (third) __builtin_prefetch(b + (live ? third : 0));
-    }
-  }
-}
-
 // The pairs within column k, checked in the hardware's order. Bins of height 2R by y: a
 // functional shortcut that finds exactly the pairs the hardware's all-pairs scan finds (|dy| < 2R
 // needs the same or an adjacent bin), then visits them in the hardware's order (i ascending,
@@ -579,10 +672,17 @@ size_t ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* m
               m_bound[static_cast<size_t>(k + 1)], true, !foreign, w, w.pairs_cross, right_strip);
 }
 
+void ColumnEngine::need_loaded(int k, const char* unit) const {
+  if (!m_cols[static_cast<size_t>(k)].resident)
+    throw std::logic_error(std::string("ColumnEngine::") + unit + ": column " + std::to_string(k) +
+                           " is not loaded (load it first: the engine's order, engine/column_engine.hpp)");
+}
+
 CcWork ColumnEngine::contact_check(int k) {
   CcWork w;
+  need_loaded(k, "contact_check");
+  if (k + 1 < columns() && board_of(k + 1) == board_of(k)) need_loaded(k + 1, "contact_check");
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  prefetch_ahead(k);
   const size_t M = p.size();
   w.particles = M;
   // The pairs the unit steps through (section 4.3.2: "N^2" checks; docs/hardware-rules.md).
@@ -726,7 +826,7 @@ void ColumnEngine::take_halos() {
                       (k + 1 < columns() && board_of(k + 1) != board_of(k));
     if (!edge) continue;
     Halo& h = m_halo[static_cast<size_t>(k)];
-    h.rec = m_cols[static_cast<size_t>(k)].p;
+    decode(k, h.rec);
     index_halo(h);
   }
 }
@@ -754,37 +854,52 @@ void check_slots(Record& r, size_t ids, uint64_t& bad) {
 }  // namespace
 
 void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  if (recs.size() != p.size())
+  Column& c = m_cols[static_cast<size_t>(k)];
+  if (recs.size() != static_cast<size_t>(c.n))
     throw std::logic_error("ColumnEngine::put_column: column " + std::to_string(k) + " read with " +
-                           std::to_string(recs.size()) + " records, holds " + std::to_string(p.size()));
+                           std::to_string(recs.size()) + " records, holds " + std::to_string(c.n));
   // fpga.slot_policy = nearest: the slots' distance fields (and the simulator's touch bits)
-  // are not in the SRAM record (docs/record-layout.md); they stay with the engine's copy.
-  const bool keep_distances = m_cfg.fpga.slot_policy == SlotPolicy::nearest;
+  // are not in the SRAM record (docs/record-layout.md); they stay with the engine.
   for (size_t i = 0; i < recs.size(); ++i) {
     Record& r = recs[i];
-    if (r.id != p[i].id) {  // the identity is the simulator's: kept by the count and order
+    if (r.id != c.ids[i]) {  // the identity is the simulator's: kept by the count and order
       ++m_stats.sram_bad_ids;
-      r.id = p[i].id;
+      r.id = c.ids[i];
     }
     if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
-    if (keep_distances) {
-      r.dist = p[i].dist;
-      r.touch = p[i].touch;
+    if (m_nearest) {
+      r.dist = c.dist[i];
+      r.touch = c.touch[i];
     }
   }
-  p.swap(recs);
+  if (c.resident) {
+    c.p.swap(recs);
+    return;
+  }
+  // Between steps: the records become the column's bytes.
+  c.bytes.resize(recs.size() * m_rb);
+  m_codec->pack_column(recs.data(), recs.size(), c.bytes.data());
 }
 
 void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layout) {
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
-  // Speed only: the first cache line of each record of the column the interface unit loads next.
-  if (k + 1 < columns())
-    for (const Record& r : m_cols[static_cast<size_t>(k + 1)].p) __builtin_prefetch(&r, 1);
-  const SramRecord::OverResult res = layout.unpack_over(src, p.size(), p.data(), m_nearest);
-  m_stats.sram_bad_ids += res.other_ids;
-  for (Record& r : p)
+  Column& c = m_cols[static_cast<size_t>(k)];
+  if (c.resident) throw std::logic_error("ColumnEngine::load_column: column " + std::to_string(k) + " is already loaded");
+  take_buffer(c);
+  std::vector<Record>& p = c.p;
+  const size_t n = static_cast<size_t>(c.n);
+  layout.unpack_column(src, n, p);
+  for (size_t i = 0; i < n; ++i) {
+    Record& r = p[i];
+    if (r.id != c.ids[i]) {  // the identity is the simulator's: kept by the count and order
+      ++m_stats.sram_bad_ids;
+      r.id = c.ids[i];
+    }
+    if (m_nearest) {
+      r.dist = c.dist[i];
+      r.touch = c.touch[i];
+    }
     if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
+  }
 }
 
 void ColumnEngine::put_halo(int k, std::vector<Record>& recs) {
@@ -815,6 +930,7 @@ const Record* ColumnEngine::halo_find(int col, uint32_t id) const {
 // Interface unit, reading column k into block RAM (its arrivals joined it at the step boundary).
 IfWork ColumnEngine::load(int k) {
   IfWork w;
+  acquire(k);
   w.records = m_cols[static_cast<size_t>(k)].p.size();
   w.arrived = m_arrived.empty() ? 0 : m_arrived[static_cast<size_t>(k)];
   return w;
@@ -837,7 +953,9 @@ inline uint8_t domain_flags(int64_t xg, int64_t x, int64_t y, uint64_t uwidth, i
 // one that now lies in a neighbour column is handed to it (reboxing, section 4.3.8).
 IfWork ColumnEngine::store(int k) {
   IfWork w;
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  Column& col = m_cols[static_cast<size_t>(k)];
+  if (!col.resident) throw std::logic_error("ColumnEngine::store: column " + std::to_string(k) + " was not loaded");
+  std::vector<Record>& p = col.p;
   w.records = p.size();
   const int64_t base = m_bound[static_cast<size_t>(k)];
   const int64_t lo = m_bound_next[static_cast<size_t>(k)];
@@ -882,6 +1000,7 @@ IfWork ColumnEngine::store(int k) {
   p.resize(keep);
   m_kept[static_cast<size_t>(k)] = static_cast<int>(keep);
   if (w.moved) reindex(k);
+  retire(k);
   return w;
 }
 
@@ -894,6 +1013,7 @@ using DefaultFormats = detail::FixedFormats<Move, fx::Round::rnd_inf, 16, 10, 18
 
 FuWork ColumnEngine::force_update(int k) {
   using fx::Round;
+  need_loaded(k, "force_update");
   // The force unit does not use the movement rounding: any Move names the same formats.
   if (m_fixed_formats && DefaultFormats<Round::trn_zero>::matches_formats(m_k))
     return force_column(k, DefaultFormats<Round::trn_zero>{});
@@ -931,7 +1051,11 @@ struct ColumnEngine::ForceSums {
   const Where wj = m_where.get(id);
   if (wj.col < 0) return nullptr;
   jcol = wj.col;
-  return &m_cols[static_cast<size_t>(wj.col)].p[static_cast<size_t>(wj.idx)];
+  const std::vector<Record>& q = m_cols[static_cast<size_t>(wj.col)].p;
+  if (__builtin_expect(static_cast<size_t>(wj.idx) >= q.size(), 0))
+    throw std::logic_error("ColumnEngine: particle " + std::to_string(id) + "'s column " + std::to_string(wj.col) +
+                           " is not in a block-RAM buffer when a neighbour's force update reads it");
+  return &q[static_cast<size_t>(wj.idx)];
 }
 
 // The force update of record r's current slots (section 4.3.3): each contact evaluated, a slot
@@ -1088,6 +1212,7 @@ void move_column(const Constants& k, const Modes& md, std::vector<Record>& p, in
 
 MuWork ColumnEngine::movement_update(int k) {
   MuWork w;
+  need_loaded(k, "movement_update");
   std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
   w.particles = p.size();
   const int64_t base = m_bound[static_cast<size_t>(k)];
@@ -1134,7 +1259,7 @@ void ColumnEngine::note_domain_event(const Record& r, int k, unsigned kind) {
 void ColumnEngine::save_step_start() {
   m_start_pos.clear();
   for (size_t k = 0; k < m_cols.size(); ++k)
-    for (const Record& r : m_cols[k].p) m_start_pos.push_back({m_bound[k] + r.x, r.y, r.id});
+    for (const Record& r : column(static_cast<int>(k))) m_start_pos.push_back({m_bound[k] + r.x, r.y, r.id});
   m_next_n = 0;
   m_touching_at_start = m_stats.touching;
 }
@@ -1334,10 +1459,14 @@ void ColumnEngine::checkpoint(Archive& ar) {
   ar.expect(static_cast<int64_t>(m_self), "board of the engine (-1: the whole assembly)");
   ar.expect(static_cast<int64_t>(kMaxSlots), "contact slots per record");
   ar & m_step & m_bound & m_bound_next & m_arrived;
-  for (Column& c : m_cols) {
+  if (m_resident != 0) throw std::logic_error("ColumnEngine::checkpoint: a column is loaded (not at a step boundary)");
+  std::vector<std::vector<Record>> recs(m_cols.size());
+  for (size_t k = 0; k < m_cols.size(); ++k) {
+    Column& c = m_cols[k];
     if (!ar.is_loading() && (!c.from_left.empty() || !c.from_right.empty()))
       throw std::logic_error("ColumnEngine::checkpoint: movers are waiting (not at a step boundary)");
-    ar.sequence(c.p, [](Archive& a, Record& r) { io(a, r); });
+    if (!ar.is_loading()) decode(static_cast<int>(k), recs[k]);
+    ar.sequence(recs[k], [](Archive& a, Record& r) { io(a, r); });
   }
   io(ar, m_stats);
   if (!ar.is_loading()) return;
@@ -1346,7 +1475,7 @@ void ColumnEngine::checkpoint(Archive& ar) {
     throw ArchiveError("the checkpoint is corrupted (boundary or arrival lists of the wrong length)");
   m_where.clear_where();
   for (int k = 0; k < columns(); ++k) {
-    for (const Record& r : m_cols[static_cast<size_t>(k)].p) {
+    for (const Record& r : recs[static_cast<size_t>(k)]) {
       if (r.id >= m_where.ids())
         throw ArchiveError("the checkpoint is corrupted (particle id " + std::to_string(r.id) + " out of range)");
       // What the engine never writes: a slot past fpga.slots, and the distance fields or touch
@@ -1359,8 +1488,14 @@ void ColumnEngine::checkpoint(Archive& ar) {
         throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) +
                            ": slot distances under fpga.slot_policy = first)");
     }
+    Column& c = m_cols[static_cast<size_t>(k)];
+    c.p.swap(recs[static_cast<size_t>(k)]);
+    c.resident = true;
+    ++m_resident;
+    c.n = static_cast<int>(c.p.size());
     reindex(k);
     m_kept[static_cast<size_t>(k)] = population(k);
+    retire(k);
   }
   if (!is_part()) take_halos();  // a part's edge copies are delivered again (put_halo)
   save_step_start();  // the positions the next contact check starts from
@@ -1372,10 +1507,14 @@ void ColumnEngine::run(int64_t steps) {
 
 std::vector<Record> ColumnEngine::records() const {
   // Sorted through pointers: a Record (64-byte aligned) is not passed by value.
+  std::vector<std::vector<Record>> cols(m_cols.size());
   std::vector<const Record*> by_id;
-  for (const Column& c : m_cols)
-    for (const std::vector<Record>* v : {&c.p, &c.from_left, &c.from_right})
+  for (size_t k = 0; k < m_cols.size(); ++k) {
+    const Column& c = m_cols[k];
+    decode(static_cast<int>(k), cols[k]);
+    for (const std::vector<Record>* v : {static_cast<const std::vector<Record>*>(&cols[k]), &c.from_left, &c.from_right})
       for (const Record& r : *v) by_id.push_back(&r);
+  }
   std::sort(by_id.begin(), by_id.end(), [](const Record* a, const Record* b) { return a->id < b->id; });
   std::vector<Record> all;
   all.reserve(by_id.size());
@@ -1385,9 +1524,12 @@ std::vector<Record> ColumnEngine::records() const {
 
 Snapshot ColumnEngine::snapshot() const {
   std::vector<RecordGroup> groups;
-  for (size_t k = 0; k < m_cols.size(); ++k)
-    for (const std::vector<Record>* v : {&m_cols[k].p, &m_cols[k].from_left, &m_cols[k].from_right})
+  std::vector<std::vector<Record>> cols(m_cols.size());
+  for (size_t k = 0; k < m_cols.size(); ++k) {
+    decode(static_cast<int>(k), cols[k]);
+    for (const std::vector<Record>* v : {static_cast<const std::vector<Record>*>(&cols[k]), &m_cols[k].from_left, &m_cols[k].from_right})
       groups.push_back({v, m_bound[k]});
+  }
   return snapshot_of(m_k, m_phys, groups);
 }
 

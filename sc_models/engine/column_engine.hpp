@@ -18,8 +18,10 @@
 // run_step() is one sequential order that satisfies all of this.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,11 +29,10 @@
 #include "engine/archive.hpp"
 #include "datapath/formats.hpp"
 #include "engine/record.hpp"
+#include "engine/sram_record.hpp"
 #include "scenario/scenario.hpp"
 
 namespace demvp::hw {
-
-class SramRecord;  // engine/sram_record.hpp
 
 // Work of one unit on one column: what its cycle model charges time for.
 struct CcWork {
@@ -152,6 +153,7 @@ class IdIndex {
   Where& at(uint32_t id) { return m_dense ? m_where[id] : slot(id).w; }
   Where get(uint32_t id) const;
   void clear_where();  // every particle nowhere
+  size_t held_bytes() const { return m_where.capacity() * sizeof(Where) + m_table.capacity() * sizeof(Entry); }
 
  private:
   struct Entry {
@@ -289,10 +291,31 @@ class ColumnEngine final : public EngineView {
   void run_columns(int first, int last);
   void run(int64_t steps);
 
-  int population(int k) const override { return static_cast<int>(m_cols[static_cast<size_t>(k)].p.size()); }
+  int population(int k) const override { return m_cols[static_cast<size_t>(k)].n; }
   int64_t boundary(int k) const override { return m_bound[static_cast<size_t>(k)]; }  // k = 0..columns()
   std::vector<Record> records() const override;  // every record, waiting movers included, by id
-  const std::vector<Record>& column(int k) const override { return m_cols[static_cast<size_t>(k)].p; }
+  // Column k's records: while it is in a block-RAM buffer (from its load to its store) that
+  // buffer; otherwise its bytes decoded into a scratch buffer that the next call of column()
+  // on this engine reuses.
+  const std::vector<Record>& column(int k) const override;
+
+  // Where a particle is between steps (docs/architecture.md, "Where a particle's bytes are"):
+  // only as its SRAM record's bytes (the configured fpga.record_layout, codec()), n records of
+  // a column back to back. A column is decoded into one of the block-RAM buffers at its load and
+  // encoded back at its store; the buffers are reused, so the engine holds decoded records for
+  // the few columns between their load and their store (resident_columns()) and bytes for the
+  // rest. Beside the bytes it keeps each column's identities in order (the count and order the
+  // control unit keeps: a record read back from SRAM whose id bits changed gets its identity
+  // back), and under fpga.slot_policy = nearest each record's distance fields and touch bits,
+  // which the SRAM record does not carry.
+  const SramRecord& codec() const { return *m_codec; }
+  const uint8_t* column_bytes(int k) const { return m_cols[static_cast<size_t>(k)].bytes.data(); }
+  const std::vector<uint32_t>& column_ids(int k) const { return m_cols[static_cast<size_t>(k)].ids; }
+  int resident_columns() const { return m_resident; }
+  int peak_resident_columns() const { return m_peak_resident; }
+  // Bytes the engine holds for its particles: the columns' bytes, identities and side fields,
+  // the block-RAM buffers, the movers waiting and the id index (peak memory figures).
+  size_t held_bytes() const;
   const EngineStats& stats() const override { return m_stats; }
   const Constants& constants() const override { return m_k; }
   const Config& config() const override { return m_cfg; }
@@ -307,9 +330,23 @@ class ColumnEngine final : public EngineView {
 
  private:
   struct Column {
-    std::vector<Record> p;
+    std::vector<Record> p;        // decoded: from the column's load to its store, else empty
+    std::vector<uint8_t> bytes;   // the n records in codec()'s bytes while not resident
+    std::vector<uint32_t> ids;    // the n records' identities, in order
+    std::vector<std::array<uint16_t, kMaxSlots>> dist;  // fpga.slot_policy = nearest: Record::dist
+    std::vector<uint16_t> touch;                         // and Record::touch, by record
     std::vector<Record> from_left, from_right;  // movers waiting for end_step()
+    int n = 0;                    // records in the column
+    bool resident = false;        // p holds them (a block-RAM buffer)
   };
+  // Column k into a block-RAM buffer from its bytes (no-op when resident), and back.
+  void acquire(int k);
+  void need_loaded(int k, const char* unit) const;  // throws std::logic_error unless resident
+  void retire(int k);
+  void take_buffer(Column& c);
+  void keep_side(Column& c, const Record* r, size_t n);  // ids (and distances) of r into c
+  void decode(int k, std::vector<Record>& out) const;    // column k's records, resident or not
+  void unpack_bytes(const Column& c, std::vector<Record>& out) const;  // c's bytes decoded
   using Where = IdIndex::Where;
   void add_particles(const Assembly& a);
 
@@ -326,7 +363,6 @@ class ColumnEngine final : public EngineView {
   void wall_forces(const ForceColumn& c, const Modes& md, const Record& r, int64_t xi, ForceSums& f,
                    SatCounts& sat) const;
   // contact_check's pieces, inlined into it.
-  void prefetch_ahead(int k) const;
   size_t within_pairs(int k, CcWork& w);
   void next_column_pairs(int k, CcWork& w, size_t right_strip);
   void insert_contact(Record& a, uint32_t b_id, bool touching, uint16_t dist);
@@ -352,6 +388,12 @@ class ColumnEngine final : public EngineView {
 
   Config m_cfg;
   Physics m_phys;
+  std::shared_ptr<const SramRecord> m_codec;  // immutable: copies of the engine share it
+  size_t m_rb = 0;                          // codec's bytes per record
+  static constexpr size_t kBlockRams = 6;   // the paper's six dual-port block RAMs (section 4.3.8)
+  std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most kBlockRams)
+  mutable std::vector<Record> m_view;       // column()'s scratch
+  int m_resident = 0, m_peak_resident = 0;
   Constants m_k;
   Constants m_k_move;            // m_k without the LUT: copied per column by the movement loop
   std::vector<Column> m_cols;

@@ -128,21 +128,25 @@ void SramRecord::pack_paper16(const Record& r, uint8_t* dst) const {
     tag[s] = used ? sl.id & 0xffu : 0;
   }
   if (__builtin_expect(bad, 0)) out_of_range(r);
-  uint64_t buf[5];
-  buf[0] = uint64_t{r.type} | uint64_t{r.id} << 1 | (static_cast<uint64_t>(r.x) & 0x7fffffu) << 25 | u16(r.y) << 48;
-  buf[1] = u16(r.theta) | u16(r.vx) << 16 | u16(r.vy) << 32 | u16(r.w) << 48;
-  buf[2] = fs[0] | fs[1] << 16 | fs[2] << 32 | fs[3] << 48;
-  buf[3] = fs[4] | fs[5] << 16 | tag[0] << 32 | tag[1] << 40 | tag[2] << 48 | tag[3] << 56;
-  buf[4] = tag[4] | tag[5] << 8;
-  for (uint64_t& w : buf) w = to_le(w);
-  std::memcpy(dst, buf, kPaper16Bytes);
+  // Word by word into dst (a record in a local buffer copied out whole would be read back with
+  // wider loads than it was written with: a store-forwarding stall per record).
+  const uint64_t w[4] = {
+      to_le(uint64_t{r.type} | uint64_t{r.id} << 1 | (static_cast<uint64_t>(r.x) & 0x7fffffu) << 25 | u16(r.y) << 48),
+      to_le(u16(r.theta) | u16(r.vx) << 16 | u16(r.vy) << 32 | u16(r.w) << 48),
+      to_le(fs[0] | fs[1] << 16 | fs[2] << 32 | fs[3] << 48),
+      to_le(fs[4] | fs[5] << 16 | tag[0] << 32 | tag[1] << 40 | tag[2] << 48 | tag[3] << 56)};
+  for (int i = 0; i < 4; ++i) std::memcpy(dst + 8 * i, &w[i], 8);
+  dst[32] = static_cast<uint8_t>(tag[4]);
+  dst[33] = static_cast<uint8_t>(tag[5]);
 }
 
 void SramRecord::unpack_paper16(const uint8_t* src, Record& r) const {
   uint64_t buf[5];
-  buf[4] = 0;
-  std::memcpy(buf, src, kPaper16Bytes);
-  for (uint64_t& w : buf) w = to_le(w);
+  for (int i = 0; i < 4; ++i) {
+    std::memcpy(&buf[i], src + 8 * i, 8);
+    buf[i] = to_le(buf[i]);
+  }
+  buf[4] = uint64_t{src[32]} | uint64_t{src[33]} << 8;
   const uint64_t w0 = buf[0], w1 = buf[1];
   r.id = static_cast<uint32_t>((w0 >> 1) & 0xffffffu);
   r.type = static_cast<uint16_t>(w0 & 1u);

@@ -1,6 +1,7 @@
 #include "modules/board.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -128,11 +129,10 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
   };
   io.write = [this, outside](int k) {
     thread_local std::vector<uint8_t> bytes;
-    const std::vector<hw::Record>& p = m_engine.column(k);
+    const size_t n = static_cast<size_t>(m_engine.population(k)) * m_record.bytes();
+    const uint8_t* const src = m_engine.column_bytes(k);
     const auto [bank, offset] = column_location(k);
-    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, p.size() * m_record.bytes(), bytes, [&](uint8_t* dst) {
-          m_record.pack_column(p.data(), p.size(), dst);
-        }))
+    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, n, bytes, [&](uint8_t* dst) { std::memcpy(dst, src, n); }))
       throw outside(k, bank);
   };
   io.end_step = std::move(end_step);
@@ -149,14 +149,11 @@ void Board::enable_signals() {
 void Board::write_arrivals() {
   const size_t rb = m_record.bytes();
   for (int k = m_first; k < m_first + m_ncols; ++k) {
-    const std::vector<hw::Record>& p = m_engine.column(k);
+    const size_t n = static_cast<size_t>(m_engine.population(k));
     const size_t kept = static_cast<size_t>(m_engine.kept(k));
-    if (p.size() <= kept) continue;
-    const size_t n = p.size() - kept;
-    m_buf.resize(n * rb);
-    m_record.pack_column(p.data() + kept, n, m_buf.data());
+    if (n <= kept) continue;
     const auto [bank, offset] = column_location(k);
-    m_banks[static_cast<size_t>(bank)]->dbg_write(offset + kept * rb, m_buf.data(), m_buf.size());
+    m_banks[static_cast<size_t>(bank)]->dbg_write(offset + kept * rb, m_engine.column_bytes(k) + kept * rb, (n - kept) * rb);
   }
 }
 
@@ -185,11 +182,9 @@ int Board::column_at(int bank, uint64_t offset, uint64_t& in_area) const {
 void Board::write_all() {
   const size_t rb = m_record.bytes();
   for (int k = m_first; k < m_first + m_ncols; ++k) {
-    const std::vector<hw::Record>& p = m_engine.column(k);
-    m_buf.resize(p.size() * rb);
-    m_record.pack_column(p.data(), p.size(), m_buf.data());
     const auto [bank, offset] = column_location(k);
-    m_banks[static_cast<size_t>(bank)]->dbg_write(offset, m_buf.data(), m_buf.size());
+    m_banks[static_cast<size_t>(bank)]->dbg_write(offset, m_engine.column_bytes(k),
+                                                  static_cast<size_t>(m_engine.population(k)) * rb);
   }
 }
 

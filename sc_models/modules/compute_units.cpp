@@ -109,11 +109,12 @@ void InterfaceUnit::read_column(int k) {
   loaded(k);
 }
 
+// The store encoded the column into the engine's bytes (ColumnEngine::column_bytes): they go to SRAM as they are.
 void InterfaceUnit::write_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
-  const std::vector<hw::Record>& p = m_engine.column(k);
-  m_banks[static_cast<size_t>(bank)]->fpga_write_with(
-      offset, p.size() * m_record->bytes(), m_bytes_buf, [&](uint8_t* dst) { m_record->pack_column(p.data(), p.size(), dst); });
+  const size_t n = static_cast<size_t>(m_engine.population(k)) * m_record->bytes();
+  const uint8_t* const src = m_engine.column_bytes(k);
+  m_banks[static_cast<size_t>(bank)]->fpga_write_with(offset, n, m_bytes_buf, [&](uint8_t* dst) { std::memcpy(dst, src, n); });
 }
 
 sc_core::sc_time InterfaceUnit::begin_job(int k) {

@@ -55,6 +55,7 @@ struct Bench : sc_core::sc_module {
   }
   void run() {
     for (auto& b : bram) b->assign(static_cast<int>(&b - &bram[0]));
+    for (int k = 0; k < engine.columns(); ++k) engine.load(k);  // the interface unit's loads
     wait(1, sc_core::SC_US);
     column(0, {bram[0].get(), bram[1].get()});
     wait(1, sc_core::SC_US);

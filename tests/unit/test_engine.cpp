@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "engine/column_engine.hpp"
+#include "scenario/scenario.hpp"
 #include "engine_test_config.hpp"
 
 using namespace demvp;
@@ -280,4 +282,50 @@ TEST(Engine, FourBoardsConserveParticlesEveryStep) {
     ASSERT_EQ(present + lost, a.particles.size()) << "step " << s;
   }
   EXPECT_GT(crossings, 10u);
+}
+
+// Between steps a particle exists once, as its SRAM record's bytes (ColumnEngine::column_bytes,
+// the configured fpga.record_layout): no column is decoded, the bytes are what the codec makes of
+// the column's records, and the engine holds little more than the bytes, the identities and the
+// id index per particle (the block-RAM buffers are a few columns' worth). During a step at most
+// four columns are decoded in the sequential schedule (k-1 to k+2), never more than the six block
+// RAMs; a unit working on a column that is not loaded is refused.
+TEST(Engine, OneCopyOfEachParticle) {
+  Config c = base_config();
+  c.scenario.particles = 20000;
+  validate(c);
+  const Assembly a = generate(c);
+  ColumnEngine e(c, a);
+  EXPECT_EQ(e.resident_columns(), 0);
+  EXPECT_THROW(e.contact_check(0), std::logic_error);
+  EXPECT_THROW(e.movement_update(1), std::logic_error);
+  const SramRecord& L = e.codec();
+  EXPECT_EQ(L.bytes(), 34u) << "the paper record at the defaults";
+  for (int step = 0; step < 20; ++step) {
+    e.run_step();
+    ASSERT_EQ(e.resident_columns(), 0) << "step " << step;
+  }
+  EXPECT_GE(e.peak_resident_columns(), 3);
+  EXPECT_LE(e.peak_resident_columns(), 4);
+  int64_t n = 0;
+  std::vector<uint8_t> bytes;
+  for (int k = 0; k < e.columns(); ++k) {
+    const std::vector<Record>& col = e.column(k);
+    ASSERT_EQ(static_cast<int>(col.size()), e.population(k));
+    ASSERT_EQ(e.column_ids(k).size(), col.size());
+    bytes.resize(col.size() * L.bytes());
+    L.pack_column(col.data(), col.size(), bytes.data());
+    ASSERT_EQ(std::memcmp(bytes.data(), e.column_bytes(k), bytes.size()), 0) << "column " << k;
+    for (size_t i = 0; i < col.size(); ++i) ASSERT_EQ(col[i].id, e.column_ids(k)[i]);
+    n += e.population(k);
+  }
+  ASSERT_EQ(n, e.particles());
+  ASSERT_GT(n, 19000);
+  // Bytes, identity and the flat id index (8 bytes an id) per particle, 30 % for the vectors'
+  // spare room, and the six block-RAM buffers.
+  const double per = static_cast<double>(L.bytes() + 4 + 8) * 1.3;
+  const double buffers = 6.0 * c.fpga.bram_capacity * sizeof(Record);
+  EXPECT_LT(static_cast<double>(e.held_bytes()), per * static_cast<double>(n) + buffers)
+      << e.held_bytes() / static_cast<uint64_t>(n) << " bytes per particle";
+  EXPECT_GT(e.held_bytes(), static_cast<size_t>(n) * L.bytes());
 }

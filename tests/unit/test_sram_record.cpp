@@ -1303,10 +1303,13 @@ TEST(SramRecord, LoadColumnIsPutColumn) {
 
 // A checkpoint holding what the engine never writes (a slot past fpga.slots, slot distances
 // under fpga.slot_policy = first) is refused as corrupted; one the engine wrote under any policy
-// loads.
+// loads. The engine keeps its columns as SRAM-record bytes, which hold neither, so the
+// corrupted checkpoints come from engines of another configuration: eight slots (the full
+// record), and the nearest policy's distance fields.
 TEST(SramRecord, CheckpointRefusesWhatTheEngineNeverWrites) {
   Config c = test::engine_config();
   c.fpga.col_target = 20;
+  c.fpga.record_layout = RecordLayout::full;
   const Assembly as = colliding_cluster(3, false);
   auto saved = [](ColumnEngine& e) {
     Archive out = Archive::saving();
@@ -1319,29 +1322,46 @@ TEST(SramRecord, CheckpointRefusesWhatTheEngineNeverWrites) {
     e->checkpoint(in);
     return e;
   };
-  auto put_changed = [](ColumnEngine& e, auto change) {
-    std::vector<Record> recs = e.column(0);
-    change(recs[0]);
-    e.put_column(0, recs);
-  };
-  for (SlotPolicy p : {SlotPolicy::first, SlotPolicy::nearest, SlotPolicy::sector}) {
+  for (SlotPolicy p : {SlotPolicy::first, SlotPolicy::nearest}) {
     Config pc = c;
     pc.fpga.slot_policy = p;
     ColumnEngine e(pc, as);
     e.run(10);
     EXPECT_NO_THROW(load(pc, saved(e))) << "policy " << static_cast<int>(p);
   }
+  {
+    Config pc = test::engine_config();
+    pc.fpga.col_target = 20;
+    pc.fpga.slot_policy = SlotPolicy::sector;
+    ColumnEngine e(pc, as);
+    e.run(10);
+    EXPECT_NO_THROW(load(pc, saved(e))) << "policy sector, paper record";
+  }
   c.fpga.slot_policy = SlotPolicy::first;
-  ColumnEngine past(c, as);
+  Config eight = c;
+  eight.fpga.slots = 8;
+  ColumnEngine past(eight, as);
   past.run(10);
-  put_changed(past, [](Record& r) {
-    r.slots[7] = Slot(1, SlotState::old, 2, 3);  // fpga.slots = 6
-    r.live = static_cast<uint16_t>(r.live | 1u << 7);
-  });
-  EXPECT_THROW(load(c, saved(past)), ArchiveError) << "a slot past fpga.slots";
-  ColumnEngine dist(c, as);
+  std::vector<Record> recs = past.column(0);
+  ASSERT_FALSE(recs.empty());
+  recs[0].slots[7] = Slot(1, SlotState::old, 2, 3);
+  recs[0].live = static_cast<uint16_t>(recs[0].live | 1u << 7);
+  past.put_column(0, recs);
+  ASSERT_EQ(past.column(0)[0].slots[7].fs, 3) << "the full record at eight slots keeps slot 7";
+  try {
+    load(c, saved(past));
+    ADD_FAILURE() << "a slot past fpga.slots was loaded";
+  } catch (const ArchiveError& e) {
+    EXPECT_NE(std::string(e.what()).find("is past fpga.slots = 6"), std::string::npos) << e.what();
+  }
+  Config nearest = c;
+  nearest.fpga.slot_policy = SlotPolicy::nearest;
+  ColumnEngine dist(nearest, as);
   dist.run(10);
-  put_changed(dist, [](Record& r) { r.dist[0] = 9; });
+  bool any = false;
+  for (int k = 0; k < dist.columns(); ++k)
+    for (const Record& r : dist.column(k)) any = any || !r.no_distances();
+  ASSERT_TRUE(any) << "the nearest policy wrote no distance field in 10 steps";
   try {
     load(c, saved(dist));
     ADD_FAILURE() << "slot distances under `first` were loaded";
