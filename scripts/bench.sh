@@ -3,10 +3,12 @@
 # are comparable. Usage: scripts/bench.sh BUILD_DIR
 set -euo pipefail
 b=${1:-build/release}
-# 200,000 particles on one board need 4 x 4 MiB banks: the default 4 x 2 MiB hold at most 123,361
-# records of the default SRAM record (68 bytes here, docs/record-layout.md); the bank size changes
-# no timing (docs/performance.md).
+# 4 x 4 MiB banks: the default 4 x 2 MiB hold the 1,905 columns of 200,000 particles in the paper
+# record (1,922 column areas) but not in the full record (docs/record-layout.md); the bank size
+# changes no timing (docs/performance.md), and the commands run with either record.
 big="--set sram.bank_bytes=4194304"
+echo "== the goals of docs/performance.md, each figure beside its goal (scripts/bench_goals.sh)"
+scripts/bench_goals.sh "$b" 1000
 echo "== functional engine against the float reference, benchmark configuration, 200,000 particles x 1000 steps"
 echo "-- one process, engine and reference back to back on the same assembly (the ratio to quote; goal <= 1.5)"
 "$b/bench/bench_engine" --particles 200000 --steps 1000 --config configs/benchmark.ini $big --reference --repeat 3

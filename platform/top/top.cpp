@@ -9,7 +9,8 @@ namespace demvp {
 PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
                          bool per_step, bool software_on_host,
                          std::function<bool()> stop_requested)
-    : sc_core::sc_module(name), m_cfg(cfg), m_assembly(assembly), m_per_step(per_step) {
+    : sc_core::sc_module(name), m_cfg(cfg), m_per_step(per_step) {
+  if (software_on_host) m_assembly = assembly;  // the host's software run starts from it
   // One engine per board, each on its contiguous column range (section 6.1).
   m_engine = std::make_unique<hw::EngineSet>(cfg, assembly, cfg.platform.boards);
   make_record();

@@ -102,7 +102,7 @@ class PlatformTop : public sc_core::sc_module {
 
  private:
   Config m_cfg;
-  Assembly m_assembly;
+  Assembly m_assembly;  // with the software on the host model only
   bool m_per_step = false;
   std::unique_ptr<hw::EngineSet> m_engine;
   std::unique_ptr<hw::SramRecord> m_record;  // before the boards, which refer to it

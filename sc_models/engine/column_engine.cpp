@@ -84,7 +84,6 @@ ColumnEngine::ColumnEngine(const Config& cfg, const Assembly& a, const std::vect
   m_lo = std::max(0, first[static_cast<size_t>(self)]);
   m_hi = static_cast<size_t>(self) + 1 < first.size() ? first[static_cast<size_t>(self) + 1] : static_cast<int>(m_board_of.size());
   m_where.reset(ids, flat_index, a.particles.size());
-  m_halo.assign(m_board_of.size(), Halo{});
   add_particles(a);
 }
 
@@ -103,10 +102,14 @@ void ColumnEngine::add_particles(const Assembly& a) {
     m_rb = m_codec->bytes();
   }
   m_bound_next = m_bound;
-  m_cols.resize(m_bound.size() - 1);
+  // A board's part stores its own columns and the neighbours' next to them (its movers wait there).
+  m_c0 = is_part() ? std::max(0, m_lo - 1) : 0;
+  m_c1 = is_part() ? std::min(columns(), m_hi + 1) : columns();
+  m_cols.resize(static_cast<size_t>(m_c1 - m_c0));
+  m_halo.assign(m_cols.size(), Halo{});
   for (int k = 0; k < columns(); ++k)
     if (owns(k)) {
-      Column& c = m_cols[static_cast<size_t>(k)];
+      Column& c = col(k);
       c.resident = true;  // the host's load fills every column, then each is encoded
       ++m_resident;
     }
@@ -132,11 +135,11 @@ void ColumnEngine::add_particles(const Assembly& a) {
     r.w = static_cast<int32_t>(fx::from_double(p.omega * dt, m_k.fmt.vel, sat));
     append(k, r, "column overflow at load");
   }
-  m_kept.resize(m_cols.size());
+  m_kept.resize(static_cast<size_t>(columns()));
   for (int k = 0; k < columns(); ++k) m_kept[static_cast<size_t>(k)] = population(k);
   save_step_start();
-  for (int k = 0; k < columns(); ++k)
-    if (m_cols[static_cast<size_t>(k)].resident) retire(k);
+  for (int k = m_c0; k < m_c1; ++k)
+    if (col(k).resident) retire(k);
   m_peak_resident = 0;
   if (!is_part()) decide_boundaries();  // a part decides with every board's counts (finish_boundary)
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
@@ -218,9 +221,10 @@ bool in_domain(const Constants& k, int64_t xg, int64_t y) {
 
 int64_t ColumnEngine::outside_domain() const {
   int64_t n = 0;
-  for (size_t k = 0; k < m_cols.size(); ++k) {
-    const Column& c = m_cols[k];
-    for (const Record& r : column(static_cast<int>(k))) n += !in_domain(m_k, m_bound[k] + r.x, r.y);
+  for (int kk = m_c0; kk < m_c1; ++kk) {
+    const size_t k = static_cast<size_t>(kk);
+    const Column& c = col(kk);
+    for (const Record& r : column(kk)) n += !in_domain(m_k, m_bound[k] + r.x, r.y);
     // Waiting movers are already re-based to their new column's next boundary.
     for (const std::vector<Record>* v : {&c.from_left, &c.from_right})
       for (const Record& r : *v) n += !in_domain(m_k, m_bound_next[k] + r.x, r.y);
@@ -229,7 +233,7 @@ int64_t ColumnEngine::outside_domain() const {
 }
 
 bool ColumnEngine::append(int k, const Record& r, const char* why) {
-  Column& c = m_cols[static_cast<size_t>(k)];
+  Column& c = col(k);
   if (c.n >= m_cfg.fpga.bram_capacity) {
     if (m_cfg.fpga.overflow == OverflowPolicy::abort)
       throw std::runtime_error("column " + std::to_string(k) + " overflow: particle " +
@@ -262,9 +266,9 @@ void ColumnEngine::take_buffer(Column& c) {
   if (c.p.capacity() < static_cast<size_t>(m_cfg.fpga.bram_capacity)) c.p.reserve(static_cast<size_t>(m_cfg.fpga.bram_capacity));
   c.resident = true;
   m_peak_resident = std::max(m_peak_resident, ++m_resident);
-  if (static_cast<size_t>(m_resident) > kBlockRams)
+  if (m_loaded_limit > 0 && m_resident > m_loaded_limit)
     throw std::logic_error("ColumnEngine: " + std::to_string(m_resident) + " columns loaded at once, more than the " +
-                           std::to_string(kBlockRams) + " block RAMs hold");
+                           std::to_string(m_loaded_limit) + " block RAMs hold");
 }
 
 void ColumnEngine::keep_side(Column& c, const Record* r, size_t n) {
@@ -279,20 +283,20 @@ void ColumnEngine::keep_side(Column& c, const Record* r, size_t n) {
 // The column's records from its bytes into a block-RAM buffer: what the SRAM record carries,
 // with the identities and distance fields the engine keeps beside the bytes.
 void ColumnEngine::acquire(int k) {
-  Column& c = m_cols[static_cast<size_t>(k)];
+  Column& c = col(k);
   if (c.resident) return;
   take_buffer(c);
   unpack_bytes(c, c.p);
   // Speed only: the bytes of the column loaded next, fetched while this one is worked on.
   if (k + 1 < columns()) {
-    const Column& next = m_cols[static_cast<size_t>(k + 1)];
+    const Column& next = col(k + 1);
     const char* const b = reinterpret_cast<const char*>(next.bytes.data());
     for (size_t i = 0; i < next.bytes.size(); i += 64) __builtin_prefetch(b + i);
   }
 }
 
 void ColumnEngine::decode(int k, std::vector<Record>& out) const {
-  const Column& c = m_cols[static_cast<size_t>(k)];
+  const Column& c = col(k);
   if (c.resident) out = c.p;
   else unpack_bytes(c, out);
 }
@@ -310,7 +314,7 @@ void ColumnEngine::unpack_bytes(const Column& c, std::vector<Record>& out) const
 
 // The column's records into its bytes; its buffer is free again.
 void ColumnEngine::retire(int k) {
-  Column& c = m_cols[static_cast<size_t>(k)];
+  Column& c = col(k);
   if (!c.resident) return;
   const size_t n = c.p.size();
   c.n = static_cast<int>(n);
@@ -333,7 +337,11 @@ void ColumnEngine::retire(int k) {
 }
 
 const std::vector<Record>& ColumnEngine::column(int k) const {
-  const Column& c = m_cols[static_cast<size_t>(k)];
+  if (!stored(k)) {
+    m_view.clear();  // another board's column
+    return m_view;
+  }
+  const Column& c = col(k);
   if (c.resident) return c.p;
   decode(k, m_view);
   return m_view;
@@ -622,7 +630,7 @@ size_t ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* m
 // then j ascending) by sorting the candidate pairs. Returns the size of the column's right
 // strip (base + x >= the next boundary - 2R), listed in m_left on the way.
 [[gnu::always_inline]] inline size_t ColumnEngine::within_pairs(int k, CcWork& w) {
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  std::vector<Record>& p = col(k).p;
   const int64_t D = m_k.diameter;
   const size_t M = p.size();
   const size_t nb = m_nbins;
@@ -667,13 +675,13 @@ size_t ColumnEngine::bin_members(const std::vector<Record>& q, const uint32_t* m
 [[gnu::always_inline]] inline void ColumnEngine::next_column_pairs(int k, CcWork& w, size_t right_strip) {
   if (k + 1 >= columns()) return;
   const bool foreign = board_of(k + 1) != board_of(k);
-  std::vector<Record>& q = foreign ? m_halo[static_cast<size_t>(k + 1)].rec : m_cols[static_cast<size_t>(k + 1)].p;
-  cross_check(m_cols[static_cast<size_t>(k)].p, m_bound[static_cast<size_t>(k)], q,
+  std::vector<Record>& q = foreign ? halo(k + 1).rec : col(k + 1).p;
+  cross_check(col(k).p, m_bound[static_cast<size_t>(k)], q,
               m_bound[static_cast<size_t>(k + 1)], true, !foreign, w, w.pairs_cross, right_strip);
 }
 
 void ColumnEngine::need_loaded(int k, const char* unit) const {
-  if (!m_cols[static_cast<size_t>(k)].resident)
+  if (!col(k).resident)
     throw std::logic_error(std::string("ColumnEngine::") + unit + ": column " + std::to_string(k) +
                            " is not loaded (load it first: the engine's order, engine/column_engine.hpp)");
 }
@@ -682,7 +690,7 @@ CcWork ColumnEngine::contact_check(int k) {
   CcWork w;
   need_loaded(k, "contact_check");
   if (k + 1 < columns() && board_of(k + 1) == board_of(k)) need_loaded(k + 1, "contact_check");
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  std::vector<Record>& p = col(k).p;
   const size_t M = p.size();
   w.particles = M;
   // The pairs the unit steps through (section 4.3.2: "N^2" checks; docs/hardware-rules.md).
@@ -692,7 +700,7 @@ CcWork ColumnEngine::contact_check(int k) {
   // The first column of a board checks the pairs with the left neighbour board's edge copy
   // first: on one board those pairs are written by the previous column's check, before this one.
   if (k > 0 && board_of(k - 1) != board_of(k))
-    cross_check(m_halo[static_cast<size_t>(k - 1)].rec, m_bound[static_cast<size_t>(k - 1)], p,
+    cross_check(halo(k - 1).rec, m_bound[static_cast<size_t>(k - 1)], p,
                 m_bound[static_cast<size_t>(k)], false, true, w, w.pairs_halo);
   const size_t right_strip = within_pairs(k, w);
   next_column_pairs(k, w, right_strip);
@@ -796,10 +804,10 @@ void ColumnEngine::decide_boundaries(const std::vector<int>* populations) {
 void ColumnEngine::merge_arrivals() {
   // A part's movers arrive only in its own columns (those for a neighbour board's left with
   // take_movers).
-  m_arrived.resize(m_cols.size());
+  m_arrived.resize(static_cast<size_t>(columns()));
   for (size_t k = static_cast<size_t>(m_lo); k < static_cast<size_t>(m_hi); ++k) {
     m_arrived[k] = 0;
-    Column& c = m_cols[k];
+    Column& c = col(static_cast<int>(k));
     for (std::vector<Record>* in : {&c.from_left, &c.from_right}) {
       for (const Record& r : *in) {
         ++m_arrived[k];
@@ -812,7 +820,7 @@ void ColumnEngine::merge_arrivals() {
 
 void ColumnEngine::set_partition(const std::vector<int>& first) {
   if (is_part()) throw std::logic_error("ColumnEngine::set_partition on one board's part");
-  m_board_of.assign(m_cols.size(), 0);
+  m_board_of.assign(static_cast<size_t>(columns()), 0);
   for (size_t b = 0; b < first.size(); ++b)
     for (int k = std::max(0, first[b]); k < columns(); ++k) m_board_of[static_cast<size_t>(k)] = static_cast<int>(b);
   take_halos();
@@ -820,12 +828,12 @@ void ColumnEngine::set_partition(const std::vector<int>& first) {
 
 void ColumnEngine::take_halos() {
   m_halo.assign(m_cols.size(), Halo{});
-  if (m_board_of.empty()) return;
+  if (m_board_of.empty()) return;  // (the whole engine stores every column)
   for (int k = 0; k < columns(); ++k) {
     const bool edge = (k > 0 && board_of(k - 1) != board_of(k)) ||
                       (k + 1 < columns() && board_of(k + 1) != board_of(k));
     if (!edge) continue;
-    Halo& h = m_halo[static_cast<size_t>(k)];
+    Halo& h = halo(k);
     decode(k, h.rec);
     index_halo(h);
   }
@@ -854,7 +862,7 @@ void check_slots(Record& r, size_t ids, uint64_t& bad) {
 }  // namespace
 
 void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
-  Column& c = m_cols[static_cast<size_t>(k)];
+  Column& c = col(k);
   if (recs.size() != static_cast<size_t>(c.n))
     throw std::logic_error("ColumnEngine::put_column: column " + std::to_string(k) + " read with " +
                            std::to_string(recs.size()) + " records, holds " + std::to_string(c.n));
@@ -882,7 +890,7 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
 }
 
 void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layout) {
-  Column& c = m_cols[static_cast<size_t>(k)];
+  Column& c = col(k);
   if (c.resident) throw std::logic_error("ColumnEngine::load_column: column " + std::to_string(k) + " is already loaded");
   take_buffer(c);
   std::vector<Record>& p = c.p;
@@ -903,7 +911,7 @@ void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layo
 }
 
 void ColumnEngine::put_halo(int k, std::vector<Record>& recs) {
-  Halo& h = m_halo[static_cast<size_t>(k)];
+  Halo& h = halo(k);
   h.rec.swap(recs);
   size_t keep = 0;
   for (size_t i = 0; i < h.rec.size(); ++i) {
@@ -921,8 +929,8 @@ void ColumnEngine::put_halo(int k, std::vector<Record>& recs) {
 }
 
 const Record* ColumnEngine::halo_find(int col, uint32_t id) const {
-  if (col < 0 || col >= columns()) return nullptr;
-  const Halo& h = m_halo[static_cast<size_t>(col)];
+  if (!stored(col)) return nullptr;
+  const Halo& h = halo(col);
   auto it = std::lower_bound(h.by_id.begin(), h.by_id.end(), std::make_pair(id, 0u));
   return it != h.by_id.end() && it->first == id ? &h.rec[it->second] : nullptr;
 }
@@ -931,7 +939,7 @@ const Record* ColumnEngine::halo_find(int col, uint32_t id) const {
 IfWork ColumnEngine::load(int k) {
   IfWork w;
   acquire(k);
-  w.records = m_cols[static_cast<size_t>(k)].p.size();
+  w.records = col(k).p.size();
   w.arrived = m_arrived.empty() ? 0 : m_arrived[static_cast<size_t>(k)];
   return w;
 }
@@ -953,9 +961,9 @@ inline uint8_t domain_flags(int64_t xg, int64_t x, int64_t y, uint64_t uwidth, i
 // one that now lies in a neighbour column is handed to it (reboxing, section 4.3.8).
 IfWork ColumnEngine::store(int k) {
   IfWork w;
-  Column& col = m_cols[static_cast<size_t>(k)];
-  if (!col.resident) throw std::logic_error("ColumnEngine::store: column " + std::to_string(k) + " was not loaded");
-  std::vector<Record>& p = col.p;
+  Column& here = col(k);
+  if (!here.resident) throw std::logic_error("ColumnEngine::store: column " + std::to_string(k) + " was not loaded");
+  std::vector<Record>& p = here.p;
   w.records = p.size();
   const int64_t base = m_bound[static_cast<size_t>(k)];
   const int64_t lo = m_bound_next[static_cast<size_t>(k)];
@@ -992,7 +1000,7 @@ IfWork ColumnEngine::store(int k) {
     ++w.moved;
     ++m_stats.reboxed;
     m_where.at(r.id) = Where{};
-    Column& d = m_cols[static_cast<size_t>(dest)];
+    Column& d = col(dest);
     std::vector<Record>& to = dest < k ? d.from_right : d.from_left;
     to.push_back(r);
     to.back().x = static_cast<int32_t>(xg - m_bound_next[static_cast<size_t>(dest)]);
@@ -1051,7 +1059,7 @@ struct ColumnEngine::ForceSums {
   const Where wj = m_where.get(id);
   if (wj.col < 0) return nullptr;
   jcol = wj.col;
-  const std::vector<Record>& q = m_cols[static_cast<size_t>(wj.col)].p;
+  const std::vector<Record>& q = col(wj.col).p;
   if (__builtin_expect(static_cast<size_t>(wj.idx) >= q.size(), 0))
     throw std::logic_error("ColumnEngine: particle " + std::to_string(id) + "'s column " + std::to_string(wj.col) +
                            " is not in a block-RAM buffer when a neighbour's force update reads it");
@@ -1129,7 +1137,7 @@ template <class Modes>
 template <class Modes>
 FuWork ColumnEngine::force_column(int k, const Modes& md) {
   FuWork w;
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  std::vector<Record>& p = col(k).p;
   w.particles = p.size();
   ForceColumn c;
   c.base = m_bound[static_cast<size_t>(k)];
@@ -1213,7 +1221,7 @@ void move_column(const Constants& k, const Modes& md, std::vector<Record>& p, in
 MuWork ColumnEngine::movement_update(int k) {
   MuWork w;
   need_loaded(k, "movement_update");
-  std::vector<Record>& p = m_cols[static_cast<size_t>(k)].p;
+  std::vector<Record>& p = col(k).p;
   w.particles = p.size();
   const int64_t base = m_bound[static_cast<size_t>(k)];
   SatCounts sat;
@@ -1258,8 +1266,8 @@ void ColumnEngine::note_domain_event(const Record& r, int k, unsigned kind) {
 // step's as it writes the records back; this is the same from the state (construction).
 void ColumnEngine::save_step_start() {
   m_start_pos.clear();
-  for (size_t k = 0; k < m_cols.size(); ++k)
-    for (const Record& r : column(static_cast<int>(k))) m_start_pos.push_back({m_bound[k] + r.x, r.y, r.id});
+  for (int kk = m_c0; kk < m_c1; ++kk)
+    for (const Record& r : column(kk)) m_start_pos.push_back({m_bound[static_cast<size_t>(kk)] + r.x, r.y, r.id});
   m_next_n = 0;
   m_touching_at_start = m_stats.touching;
 }
@@ -1354,13 +1362,13 @@ void ColumnEngine::begin_boundary() {
 }
 
 void ColumnEngine::take_movers(int k, int side, std::vector<Record>& out) {
-  std::vector<Record>& in = side == 0 ? m_cols[static_cast<size_t>(k)].from_left : m_cols[static_cast<size_t>(k)].from_right;
+  std::vector<Record>& in = side == 0 ? col(k).from_left : col(k).from_right;
   out.swap(in);
   in.clear();
 }
 
 void ColumnEngine::give_movers(int k, int side, const std::vector<Record>& in) {
-  std::vector<Record>& to = side == 0 ? m_cols[static_cast<size_t>(k)].from_left : m_cols[static_cast<size_t>(k)].from_right;
+  std::vector<Record>& to = side == 0 ? col(k).from_left : col(k).from_right;
   for (const Record& r : in) {
     if (r.id >= m_where.ids()) throw std::logic_error("ColumnEngine::give_movers: particle id beyond the assembly's");
     to.push_back(r);
@@ -1373,9 +1381,9 @@ void ColumnEngine::merge_boundary() {
 }
 
 void ColumnEngine::finish_boundary(const std::vector<int>& populations) {
-  if (populations.size() != m_cols.size())
+  if (populations.size() != static_cast<size_t>(columns()))
     throw std::logic_error("ColumnEngine::finish_boundary: " + std::to_string(populations.size()) +
-                           " column counts for " + std::to_string(m_cols.size()) + " columns");
+                           " column counts for " + std::to_string(columns()) + " columns");
   decide_boundaries(&populations);
   start_next_step();
 }
@@ -1454,24 +1462,31 @@ void io(Archive& ar, EngineStats& s) {
 }  // namespace
 
 void ColumnEngine::checkpoint(Archive& ar) {
-  ar.expect(static_cast<int64_t>(m_cols.size()), "columns");
+  ar.expect(static_cast<int64_t>(columns()), "columns");
   ar.expect(static_cast<int64_t>(m_where.ids()), "particle ids");
   ar.expect(static_cast<int64_t>(m_self), "board of the engine (-1: the whole assembly)");
   ar.expect(static_cast<int64_t>(kMaxSlots), "contact slots per record");
   ar & m_step & m_bound & m_bound_next & m_arrived;
   if (m_resident != 0) throw std::logic_error("ColumnEngine::checkpoint: a column is loaded (not at a step boundary)");
-  std::vector<std::vector<Record>> recs(m_cols.size());
-  for (size_t k = 0; k < m_cols.size(); ++k) {
-    Column& c = m_cols[k];
-    if (!ar.is_loading() && (!c.from_left.empty() || !c.from_right.empty()))
-      throw std::logic_error("ColumnEngine::checkpoint: movers are waiting (not at a step boundary)");
-    if (!ar.is_loading()) decode(static_cast<int>(k), recs[k]);
-    ar.sequence(recs[k], [](Archive& a, Record& r) { io(a, r); });
+  // Every column of the assembly, a column another board stores as an empty one.
+  std::vector<std::vector<Record>> recs(static_cast<size_t>(columns()));
+  for (int k = 0; k < columns(); ++k) {
+    std::vector<Record>& v = recs[static_cast<size_t>(k)];
+    if (!ar.is_loading() && stored(k)) {
+      const Column& c = col(k);
+      if (!c.from_left.empty() || !c.from_right.empty())
+        throw std::logic_error("ColumnEngine::checkpoint: movers are waiting (not at a step boundary)");
+      decode(k, v);
+    }
+    ar.sequence(v, [](Archive& a, Record& r) { io(a, r); });
+    if (ar.is_loading() && !stored(k) && !v.empty())
+      throw ArchiveError("the checkpoint is corrupted (records in column " + std::to_string(k) +
+                         ", which this board does not hold)");
   }
   io(ar, m_stats);
   if (!ar.is_loading()) return;
-  if (m_bound.size() != m_cols.size() + 1 || m_bound_next.size() != m_bound.size() ||
-      (!m_arrived.empty() && m_arrived.size() != m_cols.size()))
+  if (m_bound.size() != static_cast<size_t>(columns()) + 1 || m_bound_next.size() != m_bound.size() ||
+      (!m_arrived.empty() && m_arrived.size() != static_cast<size_t>(columns())))
     throw ArchiveError("the checkpoint is corrupted (boundary or arrival lists of the wrong length)");
   m_where.clear_where();
   for (int k = 0; k < columns(); ++k) {
@@ -1488,7 +1503,8 @@ void ColumnEngine::checkpoint(Archive& ar) {
         throw ArchiveError("the checkpoint is corrupted (particle " + std::to_string(r.id) +
                            ": slot distances under fpga.slot_policy = first)");
     }
-    Column& c = m_cols[static_cast<size_t>(k)];
+    if (!stored(k)) continue;
+    Column& c = col(k);
     c.p.swap(recs[static_cast<size_t>(k)]);
     c.resident = true;
     ++m_resident;
@@ -1511,7 +1527,7 @@ std::vector<Record> ColumnEngine::records() const {
   std::vector<const Record*> by_id;
   for (size_t k = 0; k < m_cols.size(); ++k) {
     const Column& c = m_cols[k];
-    decode(static_cast<int>(k), cols[k]);
+    decode(m_c0 + static_cast<int>(k), cols[k]);
     for (const std::vector<Record>* v : {static_cast<const std::vector<Record>*>(&cols[k]), &c.from_left, &c.from_right})
       for (const Record& r : *v) by_id.push_back(&r);
   }
@@ -1526,9 +1542,9 @@ Snapshot ColumnEngine::snapshot() const {
   std::vector<RecordGroup> groups;
   std::vector<std::vector<Record>> cols(m_cols.size());
   for (size_t k = 0; k < m_cols.size(); ++k) {
-    decode(static_cast<int>(k), cols[k]);
+    decode(m_c0 + static_cast<int>(k), cols[k]);
     for (const std::vector<Record>* v : {static_cast<const std::vector<Record>*>(&cols[k]), &m_cols[k].from_left, &m_cols[k].from_right})
-      groups.push_back({v, m_bound[k]});
+      groups.push_back({v, m_bound[static_cast<size_t>(m_c0) + k]});
   }
   return snapshot_of(m_k, m_phys, groups);
 }

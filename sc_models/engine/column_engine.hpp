@@ -184,7 +184,7 @@ class ColumnEngine final : public EngineView {
   ColumnEngine(const Config& cfg, const Assembly& a, const std::vector<int64_t>& bounds,
                const std::vector<int>& first, int self, size_t ids, bool flat_index);
 
-  int columns() const override { return static_cast<int>(m_cols.size()); }
+  int columns() const override { return static_cast<int>(m_bound.size()) - 1; }
   int64_t step() const override { return m_step; }
   int64_t particles() const override;  // still in the system
   uint64_t max_id() const { return m_where.ids() == 0 ? 0 : m_where.ids() - 1; }  // largest particle id
@@ -271,7 +271,8 @@ class ColumnEngine final : public EngineView {
   void decide_first_boundaries(const std::vector<int>& populations) { decide_boundaries(&populations); }
   // Movers waiting in column k for the step boundary from its left (side 0) or right (1).
   size_t waiting(int k, int side) const {
-    const Column& c = m_cols[static_cast<size_t>(k)];
+    if (!stored(k)) return 0;
+    const Column& c = col(k);
     return side == 0 ? c.from_left.size() : c.from_right.size();
   }
   // The positions the step started from (global x, y, id), for the cell-grid check of a step
@@ -291,7 +292,7 @@ class ColumnEngine final : public EngineView {
   void run_columns(int first, int last);
   void run(int64_t steps);
 
-  int population(int k) const override { return m_cols[static_cast<size_t>(k)].n; }
+  int population(int k) const override { return stored(k) ? col(k).n : 0; }
   int64_t boundary(int k) const override { return m_bound[static_cast<size_t>(k)]; }  // k = 0..columns()
   std::vector<Record> records() const override;  // every record, waiting movers included, by id
   // Column k's records: while it is in a block-RAM buffer (from its load to its store) that
@@ -309,9 +310,13 @@ class ColumnEngine final : public EngineView {
   // back), and under fpga.slot_policy = nearest each record's distance fields and touch bits,
   // which the SRAM record does not carry.
   const SramRecord& codec() const { return *m_codec; }
-  const uint8_t* column_bytes(int k) const { return m_cols[static_cast<size_t>(k)].bytes.data(); }
-  const std::vector<uint32_t>& column_ids(int k) const { return m_cols[static_cast<size_t>(k)].ids; }
+  // Columns this engine holds (its own; a board's part also its neighbours', empty).
+  const uint8_t* column_bytes(int k) const { return col(k).bytes.data(); }
+  const std::vector<uint32_t>& column_ids(int k) const { return col(k).ids; }
   int resident_columns() const { return m_resident; }
+  // More columns loaded at once than this is refused (std::logic_error); 0: any number (the
+  // tests of orders the ordering rules allow but six block RAMs do not hold).
+  void set_loaded_limit(int n) { m_loaded_limit = n; }
   int peak_resident_columns() const { return m_peak_resident; }
   // Bytes the engine holds for its particles: the columns' bytes, identities and side fields,
   // the block-RAM buffers, the movers waiting and the id index (peak memory figures).
@@ -394,9 +399,14 @@ class ColumnEngine final : public EngineView {
   std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most kBlockRams)
   mutable std::vector<Record> m_view;       // column()'s scratch
   int m_resident = 0, m_peak_resident = 0;
+  int m_loaded_limit = static_cast<int>(kBlockRams);
   Constants m_k;
   Constants m_k_move;            // m_k without the LUT: copied per column by the movement loop
-  std::vector<Column> m_cols;
+  std::vector<Column> m_cols;    // columns [m_c0, m_c1): every column, or a part's and its neighbours'
+  int m_c0 = 0, m_c1 = 0;
+  bool stored(int k) const { return k >= m_c0 && k < m_c1; }
+  Column& col(int k) { return m_cols[static_cast<size_t>(k - m_c0)]; }
+  const Column& col(int k) const { return m_cols[static_cast<size_t>(k - m_c0)]; }
   std::vector<int64_t> m_bound;  // column k spans [m_bound[k], m_bound[k+1]), pos raw
   std::vector<int64_t> m_bound_next;  // the boundaries of the next step
   std::vector<int> m_board_of;        // by column; empty: one board
@@ -405,7 +415,9 @@ class ColumnEngine final : public EngineView {
     std::vector<std::pair<uint32_t, uint32_t>> by_id;  // (id, index), sorted
   };
   void index_halo(Halo& h);
-  std::vector<Halo> m_halo;           // by column: filled for columns next to a board boundary
+  std::vector<Halo> m_halo;           // columns [m_c0, m_c1): filled for columns next to a board boundary
+  Halo& halo(int k) { return m_halo[static_cast<size_t>(k - m_c0)]; }
+  const Halo& halo(int k) const { return m_halo[static_cast<size_t>(k - m_c0)]; }
   std::vector<uint32_t> m_arrived;    // by column: movers taken in at the last step boundary
   std::vector<int> m_kept;            // by column: records the last store kept in place
   std::function<void()> m_step_end_hook;

@@ -42,6 +42,7 @@ Assembly cluster(int nx, int ny, double width, double height, uint64_t seed, dou
 // One step of several boards, each running its own columns in its own order, the last board
 // first (first: every board's first column, then the column count).
 void step_boards_last_first(ColumnEngine& e, const std::vector<int>& first) {
+  e.set_loaded_limit(0);  // a board's columns all loaded at once
   for (size_t b = first.size() - 1; b-- > 0;) {
     const int lo = first[b], hi = first[b + 1];
     for (int k = lo; k < hi; ++k) e.load(k);
@@ -116,6 +117,7 @@ TEST(Engine, ScheduleIndependent) {
   c.physics.local_damping = 0.05;
   Assembly a = cluster(14, 10, 40, 30, 11, 2.0);
   ColumnEngine e1(c, a), e2(c, a);
+  e2.set_loaded_limit(0);  // every column loaded at once
   for (int s = 0; s < 200; ++s) {
     e1.run_step();
     const int C = e2.columns();
