@@ -588,7 +588,7 @@ int run(const Options& opt) {
     std::cout << print_config(cfg);
     return 0;
   }
-  const Assembly assembly = generate(cfg);
+  Assembly assembly = generate(cfg);
   RunInfo info = begin_info(opt, cfg, assembly);
   const TraceWindow window = trace_window(opt, cfg);
   const bool png_on = check_output_options(opt);
@@ -609,6 +609,9 @@ int run(const Options& opt) {
                                               cfg.run.steps);
   attach_debugger(opt, cfg, assembly, start_step, *top, out);
   if (png_on) attach_png(opt, cfg, start_step, *top, out);
+  // The particles are the boards' (and the host's buffer's) from here on; the float reference
+  // after the run starts from the generated ones.
+  if (opt.no_software || opt.software_on_host) std::vector<ParticleInit>().swap(assembly.particles);
 
   sc_core::sc_start();
   finish_outputs(opt, *top, out);
