@@ -20,12 +20,15 @@ timed() {  # file, command...: wall seconds and peak KB into file
 }
 big=(--config configs/benchmark.ini --set scenario.particles=200000 --set sram.bank_bytes=4194304 --set run.steps="$steps")
 timed "$tmp/ref" "$b/platform/dem_reference" "${big[@]}" --every "$steps"
-timed "$tmp/t1" "$b/platform/dem_platform" "${big[@]}" --no-software -q --threads 1 --report "$tmp/r1.json"
-timed "$tmp/t2" "$b/platform/dem_platform" "${big[@]}" --no-software -q --threads 2 --report "$tmp/r2.json"
-cmp -s <(grep -v '"wall_time_s"' "$tmp/r1.json") <(grep -v '"wall_time_s"' "$tmp/r2.json") ||
+timed "$tmp/t1" "$b/platform/dem_platform" "${big[@]}" --no-software -q --threads 1 --outdir "$tmp/run1" --report "$tmp/r1.json"
+timed "$tmp/t2" "$b/platform/dem_platform" "${big[@]}" --no-software -q --threads 2 --outdir "$tmp/run2" --report "$tmp/r2.json"
+same() {  # a report without its run object (command line, date, threads) and wall time
+  sed '/^  "run": {/,/^  },/d' "$1" | grep -v '"wall_time_s"'
+}
+cmp -s <(same "$tmp/r1.json") <(same "$tmp/r2.json") ||
   { echo "FAIL: the reports of --threads 1 and --threads 2 differ" >&2; exit 1; }
 timed "$tmp/mem" "$b/platform/dem_platform" --config configs/benchmark.ini --set scenario.particles=10000000 \
-  --set platform.boards=100 --set run.steps=20 --no-software -q --threads 1 --report "$tmp/rm.json"
+  --set platform.boards=100 --set run.steps=20 --no-software -q --threads 1 --outdir "$tmp/runm" --report "$tmp/rm.json"
 read -r ref _ < "$tmp/ref"
 read -r w1 _ < "$tmp/t1"
 read -r w2 _ < "$tmp/t2"

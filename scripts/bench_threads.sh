@@ -2,7 +2,7 @@
 # The platform on worker threads against one thread (dem_platform --threads, docs/performance.md
 # "Every core"), in one script run: each workload alternately with --threads 1 and --threads N,
 # REPEAT times, wall time and CPU time of each, the wall-time ratio of each pair and the median.
-# Checks that both give the same report (all but wall_time_s).
+# Checks that both give the same report (all but the run object and wall_time_s).
 # Usage: scripts/bench_threads.sh BUILD_DIR [N] [REPEAT] [STEPS]
 set -euo pipefail
 b=${1:-build/release}
@@ -16,8 +16,11 @@ one() {  # label, threads, args...: prints wall and CPU seconds
   local label=$1 t=$2
   shift 2
   /usr/bin/time -f "%e %U %S" -o "$tmp/time" "$b/platform/dem_platform" --config configs/benchmark.ini \
-    --no-software -q --threads "$t" --report "$tmp/$label-$t.json" "$@"
+    --no-software -q --threads "$t" --outdir "$tmp/run-$label-$t" --force --report "$tmp/$label-$t.json" "$@"
   awk '{printf "%s %.2f\n", $1, $2 + $3}' "$tmp/time"
+}
+same() {  # a report without its run object (command line, date, threads) and wall time
+  sed '/^  "run": {/,/^  },/d' "$1" | grep -v '"wall_time_s"'
 }
 workload() {  # label, goal, args...
   local label=$1 goal=$2
@@ -27,7 +30,7 @@ workload() {  # label, goal, args...
   for i in $(seq "$repeat"); do
     read -r w1 c1 < <(one "$label" 1 --set run.steps="$steps" "$@")
     read -r wn cn < <(one "$label" "$n" --set run.steps="$steps" "$@")
-    cmp -s <(grep -v '"wall_time_s"' "$tmp/$label-1.json") <(grep -v '"wall_time_s"' "$tmp/$label-$n.json") ||
+    cmp -s <(same "$tmp/$label-1.json") <(same "$tmp/$label-$n.json") ||
       { echo "FAIL: $label: the reports of --threads 1 and --threads $n differ" >&2; exit 1; }
     r=$(awk -v a="$wn" -v b="$w1" 'BEGIN {printf "%.3f", a / b}')
     ratios+=("$r")

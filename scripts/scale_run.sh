@@ -14,7 +14,7 @@ printf "%8s %10s %10s %12s %10s %14s\n" boards particles wall_s peak_kb bytes_pp
 for n in $boards; do
   p=$((n * 100000))
   /usr/bin/time -f "%e %M" -o "$out/t" "$b/platform/dem_platform" --config "$SRC/configs/benchmark.ini" \
-    --set scenario.particles=$p --set platform.boards=$n --set run.steps=20 --no-software -q --threads "${THREADS:-1}" --report "$out/r.json" >/dev/null
+    --set scenario.particles=$p --set platform.boards=$n --set run.steps=20 --no-software -q --threads "${THREADS:-1}" --outdir "$out/run" --force --report "$out/r.json" >/dev/null
   read -r wall kb < "$out/t"
   t=$(grep -m1 '"time_per_step_s"' "$out/r.json" | sed 's/.*: //; s/,$//')
   printf "%8d %10d %10s %12s %10.0f %14s\n" "$n" "$p" "$wall" "$kb" "$(awk -v k="$kb" -v p="$p" 'BEGIN {print k * 1024 / p}')" "$t"
