@@ -67,6 +67,17 @@ constexpr FixedField kPaper16[] = {
 };
 constexpr size_t kPaper16Bytes = 34;
 
+// Slot{id, old, fn = 0, fs} as three 32-bit words: id, then fn (24 bits) and the state above it,
+// then fs, if the compiler lays the bit fields out so (slot_layout_is_words checks it).
+constexpr uint32_t kOldWord = uint32_t{static_cast<uint8_t>(SlotState::old)} << 24;
+static_assert(sizeof(Slot) == 12, "a slot is three 32-bit words");
+bool slot_layout_is_words() {
+  const Slot s(0x01020304u, SlotState::old, 0x00abcdef, -7);
+  uint32_t w[3];
+  std::memcpy(w, static_cast<const void*>(&s), sizeof w);
+  return w[0] == 0x01020304u && w[1] == (0x00abcdefu | kOldWord) && w[2] == static_cast<uint32_t>(-7);
+}
+
 bool is_paper16(const RecordLayoutTable& t) {
   if (t.layout != RecordLayout::paper || t.slots != 6 || t.word_bits != 16 || t.bytes != kPaper16Bytes ||
       t.slot_states || t.fields.size() != std::size(kPaper16))
@@ -111,43 +122,56 @@ SramRecord::SramRecord(RecordLayout layout, const Formats& fmt, int slots, uint6
     m_fields.push_back({f.name, f.bit / 8, f.bits, f.what, f.bit % 8, f.is_signed});
     if (f.value == RecordValue::x) m_max_x = p.hi;
   }
-  m_paper16 = m_paper16_ok = is_paper16(m_table);
+  m_paper16 = m_paper16_ok = is_paper16(m_table) && slot_layout_is_words();
 }
 
 void SramRecord::pack_paper16(const Record& r, uint8_t* dst) const {
   constexpr int32_t kXLo = -(1 << 22), kXHi = (1 << 22) - 1;
   bool bad = r.type > 1 || r.id > 0xffffffu || r.x < kXLo || r.x > kXHi || !fits16(r.y) ||
              !fits16(r.theta) || !fits16(r.vx) || !fits16(r.vy) || !fits16(r.w);
-  uint64_t fs[6], tag[6];
-  for (int s = 0; s < 6; ++s) {
-    const Slot& sl = r.slots[static_cast<size_t>(s)];
-    const bool used = sl.state != SlotState::empty;  // an empty slot is written as zeros
-    const int32_t f = used ? sl.fs : 0;
+  // A slot read whole as its 32-bit words (slot_layout_is_words): an empty one is written as
+  // zeros, a tag is the low bits of the neighbour's id.
+  auto slot = [&](int s, uint64_t& fs, uint64_t& tag) {
+    uint32_t w[3];
+    std::memcpy(w, static_cast<const void*>(&r.slots[static_cast<size_t>(s)]), sizeof w);
+    const bool used = (w[1] >> 24) != static_cast<uint8_t>(SlotState::empty);
+    const auto f = static_cast<int32_t>(used ? w[2] : 0u);
     bad |= !fits16(f);
-    fs[s] = u16(f);
-    tag[s] = used ? sl.id & 0xffu : 0;
-  }
+    fs = u16(f);
+    tag = used ? w[0] & 0xffu : 0;
+  };
+  uint64_t f0, f1, f2, f3, f4, f5, t0, t1, t2, t3, t4, t5;
+  slot(0, f0, t0);
+  slot(1, f1, t1);
+  slot(2, f2, t2);
+  slot(3, f3, t3);
+  slot(4, f4, t4);
+  slot(5, f5, t5);
   if (__builtin_expect(bad, 0)) out_of_range(r);
   // Word by word into dst (a record in a local buffer copied out whole would be read back with
   // wider loads than it was written with: a store-forwarding stall per record).
-  const uint64_t w[4] = {
-      to_le(uint64_t{r.type} | uint64_t{r.id} << 1 | (static_cast<uint64_t>(r.x) & 0x7fffffu) << 25 | u16(r.y) << 48),
-      to_le(u16(r.theta) | u16(r.vx) << 16 | u16(r.vy) << 32 | u16(r.w) << 48),
-      to_le(fs[0] | fs[1] << 16 | fs[2] << 32 | fs[3] << 48),
-      to_le(fs[4] | fs[5] << 16 | tag[0] << 32 | tag[1] << 40 | tag[2] << 48 | tag[3] << 56)};
-  for (int i = 0; i < 4; ++i) std::memcpy(dst + 8 * i, &w[i], 8);
-  dst[32] = static_cast<uint8_t>(tag[4]);
-  dst[33] = static_cast<uint8_t>(tag[5]);
+  const uint64_t w0 = to_le(uint64_t{r.type} | uint64_t{r.id} << 1 | (static_cast<uint64_t>(r.x) & 0x7fffffu) << 25 | u16(r.y) << 48);
+  const uint64_t w1 = to_le(u16(r.theta) | u16(r.vx) << 16 | u16(r.vy) << 32 | u16(r.w) << 48);
+  const uint64_t w2 = to_le(f0 | f1 << 16 | f2 << 32 | f3 << 48);
+  const uint64_t w3 = to_le(f4 | f5 << 16 | t0 << 32 | t1 << 40 | t2 << 48 | t3 << 56);
+  std::memcpy(dst, &w0, 8);
+  std::memcpy(dst + 8, &w1, 8);
+  std::memcpy(dst + 16, &w2, 8);
+  std::memcpy(dst + 24, &w3, 8);
+  dst[32] = static_cast<uint8_t>(t4);
+  dst[33] = static_cast<uint8_t>(t5);
 }
 
 void SramRecord::unpack_paper16(const uint8_t* src, Record& r) const {
-  uint64_t buf[5];
-  for (int i = 0; i < 4; ++i) {
-    std::memcpy(&buf[i], src + 8 * i, 8);
-    buf[i] = to_le(buf[i]);
-  }
-  buf[4] = uint64_t{src[32]} | uint64_t{src[33]} << 8;
-  const uint64_t w0 = buf[0], w1 = buf[1];
+  uint64_t w0, w1, w2, w3;
+  std::memcpy(&w0, src, 8);
+  std::memcpy(&w1, src + 8, 8);
+  std::memcpy(&w2, src + 16, 8);
+  std::memcpy(&w3, src + 24, 8);
+  w0 = to_le(w0);
+  w1 = to_le(w1);
+  w2 = to_le(w2);
+  w3 = to_le(w3);
   r.id = static_cast<uint32_t>((w0 >> 1) & 0xffffffu);
   r.type = static_cast<uint16_t>(w0 & 1u);
   r.touch = 0;
@@ -160,16 +184,27 @@ void SramRecord::unpack_paper16(const uint8_t* src, Record& r) const {
   r.vy = s16(w1, 32);
   r.w = s16(w1, 48);
   r.fx = r.fy = r.m = 0;
+  // Each slot written whole, as two stores of its 32-bit words (the constructor checked Slot's
+  // layout: slot_layout_is_words): id, fn (zero) with the state above it, fs.
   unsigned live = 0;
-  for (int s = 0; s < 6; ++s) {
-    const int bit = 128 + 16 * s, tbit = 224 + 8 * s;
-    const int32_t fs = s16(buf[bit / 64], bit % 64);
-    const auto tag = static_cast<uint32_t>((buf[tbit / 64] >> (tbit % 64)) & 0xffu);
-    const bool old = (tag | static_cast<uint32_t>(fs)) != 0;
-    r.slots[static_cast<size_t>(s)] = Slot(tag, old ? SlotState::old : SlotState::empty, 0, fs);
+  auto put = [&](int s, uint64_t fs_bits, uint64_t tag_bits) {
+    const auto fs16 = static_cast<uint16_t>(fs_bits);
+    const auto tag = static_cast<uint32_t>(tag_bits & 0xffu);
+    const bool old = (tag | fs16) != 0;
+    const uint64_t lo = uint64_t{tag} | uint64_t{old ? kOldWord : 0u} << 32;
+    const auto fs = static_cast<uint32_t>(static_cast<int32_t>(static_cast<int16_t>(fs16)));
+    char* const at = reinterpret_cast<char*>(&r.slots[static_cast<size_t>(s)]);
+    std::memcpy(at, &lo, 8);
+    std::memcpy(at + 8, &fs, 4);
     live |= static_cast<unsigned>(old) << s;
-  }
-  for (size_t s = 6; s < r.slots.size(); ++s) r.slots[s] = Slot{};
+  };
+  put(0, w2, w3 >> 32);
+  put(1, w2 >> 16, w3 >> 40);
+  put(2, w2 >> 32, w3 >> 48);
+  put(3, w2 >> 48, w3 >> 56);
+  put(4, w3, src[32]);
+  put(5, w3 >> 16, src[33]);
+  std::memset(static_cast<void*>(&r.slots[6]), 0, (kMaxSlots - 6) * sizeof(Slot));
   r.dist = {};
   r.live = static_cast<uint16_t>(live);
 }
