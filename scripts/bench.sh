@@ -8,7 +8,7 @@ b=${1:-build/release}
 # changes no timing (docs/performance.md), and the commands run with either record.
 big="--set sram.bank_bytes=4194304"
 echo "== the goals of docs/performance.md, each figure beside its goal (scripts/bench_goals.sh)"
-scripts/bench_goals.sh "$b" 1000
+scripts/bench_goals.sh "$b" 1000 3
 echo "== functional engine against the float reference, benchmark configuration, 200,000 particles x 1000 steps"
 echo "-- one process, engine and reference back to back on the same assembly (the ratio to quote; goal <= 1.5)"
 "$b/bench/bench_engine" --particles 200000 --steps 1000 --config configs/benchmark.ini $big --reference --repeat 3
