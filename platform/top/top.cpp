@@ -55,8 +55,8 @@ void PlatformTop::make_host_memory() {
   m_hostmem = std::make_unique<sc::HostMemory>("host_memory", std::max<uint64_t>(host_bytes, 1u << 20));
   for (int k = 0; k < m_engine->columns(); ++k) {
     const hw::ColumnEngine& e = m_engine->part(m_engine->owner(k));
-    m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, e.column_bytes(k),
-                         static_cast<size_t>(e.population(k)) * m_record_bytes);
+    const size_t n = static_cast<size_t>(e.population(k)) * m_record_bytes;
+    if (n != 0) m_hostmem->dbg_write(static_cast<uint64_t>(k) * m_column_bytes, e.column_bytes(k), n);
   }
 }
 

@@ -132,7 +132,9 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
     const size_t n = static_cast<size_t>(m_engine.population(k)) * m_record.bytes();
     const uint8_t* const src = m_engine.column_bytes(k);
     const auto [bank, offset] = column_location(k);
-    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, n, bytes, [&](uint8_t* dst) { std::memcpy(dst, src, n); }))
+    if (!m_banks[static_cast<size_t>(bank)]->dbg_write_with(offset, n, bytes, [&](uint8_t* dst) {
+          if (n != 0) std::memcpy(dst, src, n);  // an empty column's bytes are no pointer
+        }))
       throw outside(k, bank);
   };
   io.end_step = std::move(end_step);
@@ -182,9 +184,10 @@ int Board::column_at(int bank, uint64_t offset, uint64_t& in_area) const {
 void Board::write_all() {
   const size_t rb = m_record.bytes();
   for (int k = m_first; k < m_first + m_ncols; ++k) {
+    const size_t n = static_cast<size_t>(m_engine.population(k)) * rb;
+    if (n == 0) continue;
     const auto [bank, offset] = column_location(k);
-    m_banks[static_cast<size_t>(bank)]->dbg_write(offset, m_engine.column_bytes(k),
-                                                  static_cast<size_t>(m_engine.population(k)) * rb);
+    m_banks[static_cast<size_t>(bank)]->dbg_write(offset, m_engine.column_bytes(k), n);
   }
 }
 

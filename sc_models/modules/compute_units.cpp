@@ -114,7 +114,9 @@ void InterfaceUnit::write_column(int k) {
   const auto [bank, offset] = m_bank_of(k);
   const size_t n = static_cast<size_t>(m_engine.population(k)) * m_record->bytes();
   const uint8_t* const src = m_engine.column_bytes(k);
-  m_banks[static_cast<size_t>(bank)]->fpga_write_with(offset, n, m_bytes_buf, [&](uint8_t* dst) { std::memcpy(dst, src, n); });
+  m_banks[static_cast<size_t>(bank)]->fpga_write_with(offset, n, m_bytes_buf, [&](uint8_t* dst) {
+    if (n != 0) std::memcpy(dst, src, n);  // an empty column's bytes are no pointer
+  });
 }
 
 sc_core::sc_time InterfaceUnit::begin_job(int k) {
