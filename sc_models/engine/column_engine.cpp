@@ -287,12 +287,6 @@ void ColumnEngine::acquire(int k) {
   if (c.resident) return;
   take_buffer(c);
   unpack_bytes(c, c.p);
-  // Speed only: the bytes of the column loaded next, fetched while this one is worked on.
-  if (k + 1 < columns()) {
-    const Column& next = col(k + 1);
-    const char* const b = reinterpret_cast<const char*>(next.bytes.data());
-    for (size_t i = 0; i < next.bytes.size(); i += 64) __builtin_prefetch(b + i);
-  }
 }
 
 void ColumnEngine::decode(int k, std::vector<Record>& out) const {
@@ -326,7 +320,7 @@ void ColumnEngine::retire(int k) {
   keep_side(c, c.p.data(), n);
   // The buffer keeps its records: the next column decoded into it overwrites them (no
   // construction of fresh records). More free buffers than block RAMs are given back.
-  if (m_pool.size() < kBlockRams) {
+  if (m_pool.size() < static_cast<size_t>(kBramSlots)) {
     m_pool.emplace_back();
     m_pool.back().swap(c.p);
   } else {

@@ -229,13 +229,13 @@ class ColumnEngine final : public EngineView {
   void set_fixed_formats(bool on) { m_fixed_formats = on; }
 
   // The data path through SRAM (docs/architecture.md, "Where a particle's bytes are"):
-  // put_column(k, recs): column k as the interface unit read it from SRAM, in the order it
-  // was stored (the kept records, then the arrivals of the step boundary); it replaces the
-  // engine's copy and `recs` gets the old one (for reuse). The count must be population(k).
+  // put_column(k, recs): column k's records as read from SRAM, in the order they were stored
+  // (the kept records, then the arrivals of the step boundary), each keeping the identity and
+  // distance fields the engine holds for its place. A loaded column's buffer is swapped with
+  // `recs`; between steps the records become the column's bytes. The count must be population(k).
   void put_column(int k, std::vector<Record>& recs);
-  // The same from the column's bytes in `layout` (population(k) records back to back), decoded
-  // over the engine's copy in place (SramRecord::unpack_over): put_column's result without a
-  // second copy of the column.
+  // The interface unit's load: column k's population(k) records back to back in `layout`'s bytes,
+  // decoded into a block-RAM buffer with put_column's checks (the column must not be loaded).
   void load_column(int k, const uint8_t* src, const SramRecord& layout);
   // Records of column k its last store kept in place; the arrivals of the step boundary
   // follow them in the column (and in its SRAM area).
@@ -395,11 +395,10 @@ class ColumnEngine final : public EngineView {
   Physics m_phys;
   std::shared_ptr<const SramRecord> m_codec;  // immutable: copies of the engine share it
   size_t m_rb = 0;                          // codec's bytes per record
-  static constexpr size_t kBlockRams = 6;   // the paper's six dual-port block RAMs (section 4.3.8)
-  std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most kBlockRams)
+  std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most kBramSlots)
   mutable std::vector<Record> m_view;       // column()'s scratch
   int m_resident = 0, m_peak_resident = 0;
-  int m_loaded_limit = static_cast<int>(kBlockRams);
+  int m_loaded_limit = kBramSlots;
   Constants m_k;
   Constants m_k_move;            // m_k without the LUT: copied per column by the movement loop
   std::vector<Column> m_cols;    // columns [m_c0, m_c1): every column, or a part's and its neighbours'

@@ -10,6 +10,7 @@
 namespace demvp::hw {
 
 constexpr int kMaxSlots = 10;  // fpga.slots <= kMaxSlots (the paper's design has 6)
+constexpr int kBramSlots = 6;  // section 4.3.8: six dual-port block RAMs, a column each
 
 enum class SlotState : uint8_t {
   empty,    // free

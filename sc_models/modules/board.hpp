@@ -36,7 +36,7 @@ class Board : public sc_core::sc_module {
     std::unique_ptr<FpgaUnit> unit;
   };
 
-  static constexpr int kBramSlots = 6;  // section 4.3.8: six dual-port RAMs
+  static constexpr int kBramSlots = hw::kBramSlots;
 
   sc_core::sc_out<bool> irq_o;
 
