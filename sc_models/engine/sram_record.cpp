@@ -311,27 +311,6 @@ void SramRecord::unpack_column(const uint8_t* src, size_t n, std::vector<Record>
   for (size_t i = 0; i < n; ++i, src += m_bytes) unpack(src, out[i]);
 }
 
-SramRecord::OverResult SramRecord::unpack_over(const uint8_t* src, size_t n, Record* out,
-                                               bool keep_distances) const {
-  OverResult res;
-  for (size_t i = 0; i < n; ++i, src += m_bytes) {
-    Record& r = out[i];
-    const uint32_t id = r.id;
-    if (keep_distances) {
-      const std::array<uint16_t, kMaxSlots> dist = r.dist;
-      const uint16_t touch = r.touch;
-      unpack(src, r);
-      r.dist = dist;
-      r.touch = touch;
-    } else {
-      unpack(src, r);
-    }
-    res.other_ids += r.id != id;
-    r.id = id;
-  }
-  return res;
-}
-
 void SramRecord::out_of_range(const Record& r) const {
   int64_t v[kValues];
   gather(r, v);

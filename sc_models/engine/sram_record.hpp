@@ -57,15 +57,6 @@ class SramRecord {
   void pack_column(const Record* r, size_t n, uint8_t* dst) const;
   void unpack_column(const uint8_t* src, size_t n, std::vector<Record>& out) const;
 
-  // The engine's side of a load (ColumnEngine::load_column): n records decoded over `out`, the
-  // engine's copy of the column. Each out[i] ends as unpack gives it, except its identity,
-  // which keeps out[i]'s (kept by the count and order the control unit holds), and, with
-  // keep_distances (fpga.slot_policy = nearest), its distance fields and touch bits.
-  struct OverResult {
-    uint64_t other_ids = 0;  // records whose bytes name another identity than out[i].id
-  };
-  OverResult unpack_over(const uint8_t* src, size_t n, Record* out, bool keep_distances) const;
-
   // The fields, by position, as the table declares them. A field occupies bits
   // [bit, bit + bits) counted from the least significant bit of the byte at byte_offset.
   struct Field {

@@ -993,63 +993,6 @@ TEST(SramRecord, DecodeLine) {
             "slot0=tag:13,fs:-7 slot1=empty slot2=tag:5,fs:0 slot3=empty slot4=empty slot5=empty");
 }
 
-// unpack_over, the engine's in-place load (ColumnEngine::load_column), gives exactly unpack's
-// records but for the identity, which keeps the engine's (other_ids counting the records whose
-// bytes name another), and, with keep_distances, the engine's distance fields and touch bits;
-// whatever else the engine's copy held is overwritten. From packed records, from packed records
-// with a flipped bit each and from random bytes.
-TEST(SramRecord, UnpackOverIsUnpackBarTheIdentity) {
-  for (const SramRecord& L : some_shapes()) {
-    SCOPED_TRACE(shape_name(L));
-    const size_t B = L.bytes();
-    std::mt19937_64 rng(99 + B);
-    std::vector<Record> rs;
-    for (int i = 0; i < 400; ++i) rs.push_back(random_record(L, rng, false));
-    std::vector<uint8_t> a(rs.size() * B);
-    L.pack_column(rs.data(), rs.size(), a.data());
-    std::vector<uint8_t> flipped = a, noise(a.size());
-    for (size_t i = 0; i < rs.size(); ++i) flipped[i * B + rng() % B] ^= static_cast<uint8_t>(1u << (rng() % 8));
-    for (uint8_t& v : noise) v = static_cast<uint8_t>(rng());
-    for (const std::vector<uint8_t>* src : {&a, &flipped, &noise}) {
-      SCOPED_TRACE(src == &a ? "packed" : src == &flipped ? "a bit flipped in each" : "random bytes");
-      // The engine's copy: the records, every fifth with another identity, every third with
-      // distance fields and touch bits, and junk that unpack does not write.
-      std::vector<Record> engine = rs;
-      for (size_t i = 0; i < engine.size(); i += 5) engine[i].id ^= 1;
-      for (size_t i = 0; i < engine.size(); i += 3) {
-        engine[i].dist.fill(static_cast<uint16_t>(i + 1));
-        engine[i].touch = static_cast<uint16_t>((i & 0x3f) | 1);
-      }
-      for (Record& r : engine) {
-        r.slots[kMaxSlots - 1] = Slot(3, SlotState::current, 4, 5);
-        r.fx = 11;
-        r.live = 0xffff;
-      }
-      for (bool keep : {false, true}) {
-        std::vector<Record> got = engine;
-        const SramRecord::OverResult res = L.unpack_over(src->data(), got.size(), got.data(), keep);
-        uint64_t other = 0;
-        for (size_t i = 0; i < got.size(); ++i) {
-          Record want;
-          L.unpack(src->data() + i * B, want);
-          other += want.id != engine[i].id;
-          want.id = engine[i].id;
-          if (keep) {
-            want.dist = engine[i].dist;
-            want.touch = engine[i].touch;
-          }
-          ASSERT_TRUE(same_record(got[i], want)) << "record " << i << (keep ? ", keep_distances" : "");
-          ASSERT_EQ(got[i].dist, want.dist) << "record " << i;
-          ASSERT_EQ(got[i].touch, want.touch) << "record " << i;
-        }
-        EXPECT_EQ(res.other_ids, other);
-        if (src == &a) EXPECT_EQ(res.other_ids, (rs.size() + 4) / 5);
-        else EXPECT_GT(res.other_ids, (rs.size() + 4) / 5);
-      }
-    }
-  }
-}
-
 // 96 discs on a slightly disturbed 12 x 8 lattice with random velocities, which collide within a
 // few steps; `fixed_first`: the first one fixed.
 namespace {
@@ -1475,17 +1418,17 @@ TEST(SramRecord, SpecialisedCodecIsTheTables) {
   }
   EXPECT_GT(refused, 1000);
   EXPECT_GT(packed, 100000);
-  // Random bytes (every bit pattern the SRAM can hold, a flipped bit's included), in place over
-  // records that hold something else (unpack_over keeps the identity).
+  // Random bytes (every bit pattern the SRAM can hold, a flipped bit's included), decoded over
+  // records that hold something else (unpack overwrites every member).
   for (int n = 0; n < 200000; ++n) {
     for (uint8_t& c : a) c = static_cast<uint8_t>(rng());
     Record ua, ub;
     ua.id = ub.id = static_cast<uint32_t>(rng());
     for (size_t s = 0; s < kMaxSlots; ++s) ua.slots[s] = ub.slots[s] = Slot(7, SlotState::current, 5, 3);
     ua.dist[3] = ub.dist[3] = 9;
-    const auto oa = fast.unpack_over(a.data(), 1, &ua, n % 2 == 0);
-    const auto ob = table.unpack_over(a.data(), 1, &ub, n % 2 == 0);
-    ASSERT_EQ(oa.other_ids, ob.other_ids);
+    ua.touch = ub.touch = 5;
+    fast.unpack(a.data(), ua);
+    table.unpack(a.data(), ub);
     ASSERT_TRUE(same_record(ua, ub)) << "bytes " << n;
     ASSERT_EQ(ua.dist, ub.dist);
     ASSERT_EQ(ua.touch, ub.touch);
