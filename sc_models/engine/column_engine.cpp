@@ -860,20 +860,7 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
   if (recs.size() != static_cast<size_t>(c.n))
     throw std::logic_error("ColumnEngine::put_column: column " + std::to_string(k) + " read with " +
                            std::to_string(recs.size()) + " records, holds " + std::to_string(c.n));
-  // fpga.slot_policy = nearest: the slots' distance fields (and the simulator's touch bits)
-  // are not in the SRAM record (docs/record-layout.md); they stay with the engine.
-  for (size_t i = 0; i < recs.size(); ++i) {
-    Record& r = recs[i];
-    if (r.id != c.ids[i]) {  // the identity is the simulator's: kept by the count and order
-      ++m_stats.sram_bad_ids;
-      r.id = c.ids[i];
-    }
-    if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
-    if (m_nearest) {
-      r.dist = c.dist[i];
-      r.touch = c.touch[i];
-    }
-  }
+  read_back(c, recs.data());
   if (c.resident) {
     c.p.swap(recs);
     return;
@@ -887,20 +874,26 @@ void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layo
   Column& c = col(k);
   if (c.resident) throw std::logic_error("ColumnEngine::load_column: column " + std::to_string(k) + " is already loaded");
   take_buffer(c);
-  std::vector<Record>& p = c.p;
-  const size_t n = static_cast<size_t>(c.n);
-  layout.unpack_column(src, n, p);
-  for (size_t i = 0; i < n; ++i) {
-    Record& r = p[i];
+  layout.unpack_column(src, static_cast<size_t>(c.n), c.p);
+  read_back(c, c.p.data());
+}
+
+// Column c's n records as read from SRAM: each gets the identity of its place back (counted
+// when its bytes named another), a slot naming no particle is emptied (counted), and under
+// fpga.slot_policy = nearest the distance fields and touch bits, which the SRAM record does not
+// carry, are the engine's.
+void ColumnEngine::read_back(const Column& c, Record* recs) {
+  for (size_t i = 0; i < static_cast<size_t>(c.n); ++i) {
+    Record& r = recs[i];
     if (r.id != c.ids[i]) {  // the identity is the simulator's: kept by the count and order
       ++m_stats.sram_bad_ids;
       r.id = c.ids[i];
     }
+    if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
     if (m_nearest) {
       r.dist = c.dist[i];
       r.touch = c.touch[i];
     }
-    if (r.live != 0) check_slots(r, m_where.ids(), m_stats.sram_bad_refs);
   }
 }
 

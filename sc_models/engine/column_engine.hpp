@@ -352,6 +352,7 @@ class ColumnEngine final : public EngineView {
   void keep_side(Column& c, const Record* r, size_t n);  // ids (and distances) of r into c
   void decode(int k, std::vector<Record>& out) const;    // column k's records, resident or not
   void unpack_bytes(const Column& c, std::vector<Record>& out) const;  // c's bytes decoded
+  void read_back(const Column& c, Record* recs);  // put_column's and load_column's checks
   using Where = IdIndex::Where;
   void add_particles(const Assembly& a);
 
