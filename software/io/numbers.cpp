@@ -19,20 +19,22 @@ std::string real_text(double v) {
   return o.str();
 }
 
-}  // namespace
+// A decimal integer's digits (no sign): at most max_digits of them, no leading zero.
+bool decimal_digits(const std::string& digits, size_t max_digits) {
+  return !digits.empty() && digits.size() <= max_digits &&
+         digits.find_first_not_of("0123456789") == std::string::npos && (digits.size() == 1 || digits[0] != '0');
+}
 
-int64_t parse_integer(const std::string& what, const std::string& text, int64_t lo, int64_t hi) {
-  const bool neg = !text.empty() && text[0] == '-';
-  const std::string digits = neg ? text.substr(1) : text;
-  bool ok = !digits.empty() && digits.size() <= 19 && digits.find_first_not_of("0123456789") == std::string::npos &&
-            (digits.size() == 1 || digits[0] != '0') && (!neg || lo < 0);
-  int64_t v = 0;
+// text as an integer of type T in [lo, hi] by strtoll or strtoull (conv), the whole string, or
+// the error naming `what`, the text and the range.
+template <class T, class Conv>
+T parse_decimal(const std::string& what, const std::string& text, bool ok, T lo, T hi, Conv conv) {
+  T v = 0;
   if (ok) {
     errno = 0;
     char* end = nullptr;
-    const long long n = std::strtoll(text.c_str(), &end, 10);
+    v = static_cast<T>(conv(text.c_str(), &end, 10));
     ok = errno == 0 && *end == '\0';
-    v = n;
   }
   if (!ok || v < lo || v > hi)
     throw ConfigError(what + " '" + echo_value(text) + "': allowed: " + std::to_string(lo) + " .. " +
@@ -40,21 +42,16 @@ int64_t parse_integer(const std::string& what, const std::string& text, int64_t 
   return v;
 }
 
+}  // namespace
+
+int64_t parse_integer(const std::string& what, const std::string& text, int64_t lo, int64_t hi) {
+  const bool neg = !text.empty() && text[0] == '-';
+  const bool ok = decimal_digits(neg ? text.substr(1) : text, 19) && (!neg || lo < 0);
+  return parse_decimal<int64_t>(what, text, ok, lo, hi, std::strtoll);
+}
+
 uint64_t parse_unsigned(const std::string& what, const std::string& text, uint64_t lo, uint64_t hi) {
-  bool ok = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos &&
-            (text.size() == 1 || text[0] != '0');
-  uint64_t v = 0;
-  if (ok) {
-    errno = 0;
-    char* end = nullptr;
-    const unsigned long long n = std::strtoull(text.c_str(), &end, 10);
-    ok = errno == 0 && *end == '\0';
-    v = n;
-  }
-  if (!ok || v < lo || v > hi)
-    throw ConfigError(what + " '" + echo_value(text) + "': allowed: " + std::to_string(lo) + " .. " +
-                      std::to_string(hi) + " (a decimal integer, no leading zero)");
-  return v;
+  return parse_decimal<uint64_t>(what, text, decimal_digits(text, 20), lo, hi, std::strtoull);
 }
 
 double parse_real(const std::string& what, const std::string& text, double lo, double hi) {
