@@ -276,6 +276,12 @@ void OutputSet::check() const {
     const std::string& dc = d.path;
     std::string hit;
     auto hit_name = [&] { return "'" + echo_value(fs::path(hit).filename().string()) + "'"; };
+    // Nothing else lies inside a directory that is the run's alone (created new).
+    auto refuse_inside = [&](const Named& x) {
+      if (d.e->alone && is_or_inside(x.path, dc))
+        throw ConfigError(x.e->option + " '" + echo_value(x.e->path) + "' lies inside " + d.e->option + " '" +
+                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+    };
     for (const Named& w : written) {
       if (is_or_inside(dc, w.path))
         throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "'" +
@@ -283,18 +289,14 @@ void OutputSet::check() const {
                                                       : ": its temporary file '" + echo_value(temp_name(w.e->path)) + "' is") +
                           (dc == w.path ? " the directory of " : " on the path of ") + d.e->option + " '" +
                           echo_value(d.e->path) + "'; allowed: a path that is no output directory nor on one's path");
-      if (d.e->alone && is_or_inside(w.path, dc))
-        throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "' lies inside " + d.e->option + " '" +
-                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+      refuse_inside(w);
       if (dir_writes(*d.e, dc, w.path, &hit))
         throw ConfigError(w.e->option + " '" + echo_value(w.e->path) + "' is " +
                           (hit == w.path ? "a file " : "on the path of " + hit_name() + ", a file ") + d.e->option +
                           " '" + echo_value(d.e->path) + "' writes; allowed: a path outside the files of the directory outputs");
     }
     for (const Named& in : read) {
-      if (d.e->alone && is_or_inside(in.path, dc))
-        throw ConfigError(in.e->option + " '" + echo_value(in.e->path) + "' lies inside " + d.e->option + " '" +
-                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+      refuse_inside(in);
       if (dir_writes(*d.e, dc, in.path, &hit))
         throw ConfigError(d.e->option + " '" + echo_value(d.e->path) + "' would write over the " + in.e->option + " input '" +
                           echo_value(in.e->path) + "'; allowed: a directory whose files are not inputs");
@@ -303,9 +305,7 @@ void OutputSet::check() const {
     // or on the same directory with a file name both could write.
     for (const Named& o : dirs) {
       if (o.e == d.e) continue;
-      if (d.e->alone && is_or_inside(o.path, dc))
-        throw ConfigError(o.e->option + " '" + echo_value(o.e->path) + "' lies inside " + d.e->option + " '" +
-                          echo_value(d.e->path) + "', which this run creates new; allowed: a path outside it");
+      refuse_inside(o);
       if (dir_writes(*d.e, dc, o.path, &hit))
         throw ConfigError(o.e->option + " '" + echo_value(o.e->path) + "' is " +
                           (hit == o.path ? "a file " : "on the path of " + hit_name() + ", a file ") + d.e->option +
