@@ -30,37 +30,10 @@
 #include "datapath/formats.hpp"
 #include "engine/record.hpp"
 #include "engine/sram_record.hpp"
+#include "engine/work_source.hpp"
 #include "scenario/scenario.hpp"
 
 namespace demvp::hw {
-
-// Work of one unit on one column: what its cycle model charges time for.
-struct CcWork {
-  uint64_t particles = 0;       // in the column when the check starts
-  uint64_t pairs_within = 0;    // fpga.cc_pairs = ordered: M^2 (every particle against every
-                                // particle of the column, itself included: a cycle that writes
-                                // nothing); unordered: M (M - 1) / 2 (docs/hardware-rules.md)
-  uint64_t pairs_cross = 0;     // boundary-strip pairs with the next column
-  uint64_t candidates = 0;      // distinct pairs that passed the bounding-box filter (either order)
-  uint64_t pairs_halo = 0;      // pairs with a neighbour board's edge column (several boards)
-  uint64_t inserts = 0;         // neighbour-slot writes (two per candidate, one for halo pairs)
-  uint64_t pairs() const { return pairs_within + pairs_cross + pairs_halo; }
-};
-struct FuWork {
-  uint64_t particles = 0;
-  uint64_t contacts = 0;        // current slots evaluated (each contact from both sides)
-  uint64_t touching = 0;        // of those, true overlaps
-  uint64_t wall_contacts = 0;
-  uint64_t cycles = 0;          // one per contact, at least one per particle (pipelined)
-};
-struct MuWork {
-  uint64_t particles = 0;       // records passed through (fixed particles included)
-};
-struct IfWork {
-  uint64_t records = 0;         // particle records moved between SRAM and block RAM
-  uint64_t moved = 0;           // store: records handed to a neighbour column (rebox)
-  uint64_t arrived = 0;         // load: records taken in from neighbour columns
-};
 
 struct LostParticle {
   uint32_t id;
@@ -170,7 +143,7 @@ class IdIndex {
   size_t m_used = 0;
 };
 
-class ColumnEngine final : public EngineView {
+class ColumnEngine final : public EngineView, public WorkSource {
  public:
   ColumnEngine(const Config& cfg, const Assembly& assembly);
   // One board's part of the assembly (section 6): the column boundaries `bounds` of the whole
@@ -194,11 +167,18 @@ class ColumnEngine final : public EngineView {
   bool owns(int k) const { return m_self < 0 || board_of(k) == m_self; }
 
   // Unit operations on column k (see the ordering above). Each returns the work done.
-  IfWork load(int k);
-  CcWork contact_check(int k);
-  FuWork force_update(int k);
-  MuWork movement_update(int k);
-  IfWork store(int k);
+  IfWork load(int k) override;
+  CcWork contact_check(int k) override;
+  FuWork force_update(int k) override;
+  MuWork movement_update(int k) override;
+  IfWork store(int k) override;
+  // As a board's work source (engine/work_source.hpp): the units' calls compute the work here,
+  // the step's end runs the boundary when the board owns it, the interface unit moves the bytes.
+  void step_begins() override {}
+  void step_ends(bool owns_boundary) override {
+    if (owns_boundary) end_step();
+  }
+  bool moves_bytes() const override { return false; }
   // After the last store of a step (of every board): boundaries take their new values, movers
   // join their new columns, the adaptive logic decides the next boundaries, and the edge
   // columns every board will see of its neighbours are taken.

@@ -54,7 +54,7 @@ BoardWork::~BoardWork() {
   m_cv.wait(lk, [&] { return m_active.load() == 0; });
 }
 
-void BoardWork::start() {
+void BoardWork::step_begins() {
   if (m_running) throw std::logic_error("BoardWork::start: the step is already running");
   for (int i = 0; i < m_n; ++i) {
     m_pop_before[static_cast<size_t>(i)] = m_engine.population(m_first + i);
@@ -93,34 +93,34 @@ void BoardWork::wait_done() {
   m_waiting.store(0);
 }
 
-const IfWork& BoardWork::load(int k) {
+IfWork BoardWork::load(int k) {
   wait_op(k - m_first, kLoad);
   return m_work[static_cast<size_t>(k - m_first)].load;
 }
 
-const CcWork& BoardWork::contact_check(int k) {
+CcWork BoardWork::contact_check(int k) {
   wait_op(k - m_first, kCc);
   return m_work[static_cast<size_t>(k - m_first)].cc;
 }
 
-const FuWork& BoardWork::force_update(int k) {
+FuWork BoardWork::force_update(int k) {
   wait_op(k - m_first, kFu);
   return m_work[static_cast<size_t>(k - m_first)].fu;
 }
 
-const MuWork& BoardWork::movement_update(int k) {
+MuWork BoardWork::movement_update(int k) {
   wait_op(k - m_first, kMu);
   return m_work[static_cast<size_t>(k - m_first)].mu;
 }
 
-const IfWork& BoardWork::store(int k) {
+IfWork BoardWork::store(int k) {
   const size_t i = static_cast<size_t>(k - m_first);
   wait_op(k - m_first, kStore);
   m_store_replayed[i] = 1;
   return m_work[i].store;
 }
 
-void BoardWork::finish() {
+void BoardWork::step_ends(bool) {
   wait_done();
   m_running = false;
   check_failed();

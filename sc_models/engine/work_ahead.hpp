@@ -40,14 +40,14 @@ struct ColumnWork {
   MuWork mu;
 };
 
-class BoardWork {
+class BoardWork final : public WorkSource {
  public:
   struct Io {
     // Column k's records from its SRAM area into the engine (ColumnEngine::load_column).
     std::function<void(int k)> read;
     std::function<void(int k)> write;   // column k's records (engine.column(k)) into its SRAM area
     // The step boundary when this board runs it (one board); empty: the caller's (several
-    // boards: the host's barrier, EngineSet::end_step, after finish()).
+    // boards: the host's barrier, EngineSet::end_step, after step_ends()).
     std::function<void()> end_step;
   };
   // Columns [first, first + columns) of `engine`.
@@ -56,22 +56,24 @@ class BoardWork {
   BoardWork(const BoardWork&) = delete;
   BoardWork& operator=(const BoardWork&) = delete;
 
-  // --- the replaying (SystemC) side -----------------------------------------------------------
+  // --- the replaying (SystemC) side, the board's work source ----------------------------------
   // The step begins: the engine's populations are noted and the pool takes the step.
-  void start();
+  void step_begins() override;
   // The work of a call, once computed (waits); a store's bytes are in SRAM then. Rethrows what
   // the step's work threw.
-  const IfWork& load(int k);
-  const CcWork& contact_check(int k);
-  const FuWork& force_update(int k);
-  const MuWork& movement_update(int k);
-  const IfWork& store(int k);
-  // The step is over: every call computed, the boundary run when this board runs it. The engine
-  // is the caller's again.
-  void finish();
+  IfWork load(int k) override;
+  CcWork contact_check(int k) override;
+  FuWork force_update(int k) override;
+  MuWork movement_update(int k) override;
+  IfWork store(int k) override;
+  // The step is over: every call computed, the boundary run when this board runs it (Io's
+  // end_step, set when the board owns the boundary). The engine is the caller's again.
+  void step_ends(bool owns_boundary) override;
   // Column k's records as the replaying units see them now (the board's column-count register):
   // the step's start count until its store has been replayed, then the stored count.
-  int population(int k) const;
+  int population(int k) const override;
+  // The step's loads and stores moved the bytes (Io's read and write) on the worker.
+  bool moves_bytes() const override { return true; }
 
  private:
   friend class WorkPool;

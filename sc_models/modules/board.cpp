@@ -62,7 +62,7 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   rs.dma = m_dma.get();
   rs.banks = banks;
   rs.columns = columns;
-  rs.records = [this](int k) { return m_ahead ? m_ahead->population(m_first + k) : m_engine.population(m_first + k); };
+  rs.records = [this](int k) { return m_work->population(m_first + k); };
   rs.stored_in_step = [this](int k) { return m_control->stored_in_step(k); };
   rs.stored_event = &m_control->stored_event();
   m_regs = std::make_unique<RegisterFile>("registers", f.fast_clock_hz, std::move(rs));
@@ -138,9 +138,10 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
       throw outside(k, bank);
   };
   io.end_step = std::move(end_step);
-  m_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io));
-  for (Unit& u : m_units) u.unit->set_ahead(m_ahead.get());
-  m_control->set_ahead(m_ahead.get());
+  m_work_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io));
+  m_work = m_work_ahead.get();
+  for (Unit& u : m_units) u.unit->set_work_source(*m_work);
+  m_control->set_work_source(*m_work);
 }
 
 void Board::enable_signals() {

@@ -121,7 +121,9 @@ class Board : public sc_core::sc_module {
   InterfaceUnit* m_ifu = nullptr;
   std::unique_ptr<ControlUnit> m_control;
   // Last: destroyed first, it waits for its threads, which use the banks and the engine.
-  std::unique_ptr<hw::BoardWork> m_ahead;
+  std::unique_ptr<hw::BoardWork> m_work_ahead;
+  // Where the units take their work (engine/work_source.hpp): the engine, or m_work_ahead.
+  hw::WorkSource* m_work = &m_engine;
 };
 
 }  // namespace demvp::sc

@@ -122,15 +122,16 @@ void InterfaceUnit::write_column(int k) {
 sc_core::sc_time InterfaceUnit::begin_job(int k) {
   const auto rb = static_cast<uint64_t>(p_record_bytes);
   const int load = m_load_column;
-  // With the work computed ahead (m_ahead), the bytes were moved there, in the same order.
-  const bool moves = m_record && m_moves_bytes && !m_ahead;
+  // A work source that moves the bytes itself (the work computed ahead) moved them, in the
+  // same order.
+  const bool ahead = m_work->moves_bytes();
+  const bool moves = m_record && m_moves_bytes && !ahead;
   for (const int c : {m_store ? -1 : k, load}) {  // the columns this job loads
-    if (c < 0 || !m_record || m_ahead) continue;
+    if (c < 0 || !m_record || ahead) continue;
     if (moves) read_column(c);
     else loaded(c);
   }
-  const hw::IfWork w = m_ahead ? (m_store ? m_ahead->store(k) : m_ahead->load(k))
-                               : (m_store ? m_engine.store(k) : m_engine.load(k));
+  const hw::IfWork w = m_store ? m_work->store(k) : m_work->load(k);
   if (moves && m_store) write_column(k);
   const uint64_t bytes = w.records * rb;
   m_bytes += bytes;
@@ -138,7 +139,7 @@ sc_core::sc_time InterfaceUnit::begin_job(int k) {
   sc_core::sc_time sram = bank.fpga_access(bytes, m_store);
   uint64_t words = (bytes + 3) / 4;
   if (load >= 0) {  // the swap's second stream
-    const uint64_t lbytes = (m_ahead ? m_ahead->load(load) : m_engine.load(load)).records * rb;
+    const uint64_t lbytes = m_work->load(load).records * rb;
     m_bytes += lbytes;
     SramBank& lbank = *m_banks[static_cast<size_t>(m_bank_of(load).first)];
     const sc_core::sc_time lsram = lbank.fpga_access(lbytes, false);

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "engine/column_engine.hpp"
-#include "engine/work_ahead.hpp"
 #include "engine/sram_record.hpp"
 #include "modules/block_ram.hpp"
 #include "modules/sram_bank.hpp"
@@ -213,12 +212,12 @@ class ForceUpdateUnit : public ColumnUnit {
  public:
   SC_HAS_PROCESS(ForceUpdateUnit);
   ForceUpdateUnit(sc_core::sc_module_name name, double clock_hz, int pipeline_depth,
-                  int wb_entries_per_particle, hw::ColumnEngine& engine, WriteBackUnit& wb)
+                  int wb_entries_per_particle, hw::WorkSource& work, WriteBackUnit& wb)
       : ColumnUnit(name, clock_hz),
         p_pipeline_depth(pipeline_depth),
         p_wb_entries(wb_entries_per_particle),
-        m_engine(engine),
         m_wb(wb) {
+    m_work = &work;
   }
   uint64_t contacts() const { return m_contacts; }
   void checkpoint(Archive& ar) override {
@@ -228,14 +227,13 @@ class ForceUpdateUnit : public ColumnUnit {
 
  private:
   sc_core::sc_time begin_job(int k) override {
-    const hw::FuWork w = m_ahead ? m_ahead->force_update(k) : m_engine.force_update(k);
+    const hw::FuWork w = m_work->force_update(k);
     m_contacts += w.contacts + w.wall_contacts;
     wait_for_write_back(m_wb, m_wb.post(w.particles * static_cast<uint64_t>(p_wb_entries), k));
     return cycles(static_cast<double>(w.cycles + (w.particles ? p_pipeline_depth : 0)));
   }
   const int p_pipeline_depth;  // slow-clock cycles (Fig. 5 columns)
   const int p_wb_entries;      // 256-bit entries written back per particle
-  hw::ColumnEngine& m_engine;
   WriteBackUnit& m_wb;
   uint64_t m_contacts = 0;
 };
@@ -246,12 +244,12 @@ class MovementUpdateUnit : public ColumnUnit {
  public:
   SC_HAS_PROCESS(MovementUpdateUnit);
   MovementUpdateUnit(sc_core::sc_module_name name, double clock_hz, double cycles_per_particle,
-                     int pipeline_depth, hw::ColumnEngine& engine, WriteBackUnit& wb)
+                     int pipeline_depth, hw::WorkSource& work, WriteBackUnit& wb)
       : ColumnUnit(name, clock_hz),
         p_cycles_per_particle(cycles_per_particle),
         p_pipeline_depth(pipeline_depth),
-        m_engine(engine),
         m_wb(wb) {
+    m_work = &work;
   }
   uint64_t particles() const { return m_particles; }
   void checkpoint(Archive& ar) override {
@@ -261,7 +259,7 @@ class MovementUpdateUnit : public ColumnUnit {
 
  private:
   sc_core::sc_time begin_job(int k) override {
-    const hw::MuWork w = m_ahead ? m_ahead->movement_update(k) : m_engine.movement_update(k);
+    const hw::MuWork w = m_work->movement_update(k);
     m_particles += w.particles;
     wait_for_write_back(m_wb, m_wb.post(w.particles, k));
     const double n = static_cast<double>(w.particles);
@@ -269,7 +267,6 @@ class MovementUpdateUnit : public ColumnUnit {
   }
   const double p_cycles_per_particle;
   const int p_pipeline_depth;
-  hw::ColumnEngine& m_engine;
   WriteBackUnit& m_wb;
   uint64_t m_particles = 0;
 };
@@ -297,7 +294,9 @@ class InterfaceUnit : public ColumnUnit {
         m_record(&record),
         m_engine(engine),
         m_banks(std::move(banks)),
-        m_bank_of(std::move(bank_of)) {}
+        m_bank_of(std::move(bank_of)) {
+    m_work = &engine;
+  }
   // A timing harness (tests/sc): the unit charges `record_bytes` per record and moves no bytes,
   // the engine keeping the columns.
   InterfaceUnit(sc_core::sc_module_name name, double clock_hz, int record_bytes,
@@ -306,7 +305,9 @@ class InterfaceUnit : public ColumnUnit {
         p_record_bytes(record_bytes),
         m_engine(engine),
         m_banks(std::move(banks)),
-        m_bank_of(std::move(bank_of)) {}
+        m_bank_of(std::move(bank_of)) {
+    m_work = &engine;
+  }
   // The next job is a store (write-back to SRAM) rather than a load of the started column.
   void set_direction(bool store) {
     m_store = store;

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
-#include "engine/work_ahead.hpp"
+#include "engine/work_source.hpp"
 
 namespace demvp::sc {
 
-ContactCheckController::ContactCheckController(sc_core::sc_module_name name, hw::ColumnEngine& engine,
+ContactCheckController::ContactCheckController(sc_core::sc_module_name name, hw::WorkSource& work,
                                                std::vector<ContactCheckUnit*> units, WriteBackUnit& wb)
-    : sc_core::sc_module(name), m_engine(engine), m_units(std::move(units)), m_wb(wb) {
+    : sc_core::sc_module(name), m_work(&work), m_units(std::move(units)), m_wb(wb) {
   SC_METHOD(process);  // the controller's waits (and its own end when nobody observes it)
   sensitive << m_resume;
   dont_initialize();
@@ -26,7 +26,7 @@ void ContactCheckController::start(int column, const RamSet& rams) {
 // (two slot entries per candidate) go to the write back unit when the check starts. The group
 // ends at the slowest unit's end: one timed event.
 void ContactCheckController::check(const sc_core::sc_time& now) {
-  const hw::CcWork w = m_ahead ? m_ahead->contact_check(m_column) : m_engine.contact_check(m_column);
+  const hw::CcWork w = m_work->contact_check(m_column);
   const uint64_t n = m_units.size(), pairs = w.pairs();
   m_job = m_wb.post(w.inserts, m_column);
   sc_core::sc_time slowest = sc_core::SC_ZERO_TIME;

@@ -21,7 +21,7 @@ namespace demvp::sc {
 class ContactCheckController : public sc_core::sc_module {
  public:
   SC_HAS_PROCESS(ContactCheckController);
-  ContactCheckController(sc_core::sc_module_name name, hw::ColumnEngine& engine,
+  ContactCheckController(sc_core::sc_module_name name, hw::WorkSource& work,
                          std::vector<ContactCheckUnit*> units, WriteBackUnit& wb);
 
   // The share of `pairs` that unit i of n checks.
@@ -29,8 +29,8 @@ class ContactCheckController : public sc_core::sc_module {
 
   // Starts the check of (global) column `column` on the block RAMs `rams` (columns k and k+1).
   void start(int column, const RamSet& rams);
-  // The board's work computed ahead (FpgaUnit::set_ahead).
-  void set_ahead(hw::BoardWork* a) { m_ahead = a; }
+  // Where the check takes its work (FpgaUnit::set_work_source).
+  void set_work_source(hw::WorkSource& w) { m_work = &w; }
   bool idle() const { return m_phase == Phase::idle; }
   // From elaboration on, the group's end is notified on end_event() for the caller to take with
   // end_if_due(); done_event() is then notified only for an end the controller took itself
@@ -49,8 +49,7 @@ class ContactCheckController : public sc_core::sc_module {
   void advance(bool in_process);
   void check(const sc_core::sc_time& now);  // the engine's work and the group's time
 
-  hw::ColumnEngine& m_engine;
-  hw::BoardWork* m_ahead = nullptr;
+  hw::WorkSource* m_work;
   std::vector<ContactCheckUnit*> m_units;
   WriteBackUnit& m_wb;
   bool m_observed = false;

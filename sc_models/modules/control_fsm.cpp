@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/work_ahead.hpp"
+#include "engine/work_source.hpp"
 #include "modules/control_unit.hpp"
 #include "modules/unit_table.hpp"
 
@@ -129,8 +129,7 @@ void ControlUnit::fsm() {
     account_waits();  // the step is over
     m_u.wb->settle();  // its last job has ended: book it
     set_state(State::step_end);
-    if (m_ahead) m_ahead->finish();  // the boundary ran there when the board owns it
-    else if (m_owns_step_end) m_engine.end_step();
+    m_work->step_ends(m_owns_step_end);
     const sc_core::sc_time t = sim_now() - m_step_start;
     if (m_steps_done == 0 || t < m_step_time_min) m_step_time_min = t;
     if (t > m_step_time_max) m_step_time_max = t;
@@ -167,7 +166,7 @@ void ControlUnit::begin_step() {
   for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
-  if (m_ahead) m_ahead->start();
+  m_work->step_begins();
 }
 
 void ControlUnit::collect() {

@@ -19,12 +19,13 @@ const char* ControlUnit::state_name(State s) {
   return "?";
 }
 
-ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
+ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::WorkSource& work,
                          Units units, int first_column, int columns, bool owns_step_end,
                          Schedule schedule)
-    : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_engine(engine), m_u(std::move(units)),
+    : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_u(std::move(units)),
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end), m_schedule(schedule),
-      m_ccc("contact_check_controller", engine, m_u.ccus, *m_u.wb) {
+      m_ccc("contact_check_controller", work, m_u.ccus, *m_u.wb) {
+  m_work = &work;
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
   // The FSM takes the units' job ends itself (one activation for all the ends of a time); a

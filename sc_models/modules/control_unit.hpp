@@ -62,7 +62,7 @@ class ControlUnit : public FpgaUnit {
   SC_HAS_PROCESS(ControlUnit);
   // The board's columns are [first_column, first_column + columns); with owns_step_end the
   // control unit ends the engine's step itself (one board), else the host does at its barrier.
-  ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::ColumnEngine& engine,
+  ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::WorkSource& work,
               Units units, int first_column, int columns, bool owns_step_end,
               Schedule schedule = Schedule::paper);
 
@@ -73,10 +73,10 @@ class ControlUnit : public FpgaUnit {
   // whether the run stops there: the state is then quiescent (every unit idle, every slot
   // free) and can be checkpointed. The stop check is asked once per step.
   void set_step_hook(std::function<void(int64_t steps_done, bool stopping)> f) { m_step_hook = std::move(f); }
-  // The work computed ahead (FpgaUnit::set_ahead): each step starts it and ends when it is over.
-  void set_ahead(hw::BoardWork* a) override {
-    m_ahead = a;
-    m_ccc.set_ahead(a);
+  // The board's work source (FpgaUnit::set_work_source): each step begins and ends it.
+  void set_work_source(hw::WorkSource& w) override {
+    m_work = &w;
+    m_ccc.set_work_source(w);
   }
   // Restart from a checkpoint: starts the step loop for `steps` more steps without a register
   // write (the run's start register was written before the checkpoint was taken).
@@ -126,7 +126,6 @@ class ControlUnit : public FpgaUnit {
   void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
   unsigned transport_dbg(tlm::tlm_generic_payload& gp);
 
-  hw::ColumnEngine& m_engine;
   Units m_u;
   const int m_first;        // global index of the board's first column
   const int m_ncols;        // the board's columns

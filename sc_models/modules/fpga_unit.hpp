@@ -10,7 +10,7 @@
 #include "modules/archive_sc.hpp"
 
 namespace demvp::hw {
-class BoardWork;  // engine/work_ahead.hpp
+class WorkSource;  // engine/work_source.hpp
 }
 
 namespace demvp::sc {
@@ -63,13 +63,12 @@ class FpgaUnit : public sc_core::sc_module {
   bool signals_enabled() const { return m_signals; }
   // Statistics for a checkpoint, taken between steps when the unit is idle.
   virtual void checkpoint(Archive& ar) { ar & m_busy & m_stalls & m_jobs; }
-  // The board's functional work computed on worker threads (engine/work_ahead.hpp): a unit
-  // that calls the engine takes the work of its call from there instead. Null: it calls the
-  // engine itself.
-  virtual void set_ahead(hw::BoardWork* a) { m_ahead = a; }
+  // Where a unit that calls the engine takes the work of its calls (engine/work_source.hpp):
+  // the engine it was built with, or the board's work computed ahead on worker threads.
+  virtual void set_work_source(hw::WorkSource& w) { m_work = &w; }
 
  protected:
-  hw::BoardWork* m_ahead = nullptr;
+  hw::WorkSource* m_work = nullptr;
   FpgaUnit(sc_core::sc_module_name name, double clock_hz)
       : sc_core::sc_module(name),
         m_clock_hz(clock_hz),
