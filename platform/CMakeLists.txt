@@ -6,7 +6,7 @@
 # The executables are built into this directory of the build tree (build/release/platform/).
 # Every room includes the others' headers by room, e.g. "outputs/json.hpp".
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
-add_library(demvp_platform_lib top/top.cpp top/sram_faults.cpp top/report.cpp top/checkpoint.cpp
+add_library(demvp_platform_lib top/top.cpp top/edge_exchange.cpp top/fault_injector.cpp top/readout.cpp top/sram_faults.cpp top/report.cpp top/checkpoint.cpp
             outputs/json.cpp outputs/vcd_tracer.cpp outputs/signal_tracer.cpp outputs/timeline_tracer.cpp
             outputs/state_dump.cpp outputs/vtk_output.cpp outputs/png_output.cpp outputs/debugger.cpp
             outputs/run_record.cpp)

@@ -247,7 +247,7 @@ bool check_output_options(const Options& opt) {
 
 // --strict: an SRAM fault in no column's area (bytes the hardware never reads) cannot change
 // the run; refused rather than reported as having no effect.
-void refuse_idle_fault(PlatformTop& top, const PlatformTop::Fault& f) {
+void refuse_idle_fault(PlatformTop& top, const FaultInjector::Fault& f) {
   if (f.bram >= 0 || f.side >= 0) return;
   uint64_t in_area = 0;
   sc::Board& b = top.board(f.board);
@@ -272,17 +272,17 @@ void refuse_idle_fault(PlatformTop& top, const PlatformTop::Fault& f) {
 // runs to that step first. Later faults, and every fault of a restarted run (whose engine state
 // is the checkpoint's), are reported after the run as past their column's records.
 void refuse_unused_bytes(PlatformTop& top, const Config& cfg, const Assembly& assembly,
-                         const std::vector<PlatformTop::Fault>& faults) {
+                         const std::vector<FaultInjector::Fault>& faults) {
   int64_t first = INT64_MAX;
-  for (const PlatformTop::Fault& f : faults)
+  for (const FaultInjector::Fault& f : faults)
     if (f.bram < 0 && f.side < 0) first = std::min(first, f.step);
   if (first == INT64_MAX) return;
-  for (const PlatformTop::Fault& f : faults)
+  for (const FaultInjector::Fault& f : faults)
     if ((f.bram >= 0 || f.side >= 0) && f.step <= first) return;
   hw::ColumnEngine engine(cfg, assembly);
   for (int64_t s = 0; s < first && !g_signal; ++s) engine.run(1);
   if (g_signal) return;  // the run stops at its first step boundary
-  for (const PlatformTop::Fault& f : faults) {
+  for (const FaultInjector::Fault& f : faults) {
     if (f.bram >= 0 || f.side >= 0 || f.step != first) continue;
     sc::Board& b = top.board(f.board);
     uint64_t in_area = 0;
@@ -310,7 +310,7 @@ void refuse_unused_bytes(PlatformTop& top, const Config& cfg, const Assembly& as
 // do not fit its SRAM refuses the run before anything is written.
 std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg, const Assembly& assembly,
                                             const Checkpoint& ckpt, RunInfo& info) {
-  std::vector<PlatformTop::Fault> faults;
+  std::vector<FaultInjector::Fault> faults;
   for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg, opt.restart.empty() ? 0 : ckpt.step));
   for (const std::string& d : opt.dumps) parse_dump(d, cfg);
   for (const std::string& d : opt.column_dumps) parse_column_dump(d, cfg);
@@ -320,9 +320,9 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   std::signal(SIGTERM, on_signal);
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
                                            opt.software_on_host, [] { return g_signal != 0; });
-  for (const PlatformTop::Fault& f : faults) {
+  for (const FaultInjector::Fault& f : faults) {
     if (opt.strict) refuse_idle_fault(*top, f);
-    top->add_fault(f);
+    top->fault_injector().add(f);
   }
   if (opt.strict && opt.restart.empty()) refuse_unused_bytes(*top, cfg, assembly, faults);
   for (const std::string& d : opt.column_dumps) check_column_dump(*top, parse_column_dump(d, cfg));
@@ -430,16 +430,16 @@ void attach_vtk(const Options& opt, const Config& cfg, int64_t start_step, Platf
   if (ec) throw ConfigError("--vtk-dir '" + opt.vtk_dir + "': " + ec.message());
   out.vtk = std::make_unique<VtkOutput>(opt.vtk_dir, opt.vtk_every);
   VtkOutput& vtk = *out.vtk;
-  vtk.maybe_write(top.observed(start_step == 0), start_step);
+  vtk.maybe_write(top.readout().observed(start_step == 0), start_step);
   if (cfg.platform.boards > 1) {
     auto previous = top.host().on_step;
     top.host().on_step = [&vtk, &top, previous](int64_t s) {
       if (previous) previous(s);
-      if (vtk.due(s)) vtk.maybe_write(top.observed(), s);
+      if (vtk.due(s)) vtk.maybe_write(top.readout().observed(), s);
     };
   } else {
     top.set_boundary_hook([&vtk, &top](int64_t s, bool) {
-      if (vtk.due(s)) vtk.maybe_write(top.observed(), s);
+      if (vtk.due(s)) vtk.maybe_write(top.readout().observed(), s);
     });
   }
 }
@@ -458,7 +458,7 @@ void attach_debugger(const Options& opt, const Config& cfg, const Assembly& asse
   auto previous = top.host().on_step;  // keep --vtk-every's hook (several boards)
   top.host().on_step = [&dbg, &top, vtk, previous](int64_t s) {
     if (previous) previous(s);
-    dbg.step(s, top.observed());
+    dbg.step(s, top.readout().observed());
     if (vtk) vtk->maybe_write_reference(dbg.reference(), s);
   };
 }
@@ -478,13 +478,13 @@ void attach_png(const Options& opt, const Config& cfg, int64_t start_step, Platf
   Debugger* dbg = out.dbg.get();
   auto draw = [&png, &top, dbg, start_step](int64_t s) {
     if (!png.due(s)) return;
-    const hw::EngineView& e = top.observed(s == 0 && start_step == 0);
+    const hw::EngineView& e = top.readout().observed(s == 0 && start_step == 0);
     if (!dbg) return png.maybe_write(e, s);
     const Snapshot ref = dbg->reference().snapshot();
     png.maybe_write(e, s, &ref);
   };
   if (start_step == 0) draw(0);
-  else if (png.due(start_step)) png.maybe_write(top.observed(), start_step);  // a restart: the reference is not there yet
+  else if (png.due(start_step)) png.maybe_write(top.readout().observed(), start_step);  // a restart: the reference is not there yet
   if (cfg.platform.boards > 1 || dbg) {
     auto previous = top.host().on_step;
     top.host().on_step = [draw, previous](int64_t s) {
@@ -502,7 +502,7 @@ void finish_outputs(const Options& opt, PlatformTop& top, Outputs& out) {
   out.progress.reset();
   if (!out.ckpt_error.empty() && g_signal == 0) throw std::runtime_error(out.ckpt_error);
   if (!top.host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
-  if (!opt.software_on_host) top.adopt_readback();  // what the host read back over PCI
+  if (!opt.software_on_host) top.readout().adopt_readback();  // what the host read back over PCI
   std::string err;
   if (out.vcd && !out.vcd->finish(err)) throw std::runtime_error(err);
   if (out.timeline && !out.timeline->finish(err)) throw std::runtime_error(err);

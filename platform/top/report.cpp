@@ -440,9 +440,9 @@ Json make_report(PlatformTop& top, const RunInfo& info) {
   add_software_and_energy(r, top, info);
   // Every warning the summary prints: the generator's, then the failures that change the physics.
   for (const std::string& f : physics_failures(r)) r["warnings"].push_back(f);
-  if (!top.faults().empty()) {  // --inject-fault: each fault, where it landed and what it changed
+  if (!top.fault_injector().faults().empty()) {  // --inject-fault: each fault, where it landed and what it changed
     Json faults = Json::array();
-    for (const PlatformTop::Fault& f : top.faults()) faults.push_back(fault_json(top, f));
+    for (const FaultInjector::Fault& f : top.fault_injector().faults()) faults.push_back(fault_json(top, f));
     r["faults"] = faults;
   }
   // Last, so that a reader looking for a report member by name meets the report's own first.

@@ -20,9 +20,9 @@ uint64_t number(const std::string& option, const std::string& key, const std::st
 
 }  // namespace
 
-PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg, int64_t start_step) {
+FaultInjector::Fault parse_fault(const std::string& text, const Config& cfg, int64_t start_step) {
   const std::string opt = "--inject-fault '" + echo_value(text) + "':";
-  PlatformTop::Fault f;
+  FaultInjector::Fault f;
   bool have_bank = false, have_offset = false, have_bit = false, have_step = false, have_bram = false;
   const io::SpecKeys spec(opt, text);  // each key once
   for (const std::string& key : spec.keys()) {
@@ -190,7 +190,7 @@ std::string dump_sram(PlatformTop& top, const SramDump& d) {
   return o.str();
 }
 
-std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f) {
+std::string describe_fault(PlatformTop& top, const FaultInjector::Fault& f) {
   std::ostringstream o;
   if (f.bram >= 0) {
     o << "board " << f.board << " block RAM " << f.bram << " byte " << f.offset << " bit " << f.bit << " in step "
@@ -216,7 +216,7 @@ std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f) {
   return o.str() + ", padding (no effect)";
 }
 
-const hw::SramRecord::Field* fault_field(PlatformTop& top, const PlatformTop::Fault& f, int& bit) {
+const hw::SramRecord::Field* fault_field(PlatformTop& top, const FaultInjector::Fault& f, int& bit) {
   if (f.bram >= 0 || !f.done || f.record < 0) return nullptr;
   sc::Board& b = top.board(f.board);
   uint64_t in_area = f.offset;
@@ -233,7 +233,7 @@ const hw::SramRecord::Field* fault_field(PlatformTop& top, const PlatformTop::Fa
   return nullptr;
 }
 
-Json fault_json(PlatformTop& top, const PlatformTop::Fault& f) {
+Json fault_json(PlatformTop& top, const FaultInjector::Fault& f) {
   Json j = Json::object();
   j["kind"] = f.bram >= 0 ? "bram" : f.side >= 0 ? "exchange" : "sram";
   j["board"] = f.board;
@@ -259,7 +259,7 @@ Json fault_json(PlatformTop& top, const PlatformTop::Fault& f) {
     j["field"] = fd ? Json(fd->name) : Json();
     j["field_bit"] = fd ? Json(bit) : Json();
   }
-  const int read = top.fault_read(f);
+  const int read = top.fault_injector().read(f);
   j["read_before_overwritten"] = read < 0 ? Json() : Json(read == 1);
   j["effect"] = describe_fault(top, f);
   return j;

@@ -21,7 +21,7 @@ namespace demvp {
 // range.
 // Each key once, decimal numbers (software/io/numbers.hpp). On a restart from step
 // `start_step` a fault must fall in the steps the run simulates (a later step).
-PlatformTop::Fault parse_fault(const std::string& text, const Config& cfg, int64_t start_step = 0);
+FaultInjector::Fault parse_fault(const std::string& text, const Config& cfg, int64_t start_step = 0);
 
 // "[N.]B:OFFSET:LEN": LEN bytes (1..65536) of bank B of board N (0) from byte OFFSET.
 struct SramDump {
@@ -44,14 +44,14 @@ std::string dump_column(PlatformTop& top, const ColumnDump& d);
 // banks again).
 std::string dump_sram(PlatformTop& top, const SramDump& d);
 // Where a fault landed: the column, the record, its id and the field, or "outside every record".
-std::string describe_fault(PlatformTop& top, const PlatformTop::Fault& f);
+std::string describe_fault(PlatformTop& top, const FaultInjector::Fault& f);
 // The field of the SRAM record layout (the record's field table, engine/sram_record.hpp) a
 // landed SRAM or exchange fault's bit lies in, and the bit within it; null for padding, a
 // block-RAM fault or a fault that hit no record.
-const hw::SramRecord::Field* fault_field(PlatformTop& top, const PlatformTop::Fault& f, int& bit);
+const hw::SramRecord::Field* fault_field(PlatformTop& top, const FaultInjector::Fault& f, int& bit);
 // The report's entry of a fault (docs/robustness.md, "Faults in the data path"): what, where,
 // when, whether it was injected, the column, record, particle and field it hit, whether the
 // hardware read the flipped bit before overwriting it, and the summary's line.
-Json fault_json(PlatformTop& top, const PlatformTop::Fault& f);
+Json fault_json(PlatformTop& top, const FaultInjector::Fault& f);
 
 }  // namespace demvp

@@ -19,6 +19,9 @@
 #include "modules/host_memory.hpp"
 #include "modules/pci_bus.hpp"
 #include "scenario/scenario.hpp"
+#include "top/edge_exchange.hpp"
+#include "top/fault_injector.hpp"
+#include "top/readout.hpp"
 
 namespace demvp {
 
@@ -58,45 +61,11 @@ class PlatformTop : public sc_core::sc_module {
   // The state of every module and of the engine (not the simulated time: the caller's).
   void checkpoint(Archive& ar);
 
-  // One flipped bit of SRAM (--inject-fault): bank `bank` of board `board`, at byte `offset`,
-  // bit `bit`, at the step boundary after `step` steps (docs/robustness.md).
-  // With `side` >= 0 the fault is in flight instead: the edge column board `board` sends to its
-  // left (side 0) or right (1) neighbour in step `step` (counted from 1) has bit `bit` of byte
-  // `offset` of its records flipped on the way (it lands in the neighbour's halo area).
-  // With `bram` >= 0 the fault is in a block RAM: bit `bit` of byte `offset` of block-RAM slot
-  // `bram`'s contents in the paper's record layout (two 256-bit entries a particle, 16-bit words
-  // in the field order of sc_models/engine/record.hpp; a third entry past six slots), flipped
-  // when the interface unit has loaded a column into that slot in step `step` (counted from 1).
-  struct Fault {
-    int board = 0, bank = 0;
-    int side = -1;
-    int bram = -1;
-    std::string field;  // block RAM: the field the bit lies in, and what it did
-    uint64_t offset = 0;
-    int bit = 0;
-    int64_t step = 0;
-    bool done = false;
-    // Where it landed, noted when injected: the column whose area holds the byte (-1: none),
-    // the record it hit (-1: the area's unused part) and that record's particle.
-    int column = -1;
-    int64_t record = -1;
-    uint32_t id = 0;
-    // The SRAM watch on the flipped byte (sc::SramBank::watch): board, bank, index (-1: none).
-    int watch_board = -1, watch_bank = -1, watch = -1;
-  };
-  // Whether the hardware read a fault's flipped bit before it was overwritten: 1 read, 0 written
-  // over first or never accessed again, -1 not watched (a block-RAM fault, one not injected).
-  int fault_read(const Fault& f);
-  void add_fault(const Fault& f);
-  const std::vector<Fault>& faults() const { return m_faults; }
-  // After the run: the records the host read back over PCI replace the engine's copy.
-  void adopt_readback();
-  // The particles as the platform's memories hold them at this step boundary, read by the host
-  // through the PCI bus's debug path (untimed: observing does not change the run's timing): the
-  // boards' SRAM, or before the download (`before_download`) the host's own buffer. What the
-  // periodic outputs (--vtk-every, --png-every, --debugger) show. The identities, and the slots'
-  // distance fields the SRAM record does not carry, are the engine's (docs/record-layout.md).
-  const hw::EngineView& observed(bool before_download = false);
+  // The modules beside the boards: the faults injected into the memories (--inject-fault), the
+  // untimed part of the exchange between boards, and what the memories hold read by the host.
+  FaultInjector& fault_injector() { return *m_faults; }
+  EdgeExchange& exchange() { return *m_exchange; }
+  MemoryReadout& readout() { return *m_readout; }
   uint64_t record_bytes() const { return m_record_bytes; }
   uint64_t column_bytes() const { return m_column_bytes; }
 
@@ -113,8 +82,10 @@ class PlatformTop : public sc_core::sc_module {
   std::vector<std::unique_ptr<sc_core::sc_signal<bool>>> m_irq;
   std::unique_ptr<sc::HostCpu> m_host;
   uint64_t m_record_bytes = 0, m_column_bytes = 0;
-  std::vector<hw::Record> m_halo_buf;
-  std::vector<Fault> m_faults;
+  std::unique_ptr<FaultInjector> m_faults;
+  std::unique_ptr<EdgeExchange> m_exchange;
+  std::unique_ptr<MemoryReadout> m_readout;
+  std::vector<uint64_t> m_board_base;
   std::vector<std::function<void(int64_t, bool)>> m_boundary_hooks;
   // The constructor's steps, in order.
   void make_record();
@@ -122,33 +93,10 @@ class PlatformTop : public sc_core::sc_module {
   void make_bus();
   sc::HostCpu::Params host_params(bool software_on_host, const std::function<bool()>& stop_requested);
   void add_board(int b, sc::HostCpu::Params& hp, const std::function<bool()>& stop_requested);
+  void make_beside_boards();
   void connect_engine();
   bool exchange_via_host() const;
   uint64_t particle_bytes() const;  // the host buffer's particle part: a full column per column
-  void step_boundary();
-  // The neighbours' edge columns, whole, into every board's halo areas and engine: from the
-  // host's buffer for the first step (the host holds every column), from the owner's SRAM on
-  // a restart. Untimed.
-  void deliver_halos(bool from_host);
-  // A board's halo area `which` takes the arrivals of the neighbour's edge column k after the
-  // kept records the exchange delivered; then the board's engine reads the column from there.
-  void read_halos();
-  void carry_movers(int from, int to, int k, int side, std::vector<hw::Record>& recs);
-  void copy_records(sc::Board& src, int k, size_t from, size_t n, sc::Board& dst, int which);
-  std::vector<uint8_t> m_bytes;
-  std::vector<uint64_t> m_board_base;
-  std::unique_ptr<hw::ColumnsView> m_view;
-  void debug_read(uint64_t address, uint8_t* data, size_t bytes);
-  static void flip_bit(sc::SramBank& bank, uint64_t offset, int bit);
-  void watch_fault(Fault& f, int board, int bank, uint64_t offset);
-  void note_hit(Fault& f, int column, uint64_t in_area, int records);
-  void inject(Fault& f);
-  void bram_loaded(int board, int column);
- public:
-  // Bytes a particle takes in a block-RAM slot (the paper's layout), and a slot's bytes.
-  uint64_t bram_record_bytes() const;
- private:
-  void in_flight(size_t board, int which, int64_t step);
 };
 
 }  // namespace demvp

@@ -150,7 +150,7 @@ void EngineSet::move_across() {
       if (to < 0 || to >= B) continue;
       m_parts[static_cast<size_t>(b)]->take_movers(k, side, m_movers);
       if (m_movers.empty()) continue;
-      if (m_mover_path) m_mover_path(b, to, k, side, m_movers);
+      if (m_mover_path) m_mover_path(to, k, side, m_movers);
       m_parts[static_cast<size_t>(to)]->give_movers(k, side, m_movers);
     }
 }

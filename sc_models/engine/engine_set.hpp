@@ -73,10 +73,10 @@ class EngineSet final : public EngineView {
   // engine as the owner holds it, at construction and at every step boundary (the platform
   // delivers the bytes its SRAM holds instead, and sets this off).
   void set_copy_halos(bool on) { m_copy_halos = on; }
-  // How a mover reaches another board: `recs` left board `from` for column `k` of board `to`
-  // (side 0: from its left neighbour, 1: from its right), to be written to and read back from
-  // that board's memory. Unset: handed over as they are (the functional tests).
-  using MoverPath = std::function<void(int from, int to, int k, int side, std::vector<Record>& recs)>;
+  // How a mover reaches another board: `recs` left a neighbour board for column `k` of board
+  // `to` (side 0: from its left neighbour, 1: from its right), to be written to and read back
+  // from that board's memory. Unset: handed over as they are (the functional tests).
+  using MoverPath = std::function<void(int to, int k, int side, std::vector<Record>& recs)>;
   void set_mover_path(MoverPath f) { m_mover_path = std::move(f); }
 
   // Every part's state, then the set's own statistics (a checkpoint between steps).
