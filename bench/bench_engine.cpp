@@ -149,8 +149,7 @@ uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
 int main(int argc, char** argv) {
   using namespace demvp;
   namespace po = boost::program_options;
-  std::string config;
-  std::vector<std::string> sets;
+  cli::ConfigOptions config;
   bool want_hash = false, shuffle_ids = false, with_reference = false;
   int repeat = 1;
   int64_t n = 200000, steps = 1000;
@@ -166,17 +165,15 @@ int main(int argc, char** argv) {
   desc.add_options()
       ("particles", demvp::io::integer_value(&n, 2, 20000000, "--particles"), "scenario.particles (default 200000)")
       ("steps", demvp::io::integer_value(&steps, 1, 100000000, "--steps"), "steps per run (default 1000)")
-      ("config", po::value(&config), "initialisation file (INI); defaults if omitted")
-      ("set", po::value(&sets)->composing(), "override section.key=value (repeatable)")
       ("hash", po::bool_switch(&want_hash), "print a 64-bit FNV-1a hash of the final state (every field)")
       ("shuffle-ids", po::bool_switch(&shuffle_ids), "permute the particle ids (fixed seed)")
       ("repeat", demvp::io::integer_value(&repeat, 1, 1000, "--repeat"), "run the whole case N times; best and median (default 1)")
       ("reference", po::bool_switch(&with_reference), "run the float reference after each engine run; the ratio");
+  config.add_to(desc);
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
     if (n < 1 || steps < 0 || repeat < 1)
       throw cli::UsageError("--particles >= 1, --steps >= 0 and --repeat >= 1 are allowed");
-    Config cfg = config.empty() ? Config{} : load_config_file(config);
-    for (const std::string& s : sets) apply_override(cfg, s);
+    Config cfg = config.load();
     cfg.scenario.particles = n;
     validate(cfg);
     Assembly a = generate(cfg);

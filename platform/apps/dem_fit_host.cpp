@@ -2,7 +2,6 @@
 // (3120 s for 100,000 particles and 1000 steps on the 1 GHz Pentium III, section 5) by running
 // the float reference on the benchmark configuration and counting its work.
 // Usage: dem_fit_host [--config configs/benchmark.ini] [--set k=v ...]
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -17,15 +16,9 @@
 namespace po = boost::program_options;
 using namespace demvp;
 
-namespace {
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-}  // namespace
-
 int main(int argc, char** argv) {
   demvp::io::ignore_sigpipe();
-  std::string config;
-  std::vector<std::string> sets;
+  cli::ConfigOptions config;
   const cli::Program program{
       "dem_fit_host", "[--config FILE] [--set SECTION.KEY=VALUE]...",
       "Fits host.software_scale to the paper's software figure (3120 s for 100,000 particles and\n"
@@ -33,12 +26,9 @@ int main(int argc, char** argv) {
       {"dem_fit_host --config configs/benchmark.ini"},
       {}};
   po::options_description desc("options");
-  desc.add_options()(
-      "config", po::value(&config), "benchmark configuration (defaults if omitted)")(
-      "set", po::value(&sets)->composing(), "override section.key=value (repeatable)");
+  config.add_to(desc, "benchmark configuration (defaults if omitted)");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
-    Config cfg = config.empty() ? Config{} : load_config_file(config);
-    for (const auto& s : sets) apply_override(cfg, s);
+    Config cfg = config.load();
     // The figure is for the benchmark's size: a different size given explicitly is refused, not
     // silently replaced; left unset, it is the benchmark's.
     auto size_key = [&](const char* key, int64_t& v, int64_t want) {
@@ -53,19 +43,18 @@ int main(int argc, char** argv) {
     size_key("run.steps", cfg.run.steps, kCalibrationSteps);
     validate(cfg);
     std::printf("running the float reference on %s%s: %lld particles, %lld steps\n", cfg.source.c_str(),
-                sets.empty() ? "" : (" with " + std::to_string(sets.size()) + " --set").c_str(),
+                config.sets.empty() ? "" : (" with " + std::to_string(config.sets.size()) + " --set").c_str(),
                 static_cast<long long>(cfg.scenario.particles), static_cast<long long>(cfg.run.steps));
     std::fflush(stdout);
     const Assembly a = generate(cfg);
     ReferenceSim ref(cfg, a);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    for (int64_t s = 0; s < cfg.run.steps && !g_signal; ++s) ref.step();
-    if (g_signal) {  // stopped: no fit from part of the run
+    cli::catch_stop_signals();
+    for (int64_t s = 0; s < cfg.run.steps && !cli::stop_signal(); ++s) ref.step();
+    if (cli::stop_signal()) {  // stopped: no fit from part of the run
       std::fprintf(stderr, "dem_fit_host: stopped by signal %d after %lld of %lld steps; no fit\n",
-                   static_cast<int>(g_signal), static_cast<long long>(ref.steps_done()),
+                   cli::stop_signal(), static_cast<long long>(ref.steps_done()),
                    static_cast<long long>(cfg.run.steps));
-      return 128 + g_signal;
+      return 128 + cli::stop_signal();
     }
     const HostCostModel model(cfg.host);
     const ReferenceCounts& c = ref.counts();

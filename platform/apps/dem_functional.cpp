@@ -2,7 +2,6 @@
 // and as the yardstick of the platform's overhead.
 // Usage: dem_functional [--config FILE] [--set k=v ...] [--state-out FILE]
 #include <chrono>
-#include <csignal>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -21,16 +20,11 @@
 namespace po = boost::program_options;
 using namespace demvp;
 
-namespace {
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-}  // namespace
-
 int main(int argc, char** argv) {
   io::ignore_sigpipe();
-  std::string config, state_out;
+  cli::ConfigOptions config;
+  std::string state_out;
   bool force = false;
-  std::vector<std::string> sets;
   const cli::Program program{
       "dem_functional", "[--config FILE] [--set SECTION.KEY=VALUE]... [--state-out FILE]",
       "Runs the untimed 16-bit column engine alone (no SystemC, no timing) and prints the particles\n"
@@ -39,37 +33,33 @@ int main(int argc, char** argv) {
        "dem_functional --config configs/small.ini --state-out final.txt"},
       {}};
   po::options_description desc("options");
+  config.add_to(desc);
   desc.add_options()(
-      "config", po::value(&config), "initialisation file (INI); defaults if omitted")(
-      "set", po::value(&sets)->composing(), "override section.key=value (repeatable)")(
       "state-out", po::value(&state_out), "write the final particle state (text) to this file")(
       "force", po::bool_switch(&force), "replace an existing read-only --state-out");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
-    Config cfg = config.empty() ? Config{} : load_config_file(config);
-    for (const auto& s : sets) apply_override(cfg, s);
-    validate(cfg);
+    Config cfg = config.load_checked();
     {  // every path, before the run (software/io/output_set.hpp)
       io::OutputSet out;
       out.force(force);
-      out.input("--config", config);
+      out.input("--config", config.file);
       out.file("--state-out", state_out);
       out.check();
     }
     const Assembly a = generate(cfg);
     hw::ColumnEngine e(cfg, a);
     const auto t0 = std::chrono::steady_clock::now();
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    for (int64_t s = 0; s < cfg.run.steps && !g_signal; ++s) e.run(1);
-    if (g_signal) {  // stopped: nothing written
+    cli::catch_stop_signals();
+    for (int64_t s = 0; s < cfg.run.steps && !cli::stop_signal(); ++s) e.run(1);
+    if (cli::stop_signal()) {  // stopped: nothing written
       std::fprintf(stderr, "dem_functional: stopped by signal %d after %lld of %lld steps; nothing written\n",
-                   static_cast<int>(g_signal), static_cast<long long>(e.step()), static_cast<long long>(cfg.run.steps));
-      return 128 + g_signal;
+                   cli::stop_signal(), static_cast<long long>(e.step()), static_cast<long long>(cfg.run.steps));
+      return 128 + cli::stop_signal();
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!state_out.empty()) io::write_file_atomic(state_out, dump_state(e));  // the file before the talk
     std::printf("functional engine (%s%s): %lld particles (of %lld at start), %lld steps, %.3f s wall\n",
-                cfg.source.c_str(), sets.empty() ? "" : (" with " + std::to_string(sets.size()) + " --set").c_str(),
+                cfg.source.c_str(), config.sets.empty() ? "" : (" with " + std::to_string(config.sets.size()) + " --set").c_str(),
                 static_cast<long long>(e.particles()), static_cast<long long>(a.particles.size()),
                 static_cast<long long>(cfg.run.steps), wall);
     if (!state_out.empty()) std::printf("final state written to %s\n", state_out.c_str());

@@ -5,7 +5,6 @@
 
 #include <ctime>
 
-#include <csignal>
 
 #include <algorithm>
 #include <chrono>
@@ -51,13 +50,12 @@ using namespace demvp;
 
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
 constexpr int kMaxThreads = 256;
 constexpr int64_t kMaxEvery = 1000000000000;  // steps between periodic outputs
-extern "C" void on_signal(int sig) { g_signal = sig; }
 
 struct Options {
-  std::string config, report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
+  cli::ConfigOptions config;  // --config, --set
+  std::string report, vcd, trace_steps = "0:0", debugger, state_out, vtk_dir;
   std::string checkpoint_dir, restart, timeline, png_dir;
   std::string outdir, command_line;  // the run's folder (RunRecord), the command line for the report
   bool force = false;
@@ -66,7 +64,7 @@ struct Options {
   static constexpr int64_t kUnset = INT64_MIN;
   int64_t png_every = kUnset, png_size = 1024;
   double png_speed_max = 0;  // 0: default_speed_max
-  std::vector<std::string> sets, faults, dumps, column_dumps;
+  std::vector<std::string> faults, dumps, column_dumps;
   int checkpoint_keep = 0;  // 0: every checkpoint written stays
   bool print_config = false, no_software = false, quiet = false, software_on_host = false;
   bool strict = false, verbose = false;
@@ -92,7 +90,7 @@ int64_t count_nonfinite(const Snapshot& s) {
 void check_outputs(const Options& opt, const Config& cfg, int64_t start_step) {
   io::OutputSet set;
   set.force(opt.force);
-  set.input("--config", opt.config);
+  set.input("--config", opt.config.file);
   set.input("--restart", opt.restart);
   set.file("--report", opt.report);
   set.file("--state-out", opt.state_out);
@@ -115,12 +113,12 @@ void check_outputs(const Options& opt, const Config& cfg, int64_t start_step) {
 Config load_run_config(const Options& opt, Checkpoint& ckpt) {
   Config cfg;
   if (!opt.restart.empty()) {
-    if (!opt.config.empty())
+    if (!opt.config.file.empty())
       throw ConfigError("--restart takes the configuration from the checkpoint; --config is not allowed with it");
     ckpt = read_checkpoint(opt.restart);
     cfg = parse_config_text(ckpt.config_text, opt.restart);
     cfg.source = ckpt.config_source;
-    for (const std::string& s : opt.sets) {
+    for (const std::string& s : opt.config.sets) {
       const size_t eq = s.find('=');
       std::string key = s.substr(0, eq);
       key.erase(0, key.find_first_not_of(" \t"));
@@ -134,8 +132,7 @@ Config load_run_config(const Options& opt, Checkpoint& ckpt) {
       throw ConfigError("--set run.steps = " + std::to_string(cfg.run.steps) + " with --restart '" + opt.restart +
                         "': allowed: run.steps >= " + std::to_string(ckpt.step) + ", the checkpoint's step");
   } else {
-    cfg = opt.config.empty() ? Config{} : load_config_file(opt.config);
-    for (const std::string& s : opt.sets) apply_override(cfg, s);
+    cfg = opt.config.load();
   }
   validate(cfg);
   return cfg;
@@ -280,8 +277,8 @@ void refuse_unused_bytes(PlatformTop& top, const Config& cfg, const Assembly& as
   for (const FaultInjector::Fault& f : faults)
     if ((f.bram >= 0 || f.side >= 0) && f.step <= first) return;
   hw::ColumnEngine engine(cfg, assembly);
-  for (int64_t s = 0; s < first && !g_signal; ++s) engine.run(1);
-  if (g_signal) return;  // the run stops at its first step boundary
+  for (int64_t s = 0; s < first && !cli::stop_signal(); ++s) engine.run(1);
+  if (cli::stop_signal()) return;  // the run stops at its first step boundary
   for (const FaultInjector::Fault& f : faults) {
     if (f.bram >= 0 || f.side >= 0 || f.step != first) continue;
     sc::Board& b = top.board(f.board);
@@ -316,10 +313,9 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   for (const std::string& d : opt.column_dumps) parse_column_dump(d, cfg);
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  cli::catch_stop_signals();
   auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
-                                           opt.software_on_host, [] { return g_signal != 0; });
+                                           opt.software_on_host, [] { return cli::stop_signal() != 0; });
   for (const FaultInjector::Fault& f : faults) {
     if (opt.strict) refuse_idle_fault(*top, f);
     top->fault_injector().add(f);
@@ -449,7 +445,7 @@ void attach_vtk(const Options& opt, const Config& cfg, int64_t start_step, Platf
 void attach_debugger(const Options& opt, const Config& cfg, const Assembly& assembly, int64_t start_step,
                      PlatformTop& top, Outputs& out) {
   if (opt.debugger.empty()) return;
-  out.dbg = std::make_unique<Debugger>(cfg, assembly, opt.debugger + ".tmp");
+  out.dbg = std::make_unique<Debugger>(cfg, assembly, io::temp_name(opt.debugger));
   if (!out.dbg->ok())
     throw ConfigError("--debugger '" + opt.debugger + "': cannot write it: " + std::strerror(errno));
   Debugger& dbg = *out.dbg;
@@ -500,7 +496,7 @@ void attach_png(const Options& opt, const Config& cfg, int64_t start_step, Platf
 // every file output is completed (renamed into place) or its error thrown.
 void finish_outputs(const Options& opt, PlatformTop& top, Outputs& out) {
   out.progress.reset();
-  if (!out.ckpt_error.empty() && g_signal == 0) throw std::runtime_error(out.ckpt_error);
+  if (!out.ckpt_error.empty() && cli::stop_signal() == 0) throw std::runtime_error(out.ckpt_error);
   if (!top.host().finished()) throw std::runtime_error("the simulation stopped before the host finished");
   if (!opt.software_on_host) top.readout().adopt_readback();  // what the host read back over PCI
   std::string err;
@@ -532,13 +528,13 @@ void software_figures(const Options& opt, const Config& cfg, const Assembly& ass
     info.software_counts = top.host().software()->counts();
     info.software_time_s = top.host().phases().total.to_seconds();
   } else if (!opt.no_software) {
-    if (g_signal != 0) {  // stopped before the reference (or in the read-back): no speedup
+    if (cli::stop_signal() != 0) {  // stopped before the reference (or in the read-back): no speedup
       info.complete = false;
       return;
     }
     ReferenceSim ref(cfg, assembly);
-    for (int64_t s = 0; s < cfg.run.steps && g_signal == 0; ++s) ref.step();
-    if (g_signal != 0) {  // stopped: no speedup, and the report says it is incomplete
+    for (int64_t s = 0; s < cfg.run.steps && cli::stop_signal() == 0; ++s) ref.step();
+    if (cli::stop_signal() != 0) {  // stopped: no speedup, and the report says it is incomplete
       info.complete = false;
       return;
     }
@@ -552,15 +548,15 @@ void software_figures(const Options& opt, const Config& cfg, const Assembly& ass
 // The exit code after the report: 128 + the signal that stopped the run, 3 when --strict finds
 // a failure the hardware would have hidden, else 0.
 int exit_code(const Options& opt, const Config& cfg, const RunInfo& info, const Outputs& out, const Json& report) {
-  if (g_signal != 0) {
+  if (cli::stop_signal() != 0) {
     if (!out.ckpt_error.empty()) std::cerr << "dem_platform: error: " << out.ckpt_error << "\n";
     const bool in_reference = integer(report, "steps") >= cfg.run.steps;  // the platform was done
-    std::cerr << "dem_platform: stopped by signal " << g_signal
+    std::cerr << "dem_platform: stopped by signal " << cli::stop_signal()
               << (in_reference ? " in the software reference, after the platform's " : " after ")
               << integer(report, "steps") << " of " << cfg.run.steps << " steps"
               << (info.complete ? "" : "; the report is marked incomplete")
               << (out.ckpt_last.empty() ? "" : "; checkpoint " + out.ckpt_last + " (continue with --restart)") << "\n";
-    return 128 + g_signal;
+    return 128 + cli::stop_signal();
   }
   if (opt.strict) {
     // Only what changes the physics: candidates refused beyond the slots that do not touch are
@@ -584,7 +580,7 @@ int run(const Options& opt) {
   const Config cfg = load_run_config(opt, ckpt);
   check_checkpoint_options(opt);
   if (opt.print_config) {
-    for (const std::string& n : io::repeated_sets(opt.sets)) std::cout << "# " << n << "\n";
+    for (const std::string& n : io::repeated_sets(opt.config.sets)) std::cout << "# " << n << "\n";
     std::cout << print_config(cfg);
     return 0;
   }
@@ -669,9 +665,8 @@ int sc_main(int argc, char* argv[]) {
   io::ignore_sigpipe();
   Options opt;
   po::options_description desc("options");
+  opt.config.add_to(desc);
   desc.add_options()
-      ("config", po::value(&opt.config), "initialisation file (INI); defaults if omitted")
-      ("set", po::value(&opt.sets)->composing(), "override section.key=value (repeatable)")
       ("print-config", po::bool_switch(&opt.print_config), "print the resolved configuration and exit")
       ("outdir", po::value(&opt.outdir),
        "the run's folder: report.json, config.ini (re-runs the run), log.txt (step log), summary.txt "

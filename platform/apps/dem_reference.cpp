@@ -23,7 +23,6 @@
 // the run that names the key.
 #include <cmath>
 #include <cstdio>
-#include <csignal>
 #include <sstream>
 #include <iostream>
 #include <random>
@@ -43,32 +42,26 @@ using namespace demvp;
 
 namespace {
 
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
-
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+// Every digit of a double (the LAMMPS deck and the messages give the values exactly).
+std::string exact(double v) { return io::format_number(v, "%.17g"); }
 
 // The configurations the LAMMPS deck reproduces term by term (docs/reference.md).
 void check_lammps_representable(const Config& cfg, const Physics& p, const Assembly& a) {
   const std::string at = cfg.source + ": ";
   if (p.local_damping != 0)
-    throw ConfigError(at + "physics.local_damping = " + num(p.local_damping) +
+    throw ConfigError(at + "physics.local_damping = " + exact(p.local_damping) +
                       ": LAMMPS's gran/hooke/history has no Cundall local damping; allowed for "
                       "--lammps-in: 0");
   if (p.walls != WallKind::reflect)
     throw ConfigError(at + "physics.walls = spring: the LAMMPS deck uses fix wall/reflect; "
                       "allowed for --lammps-in: reflect");
   if (p.gamma_t != 0)
-    throw ConfigError(at + "physics.gamma_t_ratio = " + num(cfg.physics.gamma_t_ratio) +
+    throw ConfigError(at + "physics.gamma_t_ratio = " + exact(cfg.physics.gamma_t_ratio) +
                       " with physics.gamma_n > 0: LAMMPS limits spring plus dashpot together and "
                       "rescales the stored shear displacement, this project clamps the spring "
                       "first (docs/physics.md); allowed for --lammps-in: 0");
   if (p.gravity != 0)
-    throw ConfigError(at + "physics.gravity = " + num(p.gravity) +
+    throw ConfigError(at + "physics.gravity = " + exact(p.gravity) +
                       ": the LAMMPS deck has no gravity; allowed for --lammps-in: 0 (or auto "
                       "with a scenario other than deposit)");
   for (const auto& q : a.particles)
@@ -86,17 +79,17 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
     f << "LAMMPS data file: the initial assembly of " << cfg.source
       << " as the float reference holds it (dem_reference)\n\n"
       << s.size() << " atoms\n1 atom types\n\n"
-      << "0 " << num(W) << " xlo xhi\n0 " << num(H) << " ylo yhi\n"
-      << num(-R) << " " << num(R) << " zlo zhi\n\n"
+      << "0 " << exact(W) << " xlo xhi\n0 " << exact(H) << " ylo yhi\n"
+      << exact(-R) << " " << exact(R) << " zlo zhi\n\n"
       // atom_style sphere: id type diameter density x y z. The mass is set by the deck.
       << "Atoms # sphere\n\n";
     for (size_t k = 0; k < s.size(); ++k)
-      f << s.id[k] + 1 << " 1 " << num(p.diameter) << " 1 " << num(s.x[k]) << " " << num(s.y[k])
+      f << s.id[k] + 1 << " 1 " << exact(p.diameter) << " 1 " << exact(s.x[k]) << " " << exact(s.y[k])
         << " 0\n";
     f << "\nVelocities\n\n";
     for (size_t k = 0; k < s.size(); ++k)
-      f << s.id[k] + 1 << " " << num(s.vx[k]) << " " << num(s.vy[k]) << " 0 0 0 "
-        << num(s.omega[k]) << "\n";
+      f << s.id[k] + 1 << " " << exact(s.vx[k]) << " " << exact(s.vy[k]) << " 0 0 0 "
+        << exact(s.omega[k]) << "\n";
     io::write_file_atomic(data_path, f.str());
   }
   // gran/hooke/history: Fn = kn delta - meff gamma_n vn with meff = m_i m_j / (m_i + m_j) =
@@ -105,24 +98,24 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
   const double kn = p.kn * kn_factor, kt = p.kt * kn_factor;
   std::ostringstream f;
   f << "# The float reference's run of " << cfg.source << " in LAMMPS (written by dem_reference;\n"
-    << "# docs/reference.md, \"Against LAMMPS\"). kn = " << num(p.kn) << " N/m";
-  if (kn_factor != 1) f << " scaled by " << num(kn_factor) << " (deliberately wrong)";
+    << "# docs/reference.md, \"Against LAMMPS\"). kn = " << exact(p.kn) << " N/m";
+  if (kn_factor != 1) f << " scaled by " << exact(kn_factor) << " (deliberately wrong)";
   f << "\nunits si\ndimension 2\natom_style sphere\nboundary f f p\ncomm_modify vel yes\n"
     << "read_data " << data_path << "\n"
-    << "set group all mass " << num(p.mass) << "\n"
-    << "pair_style gran/hooke/history " << num(kn) << " " << num(kt) << " "
-    << num(p.gamma_n / meff) << " 0 " << num(p.friction) << " 0 limit_damping\n"
+    << "set group all mass " << exact(p.mass) << "\n"
+    << "pair_style gran/hooke/history " << exact(kn) << " " << exact(kt) << " "
+    << exact(p.gamma_n / meff) << " 0 " << exact(p.friction) << " 0 limit_damping\n"
     << "pair_coeff * *\n"
-    << "neighbor " << num(0.2 * p.diameter) << " bin\n"
+    << "neighbor " << exact(0.2 * p.diameter) << " bin\n"
     << "neigh_modify delay 0 every 1 check yes\n"
-    << "timestep " << num(p.dt) << "\n"
+    << "timestep " << exact(p.dt) << "\n"
     // Velocity Verlet with forces from v(t - dt/2): the leapfrog of docs/physics.md, step for
     // step; disc: I = m R^2 / 2.
     << "fix integrate all nve/sphere disc\n"
     << "fix plane all enforce2d\n"
     // Reflection of the centre about the plane at R from each wall, as physics.walls = reflect.
-    << "fix walls all wall/reflect xlo " << num(R) << " xhi " << num(W - R) << " ylo " << num(R)
-    << " yhi " << num(H - R) << "\n"
+    << "fix walls all wall/reflect xlo " << exact(R) << " xhi " << exact(W - R) << " ylo " << exact(R)
+    << " yhi " << exact(H - R) << "\n"
     // The reference's measures: at the end of step T LAMMPS holds v(T) = v(T - dt/2) + a with
     // a = F(T) dt / (2 m); so v(T - dt/2) = v - a and v(T - dt/2) . v(T + dt/2) = |v|^2 - |a|^2.
     << "variable ha atom 0.5*dt/mass\n"
@@ -147,8 +140,8 @@ void write_lammps(const Config& cfg, const Physics& p, const Snapshot& s, const 
 
 int main(int argc, char** argv) {
   io::ignore_sigpipe();
-  std::string config, measures, lmp_data, lmp_in, lmp_out = "lammps_measures.txt";
-  std::vector<std::string> sets;
+  cli::ConfigOptions config;
+  std::string measures, lmp_data, lmp_in, lmp_out = "lammps_measures.txt";
   int64_t steps = -1, every = 50;
   double kn_factor = 1, jitter = 0;
   uint64_t jitter_seed = 1;
@@ -164,8 +157,8 @@ int main(int argc, char** argv) {
        "dem_reference --config tests/configs/lammps.ini --measures m.csv --lammps-data a.data --lammps-in in.lammps"},
       {}};
   po::options_description desc("options");
-  desc.add_options()("config", po::value(&config), "initialisation file (INI; required)")(
-      "set", po::value(&sets)->composing(), "override section.key=value")(
+  config.add_to(desc, "initialisation file (INI; required)");
+  desc.add_options()(
       "steps", io::integer_value(&steps, 0, 1000000000, "--steps"), "steps (default run.steps)")(
       "every", io::integer_value(&every, 1, 1000000000, "--every"), "measure every this many steps (default 50)")(
       "measures", po::value(&measures), "CSV of step,mean_speed,kinetic,contacts")(
@@ -177,10 +170,7 @@ int main(int argc, char** argv) {
       "jitter-seed", io::unsigned_value(&jitter_seed, 0, UINT64_MAX, "--jitter-seed"), "seed of --jitter (std::mt19937_64)")(
       "force", po::bool_switch(&force), "replace existing read-only output files");
   return cli::run(program, desc, argc, argv, [&](const po::variables_map&) {
-    if (config.empty()) throw ConfigError("--config FILE is required");
-    Config cfg = load_config_file(config);
-    for (const auto& s : sets) apply_override(cfg, s);
-    validate(cfg);
+    Config cfg = config.load_checked(true);
     if (steps < 0) steps = cfg.run.steps;
     if (every < 1 || every > 1000000000)
       throw ConfigError("--every = " + std::to_string(every) + " is out of range; allowed: 1..1e9");
@@ -193,14 +183,13 @@ int main(int argc, char** argv) {
     {  // every path, before the run (software/io/output_set.hpp)
       io::OutputSet out;
       out.force(force);
-      out.input("--config", config);
+      out.input("--config", config.file);
       out.file("--measures", measures);
       out.file("--lammps-data", lmp_data);
       out.file("--lammps-in", lmp_in);
       out.check();
     }
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    cli::catch_stop_signals();
     Assembly a = generate(cfg);
     if (jitter > 0) {
       std::mt19937_64 rng(jitter_seed);
@@ -230,12 +219,12 @@ int main(int argc, char** argv) {
     for (int64_t t = 0; t <= steps; ++t) {
       if (!measures.empty() && t % every == 0) measure();
       if (t < steps) sim.step();
-      if (g_signal) break;
+      if (cli::stop_signal()) break;
     }
-    if (g_signal) {  // stopped: nothing half-written
+    if (cli::stop_signal()) {  // stopped: nothing half-written
       std::fprintf(stderr, "dem_reference: stopped by signal %d after %lld of %lld steps; no measures written\n",
-                   static_cast<int>(g_signal), static_cast<long long>(sim.steps_done()), static_cast<long long>(steps));
-      return 128 + g_signal;
+                   cli::stop_signal(), static_cast<long long>(sim.steps_done()), static_cast<long long>(steps));
+      return 128 + cli::stop_signal();
     }
     if (!measures.empty()) io::write_file_atomic(measures, m);
     std::printf("float reference: %zu particles, %lld steps, kn = %.9g N/m, dt = %.9g s\n",

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "io/numbers.hpp"
 #include "io/output_set.hpp"
 #include "top/report.hpp"
 
@@ -35,12 +36,6 @@ Rgb viridis(double t) {
   };
   return {mix(stops[i].r, stops[i + 1].r), mix(stops[i].g, stops[i + 1].g),
           mix(stops[i].b, stops[i + 1].b)};
-}
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
 }
 
 }  // namespace
@@ -151,7 +146,7 @@ Layout layout_of(const std::vector<PngPanel>& panels, const Physics& phys, const
   l.hd = std::max(1, static_cast<int>(std::lround(phys.height * l.scale)));
   l.fs = style.size_px >= 512 ? 2 : 1;
   l.font_px = 7.0 * l.fs + 4;
-  l.vmax = fmt("%.3g", style.speed_max);
+  l.vmax = io::format_number(style.speed_max, "%.3g");
   {
     Cairo m(1, 1);
     font(m.cr, l.font_px);

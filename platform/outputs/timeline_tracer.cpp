@@ -1,5 +1,6 @@
 #include "outputs/timeline_tracer.hpp"
 
+#include "io/output_set.hpp"
 #include "top/report.hpp"
 
 #include <cerrno>
@@ -39,7 +40,7 @@ int64_t TimelineTracer::Var::value() const {
 
 TimelineTracer::TimelineTracer(sc_core::sc_module_name name, std::string path, int64_t first_step,
                                int64_t last_step, uint64_t max_bytes)
-    : sc_core::sc_module(name), m_path(std::move(path)), m_tmp(m_path + ".tmp"),
+    : sc_core::sc_module(name), m_path(std::move(path)), m_tmp(io::temp_name(m_path)),
       m_first(first_step), m_last(last_step), m_max_bytes(max_bytes) {
   m_file = open_tmp_for_writing(m_tmp);
   if (!m_file) throw std::runtime_error("--timeline: cannot write '" + m_path + "': " + std::strerror(errno));

@@ -1,5 +1,6 @@
 #include "outputs/vcd_tracer.hpp"
 
+#include "io/output_set.hpp"
 #include "top/report.hpp"
 
 #include <algorithm>
@@ -11,7 +12,7 @@ namespace demvp {
 
 VcdTracer::VcdTracer(sc_core::sc_module_name name, std::string path, int64_t first_step,
                      int64_t last_step, uint64_t max_bytes)
-    : sc_core::sc_module(name), m_path(std::move(path)), m_tmp(m_path + ".tmp"),
+    : sc_core::sc_module(name), m_path(std::move(path)), m_tmp(io::temp_name(m_path)),
       m_first(first_step), m_last(last_step), m_max_bytes(max_bytes) {}
 
 VcdTracer::~VcdTracer() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -141,6 +142,37 @@ int run(const Program& p, po::options_description& desc, int argc, char** argv,
     std::cerr << p.name << ": error: " << e.what() << "\n";
     return 1;
   }
+}
+
+namespace {
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void note_stop_signal(int sig) { g_stop_signal = sig; }
+}  // namespace
+
+void catch_stop_signals() {
+  std::signal(SIGINT, note_stop_signal);
+  std::signal(SIGTERM, note_stop_signal);
+}
+
+int stop_signal() { return g_stop_signal; }
+
+void ConfigOptions::add_to(boost::program_options::options_description& desc, const char* file_help) {
+  namespace po = boost::program_options;
+  desc.add_options()("config", po::value(&file), file_help)(
+      "set", po::value(&sets)->composing(), "override section.key=value (repeatable)");
+}
+
+Config ConfigOptions::load(bool required) const {
+  if (required && file.empty()) throw ConfigError("--config FILE is required");
+  Config cfg = file.empty() ? Config{} : load_config_file(file);
+  for (const std::string& s : sets) apply_override(cfg, s);
+  return cfg;
+}
+
+Config ConfigOptions::load_checked(bool required) const {
+  Config cfg = load(required);
+  validate(cfg);
+  return cfg;
 }
 
 }  // namespace demvp::cli

@@ -16,6 +16,8 @@
 
 #include <boost/program_options.hpp>
 
+#include "config/config.hpp"
+
 namespace demvp::cli {
 
 // An error of the command line or of the input it names: one line on stderr, exit code 2.
@@ -46,6 +48,26 @@ std::string command_line(int argc, char** argv);
 
 // The help text (what --help prints).
 std::string help_text(const Program& p, const boost::program_options::options_description& desc);
+
+// --config FILE and --set SECTION.KEY=VALUE (repeatable), the same two options in every program
+// that runs a configuration (docs/configuration.md).
+struct ConfigOptions {
+  std::string file;
+  std::vector<std::string> sets;
+  // Adds both to desc; `file_help` says what the file is to this program.
+  void add_to(boost::program_options::options_description& desc,
+              const char* file_help = "initialisation file (INI); defaults if omitted");
+  // The file's configuration (the defaults without one, refused when `required`), then every
+  // --set in the order given. Throws ConfigError.
+  Config load(bool required = false) const;
+  // load(), then the cross-key checks (validate).
+  Config load_checked(bool required = false) const;
+};
+
+// From the call on, SIGINT and SIGTERM only note the signal: the program stops at its next step
+// boundary, says how far it got and exits 128 + N.
+void catch_stop_signals();
+int stop_signal();  // the signal noted, 0 for none
 
 // The whole front end: adds --help and --version to desc, parses argv, prints the help or the
 // version (exit 0), refuses positional arguments and unknown options, stores and notifies the

@@ -1,5 +1,7 @@
 #include "io/numbers.hpp"
 
+#include <cstdio>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -110,6 +112,12 @@ std::vector<std::string> repeated_sets(const std::vector<std::string>& sets) {
                     "): the last, " + echo_value(v.back()) + ", wins");
   }
   return notes;
+}
+
+std::string format_number(double v, const char* printf_format) {
+  char b[64];
+  std::snprintf(b, sizeof b, printf_format, v);
+  return b;
 }
 
 }  // namespace demvp::io

@@ -56,6 +56,9 @@ class SpecKeys {
   std::map<std::string, std::string> m_values;
 };
 
+// v printed with a printf format of one double ("%.6g": messages and tables; "%.17g": exact).
+std::string format_number(double v, const char* printf_format = "%.6g");
+
 // --set given more than once for one key: the last one wins (as a later line of the file would),
 // and each such key gets one line saying so ("--set run.steps given 2 times (3, 5): the last, 5,
 // wins"), which dem_platform --print-config shows as comments. Empty when every key is set once.

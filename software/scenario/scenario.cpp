@@ -9,6 +9,8 @@
 #include <random>
 #include <string>
 
+#include "io/numbers.hpp"
+
 namespace demvp {
 namespace {
 
@@ -16,12 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 // Random sequential addition jams near an area fraction of 0.547; up to this packing it completes
 // quickly, above it the lattice + Monte Carlo method is used.
 constexpr double kRsaMaxPacking = 0.45;
-
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 class Rng {
  public:
@@ -135,8 +131,8 @@ class Grid {
 [[noreturn]] void cannot_place(const Config& cfg, const std::string& why) {
   throw ConfigError(cfg.source + ": scenario.particles = " +
                     std::to_string(cfg.scenario.particles) + " cannot be placed at scenario." +
-                    "packing = " + fmt(cfg.scenario.packing) + " in a domain of scenario.height = " +
-                    fmt(cfg.scenario.height) + " diameters: " + why +
+                    "packing = " + io::format_number(cfg.scenario.packing) + " in a domain of scenario.height = " +
+                    io::format_number(cfg.scenario.height) + " diameters: " + why +
                     "; lower scenario.packing or raise scenario.particles / scenario.height");
 }
 
@@ -184,8 +180,8 @@ void place_lattice_mc(Grid& g, size_t n, double w, double h, double r, Rng& rng,
                       const Config& cfg) {
   const double d = 2 * r;
   if (lattice(d, w, h, d).sites() < static_cast<int64_t>(n))
-    cannot_place(cfg, "even a close-packed triangular lattice in the " + fmt(w / d) + " x " +
-                          fmt(h / d) + " diameter box holds only " +
+    cannot_place(cfg, "even a close-packed triangular lattice in the " + io::format_number(w / d) + " x " +
+                          io::format_number(h / d) + " diameter box holds only " +
                           std::to_string(lattice(d, w, h, d).sites()) + " discs");
   double lo = d, hi = std::max(w, h) + d;  // sites(lo) >= n; sites(hi) = 1
   if (lattice(hi, w, h, d).sites() >= static_cast<int64_t>(n)) lo = hi;
@@ -240,9 +236,9 @@ void generate_implosion(const Config& cfg, Assembly& a) {
   const int64_t n = cfg.scenario.particles;
   const double rows_d = std::floor(cfg.scenario.height / cfg.scenario.spacing);
   if (!(rows_d >= 1))
-    throw ConfigError(cfg.source + ": scenario.height = " + fmt(cfg.scenario.height) +
+    throw ConfigError(cfg.source + ": scenario.height = " + io::format_number(cfg.scenario.height) +
                       " diameters is less than one lattice row of scenario.spacing = " +
-                      fmt(cfg.scenario.spacing));
+                      io::format_number(cfg.scenario.spacing));
   const int64_t rows = std::min<int64_t>(static_cast<int64_t>(rows_d), n);
   const int64_t cols = (n + rows - 1) / rows;
   a.domain.width = static_cast<double>(cols) * s;
@@ -274,7 +270,7 @@ void generate_random(const Config& cfg, Assembly& a, bool moving) {
   // !(w >= d) also catches a width that overflowed to infinity or is NaN (a packing so small,
   // e.g. 1e-320, that N pi R^2 / (packing H) is not finite): the grid below would cast it.
   if (!(w >= d) || !(h >= d) || !std::isfinite(w))
-    cannot_place(cfg, "the box would be " + fmt(w / d) + " x " + fmt(h / d) +
+    cannot_place(cfg, "the box would be " + io::format_number(w / d) + " x " + io::format_number(h / d) +
                           " diameters, narrower than one disc");
   const size_t n = static_cast<size_t>(n64);
   a.domain.width = w;
@@ -346,17 +342,17 @@ Assembly generate(const Config& cfg) {
     case ScenarioKind::deposit: generate_random(cfg, a, false); break;
   }
   const double pop = expected_column_population(cfg, cfg.fpga.col_min_width);
-  const std::string column = "a column of fpga.col_min_width = " + fmt(cfg.fpga.col_min_width) +
-                             " diameters would hold about " + fmt(pop) + " particles";
+  const std::string column = "a column of fpga.col_min_width = " + io::format_number(cfg.fpga.col_min_width) +
+                             " diameters would hold about " + io::format_number(pop) + " particles";
   if (pop > cfg.fpga.bram_capacity)
     a.warnings.push_back(
-        "column overflow likely: with scenario.height = " + fmt(cfg.scenario.height) +
+        "column overflow likely: with scenario.height = " + io::format_number(cfg.scenario.height) +
         " diameters " + column + ", more than fpga.bram_capacity = " +
         std::to_string(cfg.fpga.bram_capacity) +
         "; the excess particles would be lost (lower scenario.height)");
   if (pop > cfg.fpga.col_high)
     a.warnings.push_back(
-        "columns too full: with scenario.height = " + fmt(cfg.scenario.height) + " diameters " +
+        "columns too full: with scenario.height = " + io::format_number(cfg.scenario.height) + " diameters " +
         column + ", more than fpga.col_high = " + std::to_string(cfg.fpga.col_high) +
         "; the adaptive boundaries cannot bring a column below its contraction threshold");
   return a;

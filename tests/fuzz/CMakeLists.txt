@@ -31,12 +31,14 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/software/config/config.cpp
   ${PROJECT_SOURCE_DIR}/software/config/record_layout.cpp
   ${PROJECT_SOURCE_DIR}/software/common/physics.cpp
-  ${PROJECT_SOURCE_DIR}/software/scenario/scenario.cpp)
+  ${PROJECT_SOURCE_DIR}/software/scenario/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/software/io/numbers.cpp)
 set(fuzz_headers
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_checks.hpp
   ${PROJECT_SOURCE_DIR}/software/config/config.hpp
   ${PROJECT_SOURCE_DIR}/software/common/physics.hpp
-  ${PROJECT_SOURCE_DIR}/software/scenario/scenario.hpp)
+  ${PROJECT_SOURCE_DIR}/software/scenario/scenario.hpp
+  ${PROJECT_SOURCE_DIR}/software/io/numbers.hpp)
 
 foreach(target config override)
   if(DEMVP_FUZZ_OK)
