@@ -17,6 +17,10 @@ find_package(Threads REQUIRED)
 target_include_directories(demvp_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demvp_engine PUBLIC demvp_datapath demvp_software Threads::Threads)
 
+# docs/record-layout.md's tables are this tool's output: the record it prints is the engine's.
+add_executable(sram_record_table tools/sram_record_table.cpp)
+target_link_libraries(sram_record_table PRIVATE demvp_engine demvp_cli demvp_io)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/CMakeLists.txt)
   add_subdirectory(modules)
 endif()

@@ -30,9 +30,6 @@ target_link_libraries(demvp_software PUBLIC demvp_config demvp_io Eigen3::Eigen)
 add_executable(gen_config_doc tools/gen_config_doc.cpp)
 target_link_libraries(gen_config_doc PRIVATE demvp_cli)
 
-# docs/record-layout.md's tables are this tool's output (the record format is in sc_models/engine).
-add_executable(sram_record_table tools/sram_record_table.cpp)
-target_link_libraries(sram_record_table PRIVATE demvp_engine demvp_cli demvp_io)
 
 # The command-line front end of every executable (--help, --version, argument checks; cli/).
 # version.cpp is written at every build (cli/version.cmake): the git commit of the tree built.

@@ -34,9 +34,6 @@ struct Format {
   double max_value() const;
 };
 
-// Floor division by 2^s for s >= 0, well defined for negative values.
-constexpr int64_t floor_shift(int64_t v, int s) { return v >= 0 ? (v >> s) : ~((~v) >> s); }
-
 namespace detail {
 // floor(v / 2^shift) rounded per mode, for 1 <= shift and 2^shift representable in T.
 template <class T>
@@ -168,7 +165,6 @@ constexpr int64_t wrap(int64_t v, int w) {
 
 // The raw value of x (a real number) in fmt, rounded to nearest, saturated.
 int64_t from_double(double x, const Format& fmt, uint64_t& sat);
-inline double to_double(int64_t raw, const Format& fmt);
 
 // A constant-coefficient multiplier (KCM): the constant quantised once, with as many fraction
 // bits as a w-bit word allows for its magnitude.
@@ -184,7 +180,3 @@ struct Kcm {
 
 }  // namespace demvp::fx
 
-#include <cmath>
-inline double demvp::fx::to_double(int64_t raw, const Format& fmt) {
-  return std::ldexp(static_cast<double>(raw), -fmt.f);
-}

@@ -3,7 +3,7 @@
 // columns are swapped between the SRAM and the block RAM), in host memory and in the edge
 // columns the boards exchange over PCI (section 6.1). The fields are declared once, in
 // config/record_layout.hpp (the paper and full layouts); this codec packs and unpacks by that
-// table, and docs/record-layout.md shows it (software/tools/sram_record_table prints it).
+// table, and docs/record-layout.md shows it (sc_models/tools/sram_record_table prints it).
 // Byte order little-endian; a signed field is two's complement, sign-extended on unpack.
 // No SystemC: the interface unit, the host driver and the edge exchange share this code.
 #pragma once
@@ -122,7 +122,7 @@ class SramRecord {
 
 // Markdown: the layout's byte table (byte, bit, bits, field, meaning).
 std::string markdown_table(const SramRecord& layout);
-// The tables of docs/record-layout.md (software/tools/sram_record_table prints them): the paper
+// The tables of docs/record-layout.md (sc_models/tools/sram_record_table prints them): the paper
 // layout at fmt and `slots`, the full layout at fmt and `slots` for a run of max_id + 1
 // particles, and both layouts' bytes per particle for every word length 8..kSlotForceBits (the
 // paper layout at `slots`, the full layout for every slot count 1..kMaxSlots).

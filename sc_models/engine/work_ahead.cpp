@@ -99,17 +99,17 @@ IfWork BoardWork::load(int k) {
 }
 
 CcWork BoardWork::contact_check(int k) {
-  wait_op(k - m_first, kCc);
+  wait_op(k - m_first, kContactCheck);
   return m_work[static_cast<size_t>(k - m_first)].cc;
 }
 
 FuWork BoardWork::force_update(int k) {
-  wait_op(k - m_first, kFu);
+  wait_op(k - m_first, kForceUpdate);
   return m_work[static_cast<size_t>(k - m_first)].fu;
 }
 
 MuWork BoardWork::movement_update(int k) {
-  wait_op(k - m_first, kMu);
+  wait_op(k - m_first, kMovementUpdate);
   return m_work[static_cast<size_t>(k - m_first)].mu;
 }
 
@@ -145,9 +145,9 @@ void BoardWork::run() {
           m_io.read(k);
           w.load = m_engine.load(k);
           break;
-        case kCc: w.cc = m_engine.contact_check(k); break;
-        case kFu: w.fu = m_engine.force_update(k); break;
-        case kMu: w.mu = m_engine.movement_update(k); break;
+        case kContactCheck: w.cc = m_engine.contact_check(k); break;
+        case kForceUpdate: w.fu = m_engine.force_update(k); break;
+        case kMovementUpdate: w.mu = m_engine.movement_update(k); break;
         case kStore:
           w.store = m_engine.store(k);
           m_pop_after[static_cast<size_t>(i)] = m_engine.population(k);

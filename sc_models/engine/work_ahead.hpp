@@ -77,7 +77,7 @@ class BoardWork final : public WorkSource {
 
  private:
   friend class WorkPool;
-  enum Op : uint8_t { kLoad, kCc, kFu, kMu, kStore, kOps };
+  enum Op : uint8_t { kLoad, kContactCheck, kForceUpdate, kMovementUpdate, kStore, kOps };
   void run();  // on a worker: the engine's calls of the step
   void wait_op(int i, Op op);
   void wait_done();

@@ -48,12 +48,12 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
     m_brams.push_back(std::make_unique<BlockRam>(("bram" + std::to_string(i)).c_str(), f.bram_capacity));
   build_units(cfg, banks);
   ControlUnit::Units u;
-  for (auto& b : m_brams) u.slots.push_back(b.get());
-  u.ccus = m_ccus;
-  u.fu = m_fu;
-  u.mu = m_mu;
-  u.ifu = m_ifu;
-  u.wb = m_wb;
+  for (auto& b : m_brams) u.block_rams.push_back(b.get());
+  u.contact_checks = m_ccus;
+  u.force_update = m_fu;
+  u.movement_update = m_mu;
+  u.interface = m_ifu;
+  u.write_back = m_wb;
   m_control = std::make_unique<ControlUnit>("control_unit", f.fast_clock_hz, engine, u, first_column,
                                             columns, owns_step_end, f.schedule);
   // The host's registers: the bridge's register window goes to the register file, which forwards

@@ -61,14 +61,14 @@ const FsmNames& fsm_names() {
 
 BlockRam* ControlUnit::slot_of(int column) const {
   const int s = m_slot[static_cast<size_t>(column)];
-  return s < 0 ? nullptr : m_u.slots[static_cast<size_t>(s)];
+  return s < 0 ? nullptr : m_u.block_rams[static_cast<size_t>(s)];
 }
 
 ColumnUnit* ControlUnit::column_unit(int u) const {
   switch (u) {
-    case kFu: return m_u.fu;
-    case kMu: return m_u.mu;
-    case kIf: return m_u.ifu;
+    case kForceUpdateUnit: return m_u.force_update;
+    case kMovementUpdateUnit: return m_u.movement_update;
+    case kInterfaceUnit: return m_u.interface;
     default: return nullptr;  // the contact check units: through their controller
   }
 }
@@ -89,7 +89,7 @@ RamSet ControlUnit::rams(int u, int column) const {
       --i;
     }
     slot[i] = s;
-    r.ram[i] = m_u.slots[static_cast<size_t>(s)];
+    r.ram[i] = m_u.block_rams[static_cast<size_t>(s)];
   }
   return r;
 }
@@ -121,13 +121,13 @@ void ControlUnit::fsm() {
   for (;;) {
     collect();
     if (periods) dispatch_period();
-    if (!(m_next_store >= m_cols && m_run[kIf] < 0)) {
+    if (!(m_next_store >= m_cols && m_run[kInterfaceUnit] < 0)) {
       if (!periods) dispatch();
       account_waits();
       return;
     }
     account_waits();  // the step is over
-    m_u.wb->settle();  // its last job has ended: book it
+    m_u.write_back->settle();  // its last job has ended: book it
     set_state(State::step_end);
     m_work->step_ends(m_owns_step_end);
     const sc_core::sc_time t = sim_now() - m_step_start;
@@ -147,7 +147,7 @@ void ControlUnit::fsm() {
 
 void ControlUnit::end_run() {
   m_running = false;
-  m_u.ifu->release_banks();  // the host may take every bank back
+  m_u.interface->release_banks();  // the host may take every bank back
   m_done_time = sim_now();
   m_done_flag = true;
   set_state(State::done);
@@ -162,7 +162,7 @@ void ControlUnit::begin_step() {
   m_slot.assign(C, -1);
   m_next_load = m_next_cc = m_next_fu = m_next_mu = m_next_store = 0;
   m_period = false;
-  m_if_after_mu = m_if_after_mu_load = -1;
+  m_store_after_mu = m_load_after_mu = -1;
   for (StarveCache& c : m_starve_cache) c = StarveCache{};  // m_starve may have been replaced
   set_state(State::prime);
   account_waits();  // books the wait since the last step ended
@@ -178,10 +178,10 @@ void ControlUnit::collect() {
     return k;
   };
   int k;
-  if ((k = finished(kCc, m_ccc.idle())) >= 0) m_cc[static_cast<size_t>(k)] = 1;
-  if ((k = finished(kFu, m_u.fu->idle())) >= 0) m_fu[static_cast<size_t>(k)] = 1;
-  if ((k = finished(kMu, m_u.mu->idle())) >= 0) m_mu[static_cast<size_t>(k)] = 1;
-  if ((k = finished(kIf, m_u.ifu->idle())) >= 0) {
+  if ((k = finished(kContactCheckUnit, m_ccc.idle())) >= 0) m_cc[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kForceUpdateUnit, m_u.force_update->idle())) >= 0) m_fu[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kMovementUpdateUnit, m_u.movement_update->idle())) >= 0) m_mu[static_cast<size_t>(k)] = 1;
+  if ((k = finished(kInterfaceUnit, m_u.interface->idle())) >= 0) {
     if (m_if_store) {
       m_stored[static_cast<size_t>(k)] = 1;
       if (m_store_step.empty()) m_store_step.assign(static_cast<size_t>(m_ncols), -1);
@@ -192,7 +192,7 @@ void ControlUnit::collect() {
         const size_t l = static_cast<size_t>(m_if_load);
         m_if_load = -1;
         m_loaded[l] = 1;
-        m_u.slots[static_cast<size_t>(m_slot[l])]->assign(m_first + static_cast<int>(l));
+        m_u.block_rams[static_cast<size_t>(m_slot[l])]->assign(m_first + static_cast<int>(l));
       }
       m_slot[static_cast<size_t>(k)] = -1;
     } else {
@@ -210,13 +210,13 @@ void ControlUnit::dispatch() {
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   int if_col = -1, cc_col = -1, fu_col = -1, mu_col = -1;
   // Interface unit: a store that frees a slot first, else the next load into a free slot.
-  if (m_run[kIf] < 0) {
+  if (m_run[kInterfaceUnit] < 0) {
     const int s = m_next_store;
     const bool store_ready = s < m_cols && m_mu[static_cast<size_t>(s)] && loaded(s + 1);
     int free_slot = -1;
     if (!store_ready && m_next_load < m_cols)
-      for (size_t i = 0; i < m_u.slots.size() && free_slot < 0; ++i)
-        if (m_u.slots[i]->free()) free_slot = static_cast<int>(i);
+      for (size_t i = 0; i < m_u.block_rams.size() && free_slot < 0; ++i)
+        if (m_u.block_rams[i]->free()) free_slot = static_cast<int>(i);
     if (store_ready) {
       m_if_store = true;
       if_col = s;
@@ -224,37 +224,37 @@ void ControlUnit::dispatch() {
     } else if (free_slot >= 0) {
       const int l = m_next_load++;
       m_slot[static_cast<size_t>(l)] = free_slot;
-      m_u.slots[static_cast<size_t>(free_slot)]->assign(m_first + l);
+      m_u.block_rams[static_cast<size_t>(free_slot)]->assign(m_first + l);
       m_if_store = false;
       if_col = l;
     }
-    m_run[kIf] = if_col;
+    m_run[kInterfaceUnit] = if_col;
   }
   // Contact check controller: column c once c and c+1 are resident and c-1 is checked.
-  if (m_run[kCc] < 0 && m_ccc.idle()) {
+  if (m_run[kContactCheckUnit] < 0 && m_ccc.idle()) {
     const int c = m_next_cc;
     if (c < m_cols && loaded(c) && loaded(c + 1)) {
       cc_col = c;
-      m_run[kCc] = c;
+      m_run[kContactCheckUnit] = c;
       ++m_next_cc;
     }
   }
   // Force update: column f once its neighbour lists are complete.
-  if (m_run[kFu] < 0) {
+  if (m_run[kForceUpdateUnit] < 0) {
     const int f = m_next_fu;
     if (f < m_cols && m_cc[static_cast<size_t>(f)]) {
       fu_col = f;
-      m_run[kFu] = f;
+      m_run[kForceUpdateUnit] = f;
       ++m_next_fu;
     }
   }
   // Movement update: column m once its forces are summed and column m+1 no longer reads it.
-  if (m_run[kMu] < 0) {
+  if (m_run[kMovementUpdateUnit] < 0) {
     const int m = m_next_mu;
     if (m < m_cols && m_fu[static_cast<size_t>(m)] &&
         (m + 1 >= m_cols || m_fu[static_cast<size_t>(m + 1)])) {
       mu_col = m;
-      m_run[kMu] = m;
+      m_run[kMovementUpdateUnit] = m;
       ++m_next_mu;
     }
   }
@@ -271,12 +271,12 @@ void ControlUnit::start_units(std::array<int, kUnits> col, bool periods) {
   for (int u : fsm_names().order) {
     const int k = col[static_cast<size_t>(u)];
     if (k < 0) continue;
-    if (u == kCc) {
+    if (u == kContactCheckUnit) {
       m_ccc.start(m_first + k, rams(u, k));
-    } else if (u == kIf && periods) {
+    } else if (u == kInterfaceUnit && periods) {
       start_interface(k, false, -1);
     } else {
-      if (u == kIf) m_u.ifu->set_direction(m_if_store);
+      if (u == kInterfaceUnit) m_u.interface->set_direction(m_if_store);
       column_unit(u)->start(m_first + k, rams(u, k));
     }
   }
@@ -289,18 +289,18 @@ void ControlUnit::start_units(std::array<int, kUnits> col, bool periods) {
 // the pipeline fills, a load into a free slot. The period ends when every unit is done.
 void ControlUnit::dispatch_period() {
   if (m_period) {
-    if (m_if_after_mu >= 0 && m_run[kMu] < 0) {
-      const int k = m_if_after_mu;
-      m_if_after_mu = -1;
+    if (m_store_after_mu >= 0 && m_run[kMovementUpdateUnit] < 0) {
+      const int k = m_store_after_mu;
+      m_store_after_mu = -1;
       m_if_followed_mu = true;
-      start_interface(k, true, m_if_after_mu_load);
+      start_interface(k, true, m_load_after_mu);
     }
-    if (m_if_after_mu >= 0) return;
+    if (m_store_after_mu >= 0) return;
     for (int u = 0; u < kUnits; ++u)
       if (m_run[u] >= 0) return;
     m_period = false;  // every unit has finished its column
     if (m_last_end >= 0)
-      ++m_period_ends[m_last_end == kIf && m_if_followed_mu ? "movement_update+interface"
+      ++m_period_ends[m_last_end == kInterfaceUnit && m_if_followed_mu ? "movement_update+interface"
                                                             : fsm_names().unit[m_last_end]];
   }
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
@@ -310,32 +310,32 @@ void ControlUnit::dispatch_period() {
   if (m_next_mu < m_cols && m_fu[static_cast<size_t>(m_next_mu)] &&
       (m_next_mu + 1 >= m_cols || m_fu[static_cast<size_t>(m_next_mu + 1)]))
     mu_col = m_next_mu++;
-  m_if_after_mu_load = -1;
+  m_load_after_mu = -1;
   if (mu_col >= 0) {
-    m_if_after_mu = mu_col;  // columns are stored in order: mu_col is m_next_store
+    m_store_after_mu = mu_col;  // columns are stored in order: mu_col is m_next_store
     if (m_next_load < m_cols) {
-      m_if_after_mu_load = m_next_load++;
-      m_slot[static_cast<size_t>(m_if_after_mu_load)] = m_slot[static_cast<size_t>(mu_col)];
+      m_load_after_mu = m_next_load++;
+      m_slot[static_cast<size_t>(m_load_after_mu)] = m_slot[static_cast<size_t>(mu_col)];
     }
   } else if (m_next_load < m_cols) {
-    for (size_t i = 0; i < m_u.slots.size() && if_col < 0; ++i)
-      if (m_u.slots[i]->free()) {
+    for (size_t i = 0; i < m_u.block_rams.size() && if_col < 0; ++i)
+      if (m_u.block_rams[i]->free()) {
         if_col = m_next_load++;
         m_slot[static_cast<size_t>(if_col)] = static_cast<int>(i);
-        m_u.slots[i]->assign(m_first + if_col);
+        m_u.block_rams[i]->assign(m_first + if_col);
       }
   }
   if (cc_col < 0 && fu_col < 0 && mu_col < 0 && if_col < 0) return;  // the step is over
   m_period = true;
   m_if_followed_mu = false;
   m_last_end = -1;
-  m_period_col[kCc] = cc_col;
-  m_period_col[kFu] = fu_col;
-  m_period_col[kMu] = mu_col;
-  m_period_col[kIf] = mu_col >= 0 ? mu_col : if_col;
-  m_run[kCc] = cc_col;
-  m_run[kFu] = fu_col;
-  m_run[kMu] = mu_col;
+  m_period_col[kContactCheckUnit] = cc_col;
+  m_period_col[kForceUpdateUnit] = fu_col;
+  m_period_col[kMovementUpdateUnit] = mu_col;
+  m_period_col[kInterfaceUnit] = mu_col >= 0 ? mu_col : if_col;
+  m_run[kContactCheckUnit] = cc_col;
+  m_run[kForceUpdateUnit] = fu_col;
+  m_run[kMovementUpdateUnit] = mu_col;
   if (m_next_cc > 0 && m_state == State::prime) set_state(State::stream);
   if (m_next_cc >= m_cols && m_state == State::stream) set_state(State::drain);
   start_units({cc_col, fu_col, mu_col, if_col}, true);
@@ -346,12 +346,12 @@ void ControlUnit::dispatch_period() {
 void ControlUnit::start_interface(int column, bool store, int load) {
   m_if_store = store;
   m_if_load = load;
-  m_run[kIf] = column;
+  m_run[kInterfaceUnit] = column;
   if (store) ++m_next_store;
-  if (load >= 0) m_u.ifu->set_swap(m_first + load);
-  else m_u.ifu->set_direction(store);
+  if (load >= 0) m_u.interface->set_swap(m_first + load);
+  else m_u.interface->set_direction(store);
   BlockRam* slot = slot_of(column);
-  m_u.ifu->start(m_first + column, load >= 0 ? RamSet{slot, slot} : RamSet{slot});
+  m_u.interface->start(m_first + column, load >= 0 ? RamSet{slot, slot} : RamSet{slot});
 }
 
 // What each idle unit is waiting for, booked from the moment it started waiting.
@@ -359,16 +359,16 @@ void ControlUnit::account_waits() {
   const char* const* causes = fsm_names().cause;
   auto loaded = [&](int c) { return c >= m_cols || m_loaded[static_cast<size_t>(c)]; };
   const char* cause[kUnits] = {nullptr, nullptr, nullptr, nullptr};
-  if (m_run[kCc] < 0)
-    cause[kCc] = causes[m_next_cc < m_cols ? kInterface : kStepEnd];
-  if (m_run[kFu] < 0)
-    cause[kFu] = causes[m_next_fu < m_cols ? kContactCheck : kStepEnd];
-  if (m_run[kMu] < 0)
-    cause[kMu] = causes[m_next_mu < m_cols ? kForceUpdate : kStepEnd];
-  if (m_run[kIf] < 0) {
-    if (m_next_store >= m_cols) cause[kIf] = causes[kStepEnd];
-    else if (m_next_load < m_cols) cause[kIf] = causes[kSlot];
-    else cause[kIf] = causes[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
+  if (m_run[kContactCheckUnit] < 0)
+    cause[kContactCheckUnit] = causes[m_next_cc < m_cols ? kInterface : kStepEnd];
+  if (m_run[kForceUpdateUnit] < 0)
+    cause[kForceUpdateUnit] = causes[m_next_fu < m_cols ? kContactCheck : kStepEnd];
+  if (m_run[kMovementUpdateUnit] < 0)
+    cause[kMovementUpdateUnit] = causes[m_next_mu < m_cols ? kForceUpdate : kStepEnd];
+  if (m_run[kInterfaceUnit] < 0) {
+    if (m_next_store >= m_cols) cause[kInterfaceUnit] = causes[kStepEnd];
+    else if (m_next_load < m_cols) cause[kInterfaceUnit] = causes[kSlot];
+    else cause[kInterfaceUnit] = causes[m_mu[static_cast<size_t>(m_next_store)] && !loaded(m_next_store + 1)
                                   ? kInterface : kMovementUpdate];
   }
   if (m_schedule == Schedule::paper) {
@@ -376,8 +376,8 @@ void ControlUnit::account_waits() {
     // next job always follows a movement update.
     for (int u = 0; u < kUnits; ++u)
       if (m_run[u] < 0 && m_period && m_period_col[u] >= 0) cause[u] = causes[kPeriod];
-    if (m_run[kIf] < 0 && (m_if_after_mu >= 0 || !m_period || m_period_col[kIf] < 0))
-      cause[kIf] = causes[m_next_store >= m_cols ? kStepEnd : kMovementUpdate];
+    if (m_run[kInterfaceUnit] < 0 && (m_store_after_mu >= 0 || !m_period || m_period_col[kInterfaceUnit] < 0))
+      cause[kInterfaceUnit] = causes[m_next_store >= m_cols ? kStepEnd : kMovementUpdate];
   }
   const sc_core::sc_time now = sim_now();
   for (int u = 0; u < kUnits; ++u) {

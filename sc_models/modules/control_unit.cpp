@@ -24,7 +24,7 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Work
                          Schedule schedule)
     : FpgaUnit(name, clock_hz), t_regs("t_regs"), irq_o("irq_o"), m_u(std::move(units)),
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end), m_schedule(schedule),
-      m_ccc("contact_check_controller", work, m_u.ccus, *m_u.wb) {
+      m_ccc("contact_check_controller", work, m_u.contact_checks, *m_u.write_back) {
   m_work = &work;
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);

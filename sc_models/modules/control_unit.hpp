@@ -50,13 +50,14 @@ class ControlUnit : public FpgaUnit {
   sc_core::sc_signal<int> s_state{"s_state", 0};
   sc_core::sc_signal<int> s_step{"s_step", 0};
 
+  // The units the FSM drives (Fig. 3).
   struct Units {
-    std::vector<BlockRam*> slots;
-    std::vector<ContactCheckUnit*> ccus;
-    ForceUpdateUnit* fu;
-    MovementUpdateUnit* mu;
-    InterfaceUnit* ifu;
-    WriteBackUnit* wb;
+    std::vector<BlockRam*> block_rams;
+    std::vector<ContactCheckUnit*> contact_checks;
+    ForceUpdateUnit* force_update = nullptr;
+    MovementUpdateUnit* movement_update = nullptr;
+    InterfaceUnit* interface = nullptr;
+    WriteBackUnit* write_back = nullptr;
   };
 
   SC_HAS_PROCESS(ControlUnit);
@@ -106,7 +107,7 @@ class ControlUnit : public FpgaUnit {
   const std::map<std::string, uint64_t>& period_ends() const { return m_period_ends; }
 
  private:
-  enum Unit { kCc, kFu, kMu, kIf, kUnits };
+  enum Unit { kContactCheckUnit, kForceUpdateUnit, kMovementUpdateUnit, kInterfaceUnit, kUnits };
   void fsm();  // SC_METHOD: runs whenever a unit is done or the host starts the FPGA
   void begin_step();
   void end_run();
@@ -163,7 +164,7 @@ class ControlUnit : public FpgaUnit {
   // unit's store (and load) waiting for the movement update unit's end.
   bool m_period = false;
   int m_period_col[kUnits] = {-1, -1, -1, -1};
-  int m_if_after_mu = -1, m_if_after_mu_load = -1;
+  int m_store_after_mu = -1, m_load_after_mu = -1;
   bool m_if_followed_mu = false;  // this period's interface job started at the movement unit's end
   int m_last_end = -1;            // the unit whose end was collected last in this period
   std::map<std::string, uint64_t> m_period_ends;

@@ -1,7 +1,7 @@
 // The particle's SRAM record (paper section 6.1; docs/record-layout.md): the one declaration of
 // each layout's fields. sc_models/engine/sram_record.cpp packs and unpacks records by this table,
 // the configuration's capacity check and the boards' column areas take its size, and
-// docs/record-layout.md's tables are printed from it (software/tools/sram_record_table).
+// docs/record-layout.md's tables are printed from it (sc_models/tools/sram_record_table).
 //
 //   paper  the default: 17 16-bit items at 16-bit words and six slots, the 34 bytes of the paper's
 //          transfer arithmetic (section 6.1, Eqs. 6, 8, 9). It holds everything the next step

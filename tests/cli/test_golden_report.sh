@@ -5,7 +5,7 @@
 source "$(dirname "$0")/lib.sh"
 # Two cases: small.ini, and the 300 MHz / DDR what-if, whose force update and contact check units
 # wait for the write back (the stall path of the units' methods). Each with the defaults and with
-# the other machine (LEGACY: the dataflow schedule, each unordered pair checked once, the
+# the other machine (DATAFLOW_MACHINE: the dataflow schedule, each unordered pair checked once, the
 # board-to-board exchange; golden files <case>.dataflow.report), against the paper's schedule
 # (section 5.2, Fig. 8), its N^2 contact checks (section 4.3.2) and its exchange through the host
 # (section 6.1). small.full: the full SRAM record (every field of the engine's record, whole
@@ -34,13 +34,13 @@ check_golden() {
     "$golden" "$WORK/$name.flat" || fail "report differs from $golden"
   pass "$name: report matches the golden file ($(wc -l < "$golden") figures)"
 }
-LEGACY=(--set fpga.schedule=dataflow --set fpga.cc_pairs=unordered --set platform.exchange=peer)
+DATAFLOW_MACHINE=(--set fpga.schedule=dataflow --set fpga.cc_pairs=unordered --set platform.exchange=peer)
 small=(--config "$SRC/configs/small.ini" --set run.steps=10 --set fpga.ccus=3)
 ddr=(--config "$SRC/configs/whatif-clocks300-ddr.ini" --set run.steps=20)
 check_golden small "${small[@]}"
 check_golden clocks-ddr "${ddr[@]}"
-check_golden small.dataflow "${small[@]}" "${LEGACY[@]}"
-check_golden clocks-ddr.dataflow "${ddr[@]}" "${LEGACY[@]}"
+check_golden small.dataflow "${small[@]}" "${DATAFLOW_MACHINE[@]}"
+check_golden clocks-ddr.dataflow "${ddr[@]}" "${DATAFLOW_MACHINE[@]}"
 check_golden small.full "${small[@]}" --set fpga.record_layout=full --set fpga.slot_policy=first
 for g in clocks-ddr clocks-ddr.dataflow; do
   grep -q "force_update_unit.stalls.write_back" "$SRC/traces/golden/$g.report" \

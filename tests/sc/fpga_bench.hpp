@@ -51,17 +51,17 @@ class FpgaBench : public sc_core::sc_module {
     sc::ControlUnit::Units u;
     for (int i = 0; i < 6; ++i) {
       slot.push_back(std::make_unique<sc::BlockRam>(("bram" + std::to_string(i)).c_str(), cfg.fpga.bram_capacity));
-      u.slots.push_back(slot.back().get());
+      u.block_rams.push_back(slot.back().get());
     }
     for (int i = 0; i < cfg.fpga.ccus; ++i) {
       ccu.push_back(std::make_unique<sc::ContactCheckUnit>(("ccu" + std::to_string(i)).c_str(),
                                                            cfg.fpga.fast_clock_hz, cfg.fpga.ccu_pipeline_depth));
-      u.ccus.push_back(ccu.back().get());
+      u.contact_checks.push_back(ccu.back().get());
     }
-    u.fu = &fu;
-    u.mu = &mu;
-    u.ifu = ifu.get();
-    u.wb = &wb;
+    u.force_update = &fu;
+    u.movement_update = &mu;
+    u.interface = ifu.get();
+    u.write_back = &wb;
     cu = std::make_unique<sc::ControlUnit>("control_unit", cfg.fpga.fast_clock_hz, e, u, 0, e.columns(),
                                            true, cfg.fpga.schedule);
     regs.i_socket.bind(cu->t_regs);

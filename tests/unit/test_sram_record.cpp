@@ -1148,7 +1148,7 @@ TEST(SramRecord, StoredXOfARecordMovingIntoAWideColumn) {
 }
 
 // docs/record-layout.md's tables are sram_record_table's output at the default configuration
-// with 100,000 particles (`build/release/software/sram_record_table --set scenario.particles=100000`).
+// with 100,000 particles (`build/release/sc_models/sram_record_table --set scenario.particles=100000`).
 TEST(SramRecord, DocTablesAreTheToolsOutput) {
   std::ifstream in(DEMVP_SOURCE_DIR "/docs/record-layout.md", std::ios::binary);
   ASSERT_TRUE(in) << "docs/record-layout.md is missing";
@@ -1169,7 +1169,7 @@ TEST(SramRecord, DocTablesAreTheToolsOutput) {
   EXPECT_NE(tables.find("### full (16-bit words, 6 slots, 100000 particles)"), std::string::npos) << tables;
   EXPECT_TRUE(doc.substr(a + open.size(), b - a - open.size()) == tables)
       << "docs/record-layout.md's tables are stale: replace them by the output of "
-         "`build/<dir>/software/sram_record_table --set scenario.particles=100000`";
+         "`build/<dir>/sc_models/sram_record_table --set scenario.particles=100000`";
 }
 
 // The engine's in-place load (ColumnEngine::load_column) against put_column, on twin engines

@@ -1,5 +1,5 @@
 // Prints the SRAM record's byte tables (sc_models/engine/sram_record.hpp) as Markdown:
-//   build/release/software/sram_record_table [--set section.key=value]... [--layout paper|full]
+//   build/release/sc_models/sram_record_table [--set section.key=value]... [--layout paper|full]
 // Without --layout: the tables of docs/record-layout.md (hw::markdown_tables) at the
 // configuration's formats and fpga.slots, the defaults without --set; with it, that layout's
 // byte table only.
