@@ -523,9 +523,9 @@ void software_figures(const Options& opt, const Config& cfg, const Assembly& ass
   info.complete = top.board(0).control().steps_done() >= cfg.run.steps || opt.software_on_host;
   if (opt.software_on_host) {
     info.software_on_host = true;
-    info.reference_nonfinite = count_nonfinite(top.host().software()->snapshot());
+    info.reference_nonfinite = count_nonfinite(top.software()->reference()->snapshot());
     info.software_run = true;
-    info.software_counts = top.host().software()->counts();
+    info.software_counts = top.software()->reference()->counts();
     info.software_time_s = top.host().phases().total.to_seconds();
   } else if (!opt.no_software) {
     if (cli::stop_signal() != 0) {  // stopped before the reference (or in the read-back): no speedup

@@ -422,8 +422,8 @@ void add_software_and_energy(Json& r, PlatformTop& top, const RunInfo& info) {
 Json make_report(PlatformTop& top, const RunInfo& info) {
   const double compute = secs(top.host().phases().compute);
   // --software-on-host: the steps are the host's (the boards did none).
-  const int64_t steps = info.software_on_host && top.host().software() ? top.host().software()->steps_done()
-                                                                       : top.board(0).control().steps_done();
+  const ReferenceSim* host_run = info.software_on_host && top.software() ? top.software()->reference() : nullptr;
+  const int64_t steps = host_run ? host_run->steps_done() : top.board(0).control().steps_done();
   Json r = Json::object();
   if (!info.run.is_null()) r["run"] = info.run;
   add_run(r, top, info, steps);

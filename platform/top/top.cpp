@@ -10,13 +10,13 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
                          bool per_step, bool software_on_host,
                          std::function<bool()> stop_requested)
     : sc_core::sc_module(name), m_cfg(cfg), m_per_step(per_step) {
-  if (software_on_host) m_assembly = assembly;  // the host's software run starts from it
+  if (software_on_host) m_software = std::make_unique<ReferenceOnHost>(m_cfg, assembly);
   // One engine per board, each on its contiguous column range (section 6.1).
   m_engine = std::make_unique<hw::EngineSet>(cfg, assembly, cfg.platform.boards);
   make_record();
   make_host_memory();
   make_bus();
-  sc::HostCpu::Params hp = host_params(software_on_host, stop_requested);
+  sc::HostCpu::Params hp = host_params(stop_requested);
   for (int b = 0; b < cfg.platform.boards; ++b) add_board(b, hp, stop_requested);
   m_host = std::make_unique<sc::HostCpu>("host_cpu", hp);
   make_beside_boards();
@@ -70,7 +70,7 @@ void PlatformTop::make_bus() {
 }
 
 // The host driver's parameters but the boards' windows and layouts (add_board).
-sc::HostCpu::Params PlatformTop::host_params(bool software_on_host, const std::function<bool()>& stop_requested) {
+sc::HostCpu::Params PlatformTop::host_params(const std::function<bool()>& stop_requested) {
   const Config& cfg = m_cfg;
   sc::HostCpu::Params hp;
   hp.steps = cfg.run.steps;
@@ -87,10 +87,7 @@ sc::HostCpu::Params PlatformTop::host_params(bool software_on_host, const std::f
   hp.stop_requested = stop_requested;
   hp.step_barrier = [this] { m_engine->end_step(); };
   hp.delivered = [this](size_t board, int which, int64_t step) { m_faults->in_flight(board, which, step); };
-  if (software_on_host) {
-    hp.software_config = &m_cfg;
-    hp.software_assembly = &m_assembly;
-  }
+  hp.software = m_software.get();
   return hp;
 }
 

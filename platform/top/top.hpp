@@ -21,6 +21,7 @@
 #include "scenario/scenario.hpp"
 #include "top/edge_exchange.hpp"
 #include "top/fault_injector.hpp"
+#include "top/host_software.hpp"
 #include "top/readout.hpp"
 
 namespace demvp {
@@ -41,6 +42,8 @@ class PlatformTop : public sc_core::sc_module {
   hw::EngineSet& engine() { return *m_engine; }
   sc::PciBus& bus() { return *m_bus; }
   sc::HostCpu& host() { return *m_host; }
+  // The software the host runs instead of the boards (null: the boards run).
+  const ReferenceOnHost* software() const { return m_software.get(); }
   sc::HostMemory& host_memory() { return *m_hostmem; }
   sc::Board& board(int i) { return *m_boards[static_cast<size_t>(i)]; }
   int boards() const { return static_cast<int>(m_boards.size()); }
@@ -71,7 +74,7 @@ class PlatformTop : public sc_core::sc_module {
 
  private:
   Config m_cfg;
-  Assembly m_assembly;  // with the software on the host model only
+  std::unique_ptr<ReferenceOnHost> m_software;  // with the software on the host model only
   bool m_per_step = false;
   std::unique_ptr<hw::EngineSet> m_engine;
   std::unique_ptr<hw::SramRecord> m_record;  // before the boards, which refer to it
@@ -91,7 +94,7 @@ class PlatformTop : public sc_core::sc_module {
   void make_record();
   void make_host_memory();
   void make_bus();
-  sc::HostCpu::Params host_params(bool software_on_host, const std::function<bool()>& stop_requested);
+  sc::HostCpu::Params host_params(const std::function<bool()>& stop_requested);
   void add_board(int b, sc::HostCpu::Params& hp, const std::function<bool()>& stop_requested);
   void make_beside_boards();
   void connect_engine();

@@ -230,15 +230,15 @@ void HostCpu::dma_all(bool to_board) {
     if (last[b] > 0) wait_dma(b, last[b]);
 }
 
-// The host computing the steps itself: the float reference, one step at a time, each step
-// taking the time the host cost model gives for the work that step did.
+// The host computing the steps itself, one step at a time, each step taking the time its
+// software says the work that step did costs.
 void HostCpu::run_software() {
-  m_software = std::make_unique<ReferenceSim>(*m_p.software_config, *m_p.software_assembly);
-  const HostCostModel model(m_p.software_config->host);
+  HostSoftware& software = *m_p.software;
+  software.start();
   double charged = 0;
   for (int64_t s = 0; s < m_p.steps; ++s) {
-    m_software->step();
-    const double total = model.seconds(m_software->counts());
+    software.step();
+    const double total = software.seconds();
     sc_core::wait(sc_core::sc_time(total - charged, sc_core::SC_SEC));
     charged = total;
     if (on_step) on_step(s + 1);
@@ -250,7 +250,7 @@ void HostCpu::run_software() {
 }
 
 void HostCpu::driver() {
-  if (m_p.software_config) {
+  if (m_p.software) {
     run_software();
     return;
   }

@@ -22,13 +22,20 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
-#include "config/config.hpp"
-#include "host/cost_model.hpp"
 #include "modules/archive_sc.hpp"
 #include "modules/column_layout.hpp"
-#include "reference/reference.hpp"
 
 namespace demvp::sc {
+
+// The host's own software run (section 4.2: "the user can decide to run the simulation in
+// software"): what the host computes instead of the boards, and what that costs it in time.
+class HostSoftware {
+ public:
+  virtual ~HostSoftware() = default;
+  virtual void start() = 0;                   // before the first step
+  virtual void step() = 0;                    // one time step computed
+  virtual double seconds() const = 0;         // host time of every step computed so far
+};
 
 class HostCpu : public sc_core::sc_module {
  public:
@@ -52,10 +59,8 @@ class HostCpu : public sc_core::sc_module {
     bool exchange_via_host = true;
     uint64_t exchange_buffer_base = 0;
     uint64_t exchange_slot_bytes = 0;
-    // Run the float reference on the host instead of the boards (section 4.2: "the user can
-    // decide to run the simulation in software"), each step taking the cost model's time.
-    const Config* software_config = nullptr;
-    const Assembly* software_assembly = nullptr;
+    // The host runs this software instead of the boards, each step taking the time it costs.
+    HostSoftware* software = nullptr;
     std::function<bool()> stop_requested;  // checked between steps (SIGINT/SIGTERM)
     // Called when an edge column has landed in board `board`'s halo area `which` in step
     // `step` (counted from 0): fault injection into the exchange (--inject-fault exchange=...).
@@ -125,7 +130,6 @@ class HostCpu : public sc_core::sc_module {
   const std::vector<BoardTimes>& board_times() const { return m_board_times; }
   const Exchange& exchange() const { return m_exchange; }
   const std::vector<StepRow>& step_rows() const { return m_step_rows; }
-  const ReferenceSim* software() const { return m_software.get(); }
   bool finished() const { return m_finished; }
 
  private:
@@ -174,7 +178,6 @@ class HostCpu : public sc_core::sc_module {
   bool m_resume = false;
   int64_t m_resume_step = 0;
   sc_core::sc_time m_resume_time;
-  std::unique_ptr<ReferenceSim> m_software;
   bool m_finished = false;
   std::vector<BoardTimes> m_board_times;
   Exchange m_exchange;
