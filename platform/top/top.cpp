@@ -139,10 +139,6 @@ void PlatformTop::connect_engine() {
   if (m_cfg.platform.boards > 1) m_exchange->deliver_halos(true);
 }
 
-}  // namespace demvp
-
-namespace demvp {
-
 void PlatformTop::set_boundary_hook(std::function<void(int64_t, bool)> f) {
   m_boundary_hooks.push_back(std::move(f));
   if (m_boundary_hooks.size() > 1) return;
