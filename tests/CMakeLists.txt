@@ -36,6 +36,7 @@ endforeach()
 add_test(NAME sc.test_eq8_timing.swap-two-banks COMMAND sc_test_eq8_timing swap-two-banks)
 add_test(NAME sc.test_eq8_timing.swap-one-bank COMMAND sc_test_eq8_timing swap-one-bank)
 add_test(NAME sc.test_fsm_exclusive.dataflow COMMAND sc_test_fsm_exclusive dataflow)
+add_test(NAME sc.test_register_debug.control_unit COMMAND sc_test_register_debug control_unit)
 # The unit-time tests with the unit built one cycle (or one word) off the rule they check:
 # each must fail (tests/sc/test_unit_times_*.cpp).
 foreach(unit ccu cc_controller force movement interface control)

@@ -88,6 +88,7 @@ sc::HostCpu::Params PlatformTop::host_params(const std::function<bool()>& stop_r
   hp.step_barrier = [this] { m_engine->end_step(); };
   hp.delivered = [this](size_t board, int which, int64_t step) { m_faults->in_flight(board, which, step); };
   hp.software = m_software.get();
+  hp.resume_run = [this](size_t board, uint32_t steps) { m_boards[board]->control().resume(steps); };
   return hp;
 }
 

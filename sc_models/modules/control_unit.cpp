@@ -3,8 +3,6 @@
 // sc_models/modules/control_fsm.cpp.
 #include "modules/control_unit.hpp"
 
-#include <cstring>
-
 namespace demvp::sc {
 
 const char* ControlUnit::state_name(State s) {
@@ -26,6 +24,13 @@ ControlUnit::ControlUnit(sc_core::sc_module_name name, double clock_hz, hw::Work
       m_first(first_column), m_ncols(columns), m_owns_step_end(owns_step_end), m_schedule(schedule),
       m_ccc("contact_check_controller", work, m_u.contact_checks, *m_u.write_back) {
   m_work = &work;
+  r_ctrl.on_write([this](uint32_t v, sc_core::sc_time&) { write_ctrl(v); });
+  r_status.on_read([this] {
+    return (m_done_flag ? regs::kStatusDone : 0u) |
+           (m_state != State::idle && m_state != State::done ? regs::kStatusRunning : 0u);
+  });
+  r_step.on_read([this] { return static_cast<uint32_t>(m_steps_done); });
+  m_regs.complete();
   t_regs.register_b_transport(this, &ControlUnit::b_transport);
   t_regs.register_transport_dbg(this, &ControlUnit::transport_dbg);
   // The FSM takes the units' job ends itself (one activation for all the ends of a time); a
@@ -62,41 +67,13 @@ void ControlUnit::resume(uint32_t steps) {
   m_start.notify(sc_core::SC_ZERO_TIME);
 }
 
-void ControlUnit::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) {
-  delay += period();  // one register access per fast-clock cycle
-  transport_dbg(gp);
-}
-
-unsigned ControlUnit::transport_dbg(tlm::tlm_generic_payload& gp) {
-  const uint64_t a = gp.get_address();
-  if (gp.get_data_length() != 4 || (a & 3) != 0 || a > kRegBytes - 4) {
-    gp.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    return 0;
+// CTRL: bit 1 drops the done interrupt; bit 0 starts a run of STEPS steps unless one runs.
+void ControlUnit::write_ctrl(uint32_t v) {
+  if (v & regs::kCtrlAck) set_irq(false);
+  if ((v & regs::kCtrlStart) && (m_state == State::idle || m_state == State::done)) {
+    m_start_pending = true;
+    m_start.notify(sc_core::SC_ZERO_TIME);
   }
-  uint32_t v = 0;
-  if (gp.is_write()) {
-    std::memcpy(&v, gp.get_data_ptr(), 4);
-    if (a == kRegCtrl) {
-      if (v & 2u) set_irq(false);
-      if ((v & 1u) && (m_state == State::idle || m_state == State::done)) {
-        m_start_pending = true;
-        m_start.notify(sc_core::SC_ZERO_TIME);
-      }
-    } else if (a == kRegSteps) {
-      m_reg_steps = v;
-    } else {
-      gp.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);  // read-only register
-      return 0;
-    }
-  } else {
-    if (a == kRegCtrl) v = 0;
-    else if (a == kRegSteps) v = m_reg_steps;
-    else if (a == kRegStatus) v = (m_done_flag ? 1u : 0u) | (m_state != State::idle && m_state != State::done ? 2u : 0u);
-    else v = static_cast<uint32_t>(m_steps_done);
-    std::memcpy(gp.get_data_ptr(), &v, 4);
-  }
-  gp.set_response_status(tlm::TLM_OK_RESPONSE);
-  return 4;
 }
 
 }  // namespace demvp::sc

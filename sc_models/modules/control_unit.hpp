@@ -30,6 +30,7 @@
 
 #include "modules/compute_units.hpp"
 #include "modules/contact_check_controller.hpp"
+#include "modules/reg.hpp"
 
 namespace demvp::sc {
 
@@ -38,13 +39,8 @@ class ControlUnit : public FpgaUnit {
   enum class State : int { idle = 0, prime = 1, stream = 2, drain = 3, step_end = 4, done = 5 };
   static const char* state_name(State s);
 
-  // Register map seen by the host through the PCI bridge (32-bit registers).
-  static constexpr uint64_t kRegCtrl = 0x0;    // write: bit 0 start, bit 1 acknowledge interrupt
-  static constexpr uint64_t kRegSteps = 0x4;   // steps to run after start
-  static constexpr uint64_t kRegStatus = 0x8;  // read: bit 0 done, bit 1 running
-  static constexpr uint64_t kRegStep = 0xC;    // read: steps completed so far
-  static constexpr uint64_t kRegBytes = 0x10;
-
+  // The host's registers, the map's control unit block (sc_models/modules/board_registers.hpp:
+  // CTRL, STEPS, STATUS, STEP), through the register file; one fast-clock cycle per access.
   tlm_utils::simple_target_socket<ControlUnit> t_regs;
   sc_core::sc_out<bool> irq_o;
   sc_core::sc_signal<int> s_state{"s_state", 0};
@@ -79,8 +75,9 @@ class ControlUnit : public FpgaUnit {
     m_work = &w;
     m_ccc.set_work_source(w);
   }
-  // Restart from a checkpoint: starts the step loop for `steps` more steps without a register
-  // write (the run's start register was written before the checkpoint was taken).
+  // Restart from a checkpoint taken inside a run: the run goes on for `steps` more steps, as
+  // STEPS and CTRL's start bit had started it (they were written before the checkpoint was
+  // taken), with no register access.
   void resume(uint32_t steps);
   // Statistics and step state for a checkpoint (between steps).
   void checkpoint(Archive& ar) override;
@@ -124,8 +121,9 @@ class ControlUnit : public FpgaUnit {
   RamSet rams(int unit, int column) const;
   ColumnUnit* column_unit(int unit) const;  // null for the contact check units
   void start_units(std::array<int, kUnits> column, bool periods);
-  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
-  unsigned transport_dbg(tlm::tlm_generic_payload& gp);
+  void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay) { m_regs.b_transport(gp, delay); }
+  unsigned transport_dbg(tlm::tlm_generic_payload& gp) { return m_regs.transport_dbg(gp); }
+  void write_ctrl(uint32_t v);
 
   Units m_u;
   const int m_first;        // global index of the board's first column
@@ -133,7 +131,7 @@ class ControlUnit : public FpgaUnit {
   const bool m_owns_step_end;
   const Schedule m_schedule;
   State m_state = State::idle;
-  uint32_t m_reg_steps = 1;
+  uint32_t m_reg_steps = 0;  // STEPS (its reset value is the map's)
   bool m_done_flag = false;
   bool m_start_pending = false;
   sc_core::sc_time m_done_time;
@@ -182,6 +180,13 @@ class ControlUnit : public FpgaUnit {
   };
   StarveCache m_starve_cache[kUnits];
   uint64_t m_slot_waits = 0;
+
+  // The control unit's rows of the map (r_: a register object).
+  RegisterBank m_regs{name(), regs::Block::control_unit, period(), 4, 0};
+  Register r_ctrl{m_regs, regs::kCtrl};
+  Register r_steps{m_regs, regs::kSteps, &m_reg_steps};
+  Register r_status{m_regs, regs::kStatus};
+  Register r_step{m_regs, regs::kStep};
 };
 
 }  // namespace demvp::sc

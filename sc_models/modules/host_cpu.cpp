@@ -56,27 +56,19 @@ void HostCpu::pci(size_t board, tlm::tlm_command cmd, uint64_t reg, void* data, 
                                        " failed: " + gp.get_response_string()).c_str());
 }
 
-uint32_t HostCpu::read_reg(size_t board, uint64_t reg) {
+uint32_t HostCpu::read_reg(size_t board, const regs::RegSpec& reg) {
   uint32_t v = 0;
-  pci(board, tlm::TLM_READ_COMMAND, reg, &v, 4);
+  pci(board, tlm::TLM_READ_COMMAND, reg.offset, &v, 4);
   return v;
 }
 
-void HostCpu::write_reg(size_t board, uint64_t reg, uint32_t value) {
-  pci(board, tlm::TLM_WRITE_COMMAND, reg, &value, 4);
+void HostCpu::write_reg(size_t board, const regs::RegSpec& reg, uint32_t value) {
+  pci(board, tlm::TLM_WRITE_COMMAND, reg.offset, &value, 4);
 }
 
-void HostCpu::restore_reg(size_t board, uint64_t reg, uint32_t value) {
-  tlm::tlm_generic_payload gp;
-  gp.set_command(tlm::TLM_WRITE_COMMAND);
-  gp.set_address(m_p.board_base[board] + m_p.layout[board].regs_offset() + reg);
-  gp.set_data_ptr(reinterpret_cast<unsigned char*>(&value));
-  gp.set_data_length(4);
-  gp.set_streaming_width(4);
-  gp.set_byte_enable_ptr(nullptr);
-  gp.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
-  if (i_pci->transport_dbg(gp) != 4 || gp.is_response_error())
-    SC_REPORT_ERROR("demvp/host_cpu", "restoring a board register failed");
+void HostCpu::resume_run(size_t board, uint32_t steps) {
+  if (!m_p.resume_run) SC_REPORT_ERROR("demvp/host_cpu", "a restart inside a run needs Params::resume_run");
+  else m_p.resume_run(board, steps);
 }
 
 // The board's interrupt (level): after the driver's wake-up latency, read the causes, clear
@@ -105,7 +97,7 @@ void HostCpu::isr(size_t b) {
     write_reg(b, regs::kIrqStatus, s);
     if ((s & regs::kIrqDone) && m_want_done_time) {
       uint32_t c[2] = {0, 0};
-      pci(b, tlm::TLM_READ_COMMAND, regs::kDoneCyclesLo, c, 8);
+      pci(b, tlm::TLM_READ_COMMAND, regs::kDoneCyclesLo.offset, c, 8);
       const uint64_t cycles = (static_cast<uint64_t>(c[1]) << 32) | c[0];
       m_done_time[b] = sc_core::sc_time::from_value(cycles * m_cycle.value());
     }
@@ -185,7 +177,7 @@ uint64_t HostCpu::stored_records(size_t b, int local, int64_t step) {
   for (;;) {
     const uint64_t seen = irq_seen(b, cause);
     uint32_t entry[2] = {0, 0};
-    pci(b, tlm::TLM_READ_COMMAND, regs::kColumnBase + regs::kColumnStride * static_cast<uint64_t>(local), entry, 8);
+    pci(b, tlm::TLM_READ_COMMAND, regs::kColumnRecords.at(static_cast<uint64_t>(local)), entry, 8);
     if (static_cast<int64_t>(entry[1]) >= step + 1) return entry[0];
     wait_irq(b, cause, seen);
   }
@@ -205,7 +197,8 @@ void HostCpu::dma_all(bool to_board) {
     std::vector<uint32_t> table;
     if (!to_board) {
       table.resize(2 * static_cast<size_t>(l.columns));
-      pci(b, tlm::TLM_READ_COMMAND, regs::kColumnBase, table.data(), static_cast<unsigned>(4 * table.size()));
+      pci(b, tlm::TLM_READ_COMMAND, regs::kColumnRecords.offset, table.data(),
+          static_cast<unsigned>(4 * table.size()));
     }
     for (int i = 0; i < l.columns; ++i) {
       const int k = l.first_column + i;
@@ -287,19 +280,17 @@ void HostCpu::driver() {
       // A checkpoint of the run's last step boundary (taken in the control unit's step hook,
       // before it ended its run): the control unit ends the run as it would have, with no step
       // left, and the host takes the done interrupt and reads back.
-      restore_reg(0, regs::kSteps, 0u);
-      restore_reg(0, regs::kCtrl, 1u);
+      resume_run(0, 0u);
       wait_done(0);
     }
     for (int64_t done = first_step; done < m_p.steps; done += per_start) {
       const int64_t n = std::min(per_start, m_p.steps - done);
       if (m_resume && !m_p.per_step && done == first_step) {
         // The run's start was written before the checkpoint: the board's run goes on.
-        restore_reg(0, regs::kSteps, static_cast<uint32_t>(n));
-        restore_reg(0, regs::kCtrl, 1u);
+        resume_run(0, static_cast<uint32_t>(n));
       } else {
         write_reg(0, regs::kSteps, static_cast<uint32_t>(n));
-        write_reg(0, regs::kCtrl, 1u);
+        write_reg(0, regs::kCtrl, regs::kCtrlStart);
       }
       wait_done(0);
       if (on_step) on_step(done + n);
@@ -470,7 +461,7 @@ void HostCpu::run_steps_together(int64_t first_step) {
     const uint64_t bytes0 = m_exchange.bytes, hidden0 = m_exchange.hidden_bytes;
     for (size_t b = 0; b < B; ++b) {
       write_reg(b, regs::kSteps, 1u);
-      write_reg(b, regs::kCtrl, 1u);
+      write_reg(b, regs::kCtrl, regs::kCtrlStart);
     }
     m_delivered.clear();
     for (size_t b = 0; b < B; ++b) {

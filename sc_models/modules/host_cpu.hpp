@@ -23,6 +23,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include "modules/archive_sc.hpp"
+#include "modules/board_registers.hpp"
 #include "modules/column_layout.hpp"
 
 namespace demvp::sc {
@@ -68,6 +69,10 @@ class HostCpu : public sc_core::sc_module {
     // Several boards: the step boundary of every board's engine, at the host's barrier
     // (docs/architecture.md, "Where a particle's bytes are").
     std::function<void()> step_barrier;
+    // A restart from a checkpoint taken inside a one-board run of all its steps: that run goes
+    // on for `steps` more steps. It is the state the checkpoint restores (STEPS and CTRL were
+    // written before it was taken), not a register access; a debug write starts nothing.
+    std::function<void(size_t board, uint32_t steps)> resume_run;
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;
@@ -137,11 +142,9 @@ class HostCpu : public sc_core::sc_module {
   void driver();
   // One transaction on the PCI socket to board `board`'s register window, waiting its time.
   void pci(size_t board, tlm::tlm_command cmd, uint64_t reg, void* data, unsigned bytes);
-  uint32_t read_reg(size_t board, uint64_t reg);
-  void write_reg(size_t board, uint64_t reg, uint32_t value);
-  // A write through the debug interface (no time): a restart putting back the registers the
-  // checkpointed run had written.
-  void restore_reg(size_t board, uint64_t reg, uint32_t value);
+  uint32_t read_reg(size_t board, const regs::RegSpec& reg);
+  void write_reg(size_t board, const regs::RegSpec& reg, uint32_t value);
+  void resume_run(size_t board, uint32_t steps);  // Params::resume_run
   void isr(size_t board);                 // one handler thread per board
   uint64_t irq_seen(size_t board, uint32_t causes) const;
   void wait_irq(size_t board, uint32_t causes, uint64_t seen);

@@ -87,12 +87,12 @@ class FpgaBench : public sc_core::sc_module {
   // control unit's FSM starts then.
   sc_core::sc_time run_steps(uint32_t steps) {
     for (auto& b : bank) b->release(sc::Owner::host);
-    const TestInitiator::Result r = regs.do_write(sc::ControlUnit::kRegSteps, &steps, 4);
+    const TestInitiator::Result r = regs.do_write(sc::regs::kSteps.offset, &steps, 4);
     check(r.ok(), "the step count's register write", __FILE__, __LINE__);
     register_write = r.elapsed;
     const sc_core::sc_time t0 = sc_core::sc_time_stamp();
-    const uint32_t start = 1;
-    regs.do_write(sc::ControlUnit::kRegCtrl, &start, 4);
+    const uint32_t start = sc::regs::kCtrlStart;
+    regs.do_write(sc::regs::kCtrl.offset, &start, 4);
     while (!irq.read()) sc_core::wait(irq.value_changed_event());
     return t0;
   }
