@@ -21,6 +21,12 @@ target_link_libraries(demvp_engine PUBLIC demvp_datapath demvp_software Threads:
 add_executable(sram_record_table tools/sram_record_table.cpp)
 target_link_libraries(sram_record_table PRIVATE demvp_engine demvp_cli demvp_io)
 
+# docs/architecture.md's register table is printed from the register map
+# (modules/board_registers.hpp; tests/unit/test_register_map.cpp checks the committed one).
+add_executable(gen_register_table tools/gen_register_table.cpp)
+target_include_directories(gen_register_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gen_register_table PRIVATE demvp_cli)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/CMakeLists.txt)
   add_subdirectory(modules)
 endif()

@@ -6,7 +6,7 @@
 source "$(dirname "$0")/lib.sh"
 exes=(platform/dem_platform platform/dem_functional platform/dem_fit_host platform/dem_reference
       platform/dem_explore bench/bench_engine bench/bench_platform bench/bench_reference
-      bench/bench_sram_record software/gen_config_doc sc_models/sram_record_table)
+      bench/bench_sram_record software/gen_config_doc sc_models/sram_record_table sc_models/gen_register_table)
 with_config="dem_platform dem_functional dem_fit_host dem_reference dem_explore bench_engine bench_platform"
 expect() {  # expect CODE PATTERN command...: the exit code and a pattern of stdout + stderr
   local code=$1 pattern=$2; shift 2
