@@ -581,7 +581,7 @@ int run(const Options& opt) {
   check_checkpoint_options(opt);
   if (opt.print_config) {
     for (const std::string& n : io::repeated_sets(opt.config.sets)) std::cout << "# " << n << "\n";
-    std::cout << print_config(cfg);
+    std::cout << print_config_with_origins(cfg);
     return 0;
   }
   Assembly assembly = generate(cfg);

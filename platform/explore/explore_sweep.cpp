@@ -704,6 +704,7 @@ std::string config_value(const std::string& text, const std::string& key) {
       cur = trim(line.substr(1, line.find(']') - 1));
       continue;
     }
+    line = line.substr(0, line.find_first_of("#;"));  // a value's trailing comment (its origin)
     const size_t eq = line.find('=');
     if (eq != std::string::npos && cur == sec && trim(line.substr(0, eq)) == k) return trim(line.substr(eq + 1));
   }

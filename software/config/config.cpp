@@ -563,11 +563,92 @@ std::string strip_comment(std::string_view line) {
   return std::string(trim(line));
 }
 
-Config parse_into(const std::string& text, const std::string& name) {
-  Config cfg;
-  cfg.source = name;
+// A file read for a configuration: its identity (a base chain's cycle check compares these, so
+// two spellings of one file are one file) and its path as the messages name it.
+struct FileId {
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string path;
+};
+
+// The files of one chain of bases (docs/configuration.md, "Base files"), the including file
+// counted: configs/whatif-clocks300-ddr.ini -> whatif-clocks300.ini -> benchmark.ini is three.
+constexpr size_t kMaxBaseChain = 8;
+
+// The whole text of an initialisation file. A regular file only: opened without blocking (a FIFO
+// with no writer would wait forever), then refused unless it is one (docs/robustness.md, "Inputs").
+std::string read_config_file(const std::string& path, FileId* id) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw ConfigError("cannot read '" + path + "': not a regular file (a FIFO, device, socket or directory is "
+                      "never read); allowed: an initialisation file");
+  }
+  id->dev = st.st_dev;
+  id->ino = st.st_ino;
+  id->path = path;
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::FILE* f = ::fdopen(fd, "rb");
+  if (!f) {
+    ::close(fd);
+    throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
+  }
+  std::string text;
+  constexpr size_t kMaxBytes = 16u << 20;  // an initialisation file, not a data set
+  char buf[65536];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    text.append(buf, n);
+    if (text.size() > kMaxBytes) {
+      std::fclose(f);
+      throw ConfigError("cannot read '" + path + "': larger than 16 MiB");
+    }
+  }
+  if (std::ferror(f)) {
+    int e = errno;
+    std::fclose(f);
+    throw ConfigError("cannot read '" + path + "': " + std::strerror(e));
+  }
+  std::fclose(f);
+  return text;
+}
+
+// "a.ini -> b.ini -> c.ini", each path whole, control bytes escaped (\xNN) as echo_value does.
+std::string chain_text(const std::vector<FileId>& chain, const std::string& next) {
+  std::string s;
+  for (const FileId& f : chain) s += f.path + " -> ";
+  s += next;
+  std::string out;
+  for (const char ch : s) {
+    const unsigned char u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+// A base's path: as written when absolute, else relative to the directory of the file naming it.
+std::string base_path(const std::string& including, const std::string& base) {
+  if (!base.empty() && base.front() == '/') return base;
+  const size_t slash = including.find_last_of('/');
+  return slash == std::string::npos ? base : including.substr(0, slash + 1) + base;
+}
+
+// Reads one file's text over cfg: its base first (a `base = FILE` line before the first
+// [section]), then its own keys in order, each recorded in cfg.origin as name:LINE. chain holds
+// the files being read, outermost first (null for text that is no file: no base allowed).
+void parse_into(const std::string& text, const std::string& name, Config& cfg,
+                std::vector<FileId>* chain) {
   std::string section;
   std::map<std::string, size_t> seen;  // full key -> line it was set on
+  size_t base_line = 0;                // line of this file's base, 0: none
   size_t line_no = 0;
   size_t pos = 0;
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) pos = 3;  // UTF-8 byte order mark
@@ -598,6 +679,46 @@ Config parse_into(const std::string& text, const std::string& name) {
     if (key.empty()) fail(where, "line '" + echo_value(line) + "' has no key before '='");
     if (key.find_first_of(" \t") != std::string::npos)
       fail(where, "line '" + echo_value(line) + "' is not 'key = value' (key contains a space)");
+    if (key == "base") {
+      if (!section.empty())
+        fail(where, "'base = FILE' inside [" + section + "]; allowed: before the first [section] "
+                    "(the base is read first, then this file's keys override it)");
+      if (base_line)
+        fail(where, "a second 'base' (the first is on line " + std::to_string(base_line) +
+                        "); allowed: one base file per file (a base may name its own base)");
+      if (!chain)
+        fail(where, "'base = " + echo_value(value) + "' in text that is no file; allowed: in an "
+                    "initialisation file, naming a file relative to its directory");
+      if (value.empty())
+        fail(where, "'base' has no file; allowed: base = FILE, relative to this file's directory");
+      base_line = line_no;
+      const std::string path = base_path(name, value);
+      if (chain->size() >= kMaxBaseChain)
+        fail(where, "base '" + echo_value(value) + "' would make a chain of " +
+                        std::to_string(chain->size() + 1) + " files (" +
+                        chain_text(*chain, path) + "); allowed: at most " +
+                        std::to_string(kMaxBaseChain));
+      FileId id;
+      std::string base_text;
+      try {
+        base_text = read_config_file(path, &id);
+      } catch (const ConfigError& e) {
+        fail(where, "base '" + echo_value(value) + "': " + e.what());
+      }
+      for (const FileId& f : *chain)
+        if (f.dev == id.dev && f.ino == id.ino)
+          fail(where, "base '" + echo_value(value) + "' is a cycle (" +
+                          chain_text(*chain, path) +
+                          "); allowed: a base that does not lead back to this file");
+      chain->push_back(id);
+      try {
+        parse_into(base_text, path, cfg, chain);
+      } catch (const ConfigError& e) {
+        throw ConfigError(std::string(e.what()) + " (in the base named at " + where + ")");
+      }
+      chain->pop_back();
+      continue;
+    }
     if (section.empty())
       fail(where, "key '" + echo_value(key) + "' appears before any [section]" + suggest_key("", key));
     const Key& k = lookup(section, key, where);
@@ -608,7 +729,6 @@ Config parse_into(const std::string& text, const std::string& name) {
     set_value(k, cfg, value, where);
     cfg.origin[k.full()] = where;
   }
-  return cfg;
 }
 
 std::string fmt(double v) { return format_double(v); }
@@ -620,44 +740,19 @@ std::string fmt(double v) { return format_double(v); }
 // ---------------------------------------------------------------------------------------------
 
 Config load_config_file(const std::string& path) {
-  // A regular file only: opened without blocking (a FIFO with no writer would wait forever),
-  // then refused unless it is one (docs/robustness.md, "Inputs").
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw ConfigError("cannot read '" + path + "': not a regular file (a FIFO, device, socket or directory is "
-                      "never read); allowed: an initialisation file");
-  }
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
-  std::FILE* f = ::fdopen(fd, "rb");
-  if (!f) {
-    ::close(fd);
-    throw ConfigError("cannot open '" + path + "': " + std::strerror(errno));
-  }
-  std::string text;
-  constexpr size_t kMaxBytes = 16u << 20;  // an initialisation file, not a data set
-  char buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
-    text.append(buf, n);
-    if (text.size() > kMaxBytes) {
-      std::fclose(f);
-      throw ConfigError("cannot read '" + path + "': larger than 16 MiB");
-    }
-  }
-  if (std::ferror(f)) {
-    int e = errno;
-    std::fclose(f);
-    throw ConfigError("cannot read '" + path + "': " + std::strerror(e));
-  }
-  std::fclose(f);
-  return parse_into(text, path);
+  std::vector<FileId> chain(1);
+  const std::string text = read_config_file(path, &chain.front());
+  Config cfg;
+  cfg.source = path;
+  parse_into(text, path, cfg, &chain);
+  return cfg;
 }
 
 Config parse_config_text(const std::string& text, const std::string& name) {
-  return parse_into(text, name);
+  Config cfg;
+  cfg.source = name;
+  parse_into(text, name, cfg, nullptr);
+  return cfg;
 }
 
 void apply_override(Config& cfg, const std::string& assignment) {
@@ -1072,23 +1167,44 @@ void validate(const Config& c) {
   check.stiffness_within_datapath();
 }
 
-std::string print_config(const Config& cfg) {
-  // The source name goes into a comment line: a control character in it (a file name with a
-  // newline) would end the comment and make the text unreadable, so it is shown as '?'.
-  std::string source = cfg.source;
-  for (char& ch : source)
+namespace {
+
+// A name for a comment line: a control character in it (a file name with a newline) would end
+// the comment and make the text unreadable, so it is shown as '?'.
+std::string comment_safe(std::string s) {
+  for (char& ch : s)
     if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
-  std::string out = "# demvp configuration, fully resolved (from " + source + ")\n";
+  return s;
+}
+
+std::string print(const Config& cfg, bool origins) {
+  std::string out = "# demvp configuration, fully resolved (from " + comment_safe(cfg.source) + ")\n";
+  if (origins)
+    out += "# after each value, where it was set: FILE:LINE (the file or one of its bases), the --set "
+           "argument, or default\n";
   const char* section = nullptr;
   for (const Key& k : keys()) {
     if (!section || std::strcmp(section, k.section) != 0) {
       out += std::string(section ? "\n" : "") + "[" + k.section + "]\n";
       section = k.section;
     }
-    out += std::string(k.name) + " = " + format_value(k, cfg) + "\n";
+    std::string line = std::string(k.name) + " = " + format_value(k, cfg);
+    if (origins) {
+      constexpr size_t kColumn = 36;  // the origins in one column where the values allow
+      line.resize(std::max(line.size() + 2, kColumn), ' ');
+      const auto it = cfg.origin.find(k.full());
+      line += "# " + (it == cfg.origin.end() ? std::string("default") : comment_safe(it->second));
+    }
+    out += line + "\n";
   }
   return out;
 }
+
+}  // namespace
+
+std::string print_config(const Config& cfg) { return print(cfg, false); }
+
+std::string print_config_with_origins(const Config& cfg) { return print(cfg, true); }
 
 std::string config_reference_markdown() {
   const Config defaults;
@@ -1131,10 +1247,12 @@ std::string configuration_doc() {
 A run is described by an initialisation file (paper section 4.2) in an INI-like format:
 `[section]` lines, `key = value` lines, comments starting with `#` or `;` (a whole line or the
 rest of a line), and blank lines. Every key is optional; a key left out keeps the default below.
-A key may be set only once per file. The command line's repeatable `--set section.key=value`
+A key may be set only once per file; a file may start from a base file (`base = FILE`, "Base
+files" below). The command line's repeatable `--set section.key=value`
 uses the same table and wins over the file. `--print-config` prints every key, resolved, in
-this same format; reading that text back gives the identical configuration (doubles are printed
-with the shortest text that round-trips exactly).
+this same format, each value followed by a comment saying where it was set (`# FILE:LINE` of the
+file or base that set it, `# --set '...'`, or `# default`); reading that text back gives the
+identical configuration (doubles are printed with the shortest text that round-trips exactly).
 
 Value types:
 
@@ -1193,6 +1311,29 @@ H = `scenario.height` d:
 Before a run the host warns when a column of `fpga.col_min_width` diameters is expected to hold
 more than `fpga.bram_capacity` particles (overflow likely: the domain is too tall), and when it
 would hold more than `fpga.col_high`.
+
+## Base files
+
+A file may start from another: a `base = FILE` line before the first `[section]` reads FILE
+first, and the file's own keys then override it. FILE is relative to the directory of the file
+that names it (or absolute; it cannot hold `#` or `;`, which start a comment); a file has at
+most one base, and a base may have its own, up to eight files in one chain. A configuration is resolved in this order, a later value winning:
+
+1. the defaults below;
+2. the base (itself resolved the same way, its base first);
+3. the file's own keys, in order (a key twice in one file is refused; a key of the base is not
+   a duplicate: the file overrides it);
+4. the `--set` overrides, in command-line order.
+
+A base that cannot be read, a cycle (a file that is, through its bases, its own base) and a
+chain of more than eight files are refused, naming the file and line of the `base` line. An error
+inside a base names the base's file and line, and the line that named the base. Each value's
+origin is the file and line that set it last, which `--print-config` shows and cross-key errors
+name:
+
+```
+build/release/platform/dem_platform --config configs/small.ini --set fpga.ccus=2 --print-config | grep -v default
+```
 
 )" + config_reference_markdown();
 }

@@ -136,8 +136,9 @@ struct Config {
   HostConfig host;
   RunConfig run;
   std::string source = "<defaults>";  // file the config came from, for messages
-  // Where each key that is not a default was set: "FILE:LINE" or "--set '...'" (a checkpoint's
-  // configuration reads as FILE:LINE of the checkpoint). Cross-key errors name it.
+  // Where each key that is not a default was set: "FILE:LINE" of the file or of the base that set
+  // it last, or "--set '...'" (a checkpoint's configuration reads as FILE:LINE of the
+  // checkpoint). Cross-key errors and print_config_with_origins name it.
   std::map<std::string, std::string> origin;
 };
 
@@ -158,9 +159,12 @@ std::string echo_value(const std::string& text);
 // Levenshtein distance, for the nearest-name suggestions of unknown keys and options.
 size_t edit_distance(const std::string& a, const std::string& b);
 
-// Parses an INI-style file ("[section]", "key = value", '#' comments). Throws ConfigError.
+// Parses an INI-style file ("[section]", "key = value", '#' comments). A `base = FILE` line
+// before the first [section] reads FILE (relative to this file's directory) first, this file's
+// keys then overriding it; a base may name its own base, at most eight files in a chain, no
+// cycle (docs/configuration.md, "Base files"). Throws ConfigError naming file and line.
 Config load_config_file(const std::string& path);
-// Parses text as if it were a file called `name`.
+// Parses text as if it were a file called `name` (no base: the text has no directory).
 Config parse_config_text(const std::string& text, const std::string& name);
 // Applies one "section.key=value" override (command line --set). Throws ConfigError.
 void apply_override(Config& cfg, const std::string& assignment);
@@ -168,6 +172,10 @@ void apply_override(Config& cfg, const std::string& assignment);
 void validate(const Config& cfg);
 // The fully resolved configuration in the file's own format; reading it back gives the same run.
 std::string print_config(const Config& cfg);
+// The same with each value's origin in a trailing comment (`# configs/benchmark.ini:29`,
+// `# --set 'fpga.ccus=8'`, `# default`): what dem_platform --print-config shows. Reading it back
+// gives the same configuration as print_config's text.
+std::string print_config_with_origins(const Config& cfg);
 // Markdown table of every key: default, unit, allowed range, description.
 std::string config_reference_markdown();
 // The whole of docs/configuration.md: an introduction followed by config_reference_markdown().

@@ -29,7 +29,7 @@ refused "dem_explore --jobs 1e3" "--jobs '1e3'" "$EXPLORE" --config "$SRC/config
 refused "dem_reference --every 0x10" "--every '0x10'" "$REFERENCE" "${S[@]:0:6}" --every 0x10
 # --set twice for one key: the last wins, and --print-config says so.
 "$PLATFORM" "${S[@]}" --set run.steps=4 --print-config >pc.txt
-grep -qx "# --set run.steps given 2 times (6, 4): the last, 4, wins" pc.txt && grep -qx "steps = 4" pc.txt ||
+grep -qx "# --set run.steps given 2 times (6, 4): the last, 4, wins" pc.txt && grep -qx "steps = 4 *# --set 'run.steps=4'" pc.txt ||
   fail "--set twice: $(head -3 pc.txt)"
 pass "--set twice: $(head -1 pc.txt)"
 # The forms that are numbers still are.

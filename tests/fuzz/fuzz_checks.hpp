@@ -41,6 +41,15 @@ inline void check_config(const Config& cfg) {
   back.origin = cfg.origin;  // where each key was set: provenance, like the source name
   const std::string p2 = print_config(back);
   if (p1 != p2) violated("print_config round trip differs", p1 + "\n----\n" + p2);
+  //    The text with each value's origin (--print-config's) reads back to the same values.
+  const std::string annotated = print_config_with_origins(cfg);
+  try {
+    const std::string p3 = print_config(parse_config_text(annotated, "printed"));
+    if (p3.substr(p3.find('\n')) != p1.substr(p1.find('\n')))
+      violated("print_config_with_origins reads back to another configuration", annotated + "\n----\n" + p3);
+  } catch (const ConfigError& e) {
+    violated("print_config_with_origins output does not parse back", std::string(e.what()) + "\n" + annotated);
+  }
 
   // 2. validate must give the same verdict on both.
   std::string v1, v2;

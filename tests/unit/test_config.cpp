@@ -1,6 +1,7 @@
 // The initialisation-file parser, overrides, print/parse round trip, cross-key validation and
 // the generated docs/configuration.md.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <fstream>
@@ -353,6 +354,93 @@ TEST(ConfigOverride, LeavesConfigUnchangedOnError) {
   c.fpga.ccus = 9;
   EXPECT_THROW(apply_override(c, "fpga.ccus=100"), ConfigError);
   EXPECT_EQ(c.fpga.ccus, 9);
+}
+
+// Base files (docs/configuration.md, "Base files"): base first, then the file's own keys, then
+// --set; each key's origin is the file and line that set it last.
+std::string load_error(const std::string& path) {
+  try {
+    load_config_file(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no ConfigError for " << path;
+  return "";
+}
+
+TEST(ConfigBase, PrecedenceAndOrigins) {
+  const std::string dir = ::testing::TempDir() + "demvp_base/";
+  ::mkdir(dir.c_str(), 0755);
+  ::mkdir((dir + "sub").c_str(), 0755);
+  write_temp("demvp_base/root.ini", "[fpga]\nccus = 6\nslots = 6\n[run]\nsteps = 10\n");
+  // A base relative to the including file's directory, which itself has a base.
+  write_temp("demvp_base/sub/mid.ini", "# middle\nbase = ../root.ini\n[fpga]\nccus = 8\n");
+  const std::string top =
+      write_temp("demvp_base/sub/top.ini", "base = mid.ini   # the chain\n\n[run]\nsteps = 20\n");
+  Config c = load_config_file(top);
+  EXPECT_EQ(c.source, top);
+  EXPECT_EQ(c.fpga.ccus, 8);
+  EXPECT_EQ(c.fpga.slots, 6);
+  EXPECT_EQ(c.run.steps, 20);
+  EXPECT_EQ(c.origin.at("fpga.slots"), dir + "sub/../root.ini:3");
+  EXPECT_EQ(c.origin.at("fpga.ccus"), dir + "sub/mid.ini:4");
+  EXPECT_EQ(c.origin.at("run.steps"), top + ":4");
+  EXPECT_EQ(c.origin.count("scenario.kind"), 0u);
+  apply_override(c, "fpga.ccus=3");
+  EXPECT_EQ(c.fpga.ccus, 3);
+  EXPECT_EQ(c.origin.at("fpga.ccus"), "--set 'fpga.ccus=3'");
+  // The text with origins names each and reads back to the same configuration.
+  const std::string a = print_config_with_origins(c);
+  EXPECT_HAS(a, "\nslots = 6");
+  EXPECT_HAS(a, "# " + dir + "sub/../root.ini:3\n");
+  EXPECT_HAS(a, "# --set 'fpga.ccus=3'\n");
+  EXPECT_HAS(a, "\nsteps = 20                          # " + top + ":4\n");
+  EXPECT_HAS(a, "\nkind = implosion                    # default\n");
+  const Config back = parse_config_text(a, "printed");
+  expect_same(back, c);
+  EXPECT_EQ(print_config(back).substr(print_config(back).find('\n')),
+            print_config(c).substr(print_config(c).find('\n')));
+  // A base's key an own key overrides is not a duplicate; a key twice in one file still is.
+  const std::string dup = write_temp("demvp_base/dup.ini", "base = root.ini\n[fpga]\nccus = 2\nccus = 3\n");
+  EXPECT_HAS(load_error(dup), dup + ":4: duplicate key 'fpga.ccus' (already set on line 3)");
+}
+
+TEST(ConfigBase, Refusals) {
+  const std::string dir = ::testing::TempDir() + "demvp_base_bad/";
+  ::mkdir(dir.c_str(), 0755);
+  // Missing.
+  std::string f = write_temp("demvp_base_bad/missing.ini", "\nbase = nowhere.ini\n");
+  EXPECT_EQ(load_error(f), f + ":2: base 'nowhere.ini': cannot open '" + dir +
+                               "nowhere.ini': No such file or directory");
+  // A cycle of two, and a file its own base.
+  const std::string a = write_temp("demvp_base_bad/a.ini", "base = b.ini\n");
+  const std::string b = write_temp("demvp_base_bad/b.ini", "base = ./a.ini\n");
+  std::string m = load_error(a);
+  EXPECT_HAS(m, b + ":1: base './a.ini' is a cycle (" + a + " -> " + b + " -> " + dir + "./a.ini)");
+  EXPECT_HAS(m, "(in the base named at " + a + ":1)");
+  f = write_temp("demvp_base_bad/self.ini", "base = self.ini\n");
+  EXPECT_HAS(load_error(f), f + ":1: base 'self.ini' is a cycle");
+  // The chain's length is bounded.
+  for (int i = 0; i < 9; ++i)
+    write_temp("demvp_base_bad/c" + std::to_string(i) + ".ini",
+               i < 8 ? "base = c" + std::to_string(i + 1) + ".ini\n" : "[fpga]\nccus = 2\n");
+  EXPECT_NO_THROW(load_config_file(dir + "c1.ini"));  // c1 .. c8: eight files
+  m = load_error(dir + "c0.ini");
+  EXPECT_HAS(m, dir + "c7.ini:1: base 'c8.ini' would make a chain of 9 files");
+  EXPECT_HAS(m, "allowed: at most 8");
+  // Where a base may stand, how often, and in what.
+  f = write_temp("demvp_base_bad/late.ini", "[fpga]\nbase = c8.ini\n");
+  EXPECT_HAS(load_error(f), f + ":2: 'base = FILE' inside [fpga]; allowed: before the first [section]");
+  f = write_temp("demvp_base_bad/two.ini", "base = c8.ini\nbase = c7.ini\n");
+  EXPECT_HAS(load_error(f), f + ":2: a second 'base' (the first is on line 1)");
+  f = write_temp("demvp_base_bad/empty.ini", "base =\n");
+  EXPECT_HAS(load_error(f), f + ":1: 'base' has no file");
+  EXPECT_HAS(error_of("base = benchmark.ini\n"), "configs/x.ini:1: 'base = benchmark.ini' in text that is no file");
+  // An error in a base names the base's line and where it was named.
+  write_temp("demvp_base_bad/badbase.ini", "[fpga]\nccus = 0\n");
+  f = write_temp("demvp_base_bad/usesbad.ini", "base = badbase.ini\n");
+  EXPECT_EQ(load_error(f), dir + "badbase.ini:2: key 'fpga.ccus' = 0 is out of range; allowed: integer "
+                                 "1..64 (in the base named at " + f + ":1)");
 }
 
 TEST(ConfigPrint, RoundTripDefaults) {
