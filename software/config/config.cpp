@@ -1329,10 +1329,11 @@ A base that cannot be read, a cycle (a file that is, through its bases, its own 
 chain of more than eight files are refused, naming the file and line of the `base` line. An error
 inside a base names the base's file and line, and the line that named the base. Each value's
 origin is the file and line that set it last, which `--print-config` shows and cross-key errors
-name:
+name. `configs/whatif-*.ini` are `base = benchmark.ini` (or another what-if) with the keys they
+change:
 
 ```
-build/release/platform/dem_platform --config configs/small.ini --set fpga.ccus=2 --print-config | grep -v default
+build/release/platform/dem_platform --config configs/whatif-clocks300-ddr.ini --set fpga.ccus=2 --print-config | grep -v default
 ```
 
 )" + config_reference_markdown();

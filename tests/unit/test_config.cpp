@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -441,6 +442,25 @@ TEST(ConfigBase, Refusals) {
   f = write_temp("demvp_base_bad/usesbad.ini", "base = badbase.ini\n");
   EXPECT_EQ(load_error(f), dir + "badbase.ini:2: key 'fpga.ccus' = 0 is out of range; allowed: integer "
                                  "1..64 (in the base named at " + f + ":1)");
+}
+
+// Each what-if preset is its base plus the few keys it changes, and validates.
+TEST(ConfigBase, WhatIfsAreTheirBasePlusAFewKeys) {
+  int presets = 0;
+  for (const auto& e : std::filesystem::directory_iterator(DEMVP_SOURCE_DIR "/configs")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("whatif-", 0) != 0) continue;
+    ++presets;
+    Config c;
+    ASSERT_NO_THROW(c = load_config_file(e.path().string())) << name;
+    EXPECT_NO_THROW(validate(c)) << name;
+    int own = 0, from_bases = 0;
+    for (const auto& [key, at] : c.origin) (at.rfind(e.path().string() + ":", 0) == 0 ? own : from_bases)++;
+    EXPECT_GE(own, 1) << name;
+    EXPECT_LE(own, 10) << name << ": a what-if says what differs from its base";
+    EXPECT_GE(from_bases, 1) << name << ": a what-if starts from a base";
+  }
+  EXPECT_GE(presets, 11);
 }
 
 TEST(ConfigPrint, RoundTripDefaults) {
