@@ -273,17 +273,14 @@ int cmd_collect(const Options& o) {
 
 double busy(const Json& rep, const std::string& unit) { return num(rep, "units", unit, "busy_s"); }
 
-double per_column(const Json& rep) {
-  const double cols = num(rep, "columns");
-  const double steps = std::atof(config_value(text(rep, "config"), "run.steps").c_str());
-  return cols * steps;
+double per_column(const Json& rep, const demvp::Config& cfg) {
+  return num(rep, "columns") * static_cast<double>(cfg.run.steps);
 }
 
-// The longest busy time of the contact check units (they share a column's pairs evenly).
-double ccu_busy(const Json& rep) {
+// The longest busy time of the point's contact check units (they share a column's pairs evenly).
+double ccu_busy(const Json& rep, const demvp::Config& cfg) {
   double m = 0;
-  for (const auto& [name, u] : members(field(rep, "units")).items())
-    if (name.rfind("contact_check_unit", 0) == 0) m = std::max(m, num(u, "busy_s"));
+  for (int i = 0; i < cfg.fpga.ccus; ++i) m = std::max(m, busy(rep, ccu_unit_name(i)));
   return m;
 }
 
@@ -463,15 +460,18 @@ Point ccu_point(int m, const char* mode, int n, const std::string& steps) {
 // pair modes, the movement and interface time and the balanced count in the configured mode.
 std::vector<Fig9Row> fig9_rows(const Plan& p, const std::vector<PointResult>& res, size_t configured) {
   std::vector<Fig9Row> rows;
+  const demvp::Config base = plan_config(p);
   for (size_t i = 0; i < p.points.size(); i += 2 * kFig9Ccus) {
     Fig9Row r;
     r.m = std::atoi(p.points[i].shown[0].second.c_str());
     double mi = 0;
     for (size_t mode = 0; mode < 2; ++mode)
       for (int n = 0; n < kFig9Ccus; ++n) {
-        const Json& rep = res[i + mode * kFig9Ccus + static_cast<size_t>(n)].report;
-        const double k = per_column(rep);
-        (mode == 0 ? r.cc_ordered_s : r.cc_unordered_s).push_back(ccu_busy(rep) / k);
+        const size_t at = i + mode * kFig9Ccus + static_cast<size_t>(n);
+        const Json& rep = res[at].report;
+        const demvp::Config cfg = point_config(base, p, p.points[at]);
+        const double k = per_column(rep, cfg);
+        (mode == 0 ? r.cc_ordered_s : r.cc_unordered_s).push_back(ccu_busy(rep, cfg) / k);
         if (mode != configured) continue;
         mi += (busy(rep, "movement_update_unit") + busy(rep, "interface_unit") / 2) / k;
         r.population = num(rep, "particles") / num(rep, "columns");
@@ -584,28 +584,16 @@ int cmd_binding(const Options& o) {
   }
   Plan p = base_plan(oo);
   if (o.max_ccus < 1 || o.max_ccus > 64) throw BadInput("--max-ccus must be 1..64");
-  // The configured CCU count, from the platform's resolved configuration.
+  // The configured CCU count: the setting of the plan's configuration (its file and --set).
+  int configured = 0;
+  try {
+    const demvp::Config cfg = point_config(plan_config(p), p, Point{});
+    demvp::validate(cfg);
+    configured = cfg.fpga.ccus;
+  } catch (const demvp::ConfigError& e) {
+    throw BadInput(std::string("the configuration does not load: ") + e.what());
+  }
   fs::create_directories(p.out);
-  std::vector<std::string> pc{p.platform};
-  if (!p.config.empty()) { pc.push_back("--config"); pc.push_back(p.config); }
-  for (const auto& [k, v] : p.sets) { pc.push_back("--set"); pc.push_back(k + "=" + v); }
-  pc.push_back("--print-config");
-  const int prc = run_command(pc, (p.out / "config.ini").string(), (p.out / "config.err").string());
-  if (prc != 0) {
-    std::FILE* f = std::fopen((p.out / "config.err").c_str(), "r");
-    char buf[512] = "";
-    if (f) { if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0; std::fclose(f); }
-    throw BadInput(std::string("the configuration does not load: ") + buf);
-  }
-  std::string cfg;
-  {
-    std::FILE* f = std::fopen((p.out / "config.ini").c_str(), "r");
-    char buf[4096];
-    size_t n;
-    while (f && (n = std::fread(buf, 1, sizeof buf, f)) > 0) cfg.append(buf, n);
-    if (f) std::fclose(f);
-  }
-  const int configured = std::atoi(config_value(cfg, "fpga.ccus").c_str());
   p.keys = {"fpga.ccus"};
   p.points = cross_product({{"fpga.ccus", parse_spec("1.." + std::to_string(o.max_ccus))}});
   write_plan(p);

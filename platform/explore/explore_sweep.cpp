@@ -22,6 +22,7 @@
 
 #include "io/output_set.hpp"
 #include "outputs/json.hpp"
+#include "explore/explore_wordlength.hpp"
 #include "resources/resources.hpp"
 
 extern char** environ;
@@ -208,7 +209,7 @@ std::vector<Point> cross_product(const std::vector<std::pair<std::string, std::v
 
 fs::path point_dir(const Plan& p, const Point& pt) { return p.out / "points" / pt.id; }
 
-std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
+KeyValues point_sets(const Plan& p, const Point& pt) {
   // One --set per key: the global ones, overridden by the point's own (last one wins).
   KeyValues sets = p.sets;
   for (const auto& [k, v] : pt.sets) {
@@ -217,6 +218,19 @@ std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
       if (kv.first == k) { kv.second = v; found = true; }
     if (!found) sets.emplace_back(k, v);
   }
+  return sets;
+}
+
+Config plan_config(const Plan& p) { return p.config.empty() ? Config{} : load_config_file(p.config); }
+
+Config point_config(const Config& base, const Plan& p, const Point& pt) {
+  Config c = base;
+  for (const auto& [k, v] : point_sets(p, pt)) set_key(c, k, v, "--set '" + k + "=" + v + "'");
+  return c;
+}
+
+std::vector<std::string> point_argv(const Plan& p, const Point& pt) {
+  const KeyValues sets = point_sets(p, pt);
   std::vector<std::string> a{p.platform};
   if (!p.config.empty()) { a.push_back("--config"); a.push_back(p.config); }
   for (const auto& [k, v] : sets) { a.push_back("--set"); a.push_back(k + "=" + v); }
@@ -259,20 +273,17 @@ bool point_done(const Plan& p, const Point& pt, Json* report) {
                         "wall_time_s"})
     if (field(r, k).is_null()) return false;
   if (members(field(r, "units")).empty() || num(r, "complete") != 1.0) return false;
-  // The report must be of this point's run: every --set of its arguments in its configuration.
-  const std::vector<std::string> argv = point_argv(p, pt);
-  const std::string cfg = demvp::text(r, "config");
-  for (size_t i = 0; i + 1 < argv.size(); ++i) {
-    if (argv[i] != "--set") continue;
-    const std::string& kv = argv[i + 1];
-    const size_t eq = kv.find('=');
-    const std::string want = kv.substr(eq + 1), got = config_value(cfg, kv.substr(0, eq));
-    if (got == want) continue;
-    char* e1 = nullptr;
-    char* e2 = nullptr;
-    const double a = std::strtod(want.c_str(), &e1), b = std::strtod(got.c_str(), &e2);
-    if (want.empty() || got.empty() || *e1 != '\0' || *e2 != '\0' || a != b) return false;
+  // The report must be of this point's run: its configuration is the point's, key for key (the
+  // text print_config gives the point's configuration, the line naming its source aside).
+  std::string want;
+  try {
+    want = print_config(point_config(plan_config(p), p, pt));
+  } catch (const ConfigError&) {
+    return false;
   }
+  const std::string got = demvp::text(r, "config");
+  if (got.find('\n') == std::string::npos || got.substr(got.find('\n')) != want.substr(want.find('\n')))
+    return false;
   if (report) *report = std::move(r);
   return true;
 }
@@ -692,25 +703,6 @@ std::string scalar_text(const Json& j) {
   return trim(dump_json(j, 0));
 }
 
-std::string config_value(const std::string& text, const std::string& key) {
-  const size_t dot = key.find('.');
-  const std::string sec = key.substr(0, dot), k = key.substr(dot + 1);
-  std::stringstream ss(text);
-  std::string line, cur;
-  while (std::getline(ss, line)) {
-    line = trim(line);
-    if (line.empty() || line[0] == '#' || line[0] == ';') continue;
-    if (line[0] == '[') {
-      cur = trim(line.substr(1, line.find(']') - 1));
-      continue;
-    }
-    line = line.substr(0, line.find_first_of("#;"));  // a value's trailing comment (its origin)
-    const size_t eq = line.find('=');
-    if (eq != std::string::npos && cur == sec && trim(line.substr(0, eq)) == k) return trim(line.substr(eq + 1));
-  }
-  return "";
-}
-
 namespace {
 
 struct Row {
@@ -722,12 +714,7 @@ struct Row {
   }
 };
 
-int cfg_int(const std::string& text, const std::string& key, int dflt) {
-  long long v = 0;
-  return parse_int(config_value(text, key), v) ? static_cast<int>(v) : dflt;
-}
-
-Row make_row(const Plan& p, const Point& pt, const PointResult& r) {
+Row make_row(const Plan& p, const Config& base, const Point& pt, const PointResult& r) {
   Row row;
   row.add("id", pt.id);
   for (const std::string& k : p.keys) {
@@ -748,14 +735,12 @@ Row make_row(const Plan& p, const Point& pt, const PointResult& r) {
   get("time_per_step_s", field(rep, "time_per_step_s"));
   get("simulated_time_s", field(rep, "simulated_time_s"));
   get("binding_unit", field(rep, "binding_unit"));
+  // The point's configuration: its settings, read through the key table, not from the report.
+  const Config cfg = point_config(base, p, pt);
   double ccu_util = 0;
-  int nccu = 0;
-  for (const auto& [name, u] : members(field(rep, "units")).items())
-    if (name.rfind("contact_check_unit", 0) == 0) {
-      ccu_util += num(u, "utilisation");
-      ++nccu;
-    }
-  get("util_contact_check", nccu ? Json(ccu_util / nccu) : Json());
+  const int nccu = cfg.fpga.ccus;
+  for (int i = 0; i < nccu; ++i) ccu_util += num(field(rep, "units", ccu_unit_name(i)), "utilisation");
+  get("util_contact_check", ok && nccu ? Json(ccu_util / nccu) : Json());
   for (const char* u : {"force_update_unit", "movement_update_unit", "interface_unit", "write_back_unit"}) {
     std::string n = u;
     n = "util_" + n.substr(0, n.size() - 5);
@@ -774,16 +759,7 @@ Row make_row(const Plan& p, const Point& pt, const PointResult& r) {
   get("exchange_exposed_s", field(rep, "exchange", "exposed_s"));
   get("bus_share_of_compute", field(rep, "exchange", "bus_share_of_compute"));
   if (ok) {
-    const std::string& c = text(rep, "config");
-    resources::Design d;
-    d.ccus = cfg_int(c, "fpga.ccus", d.ccus);
-    d.word_bits = cfg_int(c, "fpga.word_bits", d.word_bits);
-    d.bram_capacity = cfg_int(c, "fpga.bram_capacity", d.bram_capacity);
-    d.lut_bits = cfg_int(c, "fpga.lut_bits", d.lut_bits);
-    d.contact_slots = cfg_int(c, "fpga.slots", d.contact_slots);
-    d.nearest = config_value(c, "fpga.slot_policy") == "nearest";
-    d.pos_frac_bits = cfg_int(c, "fpga.pos_frac_bits", d.pos_frac_bits);
-    const resources::Estimate e = resources::estimate(d);
+    const resources::Estimate e = resources::estimate(priced_design(cfg, cfg.fpga.bram_capacity));
     row.add("slices", e.slices);
     row.add("brams", e.brams);
     row.add("fits", e.fits);
@@ -806,11 +782,12 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 int write_results(const Plan& p, const std::vector<PointResult>& results) {
+  const Config base = plan_config(p);
   std::string csv;
   Json rows = Json::array();
   int bad = 0;
   for (size_t i = 0; i < p.points.size(); ++i) {
-    const Row row = make_row(p, p.points[i], results[i]);
+    const Row row = make_row(p, base, p.points[i], results[i]);
     if (results[i].status != "ok") ++bad;
     if (i == 0) {
       for (size_t c = 0; c < row.names.size(); ++c) csv += (c ? "," : "") + csv_field(row.names[c]);

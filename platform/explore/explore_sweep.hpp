@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "config/config.hpp"
 #include "outputs/json.hpp"
 
 namespace demvp::explore {
@@ -47,6 +48,16 @@ struct Plan {
 };
 
 fs::path point_dir(const Plan& p, const Point& pt);
+// The --set overrides of a point: the plan's, then the point's own, one per key (the last wins).
+KeyValues point_sets(const Plan& p, const Point& pt);
+// The plan's configuration (its file, or the defaults) and a point's (that with point_sets, set
+// through the key table): what the point's run is given, so that what a study reads of a
+// point's settings comes from the settings, not from its report. Throw ConfigError.
+Config plan_config(const Plan& p);
+Config point_config(const Config& plan, const Plan& p, const Point& pt);
+// The report's name of contact check unit i (sc_models/modules/unit_table.cpp: the unit's name
+// and its index, one per fpga.ccus).
+inline std::string ccu_unit_name(int i) { return "contact_check_unit" + std::to_string(i); }
 std::vector<std::string> point_argv(const Plan& p, const Point& pt);
 // point_argv with the plan's --threads: what is run.
 std::vector<std::string> run_argv(const Plan& p, const Point& pt);
@@ -92,8 +103,6 @@ int run_study_plan(const Plan& p, int jobs, bool progress, bool quiet, std::vect
 // A number for a study's CSV: printf's format f, empty when not finite.
 std::string csv_number(double v, const char* f = "%.6g");
 
-// Resolved configuration text (the report's "config") -> value of "section.key", or "".
-std::string config_value(const std::string& config_text, const std::string& key);
 std::string scalar_text(const Json& j);
 std::string shell_quote(const std::string& s);
 // Runs argv (argv[0] searched in PATH if it has no '/'), stdout/stderr to files; returns the exit

@@ -760,13 +760,32 @@ void apply_override(Config& cfg, const std::string& assignment) {
   size_t eq = assignment.find('=');
   if (eq == std::string::npos) fail(where, "expected 'section.key=value'");
   std::string lhs(trim(std::string_view(assignment).substr(0, eq)));
-  size_t dot = lhs.find('.');
-  if (dot == std::string::npos)
+  if (lhs.find('.') == std::string::npos)
     fail(where, "key '" + echo_value(lhs) + "' has no section; expected 'section.key=value'" +
                     suggest_key("", lhs));
-  const Key& k = lookup(lhs.substr(0, dot), lhs.substr(dot + 1), where);
+  set_key(cfg, lhs, assignment.substr(eq + 1), where);
+}
+
+std::vector<std::string> config_keys() {
+  std::vector<std::string> out;
+  for (const Key& k : keys()) out.push_back(k.full());
+  return out;
+}
+
+std::string key_value(const Config& cfg, const std::string& key) {
+  const size_t dot = key.find('.');
+  if (dot == std::string::npos)
+    fail("key '" + echo_value(key) + "'", "no section; allowed: section.key" + suggest_key("", key));
+  return format_value(lookup(key.substr(0, dot), key.substr(dot + 1), "key '" + echo_value(key) + "'"), cfg);
+}
+
+void set_key(Config& cfg, const std::string& key, const std::string& value, const std::string& where) {
+  const size_t dot = key.find('.');
+  if (dot == std::string::npos)
+    fail(where, "key '" + echo_value(key) + "' has no section; allowed: section.key" + suggest_key("", key));
+  const Key& k = lookup(key.substr(0, dot), key.substr(dot + 1), where);
   Config tmp = cfg;  // strong guarantee: cfg unchanged on error
-  set_value(k, tmp, std::string_view(assignment).substr(eq + 1), where);
+  set_value(k, tmp, value, where);
   tmp.origin[k.full()] = where;
   cfg = tmp;
 }

@@ -166,8 +166,17 @@ size_t edit_distance(const std::string& a, const std::string& b);
 Config load_config_file(const std::string& path);
 // Parses text as if it were a file called `name` (no base: the text has no directory).
 Config parse_config_text(const std::string& text, const std::string& name);
-// Applies one "section.key=value" override (command line --set). Throws ConfigError.
+// Applies one "section.key=value" override (command line --set): set_key with the assignment as
+// its origin. Throws ConfigError.
 void apply_override(Config& cfg, const std::string& assignment);
+// The key table by name, for whatever sets or reads a setting by its key (the exploration):
+// every key's "section.key" in table order; the value of one as print_config writes it ("4",
+// "max", "dataflow"); and one set from text through the table's parser and range check, its
+// origin `where` (what the messages name). Unknown keys and bad values throw ConfigError naming
+// where, the key and what is allowed; set_key leaves cfg unchanged then.
+std::vector<std::string> config_keys();
+std::string key_value(const Config& cfg, const std::string& key);
+void set_key(Config& cfg, const std::string& key, const std::string& value, const std::string& where);
 // Cross-key checks (particles fit the domain and the SRAM, thresholds ordered...). Throws.
 void validate(const Config& cfg);
 // The fully resolved configuration in the file's own format; reading it back gives the same run.

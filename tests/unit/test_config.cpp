@@ -463,6 +463,36 @@ TEST(ConfigBase, WhatIfsAreTheirBasePlusAFewKeys) {
   EXPECT_GE(presets, 11);
 }
 
+// The key table by name (what the exploration sets and reads settings through).
+TEST(ConfigKeys, GetAndSetByKey) {
+  const std::vector<std::string> names = config_keys();
+  EXPECT_EQ(names.size(), 62u);
+  EXPECT_EQ(names.front(), "scenario.kind");
+  Config c;
+  EXPECT_EQ(key_value(c, "fpga.ccus"), "4");
+  EXPECT_EQ(key_value(c, "physics.kn"), "max");
+  EXPECT_EQ(key_value(c, "fpga.schedule"), "paper");
+  set_key(c, "fpga.ccus", "8", "dem_explore --sweep");
+  EXPECT_EQ(c.fpga.ccus, 8);
+  EXPECT_EQ(key_value(c, "fpga.ccus"), "8");
+  EXPECT_EQ(c.origin.at("fpga.ccus"), "dem_explore --sweep");
+  try {
+    set_key(c, "fpga.ccus", "0", "here");
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "here: key 'fpga.ccus' = 0 is out of range; allowed: integer 1..64");
+  }
+  EXPECT_EQ(c.fpga.ccus, 8);  // unchanged on error
+  EXPECT_THROW(set_key(c, "fpga.ccu", "2", "here"), ConfigError);
+  EXPECT_THROW(set_key(c, "ccus", "2", "here"), ConfigError);
+  EXPECT_THROW(key_value(c, "fpga.nope"), ConfigError);
+  // Every key read from one configuration and set into another gives the same configuration.
+  const Config m = modified_config();
+  Config d;
+  for (const std::string& k : names) set_key(d, k, key_value(m, k), "copy");
+  expect_same(d, m);
+}
+
 TEST(ConfigPrint, RoundTripDefaults) {
   const Config d;
   const std::string text = print_config(d);
