@@ -238,11 +238,11 @@ struct Pruned {
 // The resource model's design of ccus contact check units at word w with columns of cap particles.
 resources::Design grid_design(int ccus, int w, int cap) {
   resources::Design d;
-  d.ccus = ccus;
-  d.word_bits = w;
-  d.bram_capacity = cap;
+  d.fpga.ccus = ccus;
+  d.fpga.word_bits = w;
+  d.fpga.bram_capacity = cap;
   for (const auto& [k, v] : word_formats(w))
-    if (k == "fpga.lut_bits") d.lut_bits = std::stoi(v);
+    if (k == "fpga.lut_bits") d.fpga.lut_bits = std::stoi(v);
   return d;
 }
 
@@ -417,7 +417,7 @@ std::string capacity_line(const DesignSpec& spec, const resources::Device& dev) 
     resources::Design d = grid_design(ccus, w, 0);
     int best = 0;
     for (int cap = 1; cap <= 4096; ++cap) {
-      d.bram_capacity = cap;
+      d.fpga.bram_capacity = cap;
       if (resources::estimate(d, dev).fits) best = cap;
     }
     s << " " << w << " bits: " << (best ? std::to_string(best) : std::string("none")) << (best == 4096 ? " (the key's maximum)" : "")

@@ -157,13 +157,8 @@ std::string bulk_fields(const Bulk& hw, const Bulk& sw, bool implosion) {
 
 resources::Design priced_design(const Config& c, int capacity) {
   resources::Design dsg;
-  dsg.ccus = c.fpga.ccus;
-  dsg.word_bits = c.fpga.word_bits;
-  dsg.bram_capacity = capacity;
-  dsg.lut_bits = c.fpga.lut_bits;
-  dsg.contact_slots = c.fpga.slots;
-  dsg.nearest = c.fpga.slot_policy == SlotPolicy::nearest;
-  dsg.pos_frac_bits = c.fpga.pos_frac_bits;
+  dsg.fpga = c.fpga;
+  dsg.fpga.bram_capacity = capacity;
   return dsg;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "config/config.hpp"
 #include "engine/record.hpp"
 
 namespace demvp::resources {
@@ -159,15 +160,12 @@ inline int64_t calibrated_luts(int64_t synthesised, const Operators& o, int w) {
   return ceil_div(synthesised * op_luts(o, w), op_luts(o, Synthesised::word_bits));
 }
 
+// A design priced: its FPGA settings (fpga.ccus, fpga.word_bits, fpga.bram_capacity,
+// fpga.lut_bits, fpga.slots, fpga.slot_policy and fpga.pos_frac_bits, the width of the nearest
+// policy's distance field, are what the model reads) and what the configuration does not set.
 struct Design {
-  int ccus = 4;
-  int word_bits = 16;
-  int bram_capacity = 128;  // particles per column slot
-  int lut_bits = 10;        // distance LUT address bits
+  FpgaConfig fpga;
   int slots = 6;            // block-RAM column slots
-  int contact_slots = 6;    // neighbour slots per particle (fpga.slots, section 4.3.2)
-  bool nearest = false;     // fpga.slot_policy = nearest
-  int pos_frac_bits = 10;   // fpga.pos_frac_bits: the width of the nearest policy's distance field
   // Entries of entry_bits_16 * w / 16 bits per particle; 0: as many as the record takes
   // (sc_models/engine/record.hpp, bram_entries_per_particle: 2 for up to six slots, 3 for seven
   // to ten, and 3 for six slots with the nearest policy's distance fields at 16 bits).
@@ -175,14 +173,15 @@ struct Design {
   int entry_bits_16 = 256;  // one entry at 16-bit words (scales with word_bits)
 };
 
-// The nearest policy's distance field per slot (bits; 0 under `first`).
+inline bool nearest(const Design& d) { return d.fpga.slot_policy == SlotPolicy::nearest; }
+// The nearest policy's distance field per slot (bits; 0 under the others).
 inline int distance_bits(const Design& d) {
-  return d.nearest ? hw::slot_distance_bits(d.pos_frac_bits) : 0;
+  return nearest(d) ? hw::slot_distance_bits(d.fpga.pos_frac_bits) : 0;
 }
 inline int entries_per_particle(const Design& d) {
   return d.entries_per_particle > 0
              ? d.entries_per_particle
-             : hw::bram_entries_per_particle(d.contact_slots, d.word_bits, distance_bits(d));
+             : hw::bram_entries_per_particle(d.fpga.slots, d.fpga.word_bits, distance_bits(d));
 }
 
 // What fpga.slot_policy = nearest adds to each contact check unit, in LUTs (docs/hardware-rules.md):
@@ -194,9 +193,9 @@ inline int entries_per_particle(const Design& d) {
 // (one LUT per bit each; the slot-index bits they carry along are left out). The distance fields
 // themselves are block RAM (entries_per_particle).
 inline int64_t nearest_policy_luts(const Design& d) {
-  if (!d.nearest) return 0;
-  const int64_t db = distance_bits(d), n = d.contact_slots;
-  return 2 * int64_t{d.word_bits} + db + n * db + (n - 1) * db;
+  if (!nearest(d)) return 0;
+  const int64_t db = distance_bits(d), n = d.fpga.slots;
+  return 2 * int64_t{d.fpga.word_bits} + db + n * db + (n - 1) * db;
 }
 
 struct Estimate {
@@ -212,7 +211,7 @@ struct Estimate {
 
 inline Estimate estimate(const Design& d, const Device& dev = Device{}) {
   Estimate e;
-  const int w = d.word_bits;
+  const int w = d.fpga.word_bits;
   // The units at their synthesised sizes (Synthesised, calibrated_luts); the contact check
   // unit's pair counters and slot-index logic (ccu_glue) and the slot policy's comparators
   // (nearest_policy_luts) are not in rtl/contact_check_unit.v and stay priced by operator.
@@ -221,11 +220,11 @@ inline Estimate estimate(const Design& d, const Device& dev = Device{}) {
   const int64_t fu = calibrated_luts(Synthesised::force_update_luts, force_update_ops(), w);
   const int64_t mu = calibrated_luts(Synthesised::movement_update_luts, movement_update_ops(), w);
   const int64_t infra = Costs::infrastructure(w);
-  e.slices_ccus = ceil_div(int64_t{d.ccus} * ccu, 2);
+  e.slices_ccus = ceil_div(int64_t{d.fpga.ccus} * ccu, 2);
   e.slices_force = ceil_div(fu, 2);
   e.slices_movement = ceil_div(mu, 2);
   e.slices_infrastructure = ceil_div(infra, 2);
-  e.luts = int64_t{d.ccus} * ccu + fu + mu + infra;
+  e.luts = int64_t{d.fpga.ccus} * ccu + fu + mu + infra;
   e.slices = e.slices_ccus + e.slices_force + e.slices_movement + e.slices_infrastructure;
   // Column slots: entries_per_particle entries of entry_bits_16 * w / 16 bits per particle. A
   // record of seven or more neighbour slots (or six with distance fields) takes a third entry, so
@@ -233,8 +232,8 @@ inline Estimate estimate(const Design& d, const Device& dev = Device{}) {
   // of 16): the entries stay whole, as the units address a particle's entries by its index.
   const int64_t entry_bits = ceil_div(int64_t{d.entry_bits_16} * w, 16);
   e.brams_columns = int64_t{d.slots} *
-                    ceil_div(int64_t{d.bram_capacity} * entries_per_particle(d) * entry_bits, dev.bram_bits);
-  e.brams_lut = ceil_div((int64_t{1} << d.lut_bits) * w, dev.bram_bits);
+                    ceil_div(int64_t{d.fpga.bram_capacity} * entries_per_particle(d) * entry_bits, dev.bram_bits);
+  e.brams_lut = ceil_div((int64_t{1} << d.fpga.lut_bits) * w, dev.bram_bits);
   e.brams = e.brams_columns + e.brams_lut;
   e.fits = e.slices <= dev.slices && e.brams <= dev.brams;
   e.slice_fraction = static_cast<double>(e.slices) / static_cast<double>(dev.slices);

@@ -46,7 +46,7 @@ TEST(Parts, ClockLimitsAreThePapersAndScaleWithTheWord) {
 
 TEST(Parts, A256ParticleColumnFitsOnlyThePresentDayPart) {
   r::Design d;
-  d.bram_capacity = 256;
+  d.fpga.bram_capacity = 256;
   EXPECT_FALSE(r::estimate(d).fits);  // 6 x 32 + 4 = 196 block RAMs > 160
   const r::Estimate u = r::estimate(d, r::xcvu9p());
   EXPECT_TRUE(u.fits);

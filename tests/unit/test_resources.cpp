@@ -56,24 +56,24 @@ TEST(Resources, ManyCcusStopFitting) {
   r::Design d;
   int first_misfit = 0;
   for (int n = 1; n <= 1000 && !first_misfit; ++n) {
-    d.ccus = n;
+    d.fpga.ccus = n;
     if (!r::estimate(d).fits) first_misfit = n;
   }
   ASSERT_GT(first_misfit, 8);  // the paper's counts all fit
-  d.ccus = first_misfit - 1;
+  d.fpga.ccus = first_misfit - 1;
   EXPECT_TRUE(r::estimate(d).fits);
-  d.ccus = first_misfit;
+  d.fpga.ccus = first_misfit;
   EXPECT_GT(r::estimate(d).slices, r::Device{}.slices);
   // Slices grow with every added unit.
-  d.ccus = 4;
+  d.fpga.ccus = 4;
   const int64_t s4 = r::estimate(d).slices;
-  d.ccus = 5;
+  d.fpga.ccus = 5;
   EXPECT_GT(r::estimate(d).slices, s4);
 }
 
 TEST(Resources, LargerColumnSlotsStopFittingBlockRam) {
   r::Design d;
-  d.bram_capacity = 256;  // 6 x 32 block RAMs > 160
+  d.fpga.bram_capacity = 256;  // 6 x 32 block RAMs > 160
   const r::Estimate e = r::estimate(d);
   EXPECT_FALSE(e.fits);
   EXPECT_GT(e.brams, r::Device{}.brams);
@@ -81,7 +81,7 @@ TEST(Resources, LargerColumnSlotsStopFittingBlockRam) {
 
 TEST(Resources, WiderWordsCostMore) {
   r::Design d16, d24;
-  d24.word_bits = 24;
+  d24.fpga.word_bits = 24;
   EXPECT_GT(r::estimate(d24).slices, r::estimate(d16).slices);
   EXPECT_GT(r::estimate(d24).brams, r::estimate(d16).brams);
 }

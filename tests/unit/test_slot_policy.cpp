@@ -173,22 +173,22 @@ TEST(SlotPolicy, ResourceModelChargesSlotsAndPolicy) {
   const r::Estimate e6 = r::estimate(d);
   EXPECT_EQ(e6.brams_columns, 96);
   for (int n = 7; n <= 10; ++n) {
-    d.contact_slots = n;
+    d.fpga.slots = n;
     EXPECT_EQ(r::entries_per_particle(d), 3) << n;
     EXPECT_EQ(r::estimate(d).brams_columns, 144) << n;  // 6 column slots x 24 block RAMs
     EXPECT_EQ(r::estimate(d).slices, e6.slices) << n;   // `first`: no logic per slot
   }
-  d.contact_slots = 6;
-  d.nearest = true;
+  d.fpga.slots = 6;
+  d.fpga.slot_policy = SlotPolicy::nearest;
   EXPECT_EQ(r::distance_bits(d), 11);
   EXPECT_EQ(r::entries_per_particle(d), 3);  // 480 + 6 x 11 > 512 bits
   const r::Estimate n6 = r::estimate(d);
   // 2 x 16 + 11 + 6 x 11 + 5 x 11 = 164 LUTs per unit, 4 units: 328 slices.
   EXPECT_EQ(n6.slices_ccus - e6.slices_ccus, 328);
-  d.contact_slots = 10;
+  d.fpga.slots = 10;
   EXPECT_EQ(r::entries_per_particle(d), 4);  // 672 + 110 > 768 bits
   EXPECT_FALSE(r::estimate(d).fits);         // 6 x 32 + 4 block RAMs > 160
-  d.contact_slots = 8;
+  d.fpga.slots = 8;
   EXPECT_TRUE(r::estimate(d).fits);
 }
 
