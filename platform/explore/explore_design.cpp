@@ -62,9 +62,10 @@ double to_fraction(const std::string& name, const std::string& v) {
 
 // One grid point: its parameters, cost and (when run) its index in the plan.
 struct Cell {
-  int ccus = 0, capacity = 0, word = 0;
-  double fast_hz = 0, slow_hz = 0, fast_limit_hz = 0, slow_limit_hz = 0;
-  std::string schedule, pairs;
+  // The point's FPGA settings (fpga.ccus, the clocks, fpga.bram_capacity, fpga.word_bits,
+  // fpga.schedule, fpga.cc_pairs; set through the key table), what it is priced and run with.
+  Config settings;
+  double fast_limit_hz = 0, slow_limit_hz = 0;
   bool paper = false;
   resources::Estimate est;
   long plan_index = -1;  // into p.points; -1: not run
@@ -77,9 +78,12 @@ struct Cell {
 };
 
 bool is_paper(const Cell& c) {
-  return c.ccus == 4 && c.fast_hz == 30e6 && c.slow_hz == 7.5e6 && c.capacity == 128 && c.word == 16 &&
-         c.schedule == "paper" && c.pairs == "ordered";
+  const FpgaConfig& f = c.settings.fpga;
+  return f.ccus == 4 && f.fast_clock_hz == 30e6 && f.slow_clock_hz == 7.5e6 && f.bram_capacity == 128 &&
+         f.word_bits == 16 && f.schedule == Schedule::paper && f.cc_pairs == CcPairs::ordered;
 }
+
+std::string value(const Cell& c, const char* key) { return key_value(c.settings, key); }
 
 const char* kHeader =
     "point,paper,ccus,fast_clock_hz,slow_clock_hz,bram_capacity,word_bits,schedule,cc_pairs,slices,brams,"
@@ -88,8 +92,10 @@ const char* kHeader =
 
 std::string row(size_t k, const Cell& c, const resources::Device& dev) {
   std::ostringstream o;
-  o << k + 1 << "," << (c.paper ? 1 : 0) << "," << c.ccus << "," << num(c.fast_hz, "%.0f") << ","
-    << num(c.slow_hz, "%.0f") << "," << c.capacity << "," << c.word << "," << c.schedule << "," << c.pairs << ","
+  const FpgaConfig& f = c.settings.fpga;
+  o << k + 1 << "," << (c.paper ? 1 : 0) << "," << f.ccus << "," << num(f.fast_clock_hz, "%.0f") << ","
+    << num(f.slow_clock_hz, "%.0f") << "," << f.bram_capacity << "," << f.word_bits << "," << value(c, "fpga.schedule")
+    << "," << value(c, "fpga.cc_pairs") << ","
     << c.est.slices << "," << c.est.brams << "," << c.est.brams * dev.bram_bits << "," << (c.est.fits ? 1 : 0)
     << "," << c.status << "," << num(c.tps_us * 1e-6, "%.10g") << "," << c.binding << "," << num(c.lost, "%.0f") << ","
     << num(c.overflows, "%.0f") << "," << (c.pareto ? 1 : 0) << "," << (c.fastest ? 1 : 0) << ","
@@ -99,9 +105,11 @@ std::string row(size_t k, const Cell& c, const resources::Device& dev) {
 
 std::string describe(const Cell& c) {
   std::ostringstream o;
-  o << "fpga.ccus=" << c.ccus << " fpga.fast_clock_hz=" << num(c.fast_hz, "%.0f")
-    << " fpga.slow_clock_hz=" << num(c.slow_hz, "%.0f") << " fpga.bram_capacity=" << c.capacity
-    << " fpga.word_bits=" << c.word << " fpga.schedule=" << c.schedule << " fpga.cc_pairs=" << c.pairs;
+  const FpgaConfig& f = c.settings.fpga;
+  o << "fpga.ccus=" << f.ccus << " fpga.fast_clock_hz=" << num(f.fast_clock_hz, "%.0f")
+    << " fpga.slow_clock_hz=" << num(f.slow_clock_hz, "%.0f") << " fpga.bram_capacity=" << f.bram_capacity
+    << " fpga.word_bits=" << f.word_bits << " fpga.schedule=" << value(c, "fpga.schedule")
+    << " fpga.cc_pairs=" << value(c, "fpga.cc_pairs");
   return o.str();
 }
 
@@ -190,16 +198,17 @@ std::string common_kn_text(const Config& base) {
 Cell make_cell(const resources::Device& dev, int w, int cap, int n, const std::string& sch, const std::string& pr,
                double ff, double sf) {
   Cell c;
-  c.word = w;
-  c.capacity = cap;
-  c.ccus = n;
-  c.schedule = sch;
-  c.pairs = pr;
+  const char* where = "dem_explore --study design";
+  set_key(c.settings, "fpga.word_bits", std::to_string(w), where);
+  set_key(c.settings, "fpga.bram_capacity", std::to_string(cap), where);
+  set_key(c.settings, "fpga.ccus", std::to_string(n), where);
+  set_key(c.settings, "fpga.schedule", sch, where);
+  set_key(c.settings, "fpga.cc_pairs", pr, where);
   c.fast_limit_hz = resources::clock_limit_hz(dev.fast_clock_max_hz, w);
   c.slow_limit_hz = resources::clock_limit_hz(dev.slow_clock_max_hz, w);
   // Whole hertz, rounded down so that a point at the limit does not exceed it.
-  c.fast_hz = std::floor(c.fast_limit_hz * ff + 1e-6);
-  c.slow_hz = std::floor(c.slow_limit_hz * sf + 1e-6);
+  c.settings.fpga.fast_clock_hz = std::floor(c.fast_limit_hz * ff + 1e-6);
+  c.settings.fpga.slow_clock_hz = std::floor(c.slow_limit_hz * sf + 1e-6);
   return c;
 }
 
@@ -222,8 +231,8 @@ std::vector<Cell> grid_cells(const DesignSpec& spec, const resources::Device& de
     cells.push_back(make_cell(dev, 16, 128, 4, "paper", "ordered",
                               30e6 / resources::clock_limit_hz(dev.fast_clock_max_hz, 16),
                               7.5e6 / resources::clock_limit_hz(dev.slow_clock_max_hz, 16)));
-    cells.back().fast_hz = 30e6;
-    cells.back().slow_hz = 7.5e6;
+    cells.back().settings.fpga.fast_clock_hz = 30e6;
+    cells.back().settings.fpga.slow_clock_hz = 7.5e6;
     cells.back().paper = true;
   }
   if (cells.size() > kMaxSweepPoints) throw std::invalid_argument("--grid: more than 100000 points");
@@ -248,7 +257,8 @@ resources::Design grid_design(int ccus, int w, int cap) {
 
 // Prices c with the resource model; a point that does not fit is marked not run, with why.
 bool fits_part(Cell& c, const resources::Device& dev, Pruned& pruned) {
-  c.est = resources::estimate(grid_design(c.ccus, c.word, c.capacity), dev);
+  const FpgaConfig& f = c.settings.fpga;
+  c.est = resources::estimate(grid_design(f.ccus, f.word_bits, f.bram_capacity), dev);
   if (c.est.fits) return true;
   c.status = "not_run";
   std::string why;
@@ -269,15 +279,16 @@ bool fits_part(Cell& c, const resources::Device& dev, Pruned& pruned) {
 // the cell's keys.
 Point cell_point(const Cell& c, const KeyValues& size, const std::string& kn_text) {
   Point pt;
-  pt.shown = {{"fpga.word_bits", std::to_string(c.word)},
-              {"fpga.bram_capacity", std::to_string(c.capacity)},
-              {"fpga.ccus", std::to_string(c.ccus)},
-              {"fpga.schedule", c.schedule},
-              {"fpga.cc_pairs", c.pairs},
-              {"fpga.fast_clock_hz", num(c.fast_hz, "%.0f")},
-              {"fpga.slow_clock_hz", num(c.slow_hz, "%.0f")}};
+  const FpgaConfig& f = c.settings.fpga;
+  pt.shown = {{"fpga.word_bits", std::to_string(f.word_bits)},
+              {"fpga.bram_capacity", std::to_string(f.bram_capacity)},
+              {"fpga.ccus", std::to_string(f.ccus)},
+              {"fpga.schedule", value(c, "fpga.schedule")},
+              {"fpga.cc_pairs", value(c, "fpga.cc_pairs")},
+              {"fpga.fast_clock_hz", num(f.fast_clock_hz, "%.0f")},
+              {"fpga.slow_clock_hz", num(f.slow_clock_hz, "%.0f")}};
   pt.sets = size;
-  for (const auto& kv : word_formats(c.word)) pt.sets.push_back(kv);
+  for (const auto& kv : word_formats(f.word_bits)) pt.sets.push_back(kv);
   if (!kn_text.empty()) pt.sets.emplace_back("physics.kn", kn_text);
   for (const auto& kv : pt.shown)
     if (kv.first != "fpga.word_bits") pt.sets.push_back(kv);
