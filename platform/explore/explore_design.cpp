@@ -15,8 +15,6 @@ namespace demvp::explore {
 
 namespace {
 
-std::string num(double v, const char* f = "%.6g") { return csv_number(v, f); }
-
 // A CSV field without separators: commas and line breaks of a message become ';' and ' '.
 std::string plain(std::string s) {
   for (char& c : s) {
@@ -93,22 +91,25 @@ const char* kHeader =
 std::string row(size_t k, const Cell& c, const resources::Device& dev) {
   std::ostringstream o;
   const FpgaConfig& f = c.settings.fpga;
-  o << k + 1 << "," << (c.paper ? 1 : 0) << "," << f.ccus << "," << num(f.fast_clock_hz, "%.0f") << ","
-    << num(f.slow_clock_hz, "%.0f") << "," << f.bram_capacity << "," << f.word_bits << "," << value(c, "fpga.schedule")
-    << "," << value(c, "fpga.cc_pairs") << ","
-    << c.est.slices << "," << c.est.brams << "," << c.est.brams * dev.bram_bits << "," << (c.est.fits ? 1 : 0)
-    << "," << c.status << "," << num(c.tps_us * 1e-6, "%.10g") << "," << c.binding << "," << num(c.lost, "%.0f") << ","
-    << num(c.overflows, "%.0f") << "," << (c.pareto ? 1 : 0) << "," << (c.fastest ? 1 : 0) << ","
-    << num(std::floor(c.fast_limit_hz + 1e-6), "%.0f") << "," << num(std::floor(c.slow_limit_hz + 1e-6), "%.0f") << "," << plain(c.note) << "\n";
+  o << k + 1 << "," << (c.paper ? 1 : 0) << "," << f.ccus << ","
+    << csv_number(f.fast_clock_hz, "%.0f") << "," << csv_number(f.slow_clock_hz, "%.0f") << ","
+    << f.bram_capacity << "," << f.word_bits << "," << value(c, "fpga.schedule") << ","
+    << value(c, "fpga.cc_pairs") << "," << c.est.slices << "," << c.est.brams << ","
+    << c.est.brams * dev.bram_bits << "," << (c.est.fits ? 1 : 0) << "," << c.status << ","
+    << csv_number(c.tps_us * 1e-6, "%.10g") << "," << c.binding << "," << csv_number(c.lost, "%.0f")
+    << "," << csv_number(c.overflows, "%.0f") << "," << (c.pareto ? 1 : 0) << ","
+    << (c.fastest ? 1 : 0) << "," << csv_number(std::floor(c.fast_limit_hz + 1e-6), "%.0f") << ","
+    << csv_number(std::floor(c.slow_limit_hz + 1e-6), "%.0f") << "," << plain(c.note) << "\n";
   return o.str();
 }
 
 std::string describe(const Cell& c) {
   std::ostringstream o;
   const FpgaConfig& f = c.settings.fpga;
-  o << "fpga.ccus=" << f.ccus << " fpga.fast_clock_hz=" << num(f.fast_clock_hz, "%.0f")
-    << " fpga.slow_clock_hz=" << num(f.slow_clock_hz, "%.0f") << " fpga.bram_capacity=" << f.bram_capacity
-    << " fpga.word_bits=" << f.word_bits << " fpga.schedule=" << value(c, "fpga.schedule")
+  o << "fpga.ccus=" << f.ccus << " fpga.fast_clock_hz=" << csv_number(f.fast_clock_hz, "%.0f")
+    << " fpga.slow_clock_hz=" << csv_number(f.slow_clock_hz, "%.0f")
+    << " fpga.bram_capacity=" << f.bram_capacity << " fpga.word_bits=" << f.word_bits
+    << " fpga.schedule=" << value(c, "fpga.schedule")
     << " fpga.cc_pairs=" << value(c, "fpga.cc_pairs");
   return o.str();
 }
@@ -190,7 +191,7 @@ std::string common_kn_text(const Config& base) {
   if (!base.physics.kn_is_max) return "";
   Config c16 = base;
   for (const auto& [k, v] : word_formats(16)) apply_override(c16, k + "=" + v);
-  return num(max_stiffness(c16), "%.17g");
+  return csv_number(max_stiffness(c16), "%.17g");
 }
 
 // The grid point of word w, capacity cap, n CCUs, a schedule and pair count, with the clocks at
@@ -285,8 +286,8 @@ Point cell_point(const Cell& c, const KeyValues& size, const std::string& kn_tex
               {"fpga.ccus", std::to_string(f.ccus)},
               {"fpga.schedule", value(c, "fpga.schedule")},
               {"fpga.cc_pairs", value(c, "fpga.cc_pairs")},
-              {"fpga.fast_clock_hz", num(f.fast_clock_hz, "%.0f")},
-              {"fpga.slow_clock_hz", num(f.slow_clock_hz, "%.0f")}};
+              {"fpga.fast_clock_hz", csv_number(f.fast_clock_hz, "%.0f")},
+              {"fpga.slow_clock_hz", csv_number(f.slow_clock_hz, "%.0f")}};
   pt.sets = size;
   for (const auto& kv : word_formats(f.word_bits)) pt.sets.push_back(kv);
   if (!kn_text.empty()) pt.sets.emplace_back("physics.kn", kn_text);
@@ -447,9 +448,9 @@ std::string cell_line(const char* what, long i, const std::vector<Cell>& cells, 
   const Cell& c = cells[static_cast<size_t>(i)];
   s << what << ": point " << i + 1 << ": " << describe(c) << ": ";
   if (c.status == "ok")
-    s << num(c.tps_us, "%.4f") << " us per step, " << c.est.slices << " slices, " << c.est.brams
-      << " block RAMs (" << c.est.brams * dev.bram_bits << " bits), binding unit " << c.binding << ", "
-      << num(c.lost, "%.0f") << " particles lost\n";
+    s << csv_number(c.tps_us, "%.4f") << " us per step, " << c.est.slices << " slices, "
+      << c.est.brams << " block RAMs (" << c.est.brams * dev.bram_bits << " bits), binding unit "
+      << c.binding << ", " << csv_number(c.lost, "%.0f") << " particles lost\n";
   else
     s << c.status << " (" << c.note << ")\n";
   return s.str();
@@ -459,9 +460,9 @@ std::string cell_line(const char* what, long i, const std::vector<Cell>& cells, 
 std::string summary(const Plan& p, const DesignSpec& spec, const resources::Device& dev, const std::vector<Cell>& cells,
                     const Found& f, const Pruned& pruned, const RunCounts& counts, int bad) {
   std::ostringstream s;
-  s << "part: " << dev.name << " (" << dev.slices << " slices, " << dev.brams << " block RAMs of " << dev.bram_bits
-    << " bits; clock limits at 16 bits " << num(dev.fast_clock_max_hz / 1e6) << " / "
-    << num(dev.slow_clock_max_hz / 1e6) << " MHz, scaled by 16/word_bits)\n";
+  s << "part: " << dev.name << " (" << dev.slices << " slices, " << dev.brams << " block RAMs of "
+    << dev.bram_bits << " bits; clock limits at 16 bits " << csv_number(dev.fast_clock_max_hz / 1e6)
+    << " / " << csv_number(dev.slow_clock_max_hz / 1e6) << " MHz, scaled by 16/word_bits)\n";
   s << "workload: " << (p.config.empty() ? std::string("the defaults") : p.config)
     << " with scenario.particles=" << spec.particles << " run.steps=" << spec.steps;
   for (const auto& [k, v] : p.sets) s << " " << k << "=" << v;
@@ -477,7 +478,9 @@ std::string summary(const Plan& p, const DesignSpec& spec, const resources::Devi
   s << cell_line("the paper's design", f.paper, cells, dev);
   if (f.fastest >= 0 && f.paper >= 0 && cells[static_cast<size_t>(f.paper)].status == "ok")
     s << "speedup of the fastest over the paper's design: "
-      << num(cells[static_cast<size_t>(f.paper)].tps_us / cells[static_cast<size_t>(f.fastest)].tps_us, "%.3f")
+      << csv_number(cells[static_cast<size_t>(f.paper)].tps_us /
+                        cells[static_cast<size_t>(f.fastest)].tps_us,
+                    "%.3f")
       << "\n";
   return s.str();
 }

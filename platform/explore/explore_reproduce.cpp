@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "io/numbers.hpp"
+
 namespace demvp::explore {
 
 std::vector<long> section5_particles() {
@@ -47,12 +49,6 @@ std::vector<Point> section5_points(const std::vector<long>& particles) {
 namespace {
 
 long count(const Json& rep, const char* key) { return static_cast<long>(num(rep, key)); }
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 // 50000 -> "50,000"
 std::string grouped(long n) {
@@ -103,11 +99,13 @@ std::string section5_csv(const std::vector<Section5Row>& rows) {
       "particles,columns,software_s,hw1_s,compute1_s,speedup1,speedup1_compute,hw2_s,compute2_s,speedup2,"
       "binding_unit1,binding_resource2,lost1,slot_overflows1,lost2,slot_overflows2\n";
   for (const Section5Row& r : rows) {
-    s += std::to_string(r.particles) + "," + std::to_string(r.columns) + "," + fmt("%.6g", r.software_s) + "," +
-         fmt("%.6g", r.hw1_s) + "," + fmt("%.6g", r.compute1_s) + "," + fmt("%.6g", r.speedup1) + "," +
-         fmt("%.6g", r.compute1_s > 0 ? r.software_s / r.compute1_s : 0) + "," + fmt("%.6g", r.hw2_s) + "," +
-         fmt("%.6g", r.compute2_s) + "," + fmt("%.6g", r.speedup2) + "," + r.binding_unit1 + "," +
-         r.binding_resource2 + "," + std::to_string(r.lost1) + "," + std::to_string(r.overflows1) + "," +
+    s += std::to_string(r.particles) + "," + std::to_string(r.columns) + "," +
+         io::format_number(r.software_s, "%.6g") + "," + io::format_number(r.hw1_s, "%.6g") + "," +
+         io::format_number(r.compute1_s, "%.6g") + "," + io::format_number(r.speedup1, "%.6g") +
+         "," + io::format_number(r.compute1_s > 0 ? r.software_s / r.compute1_s : 0, "%.6g") + "," +
+         io::format_number(r.hw2_s, "%.6g") + "," + io::format_number(r.compute2_s, "%.6g") + "," +
+         io::format_number(r.speedup2, "%.6g") + "," + r.binding_unit1 + "," + r.binding_resource2 +
+         "," + std::to_string(r.lost1) + "," + std::to_string(r.overflows1) + "," +
          std::to_string(r.lost2) + "," + std::to_string(r.overflows2) + "\n";
   }
   return s;
@@ -126,11 +124,14 @@ std::string section5_markdown(const std::vector<Section5Row>& rows, long steps, 
        "board | lost particles (1 / 2 boards) | slot overflows (1 / 2 boards) |\n";
   s += "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const Section5Row& r : rows) {
-    s += "| " + grouped(r.particles) + " | " + std::to_string(r.columns) + " | " + fmt("%.1f", r.software_s) +
-         " | " + fmt("%.3f", r.hw1_s) + " | " + fmt("%.3f", r.compute1_s) + " | " + fmt("%.1f", r.speedup1) +
-         " | " + fmt("%.1f", r.compute1_s > 0 ? r.software_s / r.compute1_s : 0) + " | " + fmt("%.3f", r.hw2_s) +
-         " | " + fmt("%.3f", r.compute2_s) + " | " + fmt("%.3f", r.speedup2) + " | " + std::to_string(r.lost1) +
-         " / " + std::to_string(r.lost2) + " | " + std::to_string(r.overflows1) + " / " +
+    s += "| " + grouped(r.particles) + " | " + std::to_string(r.columns) + " | " +
+         io::format_number(r.software_s, "%.1f") + " | " + io::format_number(r.hw1_s, "%.3f") +
+         " | " + io::format_number(r.compute1_s, "%.3f") + " | " +
+         io::format_number(r.speedup1, "%.1f") + " | " +
+         io::format_number(r.compute1_s > 0 ? r.software_s / r.compute1_s : 0, "%.1f") + " | " +
+         io::format_number(r.hw2_s, "%.3f") + " | " + io::format_number(r.compute2_s, "%.3f") +
+         " | " + io::format_number(r.speedup2, "%.3f") + " | " + std::to_string(r.lost1) + " / " +
+         std::to_string(r.lost2) + " | " + std::to_string(r.overflows1) + " / " +
          std::to_string(r.overflows2) + " |\n";
   }
   s += "\nHardware time is the report's simulated_time_s (host download + compute + read-back over PCI); "

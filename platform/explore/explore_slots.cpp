@@ -17,8 +17,6 @@ namespace demvp::explore {
 
 namespace {
 
-std::string num(double v, const char* f = "%.6g") { return csv_number(v, f); }
-
 struct Case {
   std::string scenario, policy;
   int bits = 0, slots = 0;
@@ -76,7 +74,7 @@ Point case_point(const Plan& p, const SlotsSpec& spec, const Case& cs, int r, co
     pt.sets.emplace_back("physics.kn", "10000");
     pt.sets.emplace_back("scenario.particles", std::to_string(spec.implosion_particles));
     pt.sets.emplace_back("scenario.kind", "implosion");
-    pt.sets.emplace_back("scenario.spacing", num(1.0 + 0.01 * r, "%.2f"));
+    pt.sets.emplace_back("scenario.spacing", csv_number(1.0 + 0.01 * r, "%.2f"));
     pt.sets.emplace_back("run.steps", std::to_string(spec.implosion_steps));
     pt.sets.emplace_back("scenario.speed", "5");
     pt.sets.emplace_back("physics.gamma_n", "50");
@@ -128,14 +126,17 @@ std::string case_row(const Plan& p, const std::vector<PointResult>& res, const C
   const resources::Device dev;
   const RunMeans m = run_means(p, res, cs.points, 2 * c.physics.radius);
   std::ostringstream o;
-  o << cs.scenario << "," << cs.bits << "," << cs.slots << "," << cs.policy << "," << cs.points.size() << ","
-    << num(m.mean_pos_diff_d) << "," << num(m.max_pos_diff_d) << ","
-    << num(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << "," << num(m.overflows, "%.0f") << ","
-    << num(m.touching_overflows, "%.0f") << "," << num(m.replacements, "%.0f") << ","
-    << num(m.touching_replacements, "%.0f") << "," << num(m.touching_overflows + m.touching_replacements, "%.0f")
-    << "," << num(m.lost, "%.0f") << "," << num(m.saturations, "%.0f") << "," << num(m.time_per_step_s, "%.10g") << ","
-    << est.slices << "," << est.slices_ccus << "," << resources::entries_per_particle(dsg) << "," << est.brams << ","
-    << est.brams * dev.bram_bits << "," << (est.fits ? 1 : 0) << "," << kPricedCapacity << ","
+  o << cs.scenario << "," << cs.bits << "," << cs.slots << "," << cs.policy << ","
+    << cs.points.size() << "," << csv_number(m.mean_pos_diff_d) << ","
+    << csv_number(m.max_pos_diff_d) << ","
+    << csv_number(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << ","
+    << csv_number(m.overflows, "%.0f") << "," << csv_number(m.touching_overflows, "%.0f") << ","
+    << csv_number(m.replacements, "%.0f") << "," << csv_number(m.touching_replacements, "%.0f")
+    << "," << csv_number(m.touching_overflows + m.touching_replacements, "%.0f") << ","
+    << csv_number(m.lost, "%.0f") << "," << csv_number(m.saturations, "%.0f") << ","
+    << csv_number(m.time_per_step_s, "%.10g") << "," << est.slices << "," << est.slices_ccus << ","
+    << resources::entries_per_particle(dsg) << "," << est.brams << "," << est.brams * dev.bram_bits
+    << "," << (est.fits ? 1 : 0) << "," << kPricedCapacity << ","
     << bulk_fields(m.hw, m.sw, cs.scenario == "implosion") << "\n";
   return o.str();
 }
@@ -147,7 +148,7 @@ int slots_study(Plan p, const SlotsSpec& spec, int jobs, bool progress, bool qui
   check_spec(spec);
   const Config base = study_config(p);
   // The deposit's stiffness is the word-length study's common one (the 16-bit word's own limit).
-  const std::string kn_deposit = num(common_stiffness(base), "%.17g");
+  const std::string kn_deposit = csv_number(common_stiffness(base), "%.17g");
 
   p.keys = {"scenario", "fpga.word_bits", "fpga.slots", "fpga.slot_policy", "realisation"};
   p.points.clear();

@@ -8,11 +8,11 @@
 
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
-#include <cstdlib>
-#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -20,9 +20,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "explore/explore_wordlength.hpp"
+#include "io/numbers.hpp"
 #include "io/output_set.hpp"
 #include "outputs/json.hpp"
-#include "explore/explore_wordlength.hpp"
 #include "resources/resources.hpp"
 
 extern char** environ;
@@ -826,10 +827,7 @@ int run_study_plan(const Plan& p, int jobs, bool progress, bool quiet, std::vect
 }
 
 std::string csv_number(double v, const char* f) {
-  if (!std::isfinite(v)) return "";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+  return std::isfinite(v) ? io::format_number(v, f) : "";
 }
 
 }  // namespace demvp::explore

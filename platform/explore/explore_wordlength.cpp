@@ -16,8 +16,6 @@ namespace demvp::explore {
 
 namespace {
 
-std::string num(double v, const char* f = "%.6g") { return csv_number(v, f); }
-
 std::string csv_quoted(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
@@ -146,12 +144,13 @@ double bulk_worst(const Bulk& hw, const Bulk& sw, bool implosion) {
 std::string bulk_fields(const Bulk& hw, const Bulk& sw, bool implosion) {
   std::ostringstream o;
   if (implosion)
-    o << num(hw.compression_step) << "," << num(sw.compression_step) << "," << num(hw.compression_depth) << ","
-      << num(sw.compression_depth) << "," << num(hw.rebound_ke) << "," << num(sw.rebound_ke) << ",,,";
+    o << csv_number(hw.compression_step) << "," << csv_number(sw.compression_step) << ","
+      << csv_number(hw.compression_depth) << "," << csv_number(sw.compression_depth) << ","
+      << csv_number(hw.rebound_ke) << "," << csv_number(sw.rebound_ke) << ",,,";
   else
-    o << ",,,,,," << num(hw.pile_height_d) << "," << num(sw.pile_height_d) << ",";
+    o << ",,,,,," << csv_number(hw.pile_height_d) << "," << csv_number(sw.pile_height_d) << ",";
   const double worst = bulk_worst(hw, sw, implosion);
-  o << num(100 * worst) << "," << (worst <= 0.01 ? 1 : 0);
+  o << csv_number(100 * worst) << "," << (worst <= 0.01 ? 1 : 0);
   return o.str();
 }
 
@@ -220,7 +219,7 @@ Point case_point(const Plan& p, const WordlengthSpec& spec, const Case& cs, int 
   if (cs.scenario == "implosion") {
     // The implosion lattice has no random element: its realisations are three spacings.
     pt.sets.emplace_back("scenario.kind", "implosion");
-    pt.sets.emplace_back("scenario.spacing", num(1.0 + 0.01 * r, "%.2f"));
+    pt.sets.emplace_back("scenario.spacing", csv_number(1.0 + 0.01 * r, "%.2f"));
     pt.sets.emplace_back("run.steps", std::to_string(spec.implosion_steps));
   } else {
     add_deposit_sets(pt.sets, r, spec.deposit_steps);
@@ -278,20 +277,23 @@ std::string case_row(const Plan& p, const std::vector<PointResult>& res, const C
   std::ostringstream o;
   o << cs.scenario << "," << cs.stiffness << "," << cs.bits << "," << c.fpga.pos_frac_bits << ","
     << c.fpga.vel_frac_bits << "," << c.fpga.lut_bits << ","
-    << (cs.stiffness == "limit" ? num(kn_max) : num(kn_common)) << "," << num(kn_max) << ","
-    << num(kn_max * q * q) << ",";
+    << (cs.stiffness == "limit" ? csv_number(kn_max) : csv_number(kn_common)) << ","
+    << csv_number(kn_max) << "," << csv_number(kn_max * q * q) << ",";
   if (!cs.refused.empty()) {
     o << "refused,0,,,,,,,,,,," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits << ","
       << (est.fits ? 1 : 0) << ",,,,,,,,,," << csv_quoted(cs.refused) << "\n";
     return o.str();
   }
   const RunMeans m = run_means(p, res, cs.points, 2 * c.physics.radius);
-  o << "ok," << cs.points.size() << "," << num(m.mean_pos_diff_d) << "," << num(m.max_pos_diff_d) << ","
-    << num(m.speed_ratio) << "," << num(m.centroid_diff_d) << ","
-    << num(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << "," << num(m.saturations, "%.0f") << ","
-    << num(m.overflows, "%.0f") << "," << num(m.touching_overflows, "%.0f") << "," << num(m.lost, "%.0f") << ","
-    << num(m.time_per_step_s, "%.10g") << "," << est.slices << "," << est.brams << "," << est.brams * dev.bram_bits
-    << "," << (est.fits ? 1 : 0) << "," << bulk_fields(m.hw, m.sw, cs.scenario == "implosion") << ",\n";
+  o << "ok," << cs.points.size() << "," << csv_number(m.mean_pos_diff_d) << ","
+    << csv_number(m.max_pos_diff_d) << "," << csv_number(m.speed_ratio) << ","
+    << csv_number(m.centroid_diff_d) << ","
+    << csv_number(m.sw_contacts > 0 ? m.hw_contacts / m.sw_contacts : NAN) << ","
+    << csv_number(m.saturations, "%.0f") << "," << csv_number(m.overflows, "%.0f") << ","
+    << csv_number(m.touching_overflows, "%.0f") << "," << csv_number(m.lost, "%.0f") << ","
+    << csv_number(m.time_per_step_s, "%.10g") << "," << est.slices << "," << est.brams << ","
+    << est.brams * dev.bram_bits << "," << (est.fits ? 1 : 0) << ","
+    << bulk_fields(m.hw, m.sw, cs.scenario == "implosion") << ",\n";
   return o.str();
 }
 
@@ -309,7 +311,7 @@ int wordlength_study(Plan p, const WordlengthSpec& spec, int jobs, bool progress
   check_spec(spec);
   const Config base = study_config(p);
   const double kn_common = spec.common_kn > 0 ? spec.common_kn : common_stiffness(base);
-  const std::string kn_common_text = num(kn_common, "%.17g");
+  const std::string kn_common_text = csv_number(kn_common, "%.17g");
 
   p.keys = {"scenario", "stiffness", "fpga.word_bits", "realisation"};
   p.points.clear();

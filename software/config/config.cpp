@@ -731,8 +731,6 @@ void parse_into(const std::string& text, const std::string& name, Config& cfg,
   }
 }
 
-std::string fmt(double v) { return format_double(v); }
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -913,12 +911,13 @@ void CrossKeyChecks::domain_fits_words_and_sram() const {
   // pos_frac_bits fraction bits (in diameters): |y| < 2^(word_bits-1-pos_frac_bits).
   const double y_limit = this->y_limit();
   if (!(c.scenario.height / 2 < y_limit))
-    bad("scenario.height = " + fmt(c.scenario.height) +
+    bad("scenario.height = " + format_double(c.scenario.height) +
         " diameters does not fit the signed position word: y is stored relative to the "
         "domain's mid-height, so scenario.height/2 must be < 2^(fpga.word_bits-1-"
-        "fpga.pos_frac_bits) = 2^(" + std::to_string(f.word_bits) + "-1-" +
-        std::to_string(f.pos_frac_bits) + ") = " + fmt(y_limit) +
-        " diameters; allowed: scenario.height < " + fmt(2 * y_limit));
+        "fpga.pos_frac_bits) = 2^(" +
+        std::to_string(f.word_bits) + "-1-" + std::to_string(f.pos_frac_bits) +
+        ") = " + format_double(y_limit) + " diameters; allowed: scenario.height < " +
+        format_double(2 * y_limit));
   // The record layout and the slot policy (docs/record-layout.md, docs/hardware-rules.md).
   if (f.slot_policy == SlotPolicy::sector && f.slots != 6)
     bad("fpga.slot_policy = sector has six direction sectors of 60 degrees, one slot each; "
@@ -979,18 +978,19 @@ void CrossKeyChecks::particles_fit_domain() const {
   switch (c.scenario.kind) {
     case ScenarioKind::implosion:
       if (std::floor(c.scenario.height / c.scenario.spacing) < 1)
-        bad("scenario.height = " + fmt(c.scenario.height) +
+        bad("scenario.height = " + format_double(c.scenario.height) +
             " diameters is less than one lattice row of scenario.spacing = " +
-            fmt(c.scenario.spacing) + " diameters");
+            format_double(c.scenario.spacing) + " diameters");
       break;
     case ScenarioKind::random:
     case ScenarioKind::deposit:
       if (!(c.scenario.packing < 0.8))
-        bad("scenario.packing = " + fmt(c.scenario.packing) + " is too dense for a random " +
+        bad("scenario.packing = " + format_double(c.scenario.packing) +
+            " is too dense for a random " +
             (c.scenario.kind == ScenarioKind::random ? "" : "deposit ") +
             "packing; allowed: scenario.packing < 0.8");
       if (c.scenario.height < 1)
-        bad("scenario.height = " + fmt(c.scenario.height) + " is less than one diameter");
+        bad("scenario.height = " + format_double(c.scenario.height) + " is less than one diameter");
       break;
   }
 }
@@ -1012,20 +1012,23 @@ void CrossKeyChecks::column_fits_position_word() const {
     width_d = static_cast<double>(s.particles) * kPi / (4 * s.packing * s.height);
     if (!std::isfinite(width_d) || !(width_d >= 1))
       bad("scenario.particles = " + std::to_string(s.particles) + " at scenario.packing = " +
-          fmt(s.packing) + " in scenario.height = " + fmt(s.height) +
-          " diameters give a box " + fmt(width_d) + " diameters wide; allowed: a finite "
+          format_double(s.packing) + " in scenario.height = " + format_double(s.height) +
+          " diameters give a box " + format_double(width_d) +
+          " diameters wide; allowed: a finite "
           "width of at least one diameter (particles * pi / (4 * packing * height) >= 1)");
     column_d = std::min(width_d, f.col_target * kPi / (4 * s.packing * s.height));
   }
   if (!(column_d < y_limit))
     bad("a column of fpga.col_target = " + std::to_string(f.col_target) +
-        " particles would be about " + fmt(column_d) + " diameters wide in this domain "
-        "(scenario.height = " + fmt(s.height) + " diameters" +
+        " particles would be about " + format_double(column_d) +
+        " diameters wide in this domain "
+        "(scenario.height = " +
+        format_double(s.height) + " diameters" +
         (s.kind == ScenarioKind::implosion ? std::string()
-                                           : ", scenario.packing = " + fmt(s.packing)) +
+                                           : ", scenario.packing = " + format_double(s.packing)) +
         "), but x is stored relative to the column's left boundary in the signed position "
-        "word; allowed: less than 2^(fpga.word_bits-1-fpga.pos_frac_bits) = " + fmt(y_limit) +
-        " diameters (raise scenario.height, or lower fpga.col_target)");
+        "word; allowed: less than 2^(fpga.word_bits-1-fpga.pos_frac_bits) = " +
+        format_double(y_limit) + " diameters (raise scenario.height, or lower fpga.col_target)");
 }
 
 // The stable fraction of the time step, then the resolved stiffness and time step. Each key is
@@ -1035,15 +1038,16 @@ void CrossKeyChecks::column_fits_position_word() const {
 // already run and written.
 void CrossKeyChecks::time_step() {
   if (!(c.physics.dt_fraction <= 0.5))
-    bad("physics.dt_fraction = " + fmt(c.physics.dt_fraction) +
+    bad("physics.dt_fraction = " + format_double(c.physics.dt_fraction) +
         " is unstable; allowed: physics.dt_fraction <= 0.5");
   kn_limit = max_stiffness(c);  // with q = fpga.min_step_lsb
   kn = ph.kn_is_max ? kn_limit : ph.kn;
   const std::string kn_text =
-      ph.kn_is_max ? "physics.kn = max (= " + fmt(kn) + " N/m, derived from scenario.speed = " +
-                         fmt(c.scenario.speed) + ", physics.mass, physics.radius, "
+      ph.kn_is_max ? "physics.kn = max (= " + format_double(kn) +
+                         " N/m, derived from scenario.speed = " + format_double(c.scenario.speed) +
+                         ", physics.mass, physics.radius, "
                          "physics.dt_fraction, fpga.pos_frac_bits, fpga.min_step_lsb)"
-                   : "physics.kn = " + fmt(kn);
+                   : "physics.kn = " + format_double(kn);
   if (!(kn > 0) || !std::isfinite(kn))
     bad(kn_text + " is not a positive finite stiffness" +
         (ph.kn_is_max ? std::string("; with scenario.speed = 0 there is no derived limit: set "
@@ -1052,12 +1056,13 @@ void CrossKeyChecks::time_step() {
   dt = ph.dt_fraction * std::sqrt(ph.mass / kn);
   if (!(dt > 0) || !std::isfinite(dt))
     bad("the time step physics.dt_fraction * sqrt(physics.mass / physics.kn) = " +
-        fmt(ph.dt_fraction) + " * sqrt(" + fmt(ph.mass) + " / " + fmt(kn) + ") = " + fmt(dt) +
+        format_double(ph.dt_fraction) + " * sqrt(" + format_double(ph.mass) + " / " +
+        format_double(kn) + ") = " + format_double(dt) +
         " s is not a positive finite number; allowed: physics.mass / physics.kn in [1e-300, "
         "1e+300]");
   if (!(0.5 * ph.mass * ph.radius * ph.radius > 0))
-    bad("the moment of inertia physics.mass * physics.radius^2 / 2 = " + fmt(ph.mass) + " * " +
-        fmt(ph.radius) + "^2 / 2 underflows to 0");
+    bad("the moment of inertia physics.mass * physics.radius^2 / 2 = " + format_double(ph.mass) +
+        " * " + format_double(ph.radius) + "^2 / 2 underflows to 0");
 }
 
 // Formats and constants that cannot hold the scenario's values: each key is in range on its
@@ -1084,11 +1089,15 @@ void CrossKeyChecks::float_reference_constants() const {
   for (const auto& k : consts) {
     const double a = std::fabs(k.v);
     if (a != 0 && !(a >= std::numeric_limits<float>::min() && a <= std::numeric_limits<float>::max()))
-      bad(std::string(k.what) + " = " + fmt(k.v) + " is outside the 32-bit float range of the "
-          "software reference (" + fmt(std::numeric_limits<float>::min()) + " .. " +
-          fmt(std::numeric_limits<float>::max()) + "), which would hold it as 0 or infinity; "
-          "from " + from_list({"physics.mass", "physics.radius", "physics.kn", "scenario.speed",
-                               "physics.dt_fraction"}));
+      bad(std::string(k.what) + " = " + format_double(k.v) +
+          " is outside the 32-bit float range of the "
+          "software reference (" +
+          format_double(std::numeric_limits<float>::min()) + " .. " +
+          format_double(std::numeric_limits<float>::max()) +
+          "), which would hold it as 0 or infinity; "
+          "from " +
+          from_list({"physics.mass", "physics.radius", "physics.kn", "scenario.speed",
+                     "physics.dt_fraction"}));
   }
 }
 
@@ -1108,23 +1117,24 @@ void CrossKeyChecks::formats_hold_scenario() const {
     const double lsb = std::ldexp(1.0, -f.vel_frac_bits);
     const double vmax = std::ldexp(1.0, f.word_bits - 1 - f.vel_frac_bits);
     if (v_step < lsb)
-      bad("the initial speed, scenario.speed * dt / (2 physics.radius) = " + fmt(v_step) +
-          " diameters per step, is below one velocity LSB 2^-fpga.vel_frac_bits = " + fmt(lsb) +
+      bad("the initial speed, scenario.speed * dt / (2 physics.radius) = " + format_double(v_step) +
+          " diameters per step, is below one velocity LSB 2^-fpga.vel_frac_bits = " +
+          format_double(lsb) +
           ": every initial velocity would be loaded as 0; allowed: fpga.vel_frac_bits >= " +
           std::to_string(static_cast<int>(std::ceil(-std::log2(v_step)))) + "; from " +
           from_list({"fpga.vel_frac_bits", "scenario.speed", "physics.kn", "physics.dt_fraction"}));
     if (!(v_step < vmax))
-      bad("the initial speed, scenario.speed * dt / (2 physics.radius) = " + fmt(v_step) +
+      bad("the initial speed, scenario.speed * dt / (2 physics.radius) = " + format_double(v_step) +
           " diameters per step, does not fit the velocity format (largest value "
-          "2^(fpga.word_bits-1-fpga.vel_frac_bits) = " + fmt(vmax) +
-          "): every initial velocity would saturate; from " +
+          "2^(fpga.word_bits-1-fpga.vel_frac_bits) = " +
+          format_double(vmax) + "): every initial velocity would saturate; from " +
           from_list({"fpga.vel_frac_bits", "fpga.word_bits", "scenario.speed", "physics.kn"}));
   }
   const double gravity = this->gravity();
   const double g_step = gravity * dt * dt / d;  // velocity increment per step, d/step
   if (gravity > 0 && g_step * std::ldexp(1.0, f.vel_frac_bits) < 0.5)
     bad("gravity's velocity increment per step, physics.gravity * dt^2 / (2 physics.radius) = " +
-        fmt(g_step) + " diameters per step, rounds to 0 in the velocity format (LSB 2^-" +
+        format_double(g_step) + " diameters per step, rounds to 0 in the velocity format (LSB 2^-" +
         std::to_string(f.vel_frac_bits) + "): the discs would not fall; from " +
         from_list({"physics.gravity", "fpga.vel_frac_bits", "physics.kn", "physics.mass"}));
 }
@@ -1140,18 +1150,21 @@ void CrossKeyChecks::dashpots() const {
   const double ct = 6 * ph.gamma_t_ratio * ph.gamma_n * dt / ph.mass;
   if (cn > 1)
     bad("the normal dashpot's share per step, 2 physics.gamma_n dt / physics.mass = 2 * " +
-        fmt(ph.gamma_n) + " * " + fmt(dt) + " / " + fmt(ph.mass) + " = " + fmt(cn) +
+        format_double(ph.gamma_n) + " * " + format_double(dt) + " / " + format_double(ph.mass) +
+        " = " + format_double(cn) +
         ", is above 1: the explicit update would reverse two discs' relative velocity and "
-        "damping would add energy; allowed: physics.gamma_n <= " + fmt(ph.mass / (2 * dt)) +
-        " N s/m here; from " + from_list({"physics.gamma_n", "physics.mass", "physics.kn",
-                                          "physics.dt_fraction"}));
+        "damping would add energy; allowed: physics.gamma_n <= " +
+        format_double(ph.mass / (2 * dt)) + " N s/m here; from " +
+        from_list({"physics.gamma_n", "physics.mass", "physics.kn", "physics.dt_fraction"}));
   if (ct > 1)
     bad("the tangential dashpot's share per step, 6 physics.gamma_t_ratio physics.gamma_n dt / "
-        "physics.mass = " + fmt(ct) + ", is above 1: the explicit update would reverse the "
+        "physics.mass = " +
+        format_double(ct) +
+        ", is above 1: the explicit update would reverse the "
         "relative tangential velocity and damping would add energy; allowed: "
-        "physics.gamma_t_ratio * physics.gamma_n <= " + fmt(ph.mass / (6 * dt)) +
-        " N s/m here; from " + from_list({"physics.gamma_n", "physics.gamma_t_ratio",
-                                          "physics.mass", "physics.kn"}));
+        "physics.gamma_t_ratio * physics.gamma_n <= " +
+        format_double(ph.mass / (6 * dt)) + " N s/m here; from " +
+        from_list({"physics.gamma_n", "physics.gamma_t_ratio", "physics.mass", "physics.kn"}));
 }
 
 // Stiffness past what the datapath can integrate: a disc at scenario.speed must advance by at
@@ -1162,12 +1175,13 @@ void CrossKeyChecks::stiffness_within_datapath() const {
   if (ph.kn_is_max || c.scenario.kind == ScenarioKind::deposit || !(c.scenario.speed > 0)) return;
   const double hard = kn_limit * f.min_step_lsb * f.min_step_lsb;  // q = 1
   if (kn > hard)
-    bad("physics.kn = " + fmt(kn) + " N/m is stiffer than the " + std::to_string(f.word_bits) +
-        "-bit datapath can integrate at scenario.speed = " + fmt(c.scenario.speed) +
+    bad("physics.kn = " + format_double(kn) + " N/m is stiffer than the " +
+        std::to_string(f.word_bits) +
+        "-bit datapath can integrate at scenario.speed = " + format_double(c.scenario.speed) +
         " m/s: a disc would move less than one position LSB per step and stand still; "
         "allowed: physics.kn <= physics.mass * (scenario.speed * physics.dt_fraction * "
-        "2^fpga.pos_frac_bits / (2 * physics.radius))^2 = " + fmt(hard) +
-        " N/m (physics.kn = max gives " + fmt(kn_limit) + " N/m, " +
+        "2^fpga.pos_frac_bits / (2 * physics.radius))^2 = " +
+        format_double(hard) + " N/m (physics.kn = max gives " + format_double(kn_limit) + " N/m, " +
         std::to_string(f.min_step_lsb) + " LSB per step)");
 }
 
