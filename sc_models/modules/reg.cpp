@@ -44,8 +44,7 @@ RegisterBank::RegisterBank(std::string owner, regs::Block block, sc_core::sc_tim
       m_cycle(cycle),
       m_max_bytes(max_bytes),
       m_columns(columns < 0 ? 0 : static_cast<uint64_t>(columns)),
-      m_begin(regs::block_begin(block)),
-      m_end(regs::block_end(block, columns)) {}
+      m_begin(regs::block_begin(block)) {}
 
 void RegisterBank::complete() {
   auto bad = [&](const std::string& what) { return std::logic_error(m_owner + ": register " + what); };

@@ -90,7 +90,6 @@ class RegisterBank {
     gp.set_response_status(s);
     return s == tlm::TLM_OK_RESPONSE ? gp.get_data_length() : 0;
   }
-  bool covers(uint64_t address) const { return address >= m_begin && address < m_end; }
   sc_core::sc_time cycle() const { return m_cycle; }
 
  private:
@@ -106,7 +105,7 @@ class RegisterBank {
   const sc_core::sc_time m_cycle;
   const uint64_t m_max_bytes;
   const uint64_t m_columns;
-  const uint64_t m_begin, m_end;
+  const uint64_t m_begin;
   std::vector<Register*> m_regs;
   std::vector<Register*> m_words;   // the single registers by (offset - m_begin) / 4
   std::vector<Register*> m_arrays;  // the array rows
