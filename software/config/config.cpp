@@ -615,23 +615,31 @@ std::string read_config_file(const std::string& path, FileId* id) {
   return text;
 }
 
-// "a.ini -> b.ini -> c.ini", each path whole, control bytes escaped (\xNN) as echo_value does.
-std::string chain_text(const std::vector<FileId>& chain, const std::string& next) {
-  std::string s;
-  for (const FileId& f : chain) s += f.path + " -> ";
-  s += next;
+// Text for a message: control bytes escaped (\xNN); cut at `max` characters with "...".
+std::string escaped(const std::string& text, size_t max) {
   std::string out;
-  for (const char ch : s) {
-    const unsigned char u = static_cast<unsigned char>(ch);
-    if (u < 0x20 || u == 0x7f) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= max) {
+      out += "...";
+      break;
+    }
+    const unsigned char ch = static_cast<unsigned char>(text[i]);
+    if (ch < 0x20 || ch == 0x7f) {
       char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      std::snprintf(buf, sizeof buf, "\\x%02x", ch);
       out += buf;
     } else {
-      out += ch;
+      out += static_cast<char>(ch);
     }
   }
   return out;
+}
+
+// "a.ini -> b.ini -> c.ini", each path whole, control bytes escaped.
+std::string chain_text(const std::vector<FileId>& chain, const std::string& next) {
+  std::string s;
+  for (const FileId& f : chain) s += f.path + " -> ";
+  return escaped(s + next, std::string::npos);
 }
 
 // A base's path: as written when absolute, else relative to the directory of the file naming it.
@@ -788,25 +796,7 @@ void set_key(Config& cfg, const std::string& key, const std::string& value, cons
   cfg = tmp;
 }
 
-std::string echo_value(const std::string& text) {
-  constexpr size_t kMax = 80;
-  std::string out;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (out.size() >= kMax) {
-      out += "...";
-      break;
-    }
-    const unsigned char ch = static_cast<unsigned char>(text[i]);
-    if (ch < 0x20 || ch == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", ch);
-      out += buf;
-    } else {
-      out += static_cast<char>(ch);
-    }
-  }
-  return out;
-}
+std::string echo_value(const std::string& text) { return escaped(text, 80); }
 
 double max_stiffness(const Config& cfg) {
   const double d = 2 * cfg.physics.radius;
