@@ -71,8 +71,7 @@ uint64_t state_hash(const demvp::hw::ColumnEngine& e) {
   // that the engine keeps beside the bytes (the sector policy's are scratch of one step).
   std::vector<Record> rs = e.records();
   const demvp::Config& cfg = e.config();
-  const SramRecord codec(cfg.fpga.record_layout, e.constants().fmt, std::min(cfg.fpga.slots, kMaxSlots),
-                         std::max<uint64_t>(std::max<uint64_t>(e.max_id() + 1, static_cast<uint64_t>(std::max<int64_t>(cfg.scenario.particles, 0))), 1) - 1);
+  const SramRecord& codec = e.codec();
   std::vector<uint8_t> bytes(codec.bytes());
   for (Record& r : rs) {
     Record back;
