@@ -1,7 +1,7 @@
-// The initialisation file: one key table drives the parser, the range checks, print_config and
+// The initialisation file: one key table, made of the params headers' declarations
+// (config/params/*.hpp), drives the parser, the range checks, print_config and
 // docs/configuration.md (tools/gen_config_doc.cpp), so they cannot drift apart.
 #include "config/config.hpp"
-#include "config/record_layout.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -14,11 +14,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
+
+#include "config/record_layout.hpp"
 
 namespace demvp {
 namespace {
@@ -27,239 +30,65 @@ namespace {
 // The key table
 // ---------------------------------------------------------------------------------------------
 
-enum class Kind {
-  i32,      // int field, plain integer
-  i64,      // int64_t field, plain integer
-  u64,      // uint64_t field, plain integer (no range: any 64-bit unsigned value)
-  f64,      // double field, finite number
-  word,     // enum field, one of `words`
-  kn,       // physics.kn: positive number or "max" (kn_is_max)
-  gravity,  // physics.gravity: number or "auto" (gravity_is_auto)
-  scale,    // host.software_scale: positive number or "fit" (stored as 0)
-};
+using Kind = ParamKind;
 
-struct Key {
-  const char* section;
-  const char* name;
-  Kind kind;
-  const char* unit;
-  // Range: integers use ilo..ihi (inclusive); numbers use lo..hi, open at an end when *_open.
-  int64_t ilo, ihi;
-  double lo, hi;
-  bool lo_open, hi_open;
-  const char* words;  // word: space-separated words in enum order; kn/gravity/scale: the word
-  const char* description;
-  // Access. Numeric kinds (and the number of kn/gravity/scale) go through `addr`; the type of the
-  // pointee follows `kind`. Words go through get_word/set_word (no aliasing an enum as int).
-  void* (*addr)(Config&);
-  bool* (*flag)(Config&);                 // kn_is_max / gravity_is_auto, else null
-  int (*get_word)(const Config&);
-  void (*set_word)(Config&, int);
+// One key of the file: a parameter of one section's struct (config/params/*.hpp), reached from
+// the whole configuration.
+struct Key : ParamSpec {
+  const char* section = nullptr;
+  std::function<void*(Config&)> addr;
+  std::function<bool*(Config&)> flag;
+  std::function<int(const Config&)> get_word;
+  std::function<void(Config&, int)> set_word;
 
   std::string full() const { return std::string(section) + "." + name; }
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-#define DEMVP_ADDR(path) [](Config& c) -> void* { return &c.path; }
-#define KEY_INT(sec, key, kind, unit, lo, hi, desc) \
-  Key{#sec, #key, Kind::kind, unit, lo, hi, 0, 0, false, false, nullptr, desc, \
-      DEMVP_ADDR(sec.key), nullptr, nullptr, nullptr}
-#define KEY_NUM(sec, key, unit, lo_open, lo, hi, hi_open, desc) \
-  Key{#sec, #key, Kind::f64, unit, 0, 0, lo, hi, lo_open, hi_open, nullptr, desc, \
-      DEMVP_ADDR(sec.key), nullptr, nullptr, nullptr}
-#define KEY_WORD(sec, key, type, words, desc) \
-  Key{#sec, #key, Kind::word, "", 0, 0, 0, 0, false, false, words, desc, nullptr, nullptr, \
-      [](const Config& c) { return static_cast<int>(c.sec.key); }, \
-      [](Config& c, int v) { c.sec.key = static_cast<type>(v); }}
-#define KEY_SPECIAL(sec, key, kind, word, flagmember, unit, lo_open, lo, hi, hi_open, desc) \
-  Key{#sec, #key, Kind::kind, unit, 0, 0, lo, hi, lo_open, hi_open, word, desc, \
-      DEMVP_ADDR(sec.key), flagmember, nullptr, nullptr}
+// The keys of [section], in the order of its params table: the parameters of cfg.*member.
+template <class S, size_t N>
+void add_section(std::vector<Key>& table, const char* section, S Config::*member,
+                 const Param<S> (&params)[N]) {
+  for (const Param<S>& p : params) {
+    Key k;
+    static_cast<ParamSpec&>(k) = p;
+    k.section = section;
+    if (p.addr) k.addr = [member, f = p.addr](Config& c) { return f(c.*member); };
+    if (p.flag) k.flag = [member, f = p.flag](Config& c) { return f(c.*member); };
+    if (p.get_word) k.get_word = [member, f = p.get_word](const Config& c) { return f(c.*member); };
+    if (p.set_word) k.set_word = [member, f = p.set_word](Config& c, int v) { f(c.*member, v); };
+    table.push_back(std::move(k));
+  }
+}
 
+// The sections in the file's order, each its params table.
 const std::vector<Key>& keys() {
-  static const std::vector<Key> table = {
-      // [scenario]
-      KEY_WORD(scenario, kind, ScenarioKind, "implosion random deposit",
-               "Initial assembly: implosion = the paper's section-5 benchmark (square lattice, "
-               "velocities towards the domain centre); random = non-overlapping random packing, "
-               "random directions; deposit = random packing at rest, falling under gravity."),
-      KEY_INT(scenario, particles, i64, "", 2, 20000000,
-              "Number of discs generated."),
-      Key{"scenario", "seed", Kind::u64, "", 0, 0, 0, 0, false, false, nullptr,
-          "Seed of the generator (std::mt19937_64); the assembly is a pure function of the "
-          "configuration and this seed.",
-          DEMVP_ADDR(scenario.seed), nullptr, nullptr, nullptr},
-      KEY_NUM(scenario, height, "diameters", false, 1, 1e6, false,
-              "Domain height Y/d. Also bounded by the signed position word (see validate: "
-              "height/2 < 2^(fpga.word_bits-1-fpga.pos_frac_bits))."),
-      KEY_NUM(scenario, spacing, "diameters", false, 1, 100, false,
-              "implosion: lattice spacing; rows = floor(height/spacing), filled column by "
-              "column; domain width = columns * spacing."),
-      KEY_NUM(scenario, speed, "m/s", false, 0, 1e4, false,
-              "Initial speed: implosion towards the domain centre, random in random directions, "
-              "unused by deposit (at rest)."),
-      KEY_NUM(scenario, packing, "fraction", true, 0, 1, true,
-              "random / deposit: area fraction of the discs in the box; the box width follows "
-              "from particles, height and packing. Must be < 0.8 (validate)."),
-      // [physics]
-      KEY_NUM(physics, radius, "m", true, 0, 1e6, false, "Disc radius R (all discs equal)."),
-      KEY_NUM(physics, mass, "kg", true, 0, 1e12, false, "Disc mass m (inertia m R^2 / 2)."),
-      KEY_SPECIAL(physics, kn, kn, "max", [](Config& c) { return &c.physics.kn_is_max; },
-                  "N/m", true, 0, 1e15, false,
-                  "Normal contact stiffness; max = the largest stiffness the fixed-point "
-                  "datapath allows (config.hpp max_stiffness)."),
-      KEY_NUM(physics, kt_ratio, "ratio", false, 0, 10, false,
-              "Shear stiffness kt / normal stiffness kn."),
-      KEY_NUM(physics, friction, "ratio", false, 0, 10, false, "Coulomb friction coefficient mu."),
-      KEY_NUM(physics, local_damping, "fraction", false, 0, 1, true,
-              "Cundall local damping alpha (as in PFC); 0 for energy-conservation runs."),
-      KEY_NUM(physics, gamma_n, "N s/m", false, 0, 1e15, false,
-              "Viscous normal contact damping."),
-      KEY_NUM(physics, gamma_t_ratio, "ratio", false, 0, 10, false,
-              "Viscous tangential damping / gamma_n."),
-      KEY_NUM(physics, dt_fraction, "fraction", true, 0, 0.5, false,
-              "Time step dt = dt_fraction * sqrt(m / kn); at most 0.5 for stability of the "
-              "central-difference scheme."),
-      KEY_SPECIAL(physics, gravity, gravity, "auto",
-                  [](Config& c) { return &c.physics.gravity_is_auto; }, "m/s^2", false, 0, 1000,
-                  false, "Gravity, acting in -y; auto = 9.81 for deposit, 0 otherwise."),
-      KEY_WORD(physics, walls, WallKind, "spring reflect",
-               "Domain walls: spring = linear spring contact with the wall, reflect = "
-               "velocity reversal."),
-      // [fpga]
-      KEY_INT(fpga, ccus, i32, "units", 1, 64,
-              "Contact check units working in parallel (section 4.3.9)."),
-      KEY_NUM(fpga, fast_clock_hz, "Hz", false, 1e3, 1e10, false,
-              "Clock of control, contact check, write back and interface units (30 MHz)."),
-      KEY_NUM(fpga, slow_clock_hz, "Hz", false, 1e3, 1e10, false,
-              "Clock of force update and movement update units (7.5 MHz)."),
-      KEY_INT(fpga, bram_capacity, i32, "particles", 1, 4096,
-              "Particles a block-RAM column slot holds (128 on the XCV2000E); excess is lost."),
-      KEY_INT(fpga, col_high, i32, "particles", 1, 4096,
-              "Adaptive boundary: contract a column above this count (<= bram_capacity)."),
-      KEY_INT(fpga, col_low, i32, "particles", 0, 4096,
-              "Adaptive boundary: expand a column below this count (< col_high)."),
-      KEY_INT(fpga, col_target, i32, "particles", 1, 4096,
-              "Particles per column when the host lays out the columns (col_low..col_high)."),
-      KEY_NUM(fpga, col_min_width, "diameters", false, 1, 1e6, false,
-              "Narrowest column; narrower columns would miss contacts."),
-      KEY_INT(fpga, slots, i32, "contacts", 1, 10,
-              "Neighbour slots per particle (the paper: six; the record holds at most ten; seven "
-              "or more take a third block-RAM entry per particle, docs/results.md \"Contact slots\")."),
-      KEY_WORD(fpga, slot_policy, SlotPolicy, "first nearest sector",
-               "The neighbour slot a bounding-box candidate takes (section 4.3.2; "
-               "docs/hardware-rules.md): sector = the slot of its direction sector (six 60-degree "
-               "sectors; fpga.slots = 6), the nearer of two candidates (by the contact check's "
-               "|dx| + |dy|) keeping it and the other refused (counted in slot_overflows); first = "
-               "the first free slot, refused when all are in use; nearest = as first, but a "
-               "candidate finding all in use takes the slot of the farthest pair if it is nearer "
-               "(counted in slot_replacements). first and nearest need fpga.record_layout = full."),
-      KEY_WORD(fpga, overflow, OverflowPolicy, "drop abort",
-               "Column overflow: drop = lose the excess particles like the hardware (each "
-               "counted and reported), abort = stop the run."),
-      KEY_WORD(fpga, cc_pairs, CcPairs, "ordered unordered",
-               "Pairs a contact check unit steps through in a column of M particles (section "
-               "4.3.2: N^2 checks): ordered = every particle against every particle of the "
-               "column, itself included, M^2 pairs; unordered = each pair once, M(M-1)/2. Both add the boundary-strip pairs "
-               "with the next column; the physics is the same (docs/hardware-rules.md)."),
-      KEY_INT(fpga, word_bits, i32, "bits", 8, 24, "Datapath word length (16)."),
-      KEY_INT(fpga, pos_frac_bits, i32, "bits", 0, 23,
-              "Fraction bits of positions, in diameters (< word_bits; y is stored relative to "
-              "mid-height, so the domain height is < 2^(word_bits-pos_frac_bits) diameters)."),
-      KEY_INT(fpga, vel_frac_bits, i32, "bits", 0, 32,
-              "Fraction bits of velocities and forces, in diameters per step (may exceed "
-              "word_bits, at most word_bits + 8)."),
-      KEY_INT(fpga, lut_bits, i32, "bits", 1, 20,
-              "Address bits of the distance look-up table."),
-      KEY_WORD(fpga, movement_rounding, Rounding, "zero nearest floor",
-               "Rounding of the movement update's position increment."),
-      KEY_INT(fpga, min_step_lsb, i32, "LSB", 1, 1024,
-              "physics.kn = max: the benchmark speed must advance a disc by at least this many "
-              "position LSB per step (1 is the hard limit; docs/fixed-point.md)."),
-      KEY_INT(fpga, ccu_pipeline_depth, i32, "fast cycles", 1, 1024,
-              "Contact check pipeline depth."),
-      KEY_INT(fpga, fu_pipeline_depth, i32, "slow cycles", 1, 1024,
-              "Force update pipeline depth (Fig. 5 stages)."),
-      KEY_INT(fpga, mu_pipeline_depth, i32, "slow cycles", 1, 1024,
-              "Movement update pipeline depth (Fig. 6 stages)."),
-      KEY_NUM(fpga, mu_cycles_per_particle, "slow cycles", true, 0, 1e4, false,
-              "Movement update cycles per particle (Eq. 8's 6M term)."),
-      KEY_WORD(fpga, record_layout, RecordLayout, "full paper",
-               "Byte layout of a particle's record in SRAM, host memory and the edge exchange "
-               "(docs/record-layout.md): paper = the paper's 17 16-bit items (34 bytes at 16-bit "
-               "words and 6 slots; section 6.1): x, y, theta, vx, vy, omega, a 24-bit id, the "
-               "fixed flag and per direction sector the shear force and an 8-bit neighbour tag "
-               "(needs fpga.slot_policy = sector); full = every field of the engine's record, "
-               "with each neighbour's whole id (68 bytes at the benchmark)."),
-      KEY_INT(fpga, wb_cycles_per_particle, i32, "fast cycles", 1, 1024,
-              "Write-back cycles per particle (two 256-bit block-RAM entries)."),
-      KEY_WORD(fpga, schedule, Schedule, "paper dataflow",
-               "Column schedule of the control unit: paper = fixed-cycle column periods "
-               "(sections 4.3.9, 5.2, Fig. 8): contact check, force update and movement update "
-               "on different columns, then the interface unit writes the moved column back and "
-               "reads the next one into its slot; a period ends when every unit is done. "
-               "dataflow = every unit starts a column as soon as its inputs allow, the interface "
-               "streaming beside the others."),
-      // [sram]
-      KEY_INT(sram, banks, i32, "banks", 1, 16, "SRAM banks per board (4)."),
-      KEY_INT(sram, bank_bytes, i64, "bytes", 1024, int64_t{1} << 34,
-              "Bytes per SRAM bank (2 MiB)."),
-      KEY_INT(sram, word_bits, i32, "bits", 8, 64,
-              "Width of one SRAM bank (32); a multiple of 8."),
-      KEY_NUM(sram, access_ns, "ns", true, 0, 1e6, false,
-              "Access time of one SRAM word, from either side."),
-      // [pci]
-      KEY_NUM(pci, bus_bandwidth, "B/s", false, 1e3, 1e12, false,
-              "Sustained payload throughput of the shared PCI bus (12 MB/s)."),
-      KEY_NUM(pci, dma_bandwidth, "B/s", false, 1e3, 1e12, false,
-              "Throughput cap of one board's DMA engine."),
-      KEY_NUM(pci, transaction_overhead, "s", false, 0, 1, false,
-              "Per-transaction cost (arbitration, set-up)."),
-      KEY_INT(pci, burst_bytes, i32, "bytes", 4, 1 << 24,
-              "Largest transaction; longer transfers are split."),
-      KEY_NUM(pci, bridge_latency_ns, "ns", false, 0, 1e6, false,
-              "Latency of one transaction through a board's PCI-PCI bridge and local-bus decode "
-              "(section 4.1, Fig. 1), to an SRAM bank window or to the FPGA's registers alike, "
-              "added to the bus time. The paper gives no figure: 250 ns is the model's "
-              "assumption (docs/hardware-rules.md)."),
-      // [platform]
-      KEY_INT(platform, boards, i32, "boards", 1, 1024,
-              "RC1000-PP boards on the PCI bus (section 6)."),
-      KEY_WORD(platform, exchange, ExchangePath, "host peer",
-               "Edge-column exchange between boards (section 6.1, Eq. 6): host = each board's "
-               "edge columns are read into host memory by its DMA and written into the "
-               "neighbours' SRAM by theirs (four column transfers per board and step); peer = "
-               "the source board's DMA writes into the neighbour's SRAM window directly "
-               "(docs/multiboard.md)."),
-      // [host]
-      KEY_NUM(host, cpu_hz, "Hz", false, 1e3, 1e10, false, "Host CPU clock (Pentium III, 1 GHz)."),
-      KEY_NUM(host, cycles_add, "cycles", false, 0, 1e6, false,
-              "Software cost model: cycles per addition (Tables 1-3)."),
-      KEY_NUM(host, cycles_mul, "cycles", false, 0, 1e6, false,
-              "Software cost model: cycles per multiplication."),
-      KEY_NUM(host, cycles_div, "cycles", false, 0, 1e6, false,
-              "Software cost model: cycles per division."),
-      KEY_NUM(host, cycles_sqrt, "cycles", false, 0, 1e6, false,
-              "Software cost model: cycles per square root."),
-      KEY_SPECIAL(host, software_scale, scale, "fit", nullptr, "ratio", true, 0, 1e6, false,
-                  "Scale of the software cost model; fit = fitted at start-up to the paper's "
-                  "single software figure (3120 s, 100,000 particles, 1000 steps)."),
-      KEY_NUM(host, interrupt_latency, "s", false, 0, 1, false,
-              "Driver wake-up after the board's done interrupt."),
-      // [run]
-      KEY_INT(run, steps, i64, "steps", 0, 100000000, "Time steps simulated."),
-  };
+  static const std::vector<Key> table = [] {
+    std::vector<Key> t;
+    add_section(t, "scenario", &Config::scenario, kScenarioParams);
+    add_section(t, "physics", &Config::physics, kPhysicsParams);
+    add_section(t, "fpga", &Config::fpga, kFpgaParams);
+    add_section(t, "sram", &Config::sram, kSramParams);
+    add_section(t, "pci", &Config::pci, kPciParams);
+    add_section(t, "platform", &Config::platform, kPlatformParams);
+    add_section(t, "host", &Config::host, kHostParams);
+    add_section(t, "run", &Config::run, kRunParams);
+    return t;
+  }();
   return table;
 }
 
-#undef DEMVP_ADDR
-#undef KEY_INT
-#undef KEY_NUM
-#undef KEY_WORD
-#undef KEY_SPECIAL
-
-const char* const kSections[] = {"scenario", "physics", "fpga", "sram",
-                                 "pci",      "platform", "host", "run"};
+// The section names, in the key table's order.
+const std::vector<std::string>& sections() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Key& k : keys())
+      if (n.empty() || n.back() != k.section) n.push_back(k.section);
+    return n;
+  }();
+  return names;
+}
 
 std::vector<std::string> split_words(const char* words) {
   std::vector<std::string> out;
@@ -308,9 +137,7 @@ std::string allowed(const Key& k) {
       for (size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + w[i];
       return s;
     }
-    case Kind::kn:
-    case Kind::gravity:
-    case Kind::scale:
+    case Kind::number_or_word:
       return std::string(k.words) + " or " + number_range(k);
   }
   return "";
@@ -328,13 +155,9 @@ std::string format_value(const Key& k, const Config& cfg) {
       int v = k.get_word(cfg);
       return v >= 0 && v < static_cast<int>(w.size()) ? w[v] : std::to_string(v);
     }
-    case Kind::kn:
-    case Kind::gravity:
-      if (*k.flag(c)) return k.words;
-      return format_double(*static_cast<double*>(k.addr(c)));
-    case Kind::scale: {
-      double v = *static_cast<double*>(k.addr(c));
-      return v == 0 ? std::string(k.words) : format_double(v);
+    case Kind::number_or_word: {
+      const double v = *static_cast<double*>(k.addr(c));
+      return (k.flag ? *k.flag(c) : v == 0) ? std::string(k.words) : format_double(v);
     }
   }
   return "";
@@ -452,9 +275,7 @@ void set_value(const Key& k, Config& cfg, std::string_view raw, const std::strin
       fail(where, head + " is not a known word" + tail);
     }
     case Kind::f64:
-    case Kind::kn:
-    case Kind::gravity:
-    case Kind::scale: {
+    case Kind::number_or_word: {
       if (k.kind != Kind::f64 && v == k.words) {
         *static_cast<double*>(k.addr(cfg)) = 0;
         if (k.flag) *k.flag(cfg) = true;
@@ -499,9 +320,8 @@ const Key* find_key(const std::string& section, const std::string& name) {
 }
 
 bool is_section(const std::string& s) {
-  for (const char* sec : kSections)
-    if (s == sec) return true;
-  return false;
+  const auto& all = sections();
+  return std::find(all.begin(), all.end(), s) != all.end();
 }
 
 // " (did you mean 'fpga.ccus'?)" when a key is near: the same short name in another section, or a
@@ -522,20 +342,20 @@ std::string suggest_key(const std::string& section, const std::string& name) {
 }
 
 std::string suggest_section(const std::string& section) {
-  const char* best = nullptr;
+  const std::string* best = nullptr;
   size_t best_d = std::numeric_limits<size_t>::max();
-  for (const char* s : kSections) {
+  for (const std::string& s : sections()) {
     size_t d = edit_distance(section, s);
-    if (d < best_d) best_d = d, best = s;
+    if (d < best_d) best_d = d, best = &s;
   }
   if (best && best_d <= std::max<size_t>(2, section.size() / 3))
-    return " (did you mean '[" + std::string(best) + "]'?)";
+    return " (did you mean '[" + *best + "]'?)";
   return "";
 }
 
 std::string section_list() {
   std::string s;
-  for (const char* sec : kSections) s += (s.empty() ? "" : ", ") + std::string(sec);
+  for (const std::string& sec : sections()) s += (s.empty() ? "" : ", ") + sec;
   return s;
 }
 

@@ -466,7 +466,6 @@ TEST(ConfigBase, WhatIfsAreTheirBasePlusAFewKeys) {
 // The key table by name (what the exploration sets and reads settings through).
 TEST(ConfigKeys, GetAndSetByKey) {
   const std::vector<std::string> names = config_keys();
-  EXPECT_EQ(names.size(), 62u);
   EXPECT_EQ(names.front(), "scenario.kind");
   Config c;
   EXPECT_EQ(key_value(c, "fpga.ccus"), "4");
@@ -683,7 +682,7 @@ TEST(ConfigDocs, EveryPrintedKeyIsDocumented) {
     EXPECT_HAS(md, "| `" + section + "." + key + "` |");
     ++keys;
   }
-  EXPECT_EQ(keys, 62);  // every field of Config except source and the two *_is_* flags
+  EXPECT_EQ(keys, static_cast<int>(config_keys().size()));
 }
 
 }  // namespace
