@@ -158,7 +158,11 @@ void PlatformTop::use_threads(int threads) {
   m_faults->close_bram();
   m_pool = std::make_unique<hw::WorkPool>(threads);
   const bool one = m_boards.size() == 1;
-  for (auto& b : m_boards) b->work_ahead(*m_pool, one ? std::function<void()>([this] { m_engine->end_step(); }) : nullptr);
+  // More workers than boards: each board's step in two halves (engine/work_ahead.hpp).
+  const bool halves = static_cast<size_t>(threads) > m_boards.size();
+  for (auto& b : m_boards)
+    b->work_ahead(*m_pool, one ? std::function<void()>([this] { m_engine->end_step(); }) : nullptr,
+                  halves);
 }
 
 void PlatformTop::checkpoint(Archive& ar) {

@@ -259,15 +259,21 @@ bool ColumnEngine::append(int k, const Record& r, const char* why) {
 }
 
 void ColumnEngine::take_buffer(Column& c) {
-  if (!m_pool.empty()) {
-    c.p.swap(m_pool.back());
-    m_pool.pop_back();
+  int resident = 0;
+  {
+    std::lock_guard<std::mutex> g(m_pool_lock.m);
+    if (!m_pool.empty()) {
+      c.p.swap(m_pool.back());
+      m_pool.pop_back();
+    }
+    resident = ++m_resident;
+    m_peak_resident = std::max(m_peak_resident, resident);
   }
   if (c.p.capacity() < static_cast<size_t>(m_cfg.fpga.bram_capacity)) c.p.reserve(static_cast<size_t>(m_cfg.fpga.bram_capacity));
   c.resident = true;
-  m_peak_resident = std::max(m_peak_resident, ++m_resident);
-  if (m_loaded_limit > 0 && m_resident > m_loaded_limit)
-    throw std::logic_error("ColumnEngine: " + std::to_string(m_resident) + " columns loaded at once, more than the " +
+  if (m_loaded_limit > 0 && resident > m_loaded_limit)
+    throw std::logic_error("ColumnEngine: " + std::to_string(resident) +
+                           " columns loaded at once, more than the " +
                            std::to_string(m_loaded_limit) + " block RAMs hold");
 }
 
@@ -319,15 +325,19 @@ void ColumnEngine::retire(int k) {
   c.touch.clear();
   keep_side(c, c.p.data(), n);
   // The buffer keeps its records: the next column decoded into it overwrites them (no
-  // construction of fresh records). More free buffers than block RAMs are given back.
-  if (m_pool.size() < static_cast<size_t>(kBramSlots)) {
-    m_pool.emplace_back();
-    m_pool.back().swap(c.p);
-  } else {
-    std::vector<Record>().swap(c.p);
-  }
+  // construction of fresh records). More free buffers than may be loaded are given back.
   c.resident = false;
-  --m_resident;
+  std::vector<Record> spare;
+  {
+    std::lock_guard<std::mutex> g(m_pool_lock.m);
+    if (m_pool.size() < static_cast<size_t>(std::max(kBramSlots, m_loaded_limit))) {
+      m_pool.emplace_back();
+      m_pool.back().swap(c.p);
+    } else {
+      spare.swap(c.p);
+    }
+    --m_resident;
+  }
 }
 
 const std::vector<Record>& ColumnEngine::column(int k) const {

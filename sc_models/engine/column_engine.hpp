@@ -22,12 +22,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "common/physics.hpp"
-#include "engine/archive.hpp"
 #include "datapath/formats.hpp"
+#include "engine/archive.hpp"
 #include "engine/record.hpp"
 #include "engine/sram_record.hpp"
 #include "engine/work_source.hpp"
@@ -295,8 +296,10 @@ class ColumnEngine final : public EngineView, public WorkSource {
   const std::vector<uint32_t>& column_ids(int k) const { return col(k).ids; }
   int resident_columns() const { return m_resident; }
   // More columns loaded at once than this is refused (std::logic_error); 0: any number (the
-  // tests of orders the ordering rules allow but six block RAMs do not hold).
+  // tests of orders the ordering rules allow but six block RAMs do not hold). The work computed
+  // ahead of the units (engine/work_ahead.hpp) runs such an order: its own, larger limit.
   void set_loaded_limit(int n) { m_loaded_limit = n; }
+  int loaded_limit() const { return m_loaded_limit; }
   int peak_resident_columns() const { return m_peak_resident; }
   // Bytes the engine holds for its particles: the columns' bytes, identities and side fields,
   // the block-RAM buffers, the movers waiting and the id index (peak memory figures).
@@ -376,7 +379,16 @@ class ColumnEngine final : public EngineView, public WorkSource {
   Physics m_phys;
   std::shared_ptr<const SramRecord> m_codec;  // immutable: copies of the engine share it
   size_t m_rb = 0;                          // codec's bytes per record
-  std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most kBramSlots)
+  std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most the loaded limit)
+  // Guards m_pool and the resident count: a load and a store may run on different threads
+  // (engine/work_ahead.hpp). A copy of the engine gets a mutex of its own.
+  struct PoolLock {
+    std::mutex m;
+    PoolLock() = default;
+    PoolLock(const PoolLock&) {}
+    PoolLock& operator=(const PoolLock&) { return *this; }
+  };
+  PoolLock m_pool_lock;
   mutable std::vector<Record> m_view;       // column()'s scratch
   int m_resident = 0, m_peak_resident = 0;
   int m_loaded_limit = kBramSlots;

@@ -1,5 +1,7 @@
 #include "engine/work_ahead.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -8,48 +10,69 @@ namespace demvp::hw {
 
 namespace {
 
-// A replaying side that waits for a call sleeps until this many more calls are done (about 16
-// columns): one wake-up per batch, not per call.
-constexpr int kWakeBatch = 80;
+// A replaying side that waits for a call sleeps until this many more calls of the half it waits
+// for are done (130 to 200 columns): one wake-up per batch, not per call.
+constexpr int kWakeBatch = 400;
+// The front half holds at most this many columns decoded (loaded, not yet stored by the back);
+// a half waiting for the other sleeps until it is kHalfBatch columns further. Fewer wake-ups
+// against more decoded records: these gave the shortest runs of the benchmark at 200,000
+// particles among 8 to 32 and 32 to 96 (docs/performance.md).
+constexpr int kLookahead = 64;
+constexpr int kHalfBatch = 24;
+// Checks of the other side's progress before a waiter sleeps.
+constexpr int kSpins = 256;
 
-// The calls of one board's step on local columns 0..n-1, in ColumnEngine::run_columns' order
-// (op: 0 load, 1 contact check, 2 force update, 3 movement update, 4 store).
-template <class F>
-void for_each_call(int n, F&& f) {
-  if (n <= 0) return;
-  f(0, 0);
-  if (n > 1) f(1, 0);
-  for (int i = 0; i < n; ++i) {
-    f(i, 1);
-    f(i, 2);
-    if (i > 0) {
-      f(i - 1, 3);
-      f(i - 1, 4);
-    }
-    if (i + 2 < n) f(i + 2, 0);
-  }
-  f(n - 1, 3);
-  f(n - 1, 4);
-}
+// A half that stops because the other half failed (its error is the step's).
+struct Stopped {};
 
 }  // namespace
 
-BoardWork::BoardWork(WorkPool& pool, ColumnEngine& engine, int first, int columns, Io io)
+BoardWork::BoardWork(WorkPool& pool, ColumnEngine& engine, int first, int columns, Io io,
+                     bool halves)
     : m_pool(pool),
       m_engine(engine),
       m_first(first),
       m_n(columns),
       m_io(std::move(io)),
+      m_halves(halves),
       m_seq(static_cast<size_t>(columns) * kOps, -1),
       m_work(static_cast<size_t>(columns)),
       m_pop_before(static_cast<size_t>(columns)),
       m_pop_after(static_cast<size_t>(columns)),
       m_store_replayed(static_cast<size_t>(columns)) {
-  for_each_call(m_n, [&](int i, int op) { m_seq[static_cast<size_t>(i) * kOps + static_cast<size_t>(op)] = m_calls++; });
+  // The order of ColumnEngine::run_columns, split: the front loads two columns ahead of its
+  // contact checks (a check needs its column and the next loaded); the back updates the forces
+  // of column i and then moves and stores column i - 1 (whose neighbours' forces are done).
+  auto add = [&](Half h, int i, Op op) {
+    m_seq[static_cast<size_t>(i) * kOps + op] = static_cast<int>(m_calls[h].size());
+    m_sequential.emplace_back(h, static_cast<int>(m_calls[h].size()));
+    m_calls[h].push_back({i, op});
+  };
+  const int n = m_n;
+  for (int i = 0; i < std::min(n, 2); ++i) add(kFront, i, kLoad);
+  for (int i = 0; i < n; ++i) {
+    add(kFront, i, kContactCheck);
+    if (i + 2 < n) add(kFront, i + 2, kLoad);
+    add(kBack, i, kForceUpdate);
+    if (i > 0) {
+      add(kBack, i - 1, kMovementUpdate);
+      add(kBack, i - 1, kStore);
+    }
+  }
+  if (n > 0) {
+    add(kBack, n - 1, kMovementUpdate);
+    add(kBack, n - 1, kStore);
+  }
+  // The front's lookahead decodes more columns at once than the units' six block RAMs: the
+  // engine's buffers, not the hardware's (the replaying control unit keeps those).
+  if (m_halves && m_engine.loaded_limit() > 0)
+    m_engine.set_loaded_limit(std::max(m_engine.loaded_limit(), kLookahead));
 }
 
 BoardWork::~BoardWork() {
   m_cancel = true;
+  { std::lock_guard<std::mutex> g(m_lock); }
+  m_cv.notify_all();
   std::unique_lock<std::mutex> lk(m_lock);
   m_cv.wait(lk, [&] { return m_active.load() == 0; });
 }
@@ -60,10 +83,10 @@ void BoardWork::step_begins() {
     m_pop_before[static_cast<size_t>(i)] = m_engine.population(m_first + i);
     m_store_replayed[static_cast<size_t>(i)] = 0;
   }
-  m_ops_done.store(0);
-  m_done.store(false);
+  for (std::atomic<int>& d : m_done) d.store(0);
+  m_finished.store(0);
   m_running = true;
-  m_active.store(1);
+  m_active.store(m_halves ? kHalves : 1);
   m_pool.submit(*this);
 }
 
@@ -71,51 +94,70 @@ void BoardWork::check_failed() const {
   if (m_failed.load()) std::rethrow_exception(m_error);
 }
 
-void BoardWork::wait_op(int i, Op op) {
-  const int s = m_seq[static_cast<size_t>(i) * kOps + op];
-  for (int r = 0; r < 256; ++r)
-    if (m_ops_done.load() > s) return;
+void BoardWork::wait_call(Waiter who, Half h, int s, int batch) {
+  for (int r = 0; r < kSpins; ++r) {
+    if (m_done[h].load() > s) return;
+    _mm_pause();
+  }
+  const int last = static_cast<int>(m_calls[h].size()) - 1;
   std::unique_lock<std::mutex> lk(m_lock);
-  m_wake_at.store(std::min(s + kWakeBatch, m_calls - 1));
-  m_waiting.store(1);
-  // The timeout only bounds a lost wake-up; the worker's notify is what ends the wait.
-  while (m_ops_done.load() <= s && !m_failed.load()) m_cv.wait_for(lk, std::chrono::milliseconds(2));
-  m_waiting.store(0);
-  m_wake_at.store(-1);
+  Wait& w = m_wait[who];
+  w.past.store(std::min(s + batch, last));
+  w.on.store(h);
+  // The timeout only bounds a lost wake-up; the other side's notify is what ends the wait.
+  while (m_done[h].load() <= s && !m_failed.load() && !m_cancel.load())
+    m_cv.wait_for(lk, std::chrono::milliseconds(2));
+  w.on.store(-1);
   lk.unlock();
-  check_failed();
+  if (who == kReplay) {
+    check_failed();
+  } else if (m_done[h].load() <= s) {
+    throw Stopped{};
+  }
+}
+
+// Each call's work is published (m_done, seq_cst) before the waiters' marks are read, and a
+// waiter sets its mark before it reads the count: no lost wake-up.
+void BoardWork::published(Half h, int done) {
+  for (const Wait& w : m_wait)
+    if (w.on.load() == h && done > w.past.load()) {
+      { std::lock_guard<std::mutex> g(m_lock); }
+      m_cv.notify_all();
+      return;
+    }
 }
 
 void BoardWork::wait_done() {
   std::unique_lock<std::mutex> lk(m_lock);
-  m_waiting.store(1);
-  while (!(m_done.load() && m_active.load() == 0)) m_cv.wait_for(lk, std::chrono::milliseconds(2));
-  m_waiting.store(0);
+  const int tasks = m_halves ? kHalves : 1;
+  while (!(m_finished.load() == tasks && m_active.load() == 0) &&
+         !(m_failed.load() && m_active.load() == 0))
+    m_cv.wait_for(lk, std::chrono::milliseconds(2));
 }
 
 IfWork BoardWork::load(int k) {
-  wait_op(k - m_first, kLoad);
+  wait_call(kReplay, kFront, index(k - m_first, kLoad), kWakeBatch);
   return m_work[static_cast<size_t>(k - m_first)].load;
 }
 
 CcWork BoardWork::contact_check(int k) {
-  wait_op(k - m_first, kContactCheck);
+  wait_call(kReplay, kFront, index(k - m_first, kContactCheck), kWakeBatch);
   return m_work[static_cast<size_t>(k - m_first)].cc;
 }
 
 FuWork BoardWork::force_update(int k) {
-  wait_op(k - m_first, kForceUpdate);
+  wait_call(kReplay, kBack, index(k - m_first, kForceUpdate), kWakeBatch);
   return m_work[static_cast<size_t>(k - m_first)].fu;
 }
 
 MuWork BoardWork::movement_update(int k) {
-  wait_op(k - m_first, kMovementUpdate);
+  wait_call(kReplay, kBack, index(k - m_first, kMovementUpdate), kWakeBatch);
   return m_work[static_cast<size_t>(k - m_first)].mu;
 }
 
 IfWork BoardWork::store(int k) {
   const size_t i = static_cast<size_t>(k - m_first);
-  wait_op(k - m_first, kStore);
+  wait_call(kReplay, kBack, index(k - m_first, kStore), kWakeBatch);
   m_store_replayed[i] = 1;
   return m_work[i].store;
 }
@@ -132,47 +174,90 @@ int BoardWork::population(int k) const {
   return m_store_replayed[i] ? m_pop_after[i] : m_pop_before[i];
 }
 
-// On a worker. Each call's work is published (m_ops_done, seq_cst) before the waiting flag is
-// read, and the waiting side sets the flag before it reads the count: no lost wake-up.
-void BoardWork::run() {
-  try {
-    for_each_call(m_n, [&](int i, int op) {
-      if (m_cancel.load()) throw std::runtime_error("the step's work was cancelled");
-      const int k = m_first + i;
-      ColumnWork& w = m_work[static_cast<size_t>(i)];
-      switch (op) {
-        case kLoad:
-          m_io.read(k);
-          w.load = m_engine.load(k);
-          break;
-        case kContactCheck: w.cc = m_engine.contact_check(k); break;
-        case kForceUpdate: w.fu = m_engine.force_update(k); break;
-        case kMovementUpdate: w.mu = m_engine.movement_update(k); break;
-        case kStore:
-          w.store = m_engine.store(k);
-          m_pop_after[static_cast<size_t>(i)] = m_engine.population(k);
-          m_io.write(k);  // before the store is published: the exchange reads the bytes then
-          break;
-        default: break;
-      }
-      const int done = m_ops_done.load(std::memory_order_relaxed) + 1;
-      m_ops_done.store(done);
-      if (m_waiting.load() && done > m_wake_at.load()) {
-        { std::lock_guard<std::mutex> g(m_lock); }
-        m_cv.notify_all();
-      }
-    });
-    if (m_io.end_step) m_io.end_step();
-  } catch (...) {
-    m_error = std::current_exception();
-    m_failed.store(true);
+void BoardWork::call(const Call& c) {
+  const int k = m_first + c.i;
+  ColumnWork& w = m_work[static_cast<size_t>(c.i)];
+  switch (c.op) {
+    case kLoad:
+      m_io.read(k);
+      w.load = m_engine.load(k);
+      break;
+    case kContactCheck:
+      w.cc = m_engine.contact_check(k);
+      break;
+    case kForceUpdate:
+      w.fu = m_engine.force_update(k);
+      break;
+    case kMovementUpdate:
+      w.mu = m_engine.movement_update(k);
+      break;
+    case kStore:
+      w.store = m_engine.store(k);
+      m_pop_after[static_cast<size_t>(c.i)] = m_engine.population(k);
+      m_io.write(k);  // before the store is published: the exchange reads the bytes then
+      break;
+    default:
+      break;
   }
-  m_done.store(true);
+}
+
+void BoardWork::completed(Half h, int done) {
+  m_done[h].store(done);
+  published(h, done);
+}
+
+void BoardWork::failed() {
+  {
+    std::lock_guard<std::mutex> g(m_lock);
+    if (!m_failed.load()) {
+      m_error = std::current_exception();
+      m_failed.store(true);
+    }
+  }
+  m_cv.notify_all();
+}
+
+// On a worker. The front waits for the back's store of the column kLookahead before the one it
+// loads; the back waits for the front's contact check of the column whose forces it updates.
+void BoardWork::run(Half h) {
+  try {
+    const int total = static_cast<int>(m_calls[h].size());
+    for (int t = 0; t < total; ++t) {
+      if (m_cancel.load()) throw std::runtime_error("the step's work was cancelled");
+      const Call& c = m_calls[h][static_cast<size_t>(t)];
+      if (h == kFront && c.op == kLoad && c.i >= kLookahead)
+        wait_call(kFrontWaits, kBack, index(c.i - kLookahead, kStore), 3 * kHalfBatch);
+      else if (h == kBack && c.op == kForceUpdate)
+        wait_call(kBackWaits, kFront, index(c.i, kContactCheck), 2 * kHalfBatch);
+      call(c);
+      completed(h, t + 1);
+    }
+    // The back half ends the step: the front's calls are all done before its last force update.
+    if (h == kBack && m_io.end_step) m_io.end_step();
+    m_finished.fetch_add(1);
+  } catch (const Stopped&) {
+  } catch (...) {
+    failed();
+  }
+}
+
+void BoardWork::run_whole() {
+  try {
+    for (const auto& [h, t] : m_sequential) {
+      if (m_cancel.load()) throw std::runtime_error("the step's work was cancelled");
+      call(m_calls[h][static_cast<size_t>(t)]);
+      completed(h, t + 1);
+    }
+    if (m_io.end_step) m_io.end_step();
+    m_finished.fetch_add(1);
+  } catch (...) {
+    failed();
+  }
 }
 
 void BoardWork::returned() {
   std::lock_guard<std::mutex> g(m_lock);
-  m_active.store(0);
+  m_active.fetch_sub(1);
   m_cv.notify_all();
 }
 
@@ -193,9 +278,14 @@ WorkPool::~WorkPool() {
 void WorkPool::submit(BoardWork& b) {
   {
     std::lock_guard<std::mutex> g(m_lock);
-    m_queue.push_back(&b);
+    if (b.m_halves) {
+      m_queue.push_back({&b, BoardWork::kFront});
+      m_queue.push_back({&b, BoardWork::kBack});
+    } else {
+      m_queue.push_back({&b, BoardWork::kWhole});
+    }
   }
-  m_wake.notify_one();
+  m_wake.notify_all();
 }
 
 void WorkPool::worker() {
@@ -203,11 +293,14 @@ void WorkPool::worker() {
   for (;;) {
     m_wake.wait(lk, [&] { return m_stop || !m_queue.empty(); });
     if (m_queue.empty()) return;  // stopping, nothing left
-    BoardWork* b = m_queue.front();
+    const Task t = m_queue.front();
     m_queue.pop_front();
     lk.unlock();
-    b->run();
-    b->returned();
+    if (t.half == BoardWork::kWhole)
+      t.board->run_whole();
+    else
+      t.board->run(static_cast<BoardWork::Half>(t.half));
+    t.board->returned();
     lk.lock();
   }
 }

@@ -110,11 +110,12 @@ void Board::build_units(const Config& cfg, const std::vector<SramBank*>& banks) 
     throw std::logic_error("unit table: a unit of the FSM is missing");
 }
 
-void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
+void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool halves) {
   hw::BoardWork::Io io;
   // The interface unit's bytes (InterfaceUnit::read_column / write_column) on the debug path:
   // the timed units charge the time when they replay the load or store. A buffer per thread:
-  // the pool's threads take the board's steps in turn.
+  // the pool's threads take the halves of the board's steps in turn. An empty column reads no
+  // bytes (its area's page may be allocated by the other half's store meanwhile).
   auto outside = [this](int k, int bank) {
     return std::logic_error(std::string(basename()) + ": column " + std::to_string(k) + " lies outside bank " +
                             std::to_string(bank));
@@ -123,8 +124,10 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
     thread_local std::vector<uint8_t> bytes;
     const size_t n = static_cast<size_t>(m_engine.population(k));
     const auto [bank, offset] = column_location(k);
-    const uint8_t* src = m_banks[static_cast<size_t>(bank)]->dbg_read_view(offset, n * m_record.bytes(), bytes);
-    if (!src) throw outside(k, bank);
+    const uint8_t* src = n == 0 ? nullptr
+                                : m_banks[static_cast<size_t>(bank)]->dbg_read_view(
+                                      offset, n * m_record.bytes(), bytes);
+    if (n != 0 && !src) throw outside(k, bank);
     m_engine.load_column(k, src, m_record);
   };
   io.write = [this, outside](int k) {
@@ -138,7 +141,8 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step) {
       throw outside(k, bank);
   };
   io.end_step = std::move(end_step);
-  m_work_ahead = std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io));
+  m_work_ahead =
+      std::make_unique<hw::BoardWork>(pool, m_engine, m_first, m_ncols, std::move(io), halves);
   m_work = m_work_ahead.get();
   for (Unit& u : m_units) u.unit->set_work_source(*m_work);
   m_control->set_work_source(*m_work);

@@ -90,9 +90,9 @@ class Board : public sc_core::sc_module {
   // in that area.
   int column_at(int bank, uint64_t offset, uint64_t& in_area) const;
   // The board's functional work on the pool's threads, ahead of its units (engine/work_ahead.hpp):
-  // `end_step` is the step boundary when the board runs it (one board). Before the simulation
-  // starts.
-  void work_ahead(hw::WorkPool& pool, std::function<void()> end_step);
+  // `end_step` is the step boundary when the board runs it (one board); `halves`: a step's work
+  // runs as its two halves on two workers (BoardWork). Before the simulation starts.
+  void work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool halves);
   // Drive the units' and block RAMs' busy/column/port signals (for a VCD or a monitor).
   void enable_signals();
   // Every block's statistics and state for a checkpoint, between steps.

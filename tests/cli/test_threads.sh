@@ -27,6 +27,19 @@ for sched in paper dataflow; do
     pass "schedule $sched, $boards board(s): --threads 1, 2, 3 give identical reports and states"
   done
 done
+# With more workers than boards a board's step runs in two halves (sc_models/engine/
+# work_ahead.hpp), with more columns per board than its front half decodes ahead of its back half
+# (kLookahead = 64): 30,000 particles are about 375 columns, so both halves wait for each other.
+# One board: halves from 2 threads on; four boards: whole steps at 2 and 3 threads, halves at 5.
+for boards in 1 4; do
+  for n in 1 2 3 5; do
+    run "wide-b$boards-t$n" $n --set scenario.particles=30000 --set run.steps=4 --set platform.boards=$boards
+  done
+  for n in 2 3 5; do same "30,000 particles, $boards boards" "wide-b$boards-t1" "wide-b$boards-t$n"; done
+  lt 300 "$(json_num "$WORK/wide-b$boards-t2.json" columns)" || fail "the 30,000-particle run has too few columns"
+  pass "30,000 particles, $boards board(s): --threads 1, 2, 3, 5 give identical reports and states"
+done
+
 # The runs did compute: a step took simulated time and contacts were found.
 lt 0 "$(json_num "$WORK/spaper-b4-t2.json" contacts_evaluated)" || fail "the 4-board run found no contacts"
 
