@@ -102,7 +102,10 @@ int sc_main(int argc, char* argv[]) {
 
     const Clock p0 = Clock::now();
     PlatformTop top("top", cfg, a, false);
-    for (int b = 0; b < top.boards(); ++b) top.board(b).interface_unit().set_moves_bytes(bytes);
+    for (int b = 0; b < top.boards(); ++b) {
+      top.board(b).interface_unit().set_moves_bytes(bytes);
+      top.board(b).keep_columns_in_sram(bytes);
+    }
     Clock last_exit = p0;
     int64_t hooks = 0;
     top.set_boundary_hook([&](int64_t, bool) {

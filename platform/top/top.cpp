@@ -23,6 +23,8 @@ PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const 
   connect_engine();
   m_host->i_pci.bind(m_bus->t_masters);
   for (size_t b = 0; b < m_irq.size(); ++b) m_host->irq_i[b](*m_irq[b]);
+  // The engines' columns live in the boards' SRAM from here on (the host's buffer has its copy).
+  for (auto& b : m_boards) b->keep_columns_in_sram(true);
 }
 
 // The SRAM record, one for the platform (the boards, the host's buffer, the read-back).

@@ -107,12 +107,6 @@ void ColumnEngine::add_particles(const Assembly& a) {
   m_c1 = is_part() ? std::min(columns(), m_hi + 1) : columns();
   m_cols.resize(static_cast<size_t>(m_c1 - m_c0));
   m_halo.assign(m_cols.size(), Halo{});
-  for (int k = 0; k < columns(); ++k)
-    if (owns(k)) {
-      Column& c = col(k);
-      c.resident = true;  // the host's load fills every column, then each is encoded
-      ++m_resident;
-    }
   m_min_width = static_cast<int64_t>(std::ceil(std::ldexp(cfg.fpga.col_min_width, m_k.fmt.pos.f)));
   // |dx| + |dy| < 2 x 2R = 2^(pos.f + 1): the distance field keeps its top bits.
   m_dist_shift = m_k.fmt.pos.f + 1 - slot_distance_bits(m_k.fmt.pos.f);
@@ -135,12 +129,16 @@ void ColumnEngine::add_particles(const Assembly& a) {
     r.w = static_cast<int32_t>(fx::from_double(p.omega * dt, m_k.fmt.vel, sat));
     append(k, r, "column overflow at load");
   }
+  // Each record was encoded into its column's bytes as it joined (append): no column is decoded.
+  for (Column& c : m_cols) {
+    c.bytes.shrink_to_fit();
+    c.ids.shrink_to_fit();
+    c.dist.shrink_to_fit();
+    c.touch.shrink_to_fit();
+  }
   m_kept.resize(static_cast<size_t>(columns()));
   for (int k = 0; k < columns(); ++k) m_kept[static_cast<size_t>(k)] = population(k);
   save_step_start();
-  for (int k = m_c0; k < m_c1; ++k)
-    if (col(k).resident) retire(k);
-  m_peak_resident = 0;
   if (!is_part()) decide_boundaries();  // a part decides with every board's counts (finish_boundary)
   const double bins = std::ceil(2.0 * static_cast<double>(m_k.half_height) /
                                 static_cast<double>(m_k.diameter)) + 4;
@@ -248,8 +246,7 @@ bool ColumnEngine::append(int k, const Record& r, const char* why) {
   if (c.resident) {
     c.p.push_back(r);
   } else {  // a record joining a column between steps: encoded after the column's bytes
-    c.bytes.resize((static_cast<size_t>(c.n) + 1) * m_rb);
-    m_codec->pack(r, c.bytes.data() + static_cast<size_t>(c.n) * m_rb);
+    pack_into(k, static_cast<size_t>(c.n), &r, 1, false);
     keep_side(c, &r, 1);
   }
   m_where.at(r.id) = Where{k, static_cast<int32_t>(c.n)};
@@ -292,18 +289,23 @@ void ColumnEngine::acquire(int k) {
   Column& c = col(k);
   if (c.resident) return;
   take_buffer(c);
-  unpack_bytes(c, c.p);
+  unpack_bytes(k, c.p);
 }
 
 void ColumnEngine::decode(int k, std::vector<Record>& out) const {
   const Column& c = col(k);
   if (c.resident) out = c.p;
-  else unpack_bytes(c, out);
+  else
+    unpack_bytes(k, out);
 }
 
-void ColumnEngine::unpack_bytes(const Column& c, std::vector<Record>& out) const {
+void ColumnEngine::unpack_bytes(int k, std::vector<Record>& out) const {
+  const Column& c = col(k);
   const size_t n = static_cast<size_t>(c.n);
-  m_codec->unpack_column(c.bytes.data(), n, out);
+  thread_local std::vector<uint8_t> scratch;
+  const uint8_t* src = c.bytes.data();
+  if (m_store && n > 0) src = m_store->read(k, n * m_rb, scratch);
+  m_codec->unpack_column(src, n, out);
   for (size_t i = 0; i < n; ++i) out[i].id = c.ids[i];
   if (m_nearest)
     for (size_t i = 0; i < n; ++i) {
@@ -312,14 +314,42 @@ void ColumnEngine::unpack_bytes(const Column& c, std::vector<Record>& out) const
     }
 }
 
-// The column's records into its bytes; its buffer is free again.
-void ColumnEngine::retire(int k) {
+void ColumnEngine::pack_into(int k, size_t first, const Record* r, size_t n, bool hardware) {
+  if (n == 0) return;
+  if (m_store) {
+    m_store->write(k, first * m_rb, n * m_rb, hardware,
+                   [&](uint8_t* dst) { m_codec->pack_column(r, n, dst); });
+    return;
+  }
+  std::vector<uint8_t>& b = col(k).bytes;
+  b.resize((first + n) * m_rb);
+  m_codec->pack_column(r, n, b.data() + first * m_rb);
+}
+
+void ColumnEngine::set_byte_store(ByteStore* store) {
+  if (m_resident != 0)
+    throw std::logic_error("ColumnEngine::set_byte_store: a column is loaded (not between steps)");
+  std::vector<Record> recs;
+  for (int k = m_c0; k < m_c1; ++k) {
+    decode(k, recs);
+    Column& c = col(k);
+    std::vector<uint8_t>().swap(c.bytes);
+    ByteStore* const was = m_store;
+    m_store = store;
+    pack_into(k, 0, recs.data(), recs.size(), false);
+    m_store = was;
+  }
+  m_store = store;
+}
+
+// The column's records into its bytes; its buffer is free again. `hardware`: the interface
+// unit's store (ByteStore::write).
+void ColumnEngine::retire(int k, bool hardware) {
   Column& c = col(k);
   if (!c.resident) return;
   const size_t n = c.p.size();
   c.n = static_cast<int>(n);
-  c.bytes.resize(n * m_rb);
-  m_codec->pack_column(c.p.data(), n, c.bytes.data());
+  pack_into(k, 0, c.p.data(), n, hardware);
   c.ids.clear();
   c.dist.clear();
   c.touch.clear();
@@ -349,6 +379,12 @@ const std::vector<Record>& ColumnEngine::column(int k) const {
   if (c.resident) return c.p;
   decode(k, m_view);
   return m_view;
+}
+
+size_t ColumnEngine::column_byte_count() const {
+  size_t b = 0;
+  for (const Column& c : m_cols) b += c.bytes.capacity();
+  return b;
 }
 
 size_t ColumnEngine::held_bytes() const {
@@ -876,8 +912,7 @@ void ColumnEngine::put_column(int k, std::vector<Record>& recs) {
     return;
   }
   // Between steps: the records become the column's bytes.
-  c.bytes.resize(recs.size() * m_rb);
-  m_codec->pack_column(recs.data(), recs.size(), c.bytes.data());
+  pack_into(k, 0, recs.data(), recs.size(), false);
 }
 
 void ColumnEngine::load_column(int k, const uint8_t* src, const SramRecord& layout) {
@@ -1262,7 +1297,10 @@ void ColumnEngine::note_domain_event(const Record& r, int k, unsigned kind) {
 // finds no touching contact can be checked against them afterwards. store() collects the next
 // step's as it writes the records back; this is the same from the state (construction).
 void ColumnEngine::save_step_start() {
+  size_t n = 0;
+  for (int kk = m_c0; kk < m_c1; ++kk) n += static_cast<size_t>(population(kk));
   m_start_pos.clear();
+  m_start_pos.reserve(n);
   for (int kk = m_c0; kk < m_c1; ++kk)
     for (const Record& r : column(kk)) m_start_pos.push_back({m_bound[static_cast<size_t>(kk)] + r.x, r.y, r.id});
   m_next_n = 0;
@@ -1508,7 +1546,7 @@ void ColumnEngine::checkpoint(Archive& ar) {
     c.n = static_cast<int>(c.p.size());
     reindex(k);
     m_kept[static_cast<size_t>(k)] = population(k);
-    retire(k);
+    retire(k, false);
   }
   if (!is_part()) take_halos();  // a part's edge copies are delivered again (put_halo)
   save_step_start();  // the positions the next contact check starts from

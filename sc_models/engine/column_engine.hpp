@@ -291,7 +291,27 @@ class ColumnEngine final : public EngineView, public WorkSource {
   // back), and under fpga.slot_policy = nearest each record's distance fields and touch bits,
   // which the SRAM record does not carry.
   const SramRecord& codec() const { return *m_codec; }
-  // Columns this engine holds (its own; a board's part also its neighbours', empty).
+  // Where the columns' bytes are between steps: in the engine (the default), or in a board's
+  // SRAM column areas (the platform, sc_models/modules/board.cpp), which are then their only copy.
+  class ByteStore {
+   public:
+    virtual ~ByteStore() = default;
+    // Column k's first `bytes` bytes (bytes > 0), read without the hardware reading them: a view,
+    // or a copy in `scratch`.
+    virtual const uint8_t* read(int k, size_t bytes, std::vector<uint8_t>& scratch) const = 0;
+    // Writes `bytes` bytes at byte `at` of column k's area (bytes > 0): fill(dst) writes them.
+    // `hardware`: the interface unit's store of the column; otherwise the step boundary's
+    // arrivals, a restart or the host's read-back (docs/architecture.md, "Where a particle's
+    // bytes are").
+    virtual void write(int k, size_t at, size_t bytes, bool hardware,
+                       const std::function<void(uint8_t*)>& fill) = 0;
+  };
+  // The bytes the engine holds go to `store`, which keeps every column's bytes from then on
+  // (its own columns; null: back to the engine's own). Between steps only.
+  void set_byte_store(ByteStore* store);
+  bool keeps_bytes() const { return m_store == nullptr; }
+  // Columns this engine holds (its own; a board's part also its neighbours', empty); only while
+  // it keeps the bytes itself (keeps_bytes()).
   const uint8_t* column_bytes(int k) const { return col(k).bytes.data(); }
   const std::vector<uint32_t>& column_ids(int k) const { return col(k).ids; }
   int resident_columns() const { return m_resident; }
@@ -304,6 +324,8 @@ class ColumnEngine final : public EngineView, public WorkSource {
   // Bytes the engine holds for its particles: the columns' bytes, identities and side fields,
   // the block-RAM buffers, the movers waiting and the id index (peak memory figures).
   size_t held_bytes() const;
+  // Of those, the columns' bytes (zero while a byte store keeps them).
+  size_t column_byte_count() const;
   const EngineStats& stats() const override { return m_stats; }
   const Constants& constants() const override { return m_k; }
   const Config& config() const override { return m_cfg; }
@@ -319,7 +341,7 @@ class ColumnEngine final : public EngineView, public WorkSource {
  private:
   struct Column {
     std::vector<Record> p;        // decoded: from the column's load to its store, else empty
-    std::vector<uint8_t> bytes;   // the n records in codec()'s bytes while not resident
+    std::vector<uint8_t> bytes;   // the n records in codec()'s bytes while not resident (no store)
     std::vector<uint32_t> ids;    // the n records' identities, in order
     std::vector<std::array<uint16_t, kMaxSlots>> dist;  // fpga.slot_policy = nearest: Record::dist
     std::vector<uint16_t> touch;                         // and Record::touch, by record
@@ -330,11 +352,13 @@ class ColumnEngine final : public EngineView, public WorkSource {
   // Column k into a block-RAM buffer from its bytes (no-op when resident), and back.
   void acquire(int k);
   void need_loaded(int k, const char* unit) const;  // throws std::logic_error unless resident
-  void retire(int k);
+  void retire(int k, bool hardware = true);
   void take_buffer(Column& c);
   void keep_side(Column& c, const Record* r, size_t n);  // ids (and distances) of r into c
   void decode(int k, std::vector<Record>& out) const;    // column k's records, resident or not
-  void unpack_bytes(const Column& c, std::vector<Record>& out) const;  // c's bytes decoded
+  void unpack_bytes(int k, std::vector<Record>& out) const;  // column k's bytes decoded
+  // Column k's records r[0..n) into its bytes from record `first` on (the store's or the engine's).
+  void pack_into(int k, size_t first, const Record* r, size_t n, bool hardware);
   void read_back(const Column& c, Record* recs);  // put_column's and load_column's checks
   using Where = IdIndex::Where;
   void add_particles(const Assembly& a);
@@ -378,6 +402,7 @@ class ColumnEngine final : public EngineView, public WorkSource {
   Config m_cfg;
   Physics m_phys;
   std::shared_ptr<const SramRecord> m_codec;  // immutable: copies of the engine share it
+  ByteStore* m_store = nullptr;               // set_byte_store; null: Column::bytes
   size_t m_rb = 0;                          // codec's bytes per record
   std::vector<std::vector<Record>> m_pool;  // free block-RAM buffers (at most the loaded limit)
   // Guards m_pool and the resident count: a load and a store may run on different threads

@@ -131,6 +131,7 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool 
     m_engine.load_column(k, src, m_record);
   };
   io.write = [this, outside](int k) {
+    if (!m_engine.keeps_bytes()) return;  // the store wrote the column's area (SramColumns)
     thread_local std::vector<uint8_t> bytes;
     const size_t n = static_cast<size_t>(m_engine.population(k)) * m_record.bytes();
     const uint8_t* const src = m_engine.column_bytes(k);
@@ -148,12 +149,66 @@ void Board::work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool 
   m_control->set_work_source(*m_work);
 }
 
+// The board's column areas as the engine's byte store. Reads are the debug path's, not noted as
+// the hardware's; a store's write is the interface unit's (FPGA side, or the debug path of the
+// work computed ahead: both noted as written), the others the debug path's.
+class Board::SramColumns final : public hw::ColumnEngine::ByteStore {
+ public:
+  explicit SramColumns(Board& b) : m_b(b) {}
+  const uint8_t* read(int k, size_t bytes, std::vector<uint8_t>& scratch) const override {
+    const auto [bank, offset] = area(k, bytes);
+    scratch.resize(bytes);
+    if (!m_b.m_banks[static_cast<size_t>(bank)]->dbg_read(offset, scratch.data(), bytes))
+      throw outside(k, bank);
+    return scratch.data();
+  }
+  void write(int k, size_t at, size_t bytes, bool hardware,
+             const std::function<void(uint8_t*)>& fill) override {
+    thread_local std::vector<uint8_t> buf;
+    const auto [bank, offset] = area(k, at + bytes);
+    SramBank& s = *m_b.m_banks[static_cast<size_t>(bank)];
+    bool ok = true;
+    if (!hardware) {
+      buf.resize(bytes);
+      fill(buf.data());
+      ok = s.dbg_write(offset + at, buf.data(), bytes);
+    } else if (m_b.m_work_ahead) {
+      ok = s.dbg_write_with(offset + at, bytes, buf, fill);
+    } else {
+      ok = s.fpga_write_with(offset + at, bytes, buf, fill);
+    }
+    if (!ok) throw outside(k, bank);
+  }
+
+ private:
+  std::pair<int, uint64_t> area(int k, size_t bytes) const {
+    if (k < m_b.m_first || k >= m_b.m_first + m_b.m_ncols || bytes > m_b.m_column_bytes)
+      throw std::logic_error(std::string(m_b.basename()) + ": " + std::to_string(bytes) +
+                             " bytes of column " + std::to_string(k) +
+                             " are not in one of its column areas");
+    return m_b.column_location(k);
+  }
+  std::logic_error outside(int k, int bank) const {
+    return std::logic_error(std::string(m_b.basename()) + ": column " + std::to_string(k) +
+                            " lies outside bank " + std::to_string(bank));
+  }
+  Board& m_b;
+};
+
+void Board::SramColumnsDeleter::operator()(SramColumns* p) const { delete p; }
+
+void Board::keep_columns_in_sram(bool on) {
+  if (on && !m_sram_columns) m_sram_columns.reset(new SramColumns(*this));
+  m_engine.set_byte_store(on ? m_sram_columns.get() : nullptr);
+}
+
 void Board::enable_signals() {
   for (Unit& u : m_units) u.unit->enable_signals(true);
   for (auto& b : m_brams) b->enable_signals(true);
 }
 
 void Board::write_arrivals() {
+  if (!m_engine.keeps_bytes()) return;  // the arrivals were written there (SramColumns)
   const size_t rb = m_record.bytes();
   for (int k = m_first; k < m_first + m_ncols; ++k) {
     const size_t n = static_cast<size_t>(m_engine.population(k));
@@ -187,6 +242,7 @@ int Board::column_at(int bank, uint64_t offset, uint64_t& in_area) const {
 }
 
 void Board::write_all() {
+  if (!m_engine.keeps_bytes()) return;  // the engine's columns are the SRAM's (SramColumns)
   const size_t rb = m_record.bytes();
   for (int k = m_first; k < m_first + m_ncols; ++k) {
     const size_t n = static_cast<size_t>(m_engine.population(k)) * rb;

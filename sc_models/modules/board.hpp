@@ -93,6 +93,11 @@ class Board : public sc_core::sc_module {
   // `end_step` is the step boundary when the board runs it (one board); `halves`: a step's work
   // runs as its two halves on two workers (BoardWork). Before the simulation starts.
   void work_ahead(hw::WorkPool& pool, std::function<void()> end_step, bool halves);
+  // The engine's columns kept in their SRAM areas only (ColumnEngine::ByteStore): the store
+  // writes them there, the step boundary's arrivals go there, and what reads a column between
+  // steps reads the SRAM (docs/architecture.md, "Where a particle's bytes are"). false: the
+  // engine keeps its own bytes (a platform whose interface unit moves no bytes). Between steps.
+  void keep_columns_in_sram(bool on);
   // Drive the units' and block RAMs' busy/column/port signals (for a VCD or a monitor).
   void enable_signals();
   // Every block's statistics and state for a checkpoint, between steps.
@@ -120,6 +125,11 @@ class Board : public sc_core::sc_module {
   MovementUpdateUnit* m_mu = nullptr;
   InterfaceUnit* m_ifu = nullptr;
   std::unique_ptr<ControlUnit> m_control;
+  class SramColumns;
+  struct SramColumnsDeleter {
+    void operator()(SramColumns* p) const;
+  };
+  std::unique_ptr<SramColumns, SramColumnsDeleter> m_sram_columns;  // keep_columns_in_sram
   // Last: destroyed first, it waits for its threads, which use the banks and the engine.
   std::unique_ptr<hw::BoardWork> m_work_ahead;
   // Where the units take their work (engine/work_source.hpp): the engine, or m_work_ahead.

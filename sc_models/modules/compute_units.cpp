@@ -132,7 +132,7 @@ sc_core::sc_time InterfaceUnit::begin_job(int k) {
     else loaded(c);
   }
   const hw::IfWork w = m_store ? m_work->store(k) : m_work->load(k);
-  if (moves && m_store) write_column(k);
+  if (moves && m_store && m_engine.keeps_bytes()) write_column(k);  // else the store wrote them
   const uint64_t bytes = w.records * rb;
   m_bytes += bytes;
   SramBank& bank = *m_banks[static_cast<size_t>(m_bank_of(k).first)];
