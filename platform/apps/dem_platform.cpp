@@ -305,7 +305,13 @@ void refuse_unused_bytes(PlatformTop& top, const Config& cfg, const Assembly& as
 // The faults (--inject-fault) are checked against the configuration and the built platform,
 // and every output path (check_outputs) only after the platform is built: a board whose columns
 // do not fit its SRAM refuses the run before anything is written.
-std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg, const Assembly& assembly,
+// The particles are the boards' (and the host's buffer's) once the engines are built, unless the
+// float reference (after the run), the debugger or --strict's second engine starts from them.
+bool assembly_given_back(const Options& opt) {
+  return (opt.no_software || opt.software_on_host) && opt.debugger.empty() && !opt.strict;
+}
+
+std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg, Assembly& assembly,
                                             const Checkpoint& ckpt, RunInfo& info) {
   std::vector<FaultInjector::Fault> faults;
   for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg, opt.restart.empty() ? 0 : ckpt.step));
@@ -314,8 +320,11 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   cli::catch_stop_signals();
-  auto top = std::make_unique<PlatformTop>("top", cfg, assembly, !opt.debugger.empty(),
-                                           opt.software_on_host, [] { return cli::stop_signal() != 0; });
+  auto top = std::make_unique<PlatformTop>(
+      "top", cfg, assembly, !opt.debugger.empty(), opt.software_on_host, [] { return cli::stop_signal() != 0; },
+      [&] {
+        if (assembly_given_back(opt)) std::vector<ParticleInit>().swap(assembly.particles);
+      });
   for (const FaultInjector::Fault& f : faults) {
     if (opt.strict) refuse_idle_fault(*top, f);
     top->fault_injector().add(f);

@@ -32,10 +32,12 @@ class PlatformTop : public sc_core::sc_module {
   static constexpr uint64_t kBoardWindowStride = 0x0100'0000ull;  // 16 MB per board, or the
                                                                   // window rounded up to 2^k
 
-  // software_on_host: the host runs the float reference instead of the boards.
+  // software_on_host: the host runs the float reference instead of the boards. `engines_built`
+  // (if set) is called once the boards' engines hold the particles, before the host's buffer is
+  // filled: the top does not read `assembly` after it, so the caller may give it back there.
   PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
               bool per_step, bool software_on_host = false,
-              std::function<bool()> stop_requested = {});
+              std::function<bool()> stop_requested = {}, const std::function<void()>& engines_built = {});
 
   const Config& config() const { return m_cfg; }
   // Every board's engine (one per board), read as one for the report and the outputs.
