@@ -1313,26 +1313,29 @@ void ColumnEngine::save_step_start() {
 // it costs nothing in a packed assembly; a sparse one pays one O(N) pass per contact-free step.
 void ColumnEngine::check_missed_contacts() {
   std::pair<uint32_t, uint32_t> first;
-  const uint64_t pairs = overlapping_pairs(m_k, m_start_pos, m_grid_start, m_grid_idx, first);
+  const uint64_t pairs = overlapping_pairs(m_k, {&m_start_pos}, m_grid_start, m_grid_idx, first);
   if (pairs == 0) return;
   ++m_stats.missed_contact_steps;
   if (m_stats.missed_contacts.size() < EngineStats::kMaxMissedListed)
     m_stats.missed_contacts.push_back({m_step + 1, pairs, first.first, first.second});
 }
 
-uint64_t ColumnEngine::overlapping_pairs(const Constants& k, const std::vector<StartPos>& q,
-                                         std::vector<uint32_t>& grid_start, std::vector<uint32_t>& grid_idx,
+uint64_t ColumnEngine::overlapping_pairs(const Constants& k,
+                                         const std::vector<const std::vector<StartPos>*>& q,
+                                         std::vector<uint32_t>& grid_start,
+                                         std::vector<uint64_t>& grid_idx,
                                          std::pair<uint32_t, uint32_t>& first) {
-  const size_t n = q.size();
+  size_t n = 0;
+  for (const std::vector<StartPos>* v : q) n += v->size();
   first = {UINT32_MAX, UINT32_MAX};
   if (n < 2) return 0;
-  // Cells of at least 2R, doubled while the grid would have many more cells than particles.
+  // Cells of at least 2R, doubled while the grid would have more cells than particles.
   int64_t cell = k.diameter;
   int64_t nx = 0, ny = 0;
   for (;;) {
     nx = k.width / cell + 1;
     ny = 2 * k.half_height / cell + 1;
-    if (nx * ny <= 4 * static_cast<int64_t>(n) + 1024) break;
+    if (nx * ny <= static_cast<int64_t>(n) + 1024) break;
     cell *= 2;
   }
   auto cell_of = [&](const StartPos& p) {
@@ -1340,15 +1343,19 @@ uint64_t ColumnEngine::overlapping_pairs(const Constants& k, const std::vector<S
     const int64_t cy = std::clamp<int64_t>((p.y + k.half_height) / cell, 0, ny - 1);
     return static_cast<size_t>(cx * ny + cy);
   };
+  // A counting sort: grid_start[c] first holds the end of cell c, and the placement (in
+  // descending order, so that each cell lists its members in ascending order) moves it to the
+  // cell's start. Members are (list << 32) | index.
   const size_t cells = static_cast<size_t>(nx * ny);
   grid_start.assign(cells + 1, 0);
-  for (const StartPos& p : q) ++grid_start[cell_of(p) + 1];
-  for (size_t c = 0; c < cells; ++c) grid_start[c + 1] += grid_start[c];
+  for (const std::vector<StartPos>* v : q)
+    for (const StartPos& p : *v) ++grid_start[cell_of(p)];
+  for (size_t c = 1; c <= cells; ++c) grid_start[c] += grid_start[c - 1];
   grid_idx.resize(n);
-  {
-    std::vector<uint32_t> fill(grid_start.begin(), grid_start.end() - 1);
-    for (size_t i = 0; i < n; ++i) grid_idx[fill[cell_of(q[i])]++] = static_cast<uint32_t>(i);
-  }
+  for (size_t l = q.size(); l-- > 0;)
+    for (size_t i = q[l]->size(); i-- > 0;)
+      grid_idx[--grid_start[cell_of((*q[l])[i])]] = uint64_t{l} << 32 | i;
+  auto at = [&](uint64_t m) -> const StartPos& { return (*q[m >> 32])[m & 0xffffffffu]; };
   uint64_t pairs = 0;
   auto test = [&](const StartPos& a, const StartPos& b) {
     const int64_t dx = b.x - a.x, dy = int64_t{b.y} - a.y;
@@ -1361,17 +1368,20 @@ uint64_t ColumnEngine::overlapping_pairs(const Constants& k, const std::vector<S
     for (int64_t cy = 0; cy < ny; ++cy) {
       const size_t c = static_cast<size_t>(cx * ny + cy);
       for (uint32_t u = grid_start[c]; u < grid_start[c + 1]; ++u) {
-        const StartPos& a = q[grid_idx[u]];
-        for (uint32_t v = u + 1; v < grid_start[c + 1]; ++v) test(a, q[grid_idx[v]]);
+        const StartPos& a = at(grid_idx[u]);
+        for (uint32_t v = u + 1; v < grid_start[c + 1]; ++v) test(a, at(grid_idx[v]));
         // Half of the eight neighbours: (cx, cy + 1) and (cx + 1, cy - 1 .. cy + 1).
         const int64_t nb[4][2] = {{cx, cy + 1}, {cx + 1, cy - 1}, {cx + 1, cy}, {cx + 1, cy + 1}};
         for (const auto& [bx, by] : nb) {
           if (bx >= nx || by < 0 || by >= ny) continue;
           const size_t d = static_cast<size_t>(bx * ny + by);
-          for (uint32_t v = grid_start[d]; v < grid_start[d + 1]; ++v) test(a, q[grid_idx[v]]);
+          for (uint32_t v = grid_start[d]; v < grid_start[d + 1]; ++v) test(a, at(grid_idx[v]));
         }
       }
     }
+  // The scratch is given back: the check runs only after a step without touching contacts.
+  std::vector<uint32_t>().swap(grid_start);
+  std::vector<uint64_t>().swap(grid_idx);
   return pairs;
 }
 

@@ -118,10 +118,11 @@ void EngineSet::end_step() {
   uint64_t touching = 0;
   for (auto& p : m_parts) touching += p->touching_this_step();
   if (touching == 0) {
-    m_pos.clear();
-    for (auto& p : m_parts) m_pos.insert(m_pos.end(), p->start_positions().begin(), p->start_positions().end());
+    std::vector<const std::vector<ColumnEngine::StartPos>*> pos;
+    for (auto& p : m_parts) pos.push_back(&p->start_positions());
     std::pair<uint32_t, uint32_t> first;
-    const uint64_t pairs = ColumnEngine::overlapping_pairs(constants(), m_pos, m_grid_start, m_grid_idx, first);
+    const uint64_t pairs =
+        ColumnEngine::overlapping_pairs(constants(), pos, m_grid_start, m_grid_idx, first);
     if (pairs > 0) {
       ++m_missed_steps;
       if (m_missed.size() < EngineStats::kMaxMissedListed)
