@@ -311,8 +311,9 @@ bool assembly_given_back(const Options& opt) {
   return (opt.no_software || opt.software_on_host) && opt.debugger.empty() && !opt.strict;
 }
 
-std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg, Assembly& assembly,
-                                            const Checkpoint& ckpt, RunInfo& info) {
+std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cfg,
+                                            Assembly& assembly, const Checkpoint& ckpt,
+                                            RunInfo& info) {
   std::vector<FaultInjector::Fault> faults;
   for (const std::string& f : opt.faults) faults.push_back(parse_fault(f, cfg, opt.restart.empty() ? 0 : ckpt.step));
   for (const std::string& d : opt.dumps) parse_dump(d, cfg);
@@ -321,7 +322,8 @@ std::unique_ptr<PlatformTop> build_platform(const Options& opt, const Config& cf
   sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   cli::catch_stop_signals();
   auto top = std::make_unique<PlatformTop>(
-      "top", cfg, assembly, !opt.debugger.empty(), opt.software_on_host, [] { return cli::stop_signal() != 0; },
+      "top", cfg, assembly, !opt.debugger.empty(), opt.software_on_host,
+      [] { return cli::stop_signal() != 0; },
       [&] {
         if (assembly_given_back(opt)) std::vector<ParticleInit>().swap(assembly.particles);
       });

@@ -7,8 +7,8 @@
 namespace demvp {
 
 PlatformTop::PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
-                         bool per_step, bool software_on_host,
-                         std::function<bool()> stop_requested, const std::function<void()>& engines_built)
+                         bool per_step, bool software_on_host, std::function<bool()> stop_requested,
+                         const std::function<void()>& engines_built)
     : sc_core::sc_module(name), m_cfg(cfg), m_per_step(per_step) {
   if (software_on_host) m_software = std::make_unique<ReferenceOnHost>(m_cfg, assembly);
   // One engine per board, each on its contiguous column range (section 6.1).

@@ -37,7 +37,8 @@ class PlatformTop : public sc_core::sc_module {
   // filled: the top does not read `assembly` after it, so the caller may give it back there.
   PlatformTop(sc_core::sc_module_name name, const Config& cfg, const Assembly& assembly,
               bool per_step, bool software_on_host = false,
-              std::function<bool()> stop_requested = {}, const std::function<void()>& engines_built = {});
+              std::function<bool()> stop_requested = {},
+              const std::function<void()>& engines_built = {});
 
   const Config& config() const { return m_cfg; }
   // Every board's engine (one per board), read as one for the report and the outputs.
