@@ -1004,7 +1004,14 @@ IfWork ColumnEngine::store(int k) {
   const int64_t hi_k = k + 1 < columns() ? hi : INT64_MAX;         // leaves to the right
   const size_t n = p.size();
   const int64_t width = m_k.width, half_height = m_k.half_height, edge = m_k.fmt.pos.max_raw();
-  if (m_next_pos.size() < m_next_n + n) m_next_pos.resize(m_next_n + n);
+  if (m_next_pos.size() < m_next_n + n) {
+    // A step stores the records it started with: room for them at once (no doubling growth),
+    // a sixteenth more when movers brought more.
+    const size_t need = std::max(m_next_n + n, m_start_pos.size());
+    if (m_next_pos.capacity() < need)
+      m_next_pos.reserve(std::max(need, m_next_pos.capacity() + m_next_pos.capacity() / 16));
+    m_next_pos.resize(m_next_n + n);
+  }
   // Locals in the loop (speed only): the record stores cannot alias them.
   StartPos* const next = m_next_pos.data() + m_next_n;
   m_next_n += n;
