@@ -1,6 +1,8 @@
 #include "engine/work_ahead.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +23,12 @@ constexpr int kLookahead = 64;
 constexpr int kHalfBatch = 24;
 // Checks of the other side's progress before a waiter sleeps.
 constexpr int kSpins = 256;
+
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
 
 // A half that stops because the other half failed (its error is the step's).
 struct Stopped {};
@@ -97,7 +105,7 @@ void BoardWork::check_failed() const {
 void BoardWork::wait_call(Waiter who, Half h, int s, int batch) {
   for (int r = 0; r < kSpins; ++r) {
     if (m_done[h].load() > s) return;
-    _mm_pause();
+    spin_pause();
   }
   const int last = static_cast<int>(m_calls[h].size()) - 1;
   std::unique_lock<std::mutex> lk(m_lock);
