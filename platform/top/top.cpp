@@ -92,6 +92,10 @@ sc::HostCpu::Params PlatformTop::host_params(const std::function<bool()>& stop_r
   hp.delivered = [this](size_t board, int which, int64_t step) { m_faults->in_flight(board, which, step); };
   hp.software = m_software.get();
   hp.resume_run = [this](size_t board, uint32_t steps) { m_boards[board]->control().resume(steps); };
+  // Host buffers hold bytes only during a transfer: the particles' from the download to the
+  // read-back are the boards' alone.
+  hp.boards_hold_particles = [this] { m_hostmem->release(0, particle_bytes()); };
+  hp.steps_over = [this] { m_engine->release_start_positions(); };
   return hp;
 }
 

@@ -260,6 +260,12 @@ class ColumnEngine final : public EngineView, public WorkSource {
   // without touching contacts; run over every board's positions by engine/engine_set.hpp.
   struct StartPos { int64_t x; int32_t y; uint32_t id; };
   const std::vector<StartPos>& start_positions() const { return m_start_pos; }
+  // After the run's last step (no check follows): the start positions' memory is given back.
+  void release_start_positions() {
+    std::vector<StartPos>().swap(m_start_pos);
+    std::vector<StartPos>().swap(m_next_pos);
+    m_next_n = 0;
+  }
   uint64_t touching_this_step() const { return m_stats.touching - m_touching_at_start; }
   // The overlapping pairs among the positions of every list in `q` (each board's, without
   // copying them into one) by the force unit's touching test (0: none), and the first of them

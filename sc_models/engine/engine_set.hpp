@@ -52,6 +52,10 @@ class EngineSet final : public EngineView {
   EngineSet(const Config& cfg, const Assembly& a, int boards, Index index = Index::automatic);
 
   int boards() const { return static_cast<int>(m_parts.size()); }
+  // After the run's last step: every board's start positions given back (ColumnEngine).
+  void release_start_positions() {
+    for (auto& p : m_parts) p->release_start_positions();
+  }
   ColumnEngine& part(int b) { return *m_parts[static_cast<size_t>(b)]; }
   const ColumnEngine& part(int b) const { return *m_parts[static_cast<size_t>(b)]; }
   // Board b owns the columns [first()[b], first()[b + 1]).

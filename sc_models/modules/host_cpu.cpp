@@ -272,6 +272,7 @@ void HostCpu::driver() {
     m_compute_start = sc_core::sc_time_stamp();
     m_phases.download = m_compute_start - t0;
   }
+  if (m_p.boards_hold_particles) m_p.boards_hold_particles();
   if (B > 1) {
     run_steps_together(first_step);
   } else {
@@ -299,6 +300,7 @@ void HostCpu::driver() {
   }
   const sc_core::sc_time t2 = sc_core::sc_time_stamp();
   m_phases.compute = t2 - m_compute_start;
+  if (m_p.steps_over) m_p.steps_over();
   dma_all(false);
   m_phases.readback = sc_core::sc_time_stamp() - t2;
   m_phases.total = sc_core::sc_time_stamp() - t0;

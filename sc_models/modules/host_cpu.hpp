@@ -73,6 +73,11 @@ class HostCpu : public sc_core::sc_module {
     // on for `steps` more steps. It is the state the checkpoint restores (STEPS and CTRL were
     // written before it was taken), not a register access; a debug write starts nothing.
     std::function<void(size_t board, uint32_t steps)> resume_run;
+    // The boards hold the particles (the download is over, or a restart resumes): the host
+    // software frees its particle buffer until the read-back fills it again.
+    std::function<void()> boards_hold_particles;
+    // The run's steps are over; the read-back begins.
+    std::function<void()> steps_over;
   };
   struct Phases {
     sc_core::sc_time download, compute, readback, total;

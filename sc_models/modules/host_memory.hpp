@@ -25,6 +25,10 @@ class HostMemory : public sc_core::sc_module {
   // Debug access (host software model, tests): no time. False if out of range.
   bool dbg_read(uint64_t offset, void* dst, uint64_t bytes) const;
   bool dbg_write(uint64_t offset, const void* src, uint64_t bytes);
+  // The host software frees [offset, offset + bytes) of its buffer: it reads as zeros, and the
+  // memory it took is given back (SparseMemory::discard). False when out of range.
+  bool release(uint64_t offset, uint64_t bytes) { return m_mem.discard(offset, bytes); }
+  uint64_t pages_allocated() const { return m_mem.pages_allocated(); }
 
   uint64_t size_bytes() const { return m_mem.size(); }
   uint64_t bytes_read() const { return m_bytes_read; }

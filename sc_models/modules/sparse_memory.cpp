@@ -48,6 +48,25 @@ void SparseMemory::write(uint64_t offset, const uint8_t* src, uint64_t bytes) {
   }
 }
 
+bool SparseMemory::discard(uint64_t offset, uint64_t bytes) {
+  if (!contains(offset, bytes)) return false;
+  while (bytes > 0) {
+    const uint64_t page = offset / page_bytes;
+    const uint64_t in_page = offset % page_bytes;
+    const uint64_t n = std::min(bytes, page_bytes - in_page);
+    std::unique_ptr<uint8_t[]>& p = m_pages[static_cast<size_t>(page)];
+    if (p && n == page_bytes) {
+      p.reset();
+      m_allocated.fetch_sub(1, std::memory_order_relaxed);
+    } else if (p) {
+      std::memset(p.get() + in_page, 0, n);
+    }
+    offset += n;
+    bytes -= n;
+  }
+  return true;
+}
+
 const uint8_t* SparseMemory::view(uint64_t offset) const {
   const uint64_t page = offset / page_bytes;
   const uint8_t* p = page < m_pages.size() ? m_pages[static_cast<size_t>(page)].get() : nullptr;

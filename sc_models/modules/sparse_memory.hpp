@@ -52,6 +52,9 @@ class SparseMemory {
     return true;
   }
   uint64_t pages_allocated() const { return m_allocated.load(std::memory_order_relaxed); }
+  // [offset, offset + bytes) reads as zeros again; the pages wholly inside it are given back.
+  // False, nothing changed, when out of range.
+  bool discard(uint64_t offset, uint64_t bytes);
 
  private:
   uint8_t* page_for_write(uint64_t page);  // allocated (zero) on first use

@@ -285,6 +285,17 @@ void sparse_pages() {
   SC_CHECK_EQ(mem.pages_allocated(), 34u);
   for (uint64_t p = 0; p < 32; ++p) SC_CHECK_EQ(mem.view(p * page + 9)[0], static_cast<uint8_t>(p));
   SC_CHECK_EQ(mem.view(33 * page)[0], 0);
+  // Discarding from page 5's byte 100 to page 8's byte 200: pages 6 and 7 are given back, the
+  // parts of pages 5 and 8 read as zeros, the bytes around the range stay.
+  SC_CHECK(mem.discard(5 * page + 100, 3 * page + 100));
+  SC_CHECK_EQ(mem.pages_allocated(), 32u);
+  SC_CHECK_EQ(mem.view(5 * page + 9)[0], 5);
+  SC_CHECK_EQ(mem.view(5 * page + 100)[0], 0);
+  SC_CHECK_EQ(mem.view(6 * page + 9)[0], 0);
+  SC_CHECK_EQ(mem.view(7 * page + 9)[0], 0);
+  SC_CHECK_EQ(mem.view(8 * page + 150)[0], 0);
+  SC_CHECK_EQ(mem.view(8 * page + 300)[0], 8);
+  SC_CHECK(!mem.discard(64 * page, 11));  // past the end: refused
 }
 
 }  // namespace

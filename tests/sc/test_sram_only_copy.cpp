@@ -1,8 +1,10 @@
 // Where a particle's bytes are between steps (docs/architecture.md): in the platform the board's
 // SRAM column areas are the only copy. Each board's engine keeps no bytes of its own, an SRAM
 // area's bytes are the SRAM record of the engine's column, and a bit changed in an area between
-// steps is what the engine's column shows (the engine reads the SRAM, not a copy of its own).
-// Two boards, 4 steps.
+// steps is what the engine's column shows (the engine reads the SRAM, not a copy of its own), and
+// the host's particle buffer holds no pages between the download and the read-back. Two boards,
+// 4 steps.
+#include <algorithm>
 #include <vector>
 
 #include "sc_test_main.hpp"
@@ -18,7 +20,30 @@ int sc_main(int, char*[]) {
   const Assembly a = generate(cfg);
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(1, sc_core::SC_US));
   PlatformTop top("top", cfg, a, false);
+  // Between the download and the read-back the host's particle buffer holds nothing: at every
+  // step boundary the host memory's pages are those the exchange lanes touch (after the particle
+  // part, a full column each: PlatformTop::make_host_memory).
+  const uint64_t page = sc::SparseMemory::page_bytes;
+  const uint64_t column =
+      static_cast<uint64_t>(cfg.fpga.bram_capacity) * static_cast<uint64_t>(sram_record_bytes(cfg));
+  const uint64_t particle_part = static_cast<uint64_t>(top.engine().columns()) * column;
+  const uint64_t lanes_end =
+      particle_part + 2 * static_cast<uint64_t>(cfg.platform.boards) * column;
+  const uint64_t lane_pages = (lanes_end - 1) / page - particle_part / page + 1;
+  uint64_t most_pages = 0;
+  int boundaries = 0;
+  top.set_boundary_hook([&](int64_t, bool) {
+    most_pages = std::max(most_pages, top.host_memory().pages_allocated());
+    ++boundaries;
+  });
   sc_core::sc_start();
+  SC_CHECK(boundaries >= 4);
+  std::printf("host memory: at most %llu pages between steps\n",
+              static_cast<unsigned long long>(most_pages));
+  SC_CHECK(particle_part / page >= 2);
+  SC_CHECK(most_pages <= lane_pages);
+  // The read-back filled the particle part again.
+  SC_CHECK(top.host_memory().pages_allocated() >= lane_pages + particle_part / page);
   SC_CHECK(top.host().finished());
 
   for (int b = 0; b < top.boards(); ++b) {
