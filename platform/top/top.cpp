@@ -65,9 +65,7 @@ void PlatformTop::make_host_memory() {
 }
 
 void PlatformTop::make_bus() {
-  const PciConfig& pci = m_cfg.pci;
-  m_bus = std::make_unique<sc::PciBus>("pci_bus", pci.bus_bandwidth, sc_core::sc_time(pci.transaction_overhead, sc_core::SC_SEC),
-                                       static_cast<unsigned>(pci.burst_bytes));
+  m_bus = std::make_unique<sc::PciBus>("pci_bus", m_cfg.pci);
   m_bus->i_targets.bind(m_hostmem->t_pci);
   m_bus->map(0, 0, m_hostmem->size_bytes());
 }

@@ -21,27 +21,22 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
   const int per_bank = m_layout.columns_per_bank;
   // The first two column areas of bank 0 hold the neighbours' edge columns.
   if (per_bank < 1 || columns + 2 > per_bank * cfg.sram.banks)
-    throw ConfigError(
-        std::string(basename()) + " needs " + std::to_string(columns) +
-        " columns (+2 for its neighbours' edge columns) but one board's SRAM holds " +
-        std::to_string(std::max(0, per_bank) * cfg.sram.banks) +
-        " (sram.banks x sram.bank_bytes / (fpga.bram_capacity x " + std::to_string(m_record.bytes()) +
-        " bytes of the " + hw::to_string(m_record.layout()) + " record), Eq. 9)");
-  const sc_core::sc_time access(cfg.sram.access_ns, sc_core::SC_NS);
+    throw ConfigError(std::string(basename()) + " needs " + std::to_string(columns) +
+                      " columns (+2 for its neighbours' edge columns) but one board's SRAM holds " +
+                      std::to_string(std::max(0, per_bank) * cfg.sram.banks) +
+                      " (sram.banks x sram.bank_bytes / (fpga.bram_capacity x " +
+                      std::to_string(m_record.bytes()) + " bytes of the " +
+                      hw::to_string(m_record.layout()) + " record), Eq. 9)");
   std::vector<SramBank*> banks;
   for (int i = 0; i < cfg.sram.banks; ++i) {
-    m_banks.push_back(std::make_unique<SramBank>(("bank" + std::to_string(i)).c_str(),
-                                                 static_cast<uint64_t>(cfg.sram.bank_bytes),
-                                                 static_cast<unsigned>(cfg.sram.word_bits / 8), access));
+    m_banks.push_back(std::make_unique<SramBank>(("bank" + std::to_string(i)).c_str(), cfg.sram));
     banks.push_back(m_banks.back().get());
   }
   // The register window follows the banks, whatever their size, and holds the column table.
-  m_bridge = std::make_unique<PciBridge>(
-      "bridge", static_cast<unsigned>(cfg.sram.banks), static_cast<uint64_t>(cfg.sram.bank_bytes),
-      sc_core::sc_time(cfg.pci.bridge_latency_ns, sc_core::SC_NS), m_layout.regs_offset(),
-      regs::window_bytes(columns));
+  m_bridge = std::make_unique<PciBridge>("bridge", cfg.sram, cfg.pci, m_layout.regs_offset(),
+                                         regs::window_bytes(columns));
   for (int i = 0; i < cfg.sram.banks; ++i) m_bridge->i_bank[static_cast<size_t>(i)].bind(m_banks[static_cast<size_t>(i)]->t_host);
-  m_dma = std::make_unique<DmaEngine>("dma", cfg.pci.dma_bandwidth, static_cast<unsigned>(cfg.pci.burst_bytes));
+  m_dma = std::make_unique<DmaEngine>("dma", cfg.pci);
   m_dma->bind_banks(banks);
 
   for (int i = 0; i < kBramSlots; ++i)

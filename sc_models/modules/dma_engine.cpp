@@ -11,13 +11,13 @@ namespace demvp::sc {
 
 using sc_core::sc_time;
 
-DmaEngine::DmaEngine(sc_core::sc_module_name name, double dma_bandwidth, unsigned burst_bytes)
+DmaEngine::DmaEngine(sc_core::sc_module_name name, const PciConfig& p)
     : sc_module(name),
       i_pci("i_pci"),
       s_busy("s_busy", false),
-      m_bandwidth(dma_bandwidth > 0 ? dma_bandwidth : PciConfig{}.dma_bandwidth),
-      m_burst_bytes(burst_bytes > 0 ? burst_bytes : 4096u) {
-  if (dma_bandwidth <= 0 || burst_bytes == 0) {
+      m_bandwidth(p.dma_bandwidth > 0 ? p.dma_bandwidth : PciConfig{}.dma_bandwidth),
+      m_burst_bytes(p.burst_bytes > 0 ? static_cast<unsigned>(p.burst_bytes) : 4096u) {
+  if (p.dma_bandwidth <= 0 || p.burst_bytes <= 0) {
     SC_REPORT_ERROR(msg_type, (std::string(this->name()) +
                                ": dma_bandwidth and burst_bytes must be positive; using defaults").c_str());
   }

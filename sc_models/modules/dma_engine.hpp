@@ -18,7 +18,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
-#include "config/config.hpp"
+#include "config/params/pci.hpp"
 #include "modules/archive_sc.hpp"
 #include "modules/sram_bank.hpp"
 
@@ -38,9 +38,8 @@ class DmaEngine : public sc_core::sc_module {
   tlm_utils::simple_initiator_socket<DmaEngine> i_pci;  // bound to PciBus::t_masters
   sc_core::sc_signal<bool> s_busy;                      // a job is queued or running
 
-  DmaEngine(sc_core::sc_module_name name,
-            double dma_bandwidth = PciConfig{}.dma_bandwidth,   // B/s cap of this engine
-            unsigned burst_bytes = PciConfig{}.burst_bytes);    // bytes per PCI transaction
+  // At most p.dma_bandwidth, p.burst_bytes per PCI transaction (config/params/pci.hpp).
+  explicit DmaEngine(sc_core::sc_module_name name, const PciConfig& p = {});
 
   // The board's banks, reached on the local bus. Index = DmaJob::bank.
   void bind_bank(unsigned index, SramBank& bank);

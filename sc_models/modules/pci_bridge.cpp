@@ -9,18 +9,18 @@ constexpr int to_regs = -1;
 constexpr int to_nowhere = -2;
 }  // namespace
 
-PciBridge::PciBridge(sc_core::sc_module_name name, unsigned banks, uint64_t bank_bytes,
-                     sc_core::sc_time bridge_latency, uint64_t regs_offset, uint64_t regs_bytes)
+PciBridge::PciBridge(sc_core::sc_module_name name, const SramConfig& sram, const PciConfig& pci,
+                     uint64_t regs_offset, uint64_t regs_bytes)
     : sc_module(name),
       t_pci("t_pci"),
-      i_bank("i_bank", banks),
+      i_bank("i_bank", static_cast<unsigned>(sram.banks)),
       i_regs("i_regs"),
-      m_banks(banks),
-      m_bank_bytes(bank_bytes),
-      m_latency(bridge_latency),
+      m_banks(static_cast<unsigned>(sram.banks)),
+      m_bank_bytes(static_cast<uint64_t>(sram.bank_bytes)),
+      m_latency(pci.bridge_latency_ns, sc_core::SC_NS),
       m_regs_offset(regs_offset),
       m_regs_bytes(regs_bytes) {
-  if (regs_offset < static_cast<uint64_t>(banks) * bank_bytes) {
+  if (regs_offset < static_cast<uint64_t>(m_banks) * m_bank_bytes) {
     SC_REPORT_ERROR(msg_type, (std::string(this->name()) +
                                ": register window overlaps the SRAM banks").c_str());
   }

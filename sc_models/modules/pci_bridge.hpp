@@ -13,7 +13,8 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "config/config.hpp"
+#include "config/params/pci.hpp"
+#include "config/params/sram.hpp"
 #include "modules/archive_sc.hpp"
 
 namespace demvp::sc {
@@ -27,13 +28,12 @@ class PciBridge : public sc_core::sc_module {
   static constexpr uint64_t default_regs_offset = 0x0080'0000;  // just above 4 x 2 MB of SRAM
   static constexpr uint64_t default_regs_bytes = 0x1000;
 
-  PciBridge(sc_core::sc_module_name name,
-            unsigned banks = SramConfig{}.banks,                     // SRAM banks behind the bridge
-            uint64_t bank_bytes = SramConfig{}.bank_bytes,           // window of each bank
-            sc_core::sc_time bridge_latency =                        // per transaction, annotated:
-                sc_core::sc_time(250, sc_core::SC_NS),               //   PCI-PCI bridge + local decode
-            uint64_t regs_offset = default_regs_offset,              // register window base
-            uint64_t regs_bytes = default_regs_bytes);               // register window size
+  // sram.banks windows of sram.bank_bytes, then the register window [regs_offset, + regs_bytes);
+  // each transaction annotated with pci.bridge_latency_ns, the PCI-PCI bridge and local decode
+  // (config/params/sram.hpp, pci.hpp).
+  explicit PciBridge(sc_core::sc_module_name name, const SramConfig& sram = {},
+                     const PciConfig& pci = {}, uint64_t regs_offset = default_regs_offset,
+                     uint64_t regs_bytes = default_regs_bytes);
 
   // Bytes the PCI bus should map for this board: banks, then the register window.
   uint64_t window_bytes() const { return m_regs_offset + m_regs_bytes; }

@@ -10,17 +10,16 @@ namespace demvp::sc {
 
 using sc_core::sc_time;
 
-PciBus::PciBus(sc_core::sc_module_name name, double bus_bandwidth, sc_time transaction_overhead,
-               unsigned burst_bytes)
+PciBus::PciBus(sc_core::sc_module_name name, const PciConfig& p)
     : sc_module(name),
       t_masters("t_masters"),
       i_targets("i_targets"),
       s_owner("s_owner", -1),
       s_burst_bytes("s_burst_bytes", 0),
-      m_bandwidth(bus_bandwidth > 0 ? bus_bandwidth : PciConfig{}.bus_bandwidth),
-      m_overhead(transaction_overhead),
-      m_burst_bytes(burst_bytes > 0 ? burst_bytes : 4096u) {
-  if (bus_bandwidth <= 0 || burst_bytes == 0) {
+      m_bandwidth(p.bus_bandwidth > 0 ? p.bus_bandwidth : PciConfig{}.bus_bandwidth),
+      m_overhead(p.transaction_overhead, sc_core::SC_SEC),
+      m_burst_bytes(p.burst_bytes > 0 ? static_cast<unsigned>(p.burst_bytes) : 4096u) {
+  if (p.bus_bandwidth <= 0 || p.burst_bytes <= 0) {
     SC_REPORT_ERROR(msg_type, (std::string(this->name()) +
                                ": bus_bandwidth and burst_bytes must be positive; using defaults").c_str());
   }

@@ -19,7 +19,7 @@
 #include <tlm_utils/multi_passthrough_initiator_socket.h>
 #include <tlm_utils/multi_passthrough_target_socket.h>
 
-#include "config/config.hpp"
+#include "config/params/pci.hpp"
 #include "modules/archive_sc.hpp"
 
 namespace demvp::sc {
@@ -40,11 +40,9 @@ class PciBus : public sc_core::sc_module {
   sc_core::sc_signal<int> s_owner;            // master index holding the bus, -1 idle
   sc_core::sc_signal<unsigned> s_burst_bytes; // bytes of the burst in flight, 0 idle
 
-  PciBus(sc_core::sc_module_name name,
-         double bus_bandwidth = PciConfig{}.bus_bandwidth,   // B/s sustained payload rate
-         sc_core::sc_time transaction_overhead =             // per burst: arbitration, address
-             sc_core::sc_time(PciConfig{}.transaction_overhead, sc_core::SC_SEC),
-         unsigned burst_bytes = PciConfig{}.burst_bytes);    // longest burst; longer are split
+  // p.bus_bandwidth of sustained payload, p.transaction_overhead per burst (arbitration,
+  // address), bursts of at most p.burst_bytes, longer transfers split (config/params/pci.hpp).
+  explicit PciBus(sc_core::sc_module_name name, const PciConfig& p = {});
 
   // Address map (call before simulation): [base, base + size) goes to i_targets port
   // `target_port`, with base subtracted. Overlapping or empty regions are reported as errors.

@@ -23,16 +23,16 @@ namespace {
 constexpr unsigned side_index(Owner who) { return who == Owner::fpga ? 1u : 0u; }
 }  // namespace
 
-SramBank::SramBank(sc_core::sc_module_name name, uint64_t size_bytes, unsigned word_bytes,
-                   sc_time access_time)
+SramBank::SramBank(sc_core::sc_module_name name, const SramConfig& p)
     : sc_module(name),
       t_host("t_host"),
       s_owner("s_owner", static_cast<int>(Owner::host)),
-      m_word_bytes(word_bytes == 0 ? 4u : word_bytes),
-      m_access_time(access_time),
-      m_mem(size_bytes) {
-  if (word_bytes == 0) {
-    SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": word_bytes = 0, using 4").c_str());
+      m_word_bytes(p.word_bits / 8 <= 0 ? 4u : static_cast<unsigned>(p.word_bits / 8)),
+      m_access_time(p.access_ns, sc_core::SC_NS),
+      m_mem(static_cast<uint64_t>(p.bank_bytes)) {
+  if (p.word_bits / 8 <= 0) {
+    SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": word_bits = " + std::to_string(p.word_bits) +
+                               " < 8, using 32-bit words").c_str());
   }
   t_host.register_b_transport(this, &SramBank::b_transport);
   t_host.register_transport_dbg(this, &SramBank::transport_dbg);

@@ -20,7 +20,7 @@
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
 
-#include "config/config.hpp"
+#include "config/params/sram.hpp"
 #include "modules/archive_sc.hpp"
 #include "modules/sparse_memory.hpp"
 
@@ -46,11 +46,9 @@ class SramBank : public sc_core::sc_module {
   tlm_utils::simple_target_socket<SramBank> t_host;  // host-side accesses, via the board's bridge
   sc_core::sc_signal<int> s_owner;                    // 0 free, 1 host, 2 fpga (for VCD tracing)
 
-  SramBank(sc_core::sc_module_name name,
-           uint64_t size_bytes = SramConfig{}.bank_bytes,          // bank capacity
-           unsigned word_bytes = SramConfig{}.word_bits / 8,       // width of one SRAM word
-           sc_core::sc_time access_time =                          // one word, either side
-               sc_core::sc_time(SramConfig{}.access_ns, sc_core::SC_NS));
+  // p.bank_bytes of capacity, words of p.word_bits, p.access_ns per word from either side
+  // (config/params/sram.hpp).
+  explicit SramBank(sc_core::sc_module_name name, const SramConfig& p = {});
 
   // --- ownership protocol ---------------------------------------------------------------------
   // Blocks the calling SC_THREAD until `who` owns the bank; returns at once if it already does.

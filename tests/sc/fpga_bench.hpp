@@ -34,10 +34,8 @@ class FpgaBench : public sc_core::sc_module {
            cfg.fpga.mu_pipeline_depth, e, wb),
         regs("regs") {
     for (int i = 0; i < banks; ++i) {
-      bank.push_back(std::make_unique<sc::SramBank>(("bank" + std::to_string(i)).c_str(),
-                                                    static_cast<uint64_t>(cfg.sram.bank_bytes),
-                                                    static_cast<unsigned>(cfg.sram.word_bits / 8),
-                                                    sc_core::sc_time(cfg.sram.access_ns, sc_core::SC_NS)));
+      bank.push_back(
+          std::make_unique<sc::SramBank>(("bank" + std::to_string(i)).c_str(), cfg.sram));
       host.push_back(std::make_unique<tlm_utils::simple_initiator_socket<FpgaBench>>(
           ("i_host" + std::to_string(i)).c_str()));
       host.back()->bind(bank.back()->t_host);  // the host side is unused here

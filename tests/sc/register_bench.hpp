@@ -72,7 +72,12 @@ struct Bench {
   sc_event stored_event;
   std::unique_ptr<RegisterFile> rf;
 
-  Bench() : bank("bank", 2, [](const char* n, size_t) { return new SramBank(n, kBankBytes); }) {
+  Bench()
+      : bank("bank", 2, [](const char* n, size_t) {
+          demvp::SramConfig small;
+          small.bank_bytes = kBankBytes;
+          return new SramBank(n, small);
+        }) {
     dma.bind_bank(0, bank[0]);
     dma.bind_bank(1, bank[1]);
     for (int i = 0; i < 2; ++i) bridge_side[i].i_socket.bind(bank[i].t_host);

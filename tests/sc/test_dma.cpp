@@ -24,6 +24,18 @@ using demvp::test::TestInitiator;
 
 namespace {
 
+// The [pci] section with the DMA engine's or the bus's rate changed.
+demvp::PciConfig dma_at(double bandwidth) {
+  demvp::PciConfig p;
+  p.dma_bandwidth = bandwidth;
+  return p;
+}
+demvp::PciConfig bus_at(double bandwidth) {
+  demvp::PciConfig p;
+  p.bus_bandwidth = bandwidth;
+  return p;
+}
+
 // Stands in for the FPGA control unit's register target.
 struct DummyRegs : sc_module {
   tlm_utils::simple_target_socket<DummyRegs> t_regs{"t_regs"};
@@ -45,7 +57,8 @@ struct Board : sc_module {
   PciBridge bridge{"bridge"};
   DmaEngine dma;
   DummyRegs regs{"regs"};
-  Board(sc_module_name n, double dma_bandwidth = 12e6) : sc_module(n), dma("dma", dma_bandwidth) {
+  Board(sc_module_name n, double dma_bandwidth = 12e6)
+      : sc_module(n), dma("dma", dma_at(dma_bandwidth)) {
     for (unsigned i = 0; i < 4; ++i) {
       bridge.i_bank[i].bind(bank[i].t_host);
       dma.bind_bank(i, bank[i]);
@@ -64,7 +77,7 @@ struct Platform {
   TestInitiator cpu{"cpu"};
   Board b0{"board0"}, b1{"board1"};
   // Second assembly: a bus far faster than the DMA engines.
-  PciBus fast_bus{"fast_bus", 1e9};
+  PciBus fast_bus{"fast_bus", bus_at(1e9)};
   HostMemory hm_fast{"hm_fast", host_bytes};
   Board capped{"capped", 12e6};      // rate set by dma_bandwidth
   Board uncapped{"uncapped", 1e12};  // rate set by the SRAM's local-bus word time

@@ -26,9 +26,18 @@ sc_time rounding(uint64_t bursts) { return sc_get_time_resolution() * static_cas
 
 uint64_t bursts_of(uint64_t bytes, uint64_t burst) { return (bytes + burst - 1) / burst; }
 
+// 16 MB/s, 2 us per burst, 4096-byte bursts.
+demvp::PciConfig exact_pci() {
+  demvp::PciConfig p;
+  p.bus_bandwidth = 16e6;
+  p.transaction_overhead = 2e-6;
+  p.burst_bytes = 4096;
+  return p;
+}
+
 struct Platform {
   PciBus bus{"bus"};
-  PciBus exact_bus{"exact_bus", 16e6, sc_time(2, SC_US), 4096};  // 62.5 ns per byte: exact in ps
+  PciBus exact_bus{"exact_bus", exact_pci()};  // 62.5 ns per byte: exact in ps
   TestInitiator m0{"m0"}, m1{"m1"}, m_exact{"m_exact"};
   HostMemory hm_fast{"hm_fast", mem_bytes};
   HostMemory hm_slow{"hm_slow", mem_bytes, sc_time(1, SC_US)};

@@ -25,8 +25,8 @@ struct Bench : sc_core::sc_module {
   SC_HAS_PROCESS(Bench);
   Bench(sc_core::sc_module_name n, const Config& cfg, hw::ColumnEngine& e, int extra_bytes)
       : sc_core::sc_module(n),
-        bank0("bank0", static_cast<uint64_t>(cfg.sram.bank_bytes), 4, sc_time(cfg.sram.access_ns, SC_NS)),
-        bank1("bank1", static_cast<uint64_t>(cfg.sram.bank_bytes), 4, sc_time(cfg.sram.access_ns, SC_NS)),
+        bank0("bank0", cfg.sram),
+        bank1("bank1", cfg.sram),
         ifu("interface_unit", cfg.fpga.fast_clock_hz, sram_record_bytes(cfg) + extra_bytes, e, {&bank0, &bank1},
             [](int k) { return std::pair<int, uint64_t>{k == 0 || k == 2 ? 0 : 1, static_cast<uint64_t>(k) * 8192}; }),
         cfg(cfg) {
