@@ -102,7 +102,8 @@ sc::HostCpu::Params PlatformTop::host_params(const std::function<bool()>& stop_r
 void PlatformTop::add_board(int b, sc::HostCpu::Params& hp, const std::function<bool()>& stop_requested) {
   const std::vector<int>& first = m_engine->first();
   const int f = first[static_cast<size_t>(b)], n = first[static_cast<size_t>(b) + 1] - f;
-  m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), m_cfg, m_engine->part(b),
+  m_boards.push_back(std::make_unique<sc::Board>(("board" + std::to_string(b)).c_str(), m_cfg.fpga,
+                                                 m_cfg.sram, m_cfg.pci, m_engine->part(b),
                                                  *m_record, f, n, m_cfg.platform.boards == 1));
   sc::Board& bd = *m_boards.back();
   uint64_t stride = kBoardWindowStride;
@@ -113,7 +114,7 @@ void PlatformTop::add_board(int b, sc::HostCpu::Params& hp, const std::function<
   bd.dma().i_pci.bind(m_bus->t_masters);
   hp.board_base.push_back(base);
   m_board_base.push_back(base);
-  hp.layout.emplace_back(m_cfg, m_record_bytes, f, n);  // the driver's own copy of the layout
+  hp.layout.emplace_back(m_cfg.fpga, m_cfg.sram, m_record_bytes, f, n);  // the driver's own copy of the layout
   m_irq.push_back(std::make_unique<sc_core::sc_signal<bool>>(("irq" + std::to_string(b)).c_str(), false));
   bd.irq_o(*m_irq.back());
   if (stop_requested) bd.control().set_stop_check(stop_requested);

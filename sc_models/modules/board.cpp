@@ -7,41 +7,42 @@
 
 namespace demvp::sc {
 
-Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine,
-             const hw::SramRecord& record, int first_column, int columns, bool owns_step_end)
+Board::Board(sc_core::sc_module_name name, const FpgaConfig& f, const SramConfig& sram,
+             const PciConfig& pci, hw::ColumnEngine& engine, const hw::SramRecord& record,
+             int first_column, int columns, bool owns_step_end)
     : sc_core::sc_module(name),
       irq_o("irq_o"),
       m_engine(engine),
       m_record(record),
       m_first(first_column),
       m_ncols(columns) {
-  const FpgaConfig& f = cfg.fpga;
-  m_layout = ColumnLayout(cfg, m_record.bytes(), first_column, columns);
+  m_layout = ColumnLayout(f, sram, m_record.bytes(), first_column, columns);
   m_column_bytes = m_layout.column_bytes;
   const int per_bank = m_layout.columns_per_bank;
   // The first two column areas of bank 0 hold the neighbours' edge columns.
-  if (per_bank < 1 || columns + 2 > per_bank * cfg.sram.banks)
+  if (per_bank < 1 || columns + 2 > per_bank * sram.banks)
     throw ConfigError(std::string(basename()) + " needs " + std::to_string(columns) +
                       " columns (+2 for its neighbours' edge columns) but one board's SRAM holds " +
-                      std::to_string(std::max(0, per_bank) * cfg.sram.banks) +
+                      std::to_string(std::max(0, per_bank) * sram.banks) +
                       " (sram.banks x sram.bank_bytes / (fpga.bram_capacity x " +
                       std::to_string(m_record.bytes()) + " bytes of the " +
                       hw::to_string(m_record.layout()) + " record), Eq. 9)");
   std::vector<SramBank*> banks;
-  for (int i = 0; i < cfg.sram.banks; ++i) {
-    m_banks.push_back(std::make_unique<SramBank>(("bank" + std::to_string(i)).c_str(), cfg.sram));
+  for (int i = 0; i < sram.banks; ++i) {
+    m_banks.push_back(std::make_unique<SramBank>(("bank" + std::to_string(i)).c_str(), sram));
     banks.push_back(m_banks.back().get());
   }
   // The register window follows the banks, whatever their size, and holds the column table.
-  m_bridge = std::make_unique<PciBridge>("bridge", cfg.sram, cfg.pci, m_layout.regs_offset(),
+  m_bridge = std::make_unique<PciBridge>("bridge", sram, pci, m_layout.regs_offset(),
                                          regs::window_bytes(columns));
-  for (int i = 0; i < cfg.sram.banks; ++i) m_bridge->i_bank[static_cast<size_t>(i)].bind(m_banks[static_cast<size_t>(i)]->t_host);
-  m_dma = std::make_unique<DmaEngine>("dma", cfg.pci);
+  for (int i = 0; i < sram.banks; ++i)
+    m_bridge->i_bank[static_cast<size_t>(i)].bind(m_banks[static_cast<size_t>(i)]->t_host);
+  m_dma = std::make_unique<DmaEngine>("dma", pci);
   m_dma->bind_banks(banks);
 
   for (int i = 0; i < kBramSlots; ++i)
     m_brams.push_back(std::make_unique<BlockRam>(("bram" + std::to_string(i)).c_str(), f.bram_capacity));
-  build_units(cfg, banks);
+  build_units(f, banks);
   ControlUnit::Units u;
   for (auto& b : m_brams) u.block_rams.push_back(b.get());
   u.contact_checks = m_ccus;
@@ -70,19 +71,20 @@ Board::Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& 
 
 // The unit table's units: the built_first rows, then the others, each row's replicas in order;
 // m_units keeps the table's order. The FSM's units are found by their role.
-void Board::build_units(const Config& cfg, const std::vector<SramBank*>& banks) {
+void Board::build_units(const FpgaConfig& fpga, const std::vector<SramBank*>& banks) {
   const std::vector<UnitSpec>& table = unit_table();
-  UnitContext ctx{cfg, m_engine, m_record, banks, {}, [this](int k) { return column_location(k); }, nullptr};
+  UnitContext ctx{
+      fpga, m_engine, m_record, banks, {}, [this](int k) { return column_location(k); }, nullptr};
   for (auto& b : m_brams) ctx.slots.push_back(b.get());
   std::vector<std::vector<Unit>> rows(table.size());
   for (const bool first : {true, false})
     for (size_t r = 0; r < table.size(); ++r) {
       const UnitSpec& s = table[r];
       if (s.built_first != first) continue;
-      const int n = s.count(cfg.fpga);
+      const int n = s.count(fpga);
       for (int i = 0; i < n; ++i) {
         const std::string idx = s.replicas ? std::to_string(i) : "";
-        Unit u{&s, i, s.name + idx, s.make(ctx, s.module + idx, clock_hz(cfg.fpga, s.clock))};
+        Unit u{&s, i, s.name + idx, s.make(ctx, s.module + idx, clock_hz(fpga, s.clock))};
         if (s.role == FsmRole::write_back) ctx.write_back = dynamic_cast<WriteBackUnit*>(u.unit.get());
         rows[r].push_back(std::move(u));
       }

@@ -8,7 +8,9 @@
 #include <memory>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/params/fpga.hpp"
+#include "config/params/pci.hpp"
+#include "config/params/sram.hpp"
 #include "engine/column_engine.hpp"
 #include "engine/sram_record.hpp"
 #include "engine/work_ahead.hpp"
@@ -42,8 +44,10 @@ class Board : public sc_core::sc_module {
 
   // The board holds the engine's columns [first_column, first_column + columns).
   // `record`: the SRAM record every column area holds (the platform's, which outlives the board).
-  Board(sc_core::sc_module_name name, const Config& cfg, hw::ColumnEngine& engine,
-        const hw::SramRecord& record, int first_column, int columns, bool owns_step_end);
+  // Its FPGA, SRAM banks, bridge and DMA engine as the [fpga], [sram] and [pci] parameters say.
+  Board(sc_core::sc_module_name name, const FpgaConfig& fpga, const SramConfig& sram,
+        const PciConfig& pci, hw::ColumnEngine& engine, const hw::SramRecord& record,
+        int first_column, int columns, bool owns_step_end);
 
   // Where column k lives in SRAM (Eq. 9: columns per bank = bank bytes / (capacity x record)):
   // bank and byte offset. With the paper schedule consecutive columns alternate between the two
@@ -117,7 +121,7 @@ class Board : public sc_core::sc_module {
   std::unique_ptr<DmaEngine> m_dma;
   std::vector<std::unique_ptr<BlockRam>> m_brams;
   std::vector<Unit> m_units;
-  void build_units(const Config& cfg, const std::vector<SramBank*>& banks);
+  void build_units(const FpgaConfig& fpga, const std::vector<SramBank*>& banks);
   // The FSM's units among them, by role.
   std::vector<ContactCheckUnit*> m_ccus;
   WriteBackUnit* m_wb = nullptr;

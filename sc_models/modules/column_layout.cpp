@@ -4,14 +4,15 @@
 
 namespace demvp::sc {
 
-ColumnLayout::ColumnLayout(const Config& cfg, uint64_t record_bytes, int first, int n)
+ColumnLayout::ColumnLayout(const FpgaConfig& fpga, const SramConfig& sram, uint64_t record_bytes,
+                           int first, int n)
     : first_column(first),
       columns(n),
-      banks(cfg.sram.banks),
-      bank_bytes(static_cast<uint64_t>(cfg.sram.bank_bytes)),
-      column_bytes(static_cast<uint64_t>(cfg.fpga.bram_capacity) * record_bytes) {
+      banks(sram.banks),
+      bank_bytes(static_cast<uint64_t>(sram.bank_bytes)),
+      column_bytes(static_cast<uint64_t>(fpga.bram_capacity) * record_bytes) {
   columns_per_bank = column_bytes == 0 ? 0 : static_cast<int>(bank_bytes / column_bytes);
-  paired = cfg.fpga.schedule == Schedule::paper && banks >= 2;
+  paired = fpga.schedule == Schedule::paper && banks >= 2;
 }
 
 // Column areas in bank order. Paired: the banks form pairs (0, 1), (2, 3), ... and a pair's areas

@@ -1,13 +1,14 @@
 // Where a board's columns live in its SRAM (Eq. 9; docs/architecture.md, "SRAM layout"): a pure
-// function of the configuration and the board's column range. The board's interface unit
-// addresses its column areas with it, and the host driver, which computes it from the same
+// function of the [fpga] and [sram] parameters and the board's column range. The board's interface
+// unit addresses its column areas with it, and the host driver, which computes it from the same
 // configuration when it downloads the particles (section 4.2), programs its DMA jobs with it.
 #pragma once
 
 #include <cstdint>
 #include <utility>
 
-#include "config/config.hpp"
+#include "config/params/fpga.hpp"
+#include "config/params/sram.hpp"
 
 namespace demvp::sc {
 
@@ -21,7 +22,8 @@ struct ColumnLayout {
   bool paired = false;        // banks in pairs, areas alternating (the paper schedule)
 
   ColumnLayout() = default;
-  ColumnLayout(const Config& cfg, uint64_t record_bytes, int first_column, int columns);
+  ColumnLayout(const FpgaConfig& fpga, const SramConfig& sram, uint64_t record_bytes,
+               int first_column, int columns);
 
   // Bank and byte offset of column area `area`: areas 0 and 1 hold the neighbours' edge
   // columns, the board's columns follow.

@@ -23,7 +23,7 @@ std::vector<UnitSpec> fpga_units() {
     u.start_rank = 2;
     u.stall_causes = {"bram_port", "write_back"};
     u.make = [](const UnitContext& c, const std::string& m, double hz) -> std::unique_ptr<FpgaUnit> {
-      return std::make_unique<ContactCheckUnit>(m.c_str(), hz, c.cfg.fpga.ccu_pipeline_depth);
+      return std::make_unique<ContactCheckUnit>(m.c_str(), hz, c.fpga.ccu_pipeline_depth);
     };
     t.push_back(u);
   }
@@ -38,7 +38,7 @@ std::vector<UnitSpec> fpga_units() {
     u.start_rank = 1;
     u.stall_causes = {"bram_port", "write_back"};
     u.make = [](const UnitContext& c, const std::string& m, double hz) -> std::unique_ptr<FpgaUnit> {
-      const FpgaConfig& f = c.cfg.fpga;
+      const FpgaConfig& f = c.fpga;
       return std::make_unique<ForceUpdateUnit>(m.c_str(), hz, f.fu_pipeline_depth, f.wb_cycles_per_particle,
                                                c.engine, *c.write_back);
     };
@@ -55,7 +55,7 @@ std::vector<UnitSpec> fpga_units() {
     u.start_rank = 0;
     u.stall_causes = {"bram_port", "write_back"};
     u.make = [](const UnitContext& c, const std::string& m, double hz) -> std::unique_ptr<FpgaUnit> {
-      const FpgaConfig& f = c.cfg.fpga;
+      const FpgaConfig& f = c.fpga;
       return std::make_unique<MovementUpdateUnit>(m.c_str(), hz, f.mu_cycles_per_particle, f.mu_pipeline_depth,
                                                   c.engine, *c.write_back);
     };

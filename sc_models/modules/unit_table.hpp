@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "config/config.hpp"
+#include "config/params/fpga.hpp"
 #include "engine/column_engine.hpp"
 #include "engine/sram_record.hpp"
 #include "modules/compute_units.hpp"
@@ -30,7 +30,7 @@ double clock_hz(const FpgaConfig& f, UnitClock c);
 
 // What a unit's constructor may use.
 struct UnitContext {
-  const Config& cfg;
+  const FpgaConfig& fpga;
   hw::ColumnEngine& engine;
   const hw::SramRecord& record;
   std::vector<SramBank*> banks;
