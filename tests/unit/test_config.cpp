@@ -15,29 +15,47 @@
 namespace demvp {
 namespace {
 
-// Every field of Config except `source`, compared exactly (doubles bit for bit via ==).
+// Every declared field of one section (config/params/*.hpp) and its flag, compared exactly
+// (doubles bit for bit via ==, enums as their values).
+template <class S, size_t N>
+void expect_same_section(const S& a, const S& b, const Param<S> (&params)[N]) {
+  S& x = const_cast<S&>(a);  // the accessors are shared with the setters; read only here
+  S& y = const_cast<S&>(b);
+  for (const Param<S>& p : params) {
+    switch (p.kind) {
+      case ParamKind::i32:
+        EXPECT_EQ(*static_cast<int*>(p.addr(x)), *static_cast<int*>(p.addr(y))) << p.name;
+        break;
+      case ParamKind::i64:
+        EXPECT_EQ(*static_cast<int64_t*>(p.addr(x)), *static_cast<int64_t*>(p.addr(y))) << p.name;
+        break;
+      case ParamKind::u64:
+        EXPECT_EQ(*static_cast<uint64_t*>(p.addr(x)), *static_cast<uint64_t*>(p.addr(y))) << p.name;
+        break;
+      case ParamKind::f64:
+      case ParamKind::number_or_word:
+        EXPECT_EQ(*static_cast<double*>(p.addr(x)), *static_cast<double*>(p.addr(y))) << p.name;
+        break;
+      case ParamKind::word:
+        EXPECT_EQ(p.get_word(x), p.get_word(y)) << p.name;
+        break;
+    }
+    if (p.flag) {
+      EXPECT_EQ(*p.flag(x), *p.flag(y)) << p.name;
+    }
+  }
+}
+
+// Every field of Config except `source` and `origin`.
 void expect_same(const Config& a, const Config& b) {
-#define SAME(f) EXPECT_EQ(a.f, b.f) << #f
-  SAME(scenario.kind); SAME(scenario.particles); SAME(scenario.seed); SAME(scenario.height);
-  SAME(scenario.spacing); SAME(scenario.speed); SAME(scenario.packing);
-  SAME(physics.radius); SAME(physics.mass); SAME(physics.kn); SAME(physics.kn_is_max);
-  SAME(physics.kt_ratio); SAME(physics.friction); SAME(physics.local_damping);
-  SAME(physics.gamma_n); SAME(physics.gamma_t_ratio); SAME(physics.dt_fraction);
-  SAME(physics.gravity); SAME(physics.gravity_is_auto); SAME(physics.walls);
-  SAME(fpga.ccus); SAME(fpga.fast_clock_hz); SAME(fpga.slow_clock_hz); SAME(fpga.bram_capacity);
-  SAME(fpga.col_high); SAME(fpga.col_low); SAME(fpga.col_target); SAME(fpga.col_min_width);
-  SAME(fpga.slots); SAME(fpga.slot_policy); SAME(fpga.overflow); SAME(fpga.word_bits); SAME(fpga.pos_frac_bits);
-  SAME(fpga.vel_frac_bits); SAME(fpga.lut_bits); SAME(fpga.movement_rounding);
-  SAME(fpga.ccu_pipeline_depth); SAME(fpga.fu_pipeline_depth); SAME(fpga.mu_pipeline_depth);
-  SAME(fpga.mu_cycles_per_particle); SAME(fpga.record_layout); SAME(fpga.wb_cycles_per_particle);
-  SAME(sram.banks); SAME(sram.bank_bytes); SAME(sram.word_bits); SAME(sram.access_ns);
-  SAME(pci.bus_bandwidth); SAME(pci.dma_bandwidth); SAME(pci.transaction_overhead);
-  SAME(pci.burst_bytes);
-  SAME(platform.boards);
-  SAME(host.cpu_hz); SAME(host.cycles_add); SAME(host.cycles_mul); SAME(host.cycles_div);
-  SAME(host.cycles_sqrt); SAME(host.software_scale); SAME(host.interrupt_latency);
-  SAME(run.steps);
-#undef SAME
+  expect_same_section(a.scenario, b.scenario, kScenarioParams);
+  expect_same_section(a.physics, b.physics, kPhysicsParams);
+  expect_same_section(a.fpga, b.fpga, kFpgaParams);
+  expect_same_section(a.sram, b.sram, kSramParams);
+  expect_same_section(a.pci, b.pci, kPciParams);
+  expect_same_section(a.platform, b.platform, kPlatformParams);
+  expect_same_section(a.host, b.host, kHostParams);
+  expect_same_section(a.run, b.run, kRunParams);
 }
 
 // Every field changed from its default (and awkward doubles that need all 17 digits).
