@@ -20,7 +20,7 @@
 
 namespace demvp::hw {
 
-using RecordLayout = demvp::RecordLayout;  // fpga.record_layout (config/config.hpp)
+using RecordLayout = demvp::RecordLayout;  // fpga.record_layout (config/params/fpga.hpp)
 using demvp::to_string;
 
 class SramRecord {
