@@ -1320,7 +1320,7 @@ void ColumnEngine::save_step_start() {
 // it costs nothing in a packed assembly; a sparse one pays one O(N) pass per contact-free step.
 void ColumnEngine::check_missed_contacts() {
   std::pair<uint32_t, uint32_t> first;
-  const uint64_t pairs = overlapping_pairs(m_k, {&m_start_pos}, m_grid_start, m_grid_idx, first);
+  const uint64_t pairs = overlapping_pairs(m_k, {&m_start_pos}, first);
   if (pairs == 0) return;
   ++m_stats.missed_contact_steps;
   if (m_stats.missed_contacts.size() < EngineStats::kMaxMissedListed)
@@ -1329,8 +1329,6 @@ void ColumnEngine::check_missed_contacts() {
 
 uint64_t ColumnEngine::overlapping_pairs(const Constants& k,
                                          const std::vector<const std::vector<StartPos>*>& q,
-                                         std::vector<uint32_t>& grid_start,
-                                         std::vector<uint64_t>& grid_idx,
                                          std::pair<uint32_t, uint32_t>& first) {
   size_t n = 0;
   for (const std::vector<StartPos>* v : q) n += v->size();
@@ -1354,11 +1352,11 @@ uint64_t ColumnEngine::overlapping_pairs(const Constants& k,
   // descending order, so that each cell lists its members in ascending order) moves it to the
   // cell's start. Members are (list << 32) | index.
   const size_t cells = static_cast<size_t>(nx * ny);
-  grid_start.assign(cells + 1, 0);
+  std::vector<uint32_t> grid_start(cells + 1, 0);
   for (const std::vector<StartPos>* v : q)
     for (const StartPos& p : *v) ++grid_start[cell_of(p)];
   for (size_t c = 1; c <= cells; ++c) grid_start[c] += grid_start[c - 1];
-  grid_idx.resize(n);
+  std::vector<uint64_t> grid_idx(n);
   for (size_t l = q.size(); l-- > 0;)
     for (size_t i = q[l]->size(); i-- > 0;)
       grid_idx[--grid_start[cell_of((*q[l])[i])]] = uint64_t{l} << 32 | i;
@@ -1386,9 +1384,6 @@ uint64_t ColumnEngine::overlapping_pairs(const Constants& k,
         }
       }
     }
-  // The scratch is given back: the check runs only after a step without touching contacts.
-  std::vector<uint32_t>().swap(grid_start);
-  std::vector<uint64_t>().swap(grid_idx);
   return pairs;
 }
 

@@ -269,11 +269,9 @@ class ColumnEngine final : public EngineView, public WorkSource {
   uint64_t touching_this_step() const { return m_stats.touching - m_touching_at_start; }
   // The overlapping pairs among the positions of every list in `q` (each board's, without
   // copying them into one) by the force unit's touching test (0: none), and the first of them
-  // (smallest ids). The grid's scratch takes about 12 bytes a position.
+  // (smallest ids). The grid takes about 12 bytes a position while the check runs.
   static uint64_t overlapping_pairs(const Constants& k,
                                     const std::vector<const std::vector<StartPos>*>& q,
-                                    std::vector<uint32_t>& grid_start,
-                                    std::vector<uint64_t>& grid_idx,
                                     std::pair<uint32_t, uint32_t>& first);
 
   void run_step();  // the sequential schedule
@@ -485,8 +483,6 @@ class ColumnEngine final : public EngineView, public WorkSource {
   std::vector<StartPos> m_start_pos, m_next_pos;
   size_t m_next_n = 0;  // entries of m_next_pos written this step
   uint64_t m_touching_at_start = 0;  // m_stats.touching when the step began
-  std::vector<uint32_t> m_grid_start;  // scratch of the overlap check
-  std::vector<uint64_t> m_grid_idx;
   // By id, in m_where: bit 0 the record was outside the domain, bit 1 at the position word's
   // edge, when it was last stored (so that each exit and clamp is noted once).
 };

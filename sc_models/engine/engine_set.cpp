@@ -121,8 +121,7 @@ void EngineSet::end_step() {
     std::vector<const std::vector<ColumnEngine::StartPos>*> pos;
     for (auto& p : m_parts) pos.push_back(&p->start_positions());
     std::pair<uint32_t, uint32_t> first;
-    const uint64_t pairs =
-        ColumnEngine::overlapping_pairs(constants(), pos, m_grid_start, m_grid_idx, first);
+    const uint64_t pairs = ColumnEngine::overlapping_pairs(constants(), pos, first);
     if (pairs > 0) {
       ++m_missed_steps;
       if (m_missed.size() < EngineStats::kMaxMissedListed)

@@ -117,8 +117,6 @@ class EngineSet final : public EngineView {
   // board's start positions (the parts do not run it).
   uint64_t m_missed_steps = 0;
   std::vector<MissedContactStep> m_missed;
-  std::vector<uint32_t> m_grid_start;  // the overlap check's scratch
-  std::vector<uint64_t> m_grid_idx;
   std::vector<Record> m_movers;
   std::vector<int> m_pops;
   mutable EngineStats m_merged;

@@ -17,8 +17,8 @@ namespace {
 constexpr int kWakeBatch = 400;
 // The front half holds at most this many columns decoded (loaded, not yet stored by the back);
 // a half waiting for the other sleeps until it is kHalfBatch columns further. Fewer wake-ups
-// against more decoded records: these gave the shortest runs of the benchmark at 200,000
-// particles among 8 to 32 and 32 to 96 (docs/performance.md).
+// against more decoded records: of the values tried, these gave the shortest runs of the
+// benchmark at 200,000 particles (docs/performance.md, "Every core").
 constexpr int kLookahead = 64;
 constexpr int kHalfBatch = 24;
 // Checks of the other side's progress before a waiter sleeps.
